@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.22)
+project(stride VERSION 0.1.0 DESCRIPTION "Trajectory optimisation through contact" LANGUAGES CXX)
+
+option(STRIDE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(STRIDE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(STRIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STRIDE_NATIVE "Tune for this machine's CPU (-march=native); off for portable binaries" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# --- Dependencies: all Debian packages (see scripts/install-deps.sh) -------------------------
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+find_package(TBB REQUIRED CONFIG)
+find_package(Ceres REQUIRED CONFIG)
+find_package(NLopt REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt>=3.11)
+if(STRIDE_BUILD_TESTS)
+  find_package(GTest REQUIRED CONFIG)
+endif()
+if(STRIDE_BUILD_BENCH)
+  find_package(benchmark REQUIRED CONFIG)
+  pkg_check_modules(ADOLC IMPORTED_TARGET adolc)  # optional: the AD competitor in bench/
+endif()
+
+# --- Flags for our own targets only -----------------------------------------------------------
+add_library(stride_warnings INTERFACE)
+target_compile_options(stride_warnings INTERFACE -Wall -Wextra -Werror)
+add_library(stride_options INTERFACE)
+# Lanes of the batch interpreter must round exactly like the scalar path: no FMA contraction.
+target_compile_options(stride_options INTERFACE -ffp-contract=off
+                       $<$<BOOL:${STRIDE_NATIVE}>:-march=native>)
+if(STRIDE_SANITIZE)
+  target_compile_options(stride_options INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(stride_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(ad)
+add_subdirectory(apps)
+
+if(STRIDE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STRIDE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# --- Installation: find_package(stride) for users' own projects ------------------------------
+install(EXPORT strideTargets NAMESPACE stride:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride)
+configure_package_config_file(cmake/strideConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/strideConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/strideConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/strideConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/strideConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride)

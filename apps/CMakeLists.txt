@@ -1,0 +1,1 @@
+add_executable(stride stride_main.cpp)

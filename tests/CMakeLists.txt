@@ -1,0 +1,16 @@
+include(GoogleTest)
+
+function(stride_add_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${name} PRIVATE stride::ad GTest::gtest_main stride_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+stride_add_test(stride_ad_tests
+  ad/batch_test.cpp
+  ad/drivers_test.cpp
+  ad/ops_test.cpp
+  ad/recorder_test.cpp
+  ad/sparsity_test.cpp
+)

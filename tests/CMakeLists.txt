@@ -14,3 +14,6 @@ stride_add_test(stride_ad_tests
   ad/recorder_test.cpp
   ad/sparsity_test.cpp
 )
+
+# Replaces operator new to count allocations: kept out of the sanitizer pass.
+stride_add_test(stride_ad_alloc_tests ad/allocation_test.cpp)

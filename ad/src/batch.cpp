@@ -41,23 +41,32 @@ struct BatchFunction::Block {
 
   const Program& program(Kind k) const {
     switch (k) {
-      case Kind::kValues: return spec.tape->program();
-      case Kind::kJacobian: return jac->derivative_tape().program();
-      default: return hess->derivative_tape().program();
+      case Kind::kValues:
+        return spec.tape->program();
+      case Kind::kJacobian:
+        return jac->derivative_tape().program();
+      default:
+        return hess->derivative_tape().program();
     }
   }
   std::vector<double>& workspace(Kind k, std::size_t chunk) {
     switch (k) {
-      case Kind::kValues: return ws_value[chunk];
-      case Kind::kJacobian: return ws_jac[chunk];
-      default: return ws_hess[chunk];
+      case Kind::kValues:
+        return ws_value[chunk];
+      case Kind::kJacobian:
+        return ws_jac[chunk];
+      default:
+        return ws_hess[chunk];
     }
   }
   std::size_t outputs_per_stage(Kind k) const {
     switch (k) {
-      case Kind::kValues: return n_out;
-      case Kind::kJacobian: return jac->pattern().nnz();
-      default: return hess->pattern().nnz();
+      case Kind::kValues:
+        return n_out;
+      case Kind::kJacobian:
+        return jac->pattern().nnz();
+      default:
+        return hess->pattern().nnz();
     }
   }
 
@@ -124,13 +133,9 @@ Assembly make_assembly(std::size_t num_dest, const std::vector<std::uint32_t>& d
 
 }  // namespace
 
-BatchFunction::BatchFunction(std::size_t num_vars, std::size_t num_outputs,
-                             std::size_t num_params, std::vector<StageBlock> blocks,
-                             BatchOptions options)
-    : num_vars_(num_vars),
-      num_outputs_(num_outputs),
-      num_params_(num_params),
-      options_(options) {
+BatchFunction::BatchFunction(std::size_t num_vars, std::size_t num_outputs, std::size_t num_params,
+                             std::vector<StageBlock> blocks, BatchOptions options)
+    : num_vars_(num_vars), num_outputs_(num_outputs), num_params_(num_params), options_(options) {
   if (options_.threads < 1) {
     throw std::invalid_argument("stride::ad::BatchFunction: threads = " +
                                 std::to_string(options_.threads) + ", must be >= 1");
@@ -262,9 +267,8 @@ EvalStatus BatchFunction::run(Kind kind, std::span<const double> x, std::span<co
                               std::span<const double> w, std::span<double> out) {
   auto check = [](const char* what, std::size_t got, std::size_t want) {
     if (got != want) {
-      throw std::invalid_argument(std::string("stride::ad::BatchFunction: ") + what +
-                                  " has size " + std::to_string(got) + ", expected " +
-                                  std::to_string(want));
+      throw std::invalid_argument(std::string("stride::ad::BatchFunction: ") + what + " has size " +
+                                  std::to_string(got) + ", expected " + std::to_string(want));
     }
   };
   check("x", x.size(), num_vars_);
@@ -289,7 +293,7 @@ EvalStatus BatchFunction::run(Kind kind, std::span<const double> x, std::span<co
       const std::size_t g0 = groups * c / chunks, g1 = groups * (c + 1) / chunks;
       const std::size_t s0 = g0 * L, s1 = std::min(g1 * L, blk->spec.num_stages);
       if (s0 >= s1) continue;
-      const std::size_t offset = kind == Kind::kValues ? blk->value_offset
+      const std::size_t offset = kind == Kind::kValues     ? blk->value_offset
                                  : kind == Kind::kJacobian ? blk->jac_offset
                                                            : blk->hess_offset;
       blk->evaluate(kind, s0, s1, x, p, w, buf.data() + offset, c);
@@ -299,8 +303,8 @@ EvalStatus BatchFunction::run(Kind kind, std::span<const double> x, std::span<co
     do_chunk(0);
   } else {
     threads_->arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) { do_chunk(c); },
-                        tbb::static_partitioner());
+      tbb::parallel_for(
+          std::size_t{0}, chunks, [&](std::size_t c) { do_chunk(c); }, tbb::static_partitioner());
     });
   }
 

@@ -110,9 +110,7 @@ SparseJacobian::SparseJacobian(const Tape& f, JacobianMode mode) : pattern_(jaco
   tape_ = make_jacobian_tape(f, pattern_, coloring_, reverse_);
 }
 
-DerivativeWorkspace SparseJacobian::make_workspace() const {
-  return {tape_.make_workspace(), {}};
-}
+DerivativeWorkspace SparseJacobian::make_workspace() const { return {tape_.make_workspace(), {}}; }
 
 EvalStatus SparseJacobian::evaluate(std::span<const double> x, std::span<const double> p,
                                     std::span<double> values, DerivativeWorkspace& ws) const {

@@ -36,9 +36,12 @@ inline Var select_non_negative(const Var& c, const Var& t, const Var& f) {
 inline double apply_generic(Op op, double a, double b, double c) { return apply_op(op, a, b, c); }
 inline Var apply_generic(Op op, const Var& a, const Var& b, const Var& c) {
   switch (arity(op)) {
-    case 1: return record_op(op, a);
-    case 2: return record_op(op, a, b);
-    default: return record_op(op, a, b, c);
+    case 1:
+      return record_op(op, a);
+    case 2:
+      return record_op(op, a, b);
+    default:
+      return record_op(op, a, b, c);
   }
 }
 
@@ -83,10 +86,20 @@ void local_partials(Op op, const T& z, const T& u, const T& w, Partials<T>& p) {
   using std::sinh;
   p = Partials<T>{};
   switch (op) {
-    case Op::kAdd: p.d0 = 1.0; p.d1 = 1.0; break;
-    case Op::kSub: p.d0 = 1.0; p.d1 = -1.0; break;
+    case Op::kAdd:
+      p.d0 = 1.0;
+      p.d1 = 1.0;
+      break;
+    case Op::kSub:
+      p.d0 = 1.0;
+      p.d1 = -1.0;
+      break;
     case Op::kMul:
-    case Op::kAzMul: p.d0 = w; p.d1 = u; p.h01 = 1.0; break;
+    case Op::kAzMul:
+      p.d0 = w;
+      p.d1 = u;
+      p.h01 = 1.0;
+      break;
     case Op::kDiv: {
       const T r = 1.0 / w;
       p.d0 = r;
@@ -119,23 +132,70 @@ void local_partials(Op op, const T& z, const T& u, const T& w, Partials<T>& p) {
       p.h11 = 2.0 * (u * w) / r2;
       break;
     }
-    case Op::kNeg: p.d0 = -1.0; break;
-    case Op::kSquare: p.d0 = 2.0 * u; p.h00 = 2.0; break;
-    case Op::kSin: p.d0 = cos(u); p.h00 = -z; break;
-    case Op::kCos: p.d0 = -sin(u); p.h00 = -z; break;
-    case Op::kTan: p.d0 = 1.0 + z * z; p.h00 = 2.0 * (z * p.d0); break;
-    case Op::kExp: p.d0 = z; p.h00 = z; break;
-    case Op::kLog: p.d0 = 1.0 / u; p.h00 = -(p.d0 * p.d0); break;
-    case Op::kLog2: p.d0 = 1.0 / (kLn2 * u); p.h00 = -(p.d0 / u); break;
-    case Op::kExp2: p.d0 = kLn2 * z; p.h00 = kLn2 * p.d0; break;
-    case Op::kLog1p: p.d0 = 1.0 / (1.0 + u); p.h00 = -(p.d0 * p.d0); break;
-    case Op::kExpm1: p.d0 = z + 1.0; p.h00 = p.d0; break;
-    case Op::kSqrt: p.d0 = 0.5 / z; p.h00 = -0.5 * (p.d0 / u); break;
-    case Op::kTanh: p.d0 = 1.0 - z * z; p.h00 = -2.0 * (z * p.d0); break;
-    case Op::kSinh: p.d0 = cosh(u); p.h00 = z; break;
-    case Op::kCosh: p.d0 = sinh(u); p.h00 = z; break;
-    case Op::kAbs: p.d0 = sign(u); break;
-    case Op::kSign: break;
+    case Op::kNeg:
+      p.d0 = -1.0;
+      break;
+    case Op::kSquare:
+      p.d0 = 2.0 * u;
+      p.h00 = 2.0;
+      break;
+    case Op::kSin:
+      p.d0 = cos(u);
+      p.h00 = -z;
+      break;
+    case Op::kCos:
+      p.d0 = -sin(u);
+      p.h00 = -z;
+      break;
+    case Op::kTan:
+      p.d0 = 1.0 + z * z;
+      p.h00 = 2.0 * (z * p.d0);
+      break;
+    case Op::kExp:
+      p.d0 = z;
+      p.h00 = z;
+      break;
+    case Op::kLog:
+      p.d0 = 1.0 / u;
+      p.h00 = -(p.d0 * p.d0);
+      break;
+    case Op::kLog2:
+      p.d0 = 1.0 / (kLn2 * u);
+      p.h00 = -(p.d0 / u);
+      break;
+    case Op::kExp2:
+      p.d0 = kLn2 * z;
+      p.h00 = kLn2 * p.d0;
+      break;
+    case Op::kLog1p:
+      p.d0 = 1.0 / (1.0 + u);
+      p.h00 = -(p.d0 * p.d0);
+      break;
+    case Op::kExpm1:
+      p.d0 = z + 1.0;
+      p.h00 = p.d0;
+      break;
+    case Op::kSqrt:
+      p.d0 = 0.5 / z;
+      p.h00 = -0.5 * (p.d0 / u);
+      break;
+    case Op::kTanh:
+      p.d0 = 1.0 - z * z;
+      p.h00 = -2.0 * (z * p.d0);
+      break;
+    case Op::kSinh:
+      p.d0 = cosh(u);
+      p.h00 = z;
+      break;
+    case Op::kCosh:
+      p.d0 = sinh(u);
+      p.h00 = z;
+      break;
+    case Op::kAbs:
+      p.d0 = sign(u);
+      break;
+    case Op::kSign:
+      break;
     case Op::kSoftplus2: {
       const T s = sigmoid2(u);
       p.d0 = s;
@@ -171,9 +231,15 @@ class GenericSweeps {
     for (std::size_t k = 0; k < nodes.size(); ++k) {
       const Node& nd = nodes[k];
       switch (nd.op) {
-        case Op::kInput: value_[k] = x[nd.a]; break;
-        case Op::kParam: value_[k] = p[nd.a]; break;
-        case Op::kConst: value_[k] = T(tape_.constant(static_cast<std::uint32_t>(k))); break;
+        case Op::kInput:
+          value_[k] = x[nd.a];
+          break;
+        case Op::kParam:
+          value_[k] = p[nd.a];
+          break;
+        case Op::kConst:
+          value_[k] = T(tape_.constant(static_cast<std::uint32_t>(k)));
+          break;
         default: {
           const int ar = arity(nd.op);
           value_[k] = apply_generic(nd.op, value_[nd.a], ar >= 2 ? value_[nd.b] : value_[nd.a],
@@ -211,10 +277,15 @@ class GenericSweeps {
     for (std::size_t k = 0; k < nodes.size(); ++k) {
       const Node& nd = nodes[k];
       switch (nd.op) {
-        case Op::kInput: tangent_[k] = xdot[nd.a]; break;
+        case Op::kInput:
+          tangent_[k] = xdot[nd.a];
+          break;
         case Op::kParam:
-        case Op::kConst: tangent_[k] = T(0.0); break;
-        default: tangent_[k] = tangent_of(k);
+        case Op::kConst:
+          tangent_[k] = T(0.0);
+          break;
+        default:
+          tangent_[k] = tangent_of(k);
       }
     }
   }
@@ -279,7 +350,8 @@ class GenericSweeps {
         return select_positive(value_[nd.a], tangent_[nd.b], tangent_[nd.c]);
       case Op::kIfNonNegative:
         return select_non_negative(value_[nd.a], tangent_[nd.b], tangent_[nd.c]);
-      default: break;
+      default:
+        break;
     }
     const Partials<T>& p = partial_[k];
     const bool singular = has_singular_partials(nd.op);
@@ -314,7 +386,8 @@ class GenericSweeps {
         adj[nd.b] += select_non_negative(value_[nd.a], zbar, T(0.0));
         adj[nd.c] += select_non_negative(value_[nd.a], T(0.0), zbar);
         return;
-      default: break;
+      default:
+        break;
     }
     const Partials<T>& p = partial_[k];
     const bool singular = has_singular_partials(nd.op);

@@ -19,40 +19,40 @@ void run_program(const Program& program, double* w) {
     double* d = w + static_cast<std::size_t>(in.dst) * L;
     const double* pa = w + static_cast<std::size_t>(in.a) * L;
     double t[L];
-#define STRIDE_UNARY(CODE, EXPR)      \
-  case Op::CODE: {                    \
-    for (int l = 0; l < L; ++l) {     \
-      const double a = pa[l];         \
-      t[l] = (EXPR);                  \
-    }                                 \
-    break;                            \
+#define STRIDE_UNARY(CODE, EXPR)  \
+  case Op::CODE: {                \
+    for (int l = 0; l < L; ++l) { \
+      const double a = pa[l];     \
+      t[l] = (EXPR);              \
+    }                             \
+    break;                        \
   }
-#define STRIDE_BINARY(CODE, EXPR)                                      \
-  case Op::CODE: {                                                     \
-    const double* pb = w + static_cast<std::size_t>(in.b) * L;         \
-    for (int l = 0; l < L; ++l) {                                      \
-      const double a = pa[l];                                          \
-      const double b = pb[l];                                          \
-      t[l] = (EXPR);                                                   \
-    }                                                                  \
-    break;                                                             \
+#define STRIDE_BINARY(CODE, EXPR)                              \
+  case Op::CODE: {                                             \
+    const double* pb = w + static_cast<std::size_t>(in.b) * L; \
+    for (int l = 0; l < L; ++l) {                              \
+      const double a = pa[l];                                  \
+      const double b = pb[l];                                  \
+      t[l] = (EXPR);                                           \
+    }                                                          \
+    break;                                                     \
   }
-#define STRIDE_TERNARY(CODE, EXPR)                                     \
-  case Op::CODE: {                                                     \
-    const double* pb = w + static_cast<std::size_t>(in.b) * L;         \
-    const double* pc = w + static_cast<std::size_t>(in.c) * L;         \
-    for (int l = 0; l < L; ++l) {                                      \
-      const double a = pa[l];                                          \
-      const double b = pb[l];                                          \
-      const double c = pc[l];                                          \
-      t[l] = (EXPR);                                                   \
-    }                                                                  \
-    break;                                                             \
+#define STRIDE_TERNARY(CODE, EXPR)                             \
+  case Op::CODE: {                                             \
+    const double* pb = w + static_cast<std::size_t>(in.b) * L; \
+    const double* pc = w + static_cast<std::size_t>(in.c) * L; \
+    for (int l = 0; l < L; ++l) {                              \
+      const double a = pa[l];                                  \
+      const double b = pb[l];                                  \
+      const double c = pc[l];                                  \
+      t[l] = (EXPR);                                           \
+    }                                                          \
+    break;                                                     \
   }
     switch (in.op) {
       STRIDE_BINARY(kAdd, a + b)
       STRIDE_BINARY(kSub, a - b)
-      STRIDE_BINARY(kMul, a* b)
+      STRIDE_BINARY(kMul, a * b)
       STRIDE_BINARY(kAzMul, (a == 0.0 || b == 0.0) ? 0.0 : a * b)
       STRIDE_BINARY(kDiv, a / b)
       STRIDE_BINARY(kPow, std::pow(a, b))
@@ -61,7 +61,7 @@ void run_program(const Program& program, double* w) {
       STRIDE_BINARY(kMin, a <= b ? a : b)
       STRIDE_BINARY(kMax, a >= b ? a : b)
       STRIDE_UNARY(kNeg, -a)
-      STRIDE_UNARY(kSquare, a* a)
+      STRIDE_UNARY(kSquare, a * a)
       STRIDE_UNARY(kSin, std::sin(a))
       STRIDE_UNARY(kCos, std::cos(a))
       STRIDE_UNARY(kTan, std::tan(a))

@@ -12,9 +12,7 @@ namespace {
 
 thread_local Recorder* g_active = nullptr;
 
-bool is_const(const Var& v, double value) {
-  return v.is_constant() && v.constant_value() == value;
-}
+bool is_const(const Var& v, double value) { return v.is_constant() && v.constant_value() == value; }
 
 Recorder& require_recorder(Op op) {
   Recorder* r = Recorder::active();
@@ -166,7 +164,8 @@ Var record_op(Op op, const Var& a, const Var& b) {
 Var record_op(Op op, const Var& a, const Var& b, const Var& c) {
   if (op == Op::kIfPositive || op == Op::kIfNonNegative) {
     if (a.is_constant()) {
-      const bool take = op == Op::kIfPositive ? a.constant_value() > 0.0 : a.constant_value() >= 0.0;
+      const bool take =
+          op == Op::kIfPositive ? a.constant_value() > 0.0 : a.constant_value() >= 0.0;
       return take ? b : c;
     }
     if (b.is_constant() && c.is_constant() && b.constant_value() == c.constant_value()) return b;

@@ -14,8 +14,7 @@ namespace {
 void check_size(const char* what, std::size_t got, std::size_t want) {
   if (got != want) {
     throw std::invalid_argument("stride::ad::Tape::evaluate: " + std::string(what) + " has size " +
-                                std::to_string(got) + ", the tape expects " +
-                                std::to_string(want));
+                                std::to_string(got) + ", the tape expects " + std::to_string(want));
   }
 }
 
@@ -114,8 +113,8 @@ void Tape::compile() {
       free_slots.pop_back();
     }
     slot[k] = dst;
-    program_.code.push_back({nd.op, dst, slot[nd.a], ar >= 2 ? slot[nd.b] : 0,
-                             ar >= 3 ? slot[nd.c] : 0});
+    program_.code.push_back(
+        {nd.op, dst, slot[nd.a], ar >= 2 ? slot[nd.b] : 0, ar >= 3 ? slot[nd.c] : 0});
     // Release the arguments whose last reader this is (each distinct argument once).
     const auto kk = static_cast<std::uint32_t>(k);
     const std::uint32_t args[3] = {nd.a, ar >= 2 ? nd.b : nd.a, ar >= 3 ? nd.c : nd.a};
@@ -147,8 +146,8 @@ Workspace Tape::make_workspace() const {
   return ws;
 }
 
-EvalStatus Tape::evaluate(std::span<const double> x, std::span<const double> p,
-                          std::span<double> y, Workspace& workspace) const {
+EvalStatus Tape::evaluate(std::span<const double> x, std::span<const double> p, std::span<double> y,
+                          Workspace& workspace) const {
   check_size("x", x.size(), num_inputs_);
   check_size("p", p.size(), num_params_);
   check_size("y", y.size(), outputs_.size());
@@ -172,17 +171,22 @@ EvalStatus Tape::evaluate(std::span<const double> x, std::span<const double> p,
   return evaluate(x, p, y, ws);
 }
 
-std::vector<double> Tape::node_values(std::span<const double> x,
-                                      std::span<const double> p) const {
+std::vector<double> Tape::node_values(std::span<const double> x, std::span<const double> p) const {
   check_size("x", x.size(), num_inputs_);
   check_size("p", p.size(), num_params_);
   std::vector<double> v(nodes_.size());
   for (std::size_t k = 0; k < nodes_.size(); ++k) {
     const Node& nd = nodes_[k];
     switch (nd.op) {
-      case Op::kInput: v[k] = x[nd.a]; break;
-      case Op::kParam: v[k] = p[nd.a]; break;
-      case Op::kConst: v[k] = constants_[nd.a]; break;
+      case Op::kInput:
+        v[k] = x[nd.a];
+        break;
+      case Op::kParam:
+        v[k] = p[nd.a];
+        break;
+      case Op::kConst:
+        v[k] = constants_[nd.a];
+        break;
       default: {
         const int ar = arity(nd.op);
         v[k] = detail::apply_op(nd.op, v[nd.a], ar >= 2 ? v[nd.b] : 0.0, ar >= 3 ? v[nd.c] : 0.0);
@@ -231,12 +235,20 @@ std::string Tape::to_string() const {
     os << "v" << k << " = " << op_name(nd.op);
     switch (arity(nd.op)) {
       case 0:
-        if (nd.op == Op::kConst) os << " " << constants_[nd.a];
-        else os << " " << nd.a;
+        if (nd.op == Op::kConst)
+          os << " " << constants_[nd.a];
+        else
+          os << " " << nd.a;
         break;
-      case 1: os << " v" << nd.a; break;
-      case 2: os << " v" << nd.a << " v" << nd.b; break;
-      default: os << " v" << nd.a << " v" << nd.b << " v" << nd.c; break;
+      case 1:
+        os << " v" << nd.a;
+        break;
+      case 2:
+        os << " v" << nd.a << " v" << nd.b;
+        break;
+      default:
+        os << " v" << nd.a << " v" << nd.b << " v" << nd.c;
+        break;
     }
     os << "\n";
   }

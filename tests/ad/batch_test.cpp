@@ -1,14 +1,16 @@
 // Batch evaluation: one stage tape over many stages equals the stage-by-stage loop (bit for bit),
 // whatever the thread count, with derivatives scattered into one global pattern.
 
+#include "stride/ad/batch.hpp"
+
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <random>
 
-#include "prr_like_stage.hpp"
-#include "stride/ad/batch.hpp"
+#include "prr_like_transcription.hpp"
 #include "stride/ad/recorder.hpp"
 
 namespace stride::ad {
@@ -16,41 +18,9 @@ namespace {
 
 namespace st = stride::testing;
 
-/// A transcription-shaped layout: per stage 10 variables (q, qd, u, fC), a final node of 6; the
-/// stage tape reads stage k and the states of stage k+1; a coupling tape reads the controls of
-/// neighbouring stages. Output 0 is the objective, outputs 1 + 8k + i the constraints.
-struct Layout {
-  std::size_t stages;
-  std::size_t num_vars() const { return 10 * stages + 6; }
-  std::size_t num_outputs() const { return 1 + 8 * stages; }
-};
+using Layout = st::PrrLikeLayout;
 
-std::vector<StageBlock> make_blocks(const Layout& lay) {
-  auto stage = std::make_shared<Tape>(
-      record(16, 6, [](const std::vector<Var>& z, const std::vector<Var>& p) {
-        return st::prr_like_stage(z, p);
-      }));
-  auto coupling = std::make_shared<Tape>(
-      record(8, 1, [](const std::vector<Var>& z, const std::vector<Var>& p) {
-        Var s = 0.0;
-        for (int i = 0; i < 4; ++i) s += square((z[4 + i] - z[i]) / p[0]);
-        return std::vector<Var>{p[0] * 1e-3 * s};
-      }));
-  StageBlock a{stage, lay.stages, {}, {}, {0, 1, 2, 3, 4, 5}};
-  for (std::size_t k = 0; k < lay.stages; ++k) {
-    for (std::uint32_t i = 0; i < 10; ++i) a.input_map.push_back(static_cast<std::uint32_t>(10 * k + i));
-    for (std::uint32_t i = 0; i < 6; ++i) a.input_map.push_back(static_cast<std::uint32_t>(10 * (k + 1) + i));
-    for (int i = 0; i < 8; ++i) a.output_map.push_back(static_cast<std::int64_t>(1 + 8 * k + i));
-    a.output_map.push_back(0);
-  }
-  StageBlock b{coupling, lay.stages - 1, {}, {}, {0}};
-  for (std::size_t k = 0; k + 1 < lay.stages; ++k) {
-    for (std::uint32_t i = 0; i < 4; ++i) b.input_map.push_back(static_cast<std::uint32_t>(10 * k + 6 + i));
-    for (std::uint32_t i = 0; i < 4; ++i) b.input_map.push_back(static_cast<std::uint32_t>(10 * (k + 1) + 6 + i));
-    b.output_map.push_back(0);
-  }
-  return {a, b};
-}
+std::vector<StageBlock> make_blocks(const Layout& lay) { return st::prr_like_blocks(lay); }
 
 std::vector<double> random_vector(std::size_t n, unsigned seed, double scale) {
   std::mt19937 rng(seed);
@@ -88,12 +58,15 @@ TEST(Batch, EqualsTheStageByStageLoopBitForBit) {
     for (std::size_t s = 0; s < blk.num_stages; ++s) {
       std::vector<double> xs, ws, ys(t.num_outputs()), js(jac.pattern().nnz()),
           hs(hes.pattern().nnz());
-      for (std::size_t i = 0; i < t.num_inputs(); ++i) xs.push_back(x[blk.input_map[s * t.num_inputs() + i]]);
-      for (std::size_t k = 0; k < t.num_outputs(); ++k) ws.push_back(w[blk.output_map[s * t.num_outputs() + k]]);
+      for (std::size_t i = 0; i < t.num_inputs(); ++i)
+        xs.push_back(x[blk.input_map[s * t.num_inputs() + i]]);
+      for (std::size_t k = 0; k < t.num_outputs(); ++k)
+        ws.push_back(w[blk.output_map[s * t.num_outputs() + k]]);
       ASSERT_TRUE(t.evaluate(xs, ps, ys).ok);
       ASSERT_TRUE(jac.evaluate(xs, ps, js, wj).ok);
       ASSERT_TRUE(hes.evaluate(xs, ps, ws, hs, wh).ok);
-      for (std::size_t k = 0; k < t.num_outputs(); ++k) y_ref[blk.output_map[s * t.num_outputs() + k]] += ys[k];
+      for (std::size_t k = 0; k < t.num_outputs(); ++k)
+        y_ref[blk.output_map[s * t.num_outputs() + k]] += ys[k];
       std::size_t e = 0;
       for (const auto& [i, j] : jac.pattern().entries()) {
         const auto r = static_cast<std::size_t>(blk.output_map[s * t.num_outputs() + i]);
@@ -125,8 +98,21 @@ TEST(Batch, EqualsTheStageByStageLoopBitForBit) {
   EXPECT_EQ(count, batch.hessian_pattern().nnz());
   // Constraint rows touch only their stage's 16 variables.
   for (std::size_t r = 1; r < no; ++r) {
-    EXPECT_LE(batch.jacobian_pattern().row_begin[r + 1] - batch.jacobian_pattern().row_begin[r], 16u);
+    EXPECT_LE(batch.jacobian_pattern().row_begin[r + 1] - batch.jacobian_pattern().row_begin[r],
+              16u);
   }
+}
+
+TEST(Batch, EqualsTheMonolithicFunction) {
+  const Layout lay{9};
+  BatchFunction batch(lay.num_vars(), lay.num_outputs(), 6, make_blocks(lay));
+  const auto x = random_vector(lay.num_vars(), 21, 0.8);
+  const auto p = st::prr_like_params();
+  std::vector<double> y(lay.num_outputs());
+  ASSERT_TRUE(batch.values(x, p, y).ok);
+  const auto ref = st::prr_like_transcription(lay, x, p);
+  for (std::size_t r = 0; r < y.size(); ++r)
+    EXPECT_NEAR(y[r], ref[r], 1e-12 * (1 + std::fabs(ref[r])));
 }
 
 TEST(Batch, ResultsAreBitIdenticalWhateverTheThreadCount) {
@@ -157,9 +143,10 @@ TEST(Batch, ResultsAreBitIdenticalWhateverTheThreadCount) {
 }
 
 TEST(Batch, NonFiniteValuesNameTheStageAndTheOperation) {
-  auto tape = std::make_shared<Tape>(record(1, 0, [](const std::vector<Var>& x, const std::vector<Var>&) {
-    return std::vector<Var>{log(x[0]) * x[0]};
-  }));
+  auto tape =
+      std::make_shared<Tape>(record(1, 0, [](const std::vector<Var>& x, const std::vector<Var>&) {
+        return std::vector<Var>{log(x[0]) * x[0]};
+      }));
   StageBlock b{tape, 10, {}, {}, {}};
   for (std::uint32_t s = 0; s < 10; ++s) {
     b.input_map.push_back(s);
@@ -180,9 +167,10 @@ TEST(Batch, NonFiniteValuesNameTheStageAndTheOperation) {
 }
 
 TEST(Batch, RejectsInconsistentLayoutsWithAClearMessage) {
-  auto tape = std::make_shared<Tape>(record(2, 0, [](const std::vector<Var>& x, const std::vector<Var>&) {
-    return std::vector<Var>{x[0] * x[1]};
-  }));
+  auto tape =
+      std::make_shared<Tape>(record(2, 0, [](const std::vector<Var>& x, const std::vector<Var>&) {
+        return std::vector<Var>{x[0] * x[1]};
+      }));
   StageBlock repeated{tape, 1, {3, 3}, {0}, {}};
   try {
     BatchFunction bad(5, 1, 0, {repeated});

@@ -40,7 +40,8 @@ std::vector<T> mixed(const std::vector<T>& x, const std::vector<T>& p) {
   y[1] = tanh(x[5] / p[0]) * softplus2(x[6] - x[7]);
   y[2] = sqrt(1.0 + x[0] * x[0]) * pow(x[1] * x[1] + 1.0, 1.5) + atan2(x[2], 2.0 + x[3]);
   y[3] = log1p(x[4] * x[4]) * cosh(x[5]) - log(2.0 + sin(x[6])) * x[7] * p[1];
-  y[4] = if_else(greater(x[0], x[1]), x[0] * x[1] * x[2], expm1(x[3]) * x[4]) + max(x[5], x[6]) * x[7];
+  y[4] =
+      if_else(greater(x[0], x[1]), x[0] * x[1] * x[2], expm1(x[3]) * x[4]) + max(x[5], x[6]) * x[7];
   return y;
 }
 
@@ -52,23 +53,26 @@ struct Problem {
   double scale;  // of the random points
 };
 
+void PrintTo(const Problem& p, std::ostream* os) { *os << p.name; }
+
 std::vector<Problem> problems() {
   std::vector<Problem> out;
   const std::vector<double> pm{0.7, 1.3};
-  out.push_back({"mixed",
-                 record(8, 2, [](const std::vector<Var>& x, const std::vector<Var>& p) {
-                   return mixed(x, p);
-                 }),
-                 pm, [pm](const std::vector<double>& x) { return mixed(x, pm); }, 1.0});
+  out.push_back(
+      {"mixed",
+       record(8, 2,
+              [](const std::vector<Var>& x, const std::vector<Var>& p) { return mixed(x, p); }),
+       pm, [pm](const std::vector<double>& x) { return mixed(x, pm); }, 1.0});
   const auto pp = st::prr_like_params();
   // Softer contact so that finite differences resolve the curvature at random points.
   std::vector<double> soft = pp;
   soft[1] = 200.0;
   soft[4] = 0.5;
   out.push_back({"prr_like_stage",
-                 record(16, 6, [](const std::vector<Var>& z, const std::vector<Var>& p) {
-                   return st::prr_like_stage(z, p);
-                 }),
+                 record(16, 6,
+                        [](const std::vector<Var>& z, const std::vector<Var>& p) {
+                          return st::prr_like_stage(z, p);
+                        }),
                  soft, [soft](const std::vector<double>& z) { return st::prr_like_stage(z, soft); },
                  0.5});
   return out;
@@ -116,8 +120,8 @@ TEST_P(Drivers, SparseJacobianMatchesFiniteDifferencesAndHoldsEveryNonzero) {
     for (std::size_t i = 0; i < m; ++i) {
       for (std::size_t j = 0; j < n; ++j) {
         if (std::fabs(fd[i * n + j]) > 1e-7) {
-          EXPECT_TRUE(jac.pattern().contains(i, j)) << pb.name << " missing (" << i << "," << j
-                                                    << ")";
+          EXPECT_TRUE(jac.pattern().contains(i, j))
+              << pb.name << " missing (" << i << "," << j << ")";
         }
       }
     }

@@ -37,8 +37,8 @@ using std::tan;
 using std::tanh;
 using stride::ad::greater;
 using stride::ad::if_else;
-using stride::ad::sign;
 using stride::ad::sigmoid2;
+using stride::ad::sign;
 using stride::ad::softplus2;
 using stride::ad::square;
 inline double abs(double x) { return std::fabs(x); }
@@ -53,28 +53,35 @@ struct Case {
   double lo, hi;
 };
 
-#define STRIDE_CASE(NAME, ARITY, EXPR, GRAD, HESS, LO, HI)                                 \
-  Case {                                                                                   \
-    NAME, ARITY, [](const std::vector<Var>& v) { const auto& x = v[0]; const auto& y =     \
-                                                   v[ARITY - 1]; (void)y; return EXPR; },  \
-        [](const std::vector<double>& v) {                                                 \
-          const double x = v[0], y = v[ARITY - 1];                                         \
-          (void)y;                                                                         \
-          return EXPR;                                                                     \
-        },                                                                                 \
-        [](const std::vector<double>& v) {                                                 \
-          const double x = v[0], y = v[ARITY - 1];                                         \
-          (void)x;                                                                         \
-          (void)y;                                                                         \
-          return std::vector<double> GRAD;                                                 \
-        },                                                                                 \
-        [](const std::vector<double>& v) {                                                 \
-          const double x = v[0], y = v[ARITY - 1];                                         \
-          (void)x;                                                                         \
-          (void)y;                                                                         \
-          return std::vector<double> HESS;                                                 \
-        },                                                                                 \
-        LO, HI                                                                             \
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+#define STRIDE_CASE(NAME, ARITY, EXPR, GRAD, HESS, LO, HI) \
+  Case {                                                   \
+    NAME, ARITY,                                           \
+        [](const std::vector<Var>& v) {                    \
+          const auto& x = v[0];                            \
+          const auto& y = v[ARITY - 1];                    \
+          (void)y;                                         \
+          return EXPR;                                     \
+        },                                                 \
+        [](const std::vector<double>& v) {                 \
+          const double x = v[0], y = v[ARITY - 1];         \
+          (void)y;                                         \
+          return EXPR;                                     \
+        },                                                 \
+        [](const std::vector<double>& v) {                 \
+          const double x = v[0], y = v[ARITY - 1];         \
+          (void)x;                                         \
+          (void)y;                                         \
+          return std::vector<double> GRAD;                 \
+        },                                                 \
+        [](const std::vector<double>& v) {                 \
+          const double x = v[0], y = v[ARITY - 1];         \
+          (void)x;                                         \
+          (void)y;                                         \
+          return std::vector<double> HESS;                 \
+        },                                                 \
+        LO, HI                                             \
   }
 
 const double ln2 = std::log(2.0);
@@ -90,8 +97,7 @@ std::vector<Case> cases() {
       STRIDE_CASE("exp", 1, exp(x), ({std::exp(x)}), ({std::exp(x)}), -3, 3),
       STRIDE_CASE("log", 1, log(x), ({1 / x}), ({-1 / (x * x)}), 0.1, 5),
       STRIDE_CASE("log2", 1, log2(x), ({1 / (x * ln2)}), ({-1 / (x * x * ln2)}), 0.1, 5),
-      STRIDE_CASE("exp2", 1, exp2(x), ({ln2 * std::exp2(x)}), ({ln2 * ln2 * std::exp2(x)}), -3,
-                  3),
+      STRIDE_CASE("exp2", 1, exp2(x), ({ln2 * std::exp2(x)}), ({ln2 * ln2 * std::exp2(x)}), -3, 3),
       STRIDE_CASE("log1p", 1, log1p(x), ({1 / (1 + x)}), ({-1 / ((1 + x) * (1 + x))}), -0.9, 3),
       STRIDE_CASE("expm1", 1, expm1(x), ({std::exp(x)}), ({std::exp(x)}), -3, 3),
       STRIDE_CASE("sqrt", 1, sqrt(x), ({0.5 / std::sqrt(x)}), ({-0.25 * std::pow(x, -1.5)}), 0.1,
@@ -116,32 +122,30 @@ std::vector<Case> cases() {
       STRIDE_CASE("reciprocal", 1, 1.0 / x, ({-1 / (x * x)}), ({2 / (x * x * x)}), 0.2, 3),
       STRIDE_CASE("add", 2, x + y, ({1, 1}), ({0, 0, 0, 0}), -3, 3),
       STRIDE_CASE("sub", 2, x - y, ({1, -1}), ({0, 0, 0, 0}), -3, 3),
-      STRIDE_CASE("mul", 2, x* y, ({y, x}), ({0, 1, 1, 0}), -3, 3),
+      STRIDE_CASE("mul", 2, x * y, ({y, x}), ({0, 1, 1, 0}), -3, 3),
       STRIDE_CASE("div", 2, x / y, ({1 / y, -x / (y * y)}),
                   ({0, -1 / (y * y), -1 / (y * y), 2 * x / (y * y * y)}), 0.3, 3),
       STRIDE_CASE("pow_variable", 2, pow(x, y),
                   ({y * std::pow(x, y - 1), std::pow(x, y) * std::log(x)}),
-                  ({y * (y - 1) * std::pow(x, y - 2),
-                    std::pow(x, y - 1) * (1 + y * std::log(x)),
+                  ({y * (y - 1) * std::pow(x, y - 2), std::pow(x, y - 1) * (1 + y * std::log(x)),
                     std::pow(x, y - 1) * (1 + y * std::log(x)),
                     std::pow(x, y) * std::log(x) * std::log(x)}),
                   0.3, 3),
-      STRIDE_CASE("atan2", 2, atan2(x, y), ({y / (x * x + y * y), -x / (x * x + y * y)}),
-                  ({-2 * x * y / std::pow(x * x + y * y, 2),
-                    (x * x - y * y) / std::pow(x * x + y * y, 2),
-                    (x * x - y * y) / std::pow(x * x + y * y, 2),
-                    2 * x * y / std::pow(x * x + y * y, 2)}),
-                  0.2, 3),
-      STRIDE_CASE("min", 2, min(x, y), ({x <= y ? 1.0 : 0.0, x <= y ? 0.0 : 1.0}),
-                  ({0, 0, 0, 0}), -3, 3),
-      STRIDE_CASE("max", 2, max(x, y), ({x >= y ? 1.0 : 0.0, x >= y ? 0.0 : 1.0}),
-                  ({0, 0, 0, 0}), -3, 3),
-      STRIDE_CASE("if_else", 2, if_else(greater(x, y), x * x * y, sin(y)),
-                  (x > y ? std::vector<double>{2 * x * y, x * x}
-                         : std::vector<double>{0, std::cos(y)}),
-                  (x > y ? std::vector<double>{2 * y, 2 * x, 2 * x, 0}
-                         : std::vector<double>{0, 0, 0, -std::sin(y)}),
+      STRIDE_CASE(
+          "atan2", 2, atan2(x, y), ({y / (x * x + y * y), -x / (x * x + y * y)}),
+          ({-2 * x * y / std::pow(x * x + y * y, 2), (x * x - y * y) / std::pow(x * x + y * y, 2),
+            (x * x - y * y) / std::pow(x * x + y * y, 2), 2 * x * y / std::pow(x * x + y * y, 2)}),
+          0.2, 3),
+      STRIDE_CASE("min", 2, min(x, y), ({x <= y ? 1.0 : 0.0, x <= y ? 0.0 : 1.0}), ({0, 0, 0, 0}),
                   -3, 3),
+      STRIDE_CASE("max", 2, max(x, y), ({x >= y ? 1.0 : 0.0, x >= y ? 0.0 : 1.0}), ({0, 0, 0, 0}),
+                  -3, 3),
+      STRIDE_CASE(
+          "if_else", 2, if_else(greater(x, y), x * x * y, sin(y)),
+          (x > y ? std::vector<double>{2 * x * y, x * x} : std::vector<double>{0, std::cos(y)}),
+          (x > y ? std::vector<double>{2 * y, 2 * x, 2 * x, 0}
+                 : std::vector<double>{0, 0, 0, -std::sin(y)}),
+          -3, 3),
   };
 }
 
@@ -208,8 +212,7 @@ TEST_P(OperationTest, ValueAndDerivativesMatchClosedFormsAndFiniteDifferences) {
     for (auto& v : scaled) v *= w[0];
     const auto dense = dense_from_lower(hessian.pattern(), hv);
     cmp = stride::testing::compare(dense, scaled, 1e-11, 1e-13);
-    EXPECT_TRUE(cmp.ok) << c.name << " Hessian (derivative tape) vs closed form: "
-                        << cmp.message();
+    EXPECT_TRUE(cmp.ok) << c.name << " Hessian (derivative tape) vs closed form: " << cmp.message();
     cmp = stride::testing::compare(dense_from_lower(interpreted.pattern(), hv2), scaled, 1e-11,
                                    1e-13);
     EXPECT_TRUE(cmp.ok) << c.name << " Hessian (interpreted) vs closed form: " << cmp.message();
@@ -325,8 +328,7 @@ TEST(DomainEdges, SoftplusAtPlusMinus1000DoesNotOverflow) {
   EXPECT_EQ(h[0], 0.0);
   ASSERT_TRUE(tape.evaluate(std::vector<double>{-1000.0}, {}, y).ok);
   ASSERT_TRUE(sweeps.gradient(std::vector<double>{-1000.0}, {}, 0, g).ok);
-  ASSERT_TRUE(
-      hess.evaluate(std::vector<double>{-1000.0}, {}, std::vector<double>{1.0}, h, ws).ok);
+  ASSERT_TRUE(hess.evaluate(std::vector<double>{-1000.0}, {}, std::vector<double>{1.0}, h, ws).ok);
   // log2(1 + 2^-1000) = 2^-1000 / ln 2 to full precision; slope 2^-1000.
   EXPECT_NEAR(y[0] / (std::exp2(-1000.0) / std::log(2.0)), 1.0, 1e-14);
   EXPECT_NEAR(g[0] / std::exp2(-1000.0), 1.0, 1e-14);

@@ -1,5 +1,7 @@
 // Recording: folding, sharing, dead-code removal, parameters, replay, errors.
 
+#include "stride/ad/recorder.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <stdexcept>
 
 #include "prr_like_stage.hpp"
-#include "stride/ad/recorder.hpp"
 
 namespace stride::ad {
 namespace {
@@ -67,9 +68,8 @@ TEST(Recorder, ReplayAtNewPointsEqualsTheDoubleCodeIncludingBranches) {
     y.push_back(if_else(stride::ad::greater_equal(x[1], T(0.5)), x[0], T(2.0) * x[1]));
     return y;
   };
-  const Tape tape = record(2, 0, [&](const std::vector<Var>& x, const std::vector<Var>&) {
-    return f(x);
-  });
+  const Tape tape =
+      record(2, 0, [&](const std::vector<Var>& x, const std::vector<Var>&) { return f(x); });
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> d(-1, 1);
   bool saw_both = false, saw_first = false, saw_second = false;

@@ -1,13 +1,14 @@
 // Jacobian and Hessian sparsity patterns exact on functions of known structure (nothing missing,
 // nothing spurious), and the colourings that compress them.
 
+#include "stride/ad/sparsity.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "stride/ad/coloring.hpp"
 #include "stride/ad/recorder.hpp"
-#include "stride/ad/sparsity.hpp"
 
 namespace stride::ad {
 namespace {
@@ -124,8 +125,8 @@ TEST(Sparsity, OutputsThatDependOnNothingAndInputsNothingDependsOn) {
 
 TEST(Sparsity, ConditionsAndSignAreNotDependencies) {
   const Tape t = record(4, 0, [](const std::vector<Var>& x, const std::vector<Var>&) {
-    return std::vector<Var>{if_else(greater(x[0] * x[1], Var(0.0)), x[2], x[3]),
-                            abs(x[0]) * x[1], sign(x[2]) * x[3]};
+    return std::vector<Var>{if_else(greater(x[0] * x[1], Var(0.0)), x[2], x[3]), abs(x[0]) * x[1],
+                            sign(x[2]) * x[3]};
   });
   EXPECT_EQ(jacobian_sparsity(t), pattern(3, 4, {{0, 2}, {0, 3}, {1, 0}, {1, 1}, {2, 3}}));
   EXPECT_EQ(hessian_sparsity(t), pattern(4, 4, {{1, 0}}));

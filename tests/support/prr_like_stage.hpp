@@ -17,13 +17,20 @@
 
 namespace stride::testing {
 
+/// tanh of the friction law; a customisation point, so that a benchmark can give an AD tool
+/// whose own tanh misbehaves a stable form of its own (found by argument-dependent lookup).
+template <class T>
+T friction_tanh(const T& v) {
+  using std::tanh;
+  return tanh(v);
+}
+
 inline constexpr std::size_t kStageInputs = 16, kStageParams = 6, kStageOutputs = 9;
 
 template <class T>
 std::vector<T> prr_like_stage(const std::vector<T>& z, const std::vector<T>& p) {
   using std::cos;
   using std::sin;
-  using std::tanh;
   using stride::ad::softplus2;
   const double m1 = 5, m2 = 3, m3 = 3, a = 0.5, b = 0.5, g = 9.81, H = 0.70710678118654752;
   const double I2 = m2 * a * a / 12, I3 = m3 * b * b / 12;
@@ -67,8 +74,10 @@ std::vector<T> prr_like_stage(const std::vector<T>& z, const std::vector<T>& p) 
   out[3] = B11 * dqd[0] + B12 * dqd[1] + B13 * dqd[2] + h * (c1v + G1 - Q1);
   out[4] = B12 * dqd[0] + B22 * dqd[1] + B23 * dqd[2] + h * (c2v + G2 - Q2);
   out[5] = B13 * dqd[0] + B23 * dqd[1] + B33 * dqd[2] + h * (c3v + G3 - Q3);
-  out[6] = fn - f0 * softplus2(-(kappa * gn) / f0);
-  out[7] = ft + mu * fn * tanh(vt / vhat);
+  const T z_contact = -(kappa * gn) / f0;
+  const T v_slip = vt / vhat;
+  out[6] = fn - f0 * softplus2(z_contact);
+  out[7] = ft + mu * fn * friction_tanh(v_slip);
   const T acc = (dqd[0] * dqd[0] + dqd[1] * dqd[1] + dqd[2] * dqd[2]) / (h * h);
   out[8] = h * ((u2 * u2 + u3 * u3) / 2500.0 + 1e-3 * acc - 1e-2 * (ft * vt));
   return out;

@@ -36,9 +36,9 @@ struct StageBlock {
 };
 
 struct BatchOptions {
-  int threads = 1;         // threads across stages; 1 runs on the calling thread
-  bool jacobian = true;    // generate the Jacobian tapes
-  bool hessian = true;     // generate the Hessian tapes
+  int threads = 1;       // threads across stages; 1 runs on the calling thread
+  bool jacobian = true;  // generate the Jacobian tapes
+  bool hessian = true;   // generate the Hessian tapes
 };
 
 /// Sizes of one block's tapes, for reports and benchmarks.

@@ -40,11 +40,11 @@ class Sweeps {
   EvalStatus gradient(std::span<const double> x, std::span<const double> p, std::size_t output,
                       std::span<double> grad);
   /// ydot = J xdot.
-  EvalStatus jvp(std::span<const double> x, std::span<const double> p,
-                 std::span<const double> xdot, std::span<double> ydot);
+  EvalStatus jvp(std::span<const double> x, std::span<const double> p, std::span<const double> xdot,
+                 std::span<double> ydot);
   /// xbar = ybar^T J.
-  EvalStatus vjp(std::span<const double> x, std::span<const double> p,
-                 std::span<const double> ybar, std::span<double> xbar);
+  EvalStatus vjp(std::span<const double> x, std::span<const double> p, std::span<const double> ybar,
+                 std::span<double> xbar);
   /// out = (sum_i w_i d2y_i/dx2) xdot.
   EvalStatus hvp(std::span<const double> x, std::span<const double> p, std::span<const double> w,
                  std::span<const double> xdot, std::span<double> out);

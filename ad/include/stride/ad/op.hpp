@@ -42,7 +42,7 @@ enum class Op : std::uint8_t {
   kSinh,
   kCosh,
   kAbs,
-  kSign,      // -1, 0, +1: the derivative of abs, itself with zero derivative
+  kSign,       // -1, 0, +1: the derivative of abs, itself with zero derivative
   kSoftplus2,  // log2(1 + 2^u), evaluated without overflow
   kSigmoid2,   // 1 / (1 + 2^-u): the derivative of softplus2
   // ternary
@@ -62,8 +62,7 @@ constexpr int arity(Op op) {
 }
 
 constexpr bool is_commutative(Op op) {
-  return op == Op::kAdd || op == Op::kMul || op == Op::kAzMul || op == Op::kMin ||
-         op == Op::kMax;
+  return op == Op::kAdd || op == Op::kMul || op == Op::kAzMul || op == Op::kMin || op == Op::kMax;
 }
 
 /// True for ops whose value is piecewise linear in every argument: their second derivatives

@@ -36,7 +36,9 @@ class Recorder {
   std::uint32_t emit(Op op, std::uint32_t a = 0, std::uint32_t b = 0, std::uint32_t c = 0);
   /// The node holding a constant (shared per bit pattern).
   std::uint32_t constant_node(double value);
-  std::uint32_t node_of(const Var& v) { return v.is_constant() ? constant_node(v.constant_value()) : v.node(); }
+  std::uint32_t node_of(const Var& v) {
+    return v.is_constant() ? constant_node(v.constant_value()) : v.node();
+  }
 
   std::size_t num_nodes() const { return nodes_.size(); }
   const Node& node_at(std::uint32_t id) const { return nodes_[id]; }

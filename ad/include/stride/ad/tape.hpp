@@ -35,8 +35,8 @@ struct Instruction {
 
 struct Program {
   std::vector<Instruction> code;
-  std::uint32_t num_slots = 0;   // fixed slots (inputs, params, constants) + reusable slots
-  std::uint32_t num_fixed = 0;   // slots [0, num_fixed) hold inputs, params and constants
+  std::uint32_t num_slots = 0;     // fixed slots (inputs, params, constants) + reusable slots
+  std::uint32_t num_fixed = 0;     // slots [0, num_fixed) hold inputs, params and constants
   std::vector<double> fixed_init;  // initial contents of the fixed slots (constants; 0 elsewhere)
   std::vector<std::uint32_t> output_slots;
 };

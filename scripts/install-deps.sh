@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs every Debian package stride builds, tests and benchmarks with. Idempotent.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git clang-format
+  libeigen3-dev libtbb-dev
+  coinor-libipopt-dev libnlopt-cxx-dev libceres-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev
+  libadolc-dev libboost-system-dev  # ADOL-C: the AD competitor in bench/ (its .pc needs boost)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${packages[@]}"

@@ -311,10 +311,26 @@ short tape_adolc(int n, const std::vector<double>& x, F&& f, int& m) {
   return tag;
 }
 
+void release(AdolcInstance& a) {
+  removeTape(a.tag, ADOLC_REMOVE_COMPLETELY);
+  if (a.jseed) myfree2(a.jseed);
+  if (a.jY) myfree2(a.jY);
+  if (a.hX) myfree3(a.hX);
+  if (a.hY) myfree3(a.hY);
+  if (a.hZ) myfree3(a.hZ);
+  if (a.hU) myfree2(a.hU);
+}
+
+/// One ADOL-C tape alive at a time: with many large tapes resident, ADOL-C 2.7 slows down by
+/// orders of magnitude (measured: the N = 200 Hessian from 7.7 ms to 1.5 s), so each function is
+/// measured in a clean state, as a user with one tape would see it.
 AdolcInstance& adolc_instance(Fn fn, std::size_t size, bool constraints_only = false) {
-  static std::map<std::tuple<int, std::size_t, bool>, std::unique_ptr<AdolcInstance>> cache;
-  auto& slot = cache[{static_cast<int>(fn), size, constraints_only}];
-  if (slot) return *slot;
+  static std::tuple<int, std::size_t, bool> key{-1, 0, false};
+  static std::unique_ptr<AdolcInstance> slot;
+  const std::tuple<int, std::size_t, bool> want{static_cast<int>(fn), size, constraints_only};
+  if (slot && key == want) return *slot;
+  if (slot) release(*slot);
+  key = want;
   slot = std::make_unique<AdolcInstance>();
   AdolcInstance& a = *slot;
   Instance& in = instance(fn, size);
@@ -491,21 +507,6 @@ struct Size {
   std::int64_t n;
 };
 
-const Size kGradient[] = {{"Rosenbrock", Fn::kRosenbrock, 1000},
-                          {"Rosenbrock", Fn::kRosenbrock, 10000},
-                          {"Rosenbrock", Fn::kRosenbrock, 100000},
-                          {"BandedTrig", Fn::kBandedTrig, 10000}};
-const Size kJacobian[] = {{"RosenbrockResiduals", Fn::kRosenbrockResiduals, 1000},
-                          {"RosenbrockResiduals", Fn::kRosenbrockResiduals, 10000},
-                          {"RosenbrockResiduals", Fn::kRosenbrockResiduals, 100000},
-                          {"BandedTrig", Fn::kBandedTrig, 10000},
-                          {"PrrStages", Fn::kPrrBatch, 200},
-                          {"PrrStages", Fn::kPrrBatch, 2000}};
-const Size kHessian[] = {
-    {"Rosenbrock", Fn::kRosenbrock, 1000},   {"Rosenbrock", Fn::kRosenbrock, 10000},
-    {"Rosenbrock", Fn::kRosenbrock, 100000}, {"BandedTrig", Fn::kBandedTrig, 10000},
-    {"PrrStages", Fn::kPrrBatch, 200},       {"PrrStages", Fn::kPrrBatch, 2000}};
-
 void register_all() {
   using Fnc = void (*)(benchmark::State&);
   auto reg = [](const std::string& what, const Size& s, const char* impl, Fnc f) {
@@ -513,33 +514,45 @@ void register_all() {
         ->Args({static_cast<std::int64_t>(s.fn), s.n})
         ->Unit(benchmark::kMicrosecond);
   };
-  for (const auto& s : kGradient) {
-    reg("Gradient", s, "stride", BM_Gradient_stride);
-    reg("Gradient", s, "stride_sweep", BM_Gradient_stride_sweep);
+  // Grouped by function and size, stride first (ADOL-C results are checked against it).
+  const Size all[] = {{"Rosenbrock", Fn::kRosenbrock, 1000},
+                      {"Rosenbrock", Fn::kRosenbrock, 10000},
+                      {"Rosenbrock", Fn::kRosenbrock, 100000},
+                      {"RosenbrockResiduals", Fn::kRosenbrockResiduals, 1000},
+                      {"RosenbrockResiduals", Fn::kRosenbrockResiduals, 10000},
+                      {"RosenbrockResiduals", Fn::kRosenbrockResiduals, 100000},
+                      {"BandedTrig", Fn::kBandedTrig, 10000},
+                      {"PrrStages", Fn::kPrrBatch, 200},
+                      {"PrrStages", Fn::kPrrBatch, 2000}};
+  for (const auto& s : all) {
+    const bool prr = s.fn == Fn::kPrrBatch;
+    if (s.fn == Fn::kRosenbrock || s.fn == Fn::kBandedTrig) {
+      reg("Gradient", s, "stride", BM_Gradient_stride);
+      reg("Gradient", s, "stride_sweep", BM_Gradient_stride_sweep);
 #ifdef STRIDE_HAVE_ADOLC
-    reg("Gradient", s, "adolc", BM_Gradient_adolc);
+      reg("Gradient", s, "adolc", BM_Gradient_adolc);
 #endif
-  }
-  for (const auto& s : kJacobian) {
-    reg("Jacobian", s, "stride", BM_Jacobian_stride);
+    }
+    if (s.fn != Fn::kRosenbrock) {
+      reg("Jacobian", s, "stride", BM_Jacobian_stride);
 #ifdef STRIDE_HAVE_ADOLC
-    reg("Jacobian", s, "adolc", BM_Jacobian_adolc);
+      reg("Jacobian", s, "adolc", BM_Jacobian_adolc);
 #endif
-  }
-  for (const auto& s : kHessian) {
-    reg("Hessian", s, "stride", BM_Hessian_stride);
-    if (s.fn != Fn::kPrrBatch) reg("Hessian", s, "stride_interp", BM_Hessian_stride_interp);
-    if (s.fn == Fn::kPrrBatch) reg("Hessian", s, "stride_2threads", BM_Hessian_stride_2threads);
+    }
+    if (s.fn != Fn::kRosenbrockResiduals) {
+      reg("Hessian", s, "stride", BM_Hessian_stride);
+      if (!prr) reg("Hessian", s, "stride_interp", BM_Hessian_stride_interp);
+      if (prr) reg("Hessian", s, "stride_2threads", BM_Hessian_stride_2threads);
 #ifdef STRIDE_HAVE_ADOLC
-    reg("Hessian", s, "adolc", BM_Hessian_adolc);
+      reg("Hessian", s, "adolc", BM_Hessian_adolc);
 #endif
-  }
-  for (std::int64_t n : {200, 2000}) {
-    const Size s{"PrrStages", Fn::kPrrBatch, n};
-    reg("Values", s, "stride", BM_Values_stride);
+    }
+    if (prr) {
+      reg("Values", s, "stride", BM_Values_stride);
 #ifdef STRIDE_HAVE_ADOLC
-    reg("Values", s, "adolc", BM_Values_adolc);
+      reg("Values", s, "adolc", BM_Values_adolc);
 #endif
+    }
   }
 }
 
@@ -577,14 +590,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
 #ifdef STRIDE_HAVE_ADOLC
-  // ADOL-C's buffer sizes, tuned on the PRR-like N = 200 Hessian here: 2^21 entries gave
-  // 7.7 ms per call, the default 2^19 9.3 ms and 2^24 46 ms (bigger buffers cost per sweep).
-  if (!std::ifstream(".adolcrc")) {
-    std::ofstream rc(".adolcrc");
-    for (const char* key : {"OBUFSIZE", "LBUFSIZE", "VBUFSIZE", "TBUFSIZE"}) {
-      rc << "\"" << key << "\" = \"2097152\"\n";
-    }
-  }
+  // ADOL-C's Taylor buffer, tuned on the PRR-like N = 200 Hessian here: 2^21 entries gave
+  // 7-11 ms per call; the default 2^19 spills Taylor coefficients to disk (13 ms) and 2^22 or
+  // more is slower still (47 ms: the buffer is set up at every sweep). Its timings are noisy.
+  if (!std::ifstream(".adolcrc")) std::ofstream(".adolcrc") << "\"TBUFSIZE\" = \"2097152\"\n";
 #endif
   register_all();
   benchmark::Initialize(&argc, argv);

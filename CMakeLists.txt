@@ -35,7 +35,9 @@ endif()
 
 # --- Flags for our own targets only -----------------------------------------------------------
 add_library(stride_warnings INTERFACE)
-target_compile_options(stride_warnings INTERFACE -Wall -Wextra -Werror)
+target_compile_options(stride_warnings INTERFACE -Wall -Wextra -Werror
+  # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC PR 105329).
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 add_library(stride_options INTERFACE)
 # Lanes of the batch interpreter must round exactly like the scalar path: no FMA contraction.
 target_compile_options(stride_options INTERFACE -ffp-contract=off
@@ -47,6 +49,7 @@ if(STRIDE_SANITIZE)
 endif()
 
 add_subdirectory(ad)
+add_subdirectory(problem)
 add_subdirectory(apps)
 
 if(STRIDE_BUILD_TESTS)

@@ -10,14 +10,12 @@
 #include <vector>
 
 #include "output_dir.hpp"
-#include "prr_like_transcription.hpp"
-#include "stride/ad/batch.hpp"
+#include "stride/problem/collocation_nlp.hpp"
 
 namespace stride::apps {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-namespace st = stride::testing;
 
 double seconds(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -29,7 +27,7 @@ double time_per_call(int repeat, F&& f) {
   double best = INFINITY;
   for (int batch = 0; batch < 5; ++batch) {
     const auto t0 = Clock::now();
-    for (int r = 0; r < repeat; ++r) f();
+    for (int r = 0; r < repeat; ++r) f(r);
     best = std::min(best, seconds(t0) / repeat);
   }
   return best;
@@ -38,104 +36,121 @@ double time_per_call(int repeat, F&& f) {
 }  // namespace
 
 int run_ad_demo(const AdDemoOptions& o) {
-  const st::PrrLikeLayout lay{static_cast<std::size_t>(o.stages)};
-  const std::size_t n = lay.num_vars(), m = lay.num_outputs();
-  const std::vector<double> p = st::prr_like_params();
+  problem::ProblemConfig config;  // the spec's reference problem
+  config.N = o.stages;
+  problem::CollocationNlp nlp(config, ad::BatchOptions{o.threads, true, true});
+  const std::size_t n = nlp.num_variables(), m = nlp.num_constraints();
+  const ad::BlockStats stage = nlp.batch().stats()[0];
 
-  const auto t_setup = Clock::now();
-  ad::BatchFunction fn(n, m, p.size(), st::prr_like_blocks(lay),
-                       ad::BatchOptions{o.threads, true, true});
-  const double setup_s = seconds(t_setup);
-  const ad::BlockStats stage = fn.stats()[0];
-
+  // A random point near the paper's naive guess, and random multipliers.
   std::mt19937 rng(o.seed);
-  std::uniform_real_distribution<double> d(-0.5, 0.5);
-  std::vector<double> x(n), w(m);
-  for (auto& v : x) v = d(rng);
-  for (auto& v : w) v = 2 * d(rng);
+  std::uniform_real_distribution<double> d(-1, 1);
+  std::vector<double> x(nlp.initial_point().begin(), nlp.initial_point().end());
+  for (auto& v : x) v += 0.05 * d(rng);
+  std::vector<double> lambda(m);
+  for (auto& v : lambda) v = d(rng);
+  const double sigma = 1.0;
 
-  std::vector<double> y(m), jac(fn.jacobian_pattern().nnz()), hess(fn.hessian_pattern().nnz());
-  ad::EvalStatus st_v = fn.values(x, p, y), st_j = fn.jacobian(x, p, jac),
-                 st_h = fn.hessian(x, p, w, hess);
-  if (!st_v.ok || !st_j.ok || !st_h.ok) {
-    std::fprintf(stderr, "stride ad-demo: evaluation failed: %s\n",
-                 (!st_v.ok   ? st_v
-                  : !st_j.ok ? st_j
-                             : st_h)
-                     .message()
-                     .c_str());
-    return 1;
-  }
-
-  // Finite-difference checks: the Jacobian column by column from values, the Hessian column by
-  // column from the Jacobian (w^T J), both by central differences.
-  double jac_err = 0, hess_err = 0;
-  {
-    std::vector<double> yp(m), ym(m), jp(jac.size()), jm(jac.size());
-    const auto& jpat = fn.jacobian_pattern();
-    const auto& hpat = fn.hessian_pattern();
-    std::vector<double> gp(n), gm(n);
-    const double h = 1e-6;
-    for (std::size_t j = 0; j < n; j += 7) {  // every 7th column
-      const double xj = x[j];
-      x[j] = xj + h;
-      fn.values(x, p, yp);
-      fn.jacobian(x, p, jp);
-      x[j] = xj - h;
-      fn.values(x, p, ym);
-      fn.jacobian(x, p, jm);
-      x[j] = xj;
-      for (std::size_t i = 0; i < m; ++i) {
-        const double fd = (yp[i] - ym[i]) / (2 * h);
-        const auto e = jpat.find(i, j);
-        const double ad_v = e >= 0 ? jac[static_cast<std::size_t>(e)] : 0.0;
-        jac_err = std::max(jac_err, std::fabs(fd - ad_v) / (1 + std::fabs(ad_v)));
-      }
-      // Gradient of w^T y at x +- h e_j from the Jacobians.
-      std::fill(gp.begin(), gp.end(), 0.0);
-      std::fill(gm.begin(), gm.end(), 0.0);
-      for (std::size_t i = 0; i < m; ++i) {
-        for (auto k = jpat.row_begin[i]; k < jpat.row_begin[i + 1]; ++k) {
-          gp[jpat.col[k]] += w[i] * jp[k];
-          gm[jpat.col[k]] += w[i] * jm[k];
-        }
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        const double fd = (gp[i] - gm[i]) / (2 * h);
-        const auto e = i >= j ? hpat.find(i, j) : hpat.find(j, i);
-        const double ad_v = e >= 0 ? hess[static_cast<std::size_t>(e)] : 0.0;
-        hess_err = std::max(hess_err, std::fabs(fd - ad_v) / (1 + std::fabs(ad_v)));
-      }
+  const auto& jp = nlp.jacobian_pattern();
+  const auto& hp = nlp.hessian_pattern();
+  std::vector<double> g(m), grad(n), jac(jp.nnz()), hess(hp.nnz());
+  double f = 0;
+  const ad::EvalStatus statuses[] = {nlp.objective(x, f), nlp.constraints(x, g),
+                                     nlp.gradient(x, grad), nlp.jacobian(x, jac),
+                                     nlp.hessian(x, sigma, lambda, hess)};
+  for (const auto& s : statuses) {
+    if (!s.ok) {
+      std::fprintf(stderr, "stride ad-demo: evaluation failed: %s\n", nlp.describe(s).c_str());
+      return 1;
     }
   }
 
-  const double t_values = time_per_call(o.repeat, [&] { fn.values(x, p, y); });
-  const double t_jac = time_per_call(o.repeat, [&] { fn.jacobian(x, p, jac); });
-  const double t_hess = time_per_call(o.repeat, [&] { fn.hessian(x, p, w, hess); });
+  // Fourth-order central differences on every 7th column: the Jacobian and the gradient from
+  // values, the Lagrangian Hessian from Lagrangian gradients.
+  auto lagrangian_gradient = [&](const std::vector<double>& at, std::vector<double>& lg) {
+    std::vector<double> jv(jp.nnz());
+    nlp.gradient(at, lg);
+    nlp.jacobian(at, jv);
+    for (auto& v : lg) v *= sigma;
+    for (std::size_t i = 0; i < m; ++i) {
+      for (auto k = jp.row_begin[i]; k < jp.row_begin[i + 1]; ++k)
+        lg[jp.col[k]] += lambda[i] * jv[k];
+    }
+  };
+  double jac_err = 0, grad_err = 0, hess_err = 0;
+  std::vector<double> gs[4], ls[4];
+  for (auto& v : gs) v.resize(m);
+  for (auto& v : ls) v.resize(n);
+  for (std::size_t j = 0; j < n; j += 7) {
+    const double x0 = x[j], h = 1e-5 * (1 + std::fabs(x0));
+    const double offsets[4] = {h, -h, 2 * h, -2 * h};
+    double fs[4];
+    for (int s = 0; s < 4; ++s) {
+      x[j] = x0 + offsets[s];
+      nlp.objective(x, fs[s]);
+      nlp.constraints(x, gs[s]);
+      lagrangian_gradient(x, ls[s]);
+    }
+    x[j] = x0;
+    auto fd = [&](double a, double b, double c, double e) {
+      return (8 * (a - b) - (c - e)) / (12 * h);
+    };
+    for (std::size_t i = 0; i < m; ++i) {
+      const auto e = jp.find(i, j);
+      const double v = e >= 0 ? jac[static_cast<std::size_t>(e)] : 0.0;
+      jac_err = std::max(jac_err, std::fabs(fd(gs[0][i], gs[1][i], gs[2][i], gs[3][i]) - v) /
+                                      (1e-4 + std::fabs(v)));
+    }
+    grad_err = std::max(grad_err, std::fabs(fd(fs[0], fs[1], fs[2], fs[3]) - grad[j]) /
+                                      (1e-4 + std::fabs(grad[j])));
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto e = i >= j ? hp.find(i, j) : hp.find(j, i);
+      const double v = e >= 0 ? hess[static_cast<std::size_t>(e)] : 0.0;
+      hess_err = std::max(hess_err, std::fabs(fd(ls[0][i], ls[1][i], ls[2][i], ls[3][i]) - v) /
+                                        (1e-3 + std::fabs(v)));
+    }
+  }
 
-  std::printf("stride ad-demo: PRR-like transcription, N = %d stages, %d thread(s)\n", o.stages,
-              o.threads);
-  std::printf("  variables %zu, outputs %zu (objective + %zu constraints)\n", n, m, m - 1);
+  // Timings; the NLP caches on x, so alternate between two points.
+  std::vector<double> x2 = x;
+  x2[1] += 1e-4;
+  auto at = [&](int r) -> const std::vector<double>& { return r % 2 ? x2 : x; };
+  const double t_f = time_per_call(o.repeat, [&](int r) { nlp.objective(at(r), f); });
+  const double t_g = time_per_call(o.repeat, [&](int r) { nlp.constraints(at(r), g); });
+  const double t_jac = time_per_call(o.repeat, [&](int r) { nlp.jacobian(at(r), jac); });
+  const double t_hess =
+      time_per_call(o.repeat, [&](int r) { nlp.hessian(at(r), sigma, lambda, hess); });
+
   std::printf(
-      "  stage tape: %zu operations; derivative tapes: Jacobian %zu ops (%u colours), "
+      "stride ad-demo: the PRR benchmark NLP (shared/spec/prr-benchmark.md), N = %d, %d "
+      "thread(s)\n",
+      o.stages, o.threads);
+  std::printf("  variables %zu, constraints %zu\n", n, m);
+  std::printf(
+      "  stage tape %zu operations; derivative tapes: Jacobian %zu ops (%u colours), "
       "Hessian %zu ops (%u colours)\n",
       stage.value_ops, stage.jacobian_ops, stage.jacobian_colors, stage.hessian_ops,
       stage.hessian_colors);
-  std::printf("  set-up (recording + patterns + derivative tapes): %.2f ms\n", 1e3 * setup_s);
-  std::printf("  %-32s %10s %12s\n", "driver", "nonzeros", "time/call");
-  std::printf("  %-32s %10zu %10.1f us\n", "values", m, 1e6 * t_values);
-  std::printf("  %-32s %10zu %10.1f us\n", "sparse Jacobian", jac.size(), 1e6 * t_jac);
-  std::printf("  %-32s %10zu %10.1f us\n", "Lagrangian Hessian (lower)", hess.size(), 1e6 * t_hess);
-  std::printf("  max relative error vs central differences: Jacobian %.1e, Hessian %.1e\n", jac_err,
-              hess_err);
+  std::printf("  set-up (recording, patterns, derivative tapes): %.2f ms\n",
+              1e3 * nlp.setup_seconds());
+  std::printf("  %-34s %10s %12s\n", "evaluation", "nonzeros", "time/call");
+  std::printf("  %-34s %10s %10.1f us\n", "objective f", "-", 1e6 * t_f);
+  std::printf("  %-34s %10zu %10.1f us\n", "constraints g", m, 1e6 * t_g);
+  std::printf("  %-34s %10zu %10.1f us\n", "constraint Jacobian (+ grad f)", jac.size(),
+              1e6 * t_jac);
+  std::printf("  %-34s %10zu %10.1f us\n", "Lagrangian Hessian, lower", hess.size(), 1e6 * t_hess);
+  std::printf(
+      "  worst relative error against 4th-order central differences (every 7th column):\n"
+      "    Jacobian %.1e, gradient %.1e, Hessian %.1e\n",
+      jac_err, grad_err, hess_err);
 
   nlohmann::json j;
   j["stride_version"] = STRIDE_VERSION;
-  j["function"] = "prr_like_transcription";
-  j["stages"] = o.stages;
+  j["problem"] = "prr-benchmark";
+  j["N"] = o.stages;
   j["threads"] = o.threads;
   j["n_variables"] = n;
-  j["n_outputs"] = m;
+  j["n_constraints"] = m;
   j["jac_nnz"] = jac.size();
   j["hess_nnz"] = hess.size();
   j["stage_tape_ops"] = stage.value_ops;
@@ -143,10 +158,11 @@ int run_ad_demo(const AdDemoOptions& o) {
   j["hessian_tape_ops"] = stage.hessian_ops;
   j["jacobian_colors"] = stage.jacobian_colors;
   j["hessian_colors"] = stage.hessian_colors;
-  j["setup_s"] = setup_s;
-  j["time_per_call_s"] = {{"values", t_values}, {"jacobian", t_jac}, {"hessian", t_hess}};
-  j["fd_max_rel_error"] = {{"jacobian", jac_err}, {"hessian", hess_err}};
-  const bool ok = jac_err < 1e-5 && hess_err < 1e-4;
+  j["setup_s"] = nlp.setup_seconds();
+  j["time_per_call_s"] = {
+      {"objective", t_f}, {"constraints", t_g}, {"jacobian", t_jac}, {"hessian", t_hess}};
+  j["fd_max_rel_error"] = {{"jacobian", jac_err}, {"gradient", grad_err}, {"hessian", hess_err}};
+  const bool ok = jac_err < 1e-5 && grad_err < 1e-5 && hess_err < 1e-4;
   j["derivatives_ok"] = ok;
 
   OutputDir out(o.out);

@@ -1,6 +1,6 @@
 #pragma once
-// `stride ad-demo`: the derivatives of the PRR-like transcription (tests/support) through ad/'s
-// batch evaluation, checked against finite differences and timed.
+// `stride ad-demo`: the derivatives of the PRR benchmark NLP (problem/ over ad/'s batch
+// evaluation), checked against finite differences and timed.
 
 #include <string>
 

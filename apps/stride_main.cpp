@@ -13,8 +13,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   stride::apps::AdDemoOptions demo;
-  CLI::App* ad_demo =
-      app.add_subcommand("ad-demo", "Derivatives of the PRR-like transcription: checked and timed");
+  CLI::App* ad_demo = app.add_subcommand(
+      "ad-demo",
+      "Derivatives of the PRR benchmark NLP: checked against finite differences and timed");
   ad_demo->add_option("--stages", demo.stages, "number of stages N")
       ->check(CLI::Range(2, 1000000))
       ->capture_default_str();

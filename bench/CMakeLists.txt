@@ -8,3 +8,6 @@ if(ADOLC_FOUND)
 else()
   message(STATUS "stride_bench_ad: ADOL-C not found (libadolc-dev); stride only")
 endif()
+
+add_executable(stride_bench_problem problem_bench.cpp)
+target_link_libraries(stride_bench_problem PRIVATE stride::problem benchmark::benchmark)

@@ -17,3 +17,11 @@ stride_add_test(stride_ad_tests
 
 # Replaces operator new to count allocations: kept out of the sanitizer pass.
 stride_add_test(stride_ad_alloc_tests ad/allocation_test.cpp)
+
+stride_add_test(stride_problem_tests
+  problem/config_test.cpp
+  problem/contact_test.cpp
+  problem/multibody_test.cpp
+  problem/transcription_test.cpp
+)
+target_link_libraries(stride_problem_tests PRIVATE stride::problem Eigen3::Eigen)

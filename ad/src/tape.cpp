@@ -28,6 +28,7 @@ std::string EvalStatus::message() const {
   if (node >= 0) {
     os << ": first produced by node " << node << " (" << op_name(op) << ")";
   }
+  if (!context.empty()) os << " [" << context << "]";
   return os.str();
 }
 

@@ -49,6 +49,7 @@ struct EvalStatus {
   std::int64_t node = -1;    // first non-finite operation feeding it
   Op op = Op::kConst;        // that operation's code
   std::int64_t stage = -1;   // batch evaluation: the stage in which it happened
+  std::string context;       // filled in by higher layers, e.g. the name of the constraint
   std::string message() const;
 };
 

@@ -1,0 +1,70 @@
+#pragma once
+// The PRR benchmark (or any planar chain) transcribed into an `Nlp`: one stage tape and one
+// coupling tape replayed over the stages by ad::BatchFunction, whose outputs are the objective
+// (row 0) and the 2(n+c)N constraints. Its Jacobian row 0 is the objective gradient; the rest is
+// the constraint Jacobian, so one batch Jacobian serves both (cached on x).
+
+#include <memory>
+#include <vector>
+
+#include "stride/ad/batch.hpp"
+#include "stride/problem/config.hpp"
+#include "stride/problem/nlp.hpp"
+#include "stride/problem/transcription.hpp"
+
+namespace stride::problem {
+
+class CollocationNlp final : public Nlp {
+ public:
+  /// Validates the configuration (ConfigError on a bad value), records the tapes and patterns.
+  explicit CollocationNlp(ProblemConfig config, ad::BatchOptions batch = {});
+
+  const ProblemConfig& config() const { return config_; }
+  const Layout& layout() const { return layout_; }
+  std::span<const double> parameters() const { return params_; }
+  const ad::BatchFunction& batch() const { return *batch_; }
+  /// Recording, sparsity, colouring and derivative-tape generation (s).
+  double setup_seconds() const { return setup_s_; }
+
+  std::size_t num_variables() const override { return layout_.num_variables(); }
+  std::size_t num_constraints() const override { return layout_.num_constraints(); }
+  std::span<const double> variable_lower() const override { return x_lower_; }
+  std::span<const double> variable_upper() const override { return x_upper_; }
+  std::span<const double> constraint_lower() const override { return g_bound_; }
+  std::span<const double> constraint_upper() const override { return g_bound_; }
+  std::span<const double> initial_point() const override { return x0_; }
+  void set_initial_point(std::span<const double> x0);
+
+  EvalStatus objective(std::span<const double> x, double& f) override;
+  EvalStatus gradient(std::span<const double> x, std::span<double> grad) override;
+  EvalStatus constraints(std::span<const double> x, std::span<double> g) override;
+  const SparsityPattern& jacobian_pattern() const override { return jac_pattern_; }
+  EvalStatus jacobian(std::span<const double> x, std::span<double> values) override;
+  const SparsityPattern& hessian_pattern() const override;
+  EvalStatus hessian(std::span<const double> x, double sigma, std::span<const double> lambda,
+                     std::span<double> values) override;
+
+  std::string variable_name(std::size_t i) const override;
+  std::string constraint_name(std::size_t j) const override;
+  std::string describe(const EvalStatus& status) const override;
+
+ private:
+  EvalStatus ensure_values(std::span<const double> x);
+  EvalStatus ensure_jacobian(std::span<const double> x);
+
+  ProblemConfig config_;
+  Layout layout_;
+  std::vector<double> params_;
+  std::unique_ptr<ad::BatchFunction> batch_;
+  double setup_s_ = 0;
+  std::vector<double> x_lower_, x_upper_, g_bound_, x0_;
+  SparsityPattern jac_pattern_;
+  std::size_t gradient_entries_ = 0;  // entries of batch Jacobian row 0
+  std::vector<double> y_, jac_all_, weights_;
+  std::vector<double> values_x_, jac_x_;
+  bool values_valid_ = false, jac_valid_ = false;
+  EvalStatus values_status_, jac_status_;
+  std::vector<std::string> var_names_, con_names_;
+};
+
+}  // namespace stride::problem

@@ -1,0 +1,56 @@
+#pragma once
+// Every parameter of the problem, with shared/spec/prr-benchmark.md as the defaults.
+
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "stride/problem/config_error.hpp"
+#include "stride/problem/contact.hpp"
+#include "stride/problem/multibody.hpp"
+
+namespace stride::problem {
+
+/// The five objective terms (paper sec. 3.2), each scaled to be O(1):
+/// J = sum_k h [w_u |u/umax|^2 + w_a |dqd/h|^2 + w_s P] + sum_k h [w_du |du/h/umax|^2 +
+///     w_df |dfC/h|^2 / f0^2], with P = -sum_contacts ft Vt the power dissipated by sliding.
+struct ObjectiveWeights {
+  double control = 1.0;        // w_u
+  double acceleration = 1e-3;  // w_a
+  double sliding = 1e-2;       // w_s
+  double control_rate = 1e-3;  // w_du
+  double force_rate = 1e-4;    // w_df
+};
+
+struct ProblemConfig {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  PlanarChain model = prr_chain();
+  int N = 200;                           // intervals
+  double T = 6.0;                        // horizon (s)
+  double slope = std::numbers::pi / 30;  // rad
+  double gravity = 9.81;                 // m/s^2
+  ContactParams contact;
+  ObjectiveWeights weights;
+  std::size_t travel_joint = 0;  // the coordinate that travels `distance`
+  double distance = 3.0;         // m (or rad)
+  std::vector<double> q_initial{0.0, std::numbers::pi / 4, -std::numbers::pi / 2};
+  std::vector<double> qd_initial{0.0, 0.0, 0.0};
+  std::optional<std::vector<double>> q_final;  // default: q_initial + distance on travel_joint
+  std::vector<double> qd_final{0.0, 0.0, 0.0};
+  std::vector<double> q_lower{-kInf, -std::numbers::pi / 2, -std::numbers::pi + 0.05};
+  std::vector<double> q_upper{kInf, std::numbers::pi / 2, 0.0};
+  std::vector<double> qd_max{20.0, 20.0, 20.0};  // |qd_i| <= qd_max_i
+  std::vector<double> u_max{50.0, 50.0};         // |u_j| <= u_max_j, per actuated joint
+  double fn_min = 0.0;                           // lower bound of the normal-force variables
+
+  std::vector<double> final_configuration() const;
+  double step() const { return T / N; }
+  /// Throws ConfigError for the first value out of range.
+  void validate() const;
+};
+
+}  // namespace stride::problem

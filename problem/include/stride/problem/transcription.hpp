@@ -1,0 +1,179 @@
+#pragma once
+// The implicit-midpoint transcription of shared/spec/prr-benchmark.md, eqs. (5)-(6) plus the two
+// contact-model constraints, for any planar chain.
+//
+// Decision vector, stage by stage (k = 0..N-1), then the final node:
+//   (q[k] (n), qd[k] (n), u[k] (m), fC[k] = (ft, fn) per contact (2c)), ..., q[N], qd[N]
+// so nu = 2n(N+1) + (m+2c)N. Constraints, stage by stage: n kinematic defects (5), n dynamic
+// defects (6), then for each contact the normal and the tangential contact law.
+//
+// Speed by structure: the stage function (defects, contact laws, and the stage's objective terms)
+// is recorded once and replayed over the N stages; the variation terms that couple neighbouring
+// stages are a second, small stage function over N-1 pairs.
+
+#include <cmath>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "stride/problem/config.hpp"
+#include "stride/problem/contact.hpp"
+#include "stride/problem/multibody.hpp"
+
+namespace stride::problem {
+
+/// Where every variable and constraint sits.
+class Layout {
+ public:
+  Layout(std::size_t dof, std::size_t actuated, std::size_t contacts, std::size_t intervals)
+      : n_(dof), m_(actuated), c_(contacts), N_(intervals) {}
+  explicit Layout(const ProblemConfig& c)
+      : Layout(c.model.dof(), c.model.num_actuated(), c.model.contacts.size(),
+               static_cast<std::size_t>(c.N)) {}
+
+  std::size_t dof() const { return n_; }
+  std::size_t actuated() const { return m_; }
+  std::size_t contacts() const { return c_; }
+  std::size_t intervals() const { return N_; }
+  std::size_t stage_stride() const { return 2 * n_ + m_ + 2 * c_; }
+  std::size_t num_variables() const { return stage_stride() * N_ + 2 * n_; }
+  std::size_t constraints_per_stage() const { return 2 * n_ + 2 * c_; }
+  std::size_t num_constraints() const { return constraints_per_stage() * N_; }
+
+  std::size_t q(std::size_t k, std::size_t i) const { return k * stage_stride() + i; }
+  std::size_t qd(std::size_t k, std::size_t i) const { return k * stage_stride() + n_ + i; }
+  std::size_t u(std::size_t k, std::size_t j) const { return k * stage_stride() + 2 * n_ + j; }
+  std::size_t ft(std::size_t k, std::size_t c) const {
+    return k * stage_stride() + 2 * n_ + m_ + 2 * c;
+  }
+  std::size_t fn(std::size_t k, std::size_t c) const { return ft(k, c) + 1; }
+
+  std::size_t kinematic_row(std::size_t k, std::size_t i) const {
+    return k * constraints_per_stage() + i;
+  }
+  std::size_t dynamic_row(std::size_t k, std::size_t i) const {
+    return k * constraints_per_stage() + n_ + i;
+  }
+  std::size_t normal_contact_row(std::size_t k, std::size_t c) const {
+    return k * constraints_per_stage() + 2 * n_ + 2 * c;
+  }
+  std::size_t tangential_contact_row(std::size_t k, std::size_t c) const {
+    return normal_contact_row(k, c) + 1;
+  }
+
+ private:
+  std::size_t n_, m_, c_, N_;
+};
+
+/// Positions in the parameter vector shared by every stage tape.
+enum Param : std::size_t {
+  kStep = 0,  // h = T / N (s)
+  kGravity,   // g (m/s^2)
+  kSlope,     // rad
+  kF0,        // N
+  kKappa,     // N/m
+  kMu,
+  kVhat,  // m/s
+  kWeightControl,
+  kWeightAcceleration,
+  kWeightSliding,
+  kWeightControlRate,
+  kWeightForceRate,
+  kUMax0,  // u_max of the actuated joints follow, one each
+};
+
+std::vector<double> parameter_vector(const ProblemConfig& config);
+
+/// Stage k: inputs z = (q[k], qd[k], u[k], fC[k], q[k+1], qd[k+1]) (contiguous in the decision
+/// vector), parameters P; outputs the n kinematic and n dynamic defects, the 2 contact laws per
+/// contact and the stage's objective terms (last output).
+template <class T>
+std::vector<T> stage_function(const PlanarChain& chain, std::span<const T> z,
+                              std::span<const T> P) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const std::size_t n = chain.dof(), c = chain.contacts.size();
+  const std::vector<std::size_t> act = chain.actuated_joints();
+  const std::size_t m = act.size();
+  const std::size_t stride = 2 * n + m + 2 * c;
+  const T& h = P[kStep];
+  std::vector<T> qbar(n), qdbar(n), dqd(n), qd_scaled(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    qbar[i] = 0.5 * (z[i] + z[stride + i]);
+    qdbar[i] = 0.5 * (z[n + i] + z[stride + n + i]);
+    dqd[i] = z[stride + n + i] - z[n + i];
+  }
+  // B dqd + h (C qdbar + G) = RNEA(qbar, sqrt(h) qdbar, dqd, h gravity): C qd is quadratic in qd.
+  const T sqrt_h = sqrt(h);
+  for (std::size_t i = 0; i < n; ++i) qd_scaled[i] = sqrt_h * qdbar[i];
+  const T gs = P[kGravity] * sin(P[kSlope]), gc = P[kGravity] * cos(P[kSlope]);
+  const Vec2<T> hg{-(h * gs), -(h * gc)};
+  std::vector<T> out(2 * n + 2 * c + 1);
+  const std::vector<T> tau = inverse_dynamics<T>(chain, qbar, qd_scaled, dqd, hg);
+
+  const ChainPose<T> pose = chain_pose<T>(chain, qbar);
+  std::vector<T> Q(n, T(0.0));
+  T sliding_power = T(0.0);
+  for (std::size_t k = 0; k < c; ++k) {
+    const ContactPoint& cp = chain.contacts[k];
+    const T& ft = z[2 * n + m + 2 * k];
+    const T& fn = z[2 * n + m + 2 * k + 1];
+    const Vec2<T> p = point_position(pose, cp.link, cp.x, cp.y);
+    const std::vector<Vec2<T>> offsets = point_offsets(pose, cp.link, cp.x, cp.y);
+    T vt = T(0.0);
+    for (std::size_t j = 0; j <= cp.link; ++j) {
+      vt = vt + point_jacobian_column(chain, pose, offsets[j], j).x * qdbar[j];
+    }
+    add_point_force<T>(chain, pose, offsets, {ft, fn}, Q);
+    out[2 * n + 2 * k] = fn - normal_force(p.y, P[kF0], P[kKappa]);
+    out[2 * n + 2 * k + 1] = ft - friction_force(fn, vt, P[kMu], P[kVhat]);
+    sliding_power = sliding_power - ft * vt;
+  }
+  T control = T(0.0);
+  for (std::size_t j = 0; j < m; ++j) {
+    Q[act[j]] = Q[act[j]] + z[2 * n + j];
+    const T r = z[2 * n + j] / P[kUMax0 + j];
+    control = control + r * r;
+  }
+  T accel = T(0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = z[stride + i] - z[i] - h * qdbar[i];
+    out[n + i] = tau[i] - h * Q[i];
+    accel = accel + dqd[i] * dqd[i];
+  }
+  out[2 * n + 2 * c] = h * (P[kWeightControl] * control + P[kWeightSliding] * sliding_power) +
+                       P[kWeightAcceleration] * accel / h;
+  return out;
+}
+
+/// Neighbouring stages k, k+1: inputs (u[k], fC[k], u[k+1], fC[k+1]); output the variation
+/// terms h [w_du |du/h/umax|^2 + w_df |dfC/h|^2 / f0^2].
+template <class T>
+T coupling_function(std::size_t actuated, std::size_t contacts, std::span<const T> z,
+                    std::span<const T> P) {
+  const std::size_t w = actuated + 2 * contacts;
+  const T& h = P[kStep];
+  T du = T(0.0), df = T(0.0);
+  for (std::size_t j = 0; j < actuated; ++j) {
+    const T d = (z[w + j] - z[j]) / P[kUMax0 + j];
+    du = du + d * d;
+  }
+  for (std::size_t j = actuated; j < w; ++j) {
+    const T d = z[w + j] - z[j];
+    df = df + d * d;
+  }
+  return (P[kWeightControlRate] * du + P[kWeightForceRate] * df / (P[kF0] * P[kF0])) / h;
+}
+
+/// The paper's naive guess (sec. 5.1): every variable zero except q, which moves from its
+/// initial to its final value along the cubic 3 s^2 - 2 s^3, s = t / T (constant where the two
+/// are equal).
+std::vector<double> naive_guess(const ProblemConfig& config);
+
+/// Moves a solution from one grid onto another over the same horizon: states linearly
+/// interpolated in time at the target nodes; controls and contact forces piecewise constant,
+/// each target interval taking the source interval that holds its midpoint.
+std::vector<double> interpolate(const Layout& from, std::span<const double> x, const Layout& to);
+
+}  // namespace stride::problem

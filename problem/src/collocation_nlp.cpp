@@ -1,0 +1,242 @@
+#include "stride/problem/collocation_nlp.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <stdexcept>
+
+#include "stride/ad/recorder.hpp"
+
+namespace stride::problem {
+namespace {
+
+using ad::Var;
+
+bool same(std::span<const double> a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), b.size() * sizeof(double)) == 0;
+}
+
+void check_size(const char* what, std::size_t got, std::size_t want) {
+  if (got != want) {
+    throw std::invalid_argument(std::string("stride::problem::CollocationNlp: ") + what + " has " +
+                                std::to_string(got) + " entries, expected " + std::to_string(want));
+  }
+}
+
+/// "q2" -> "u2"; any other coordinate name c -> "u_c".
+std::string control_name(const std::string& coordinate) {
+  if (coordinate.size() > 1 && coordinate[0] == 'q') return "u" + coordinate.substr(1);
+  return "u_" + coordinate;
+}
+
+}  // namespace
+
+CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_options)
+    : config_(std::move(config)), layout_((config_.validate(), Layout(config_))) {
+  const auto t0 = std::chrono::steady_clock::now();
+  params_ = parameter_vector(config_);
+  const PlanarChain& chain = config_.model;
+  const std::size_t n = layout_.dof(), m = layout_.actuated(), c = layout_.contacts();
+  const std::size_t N = layout_.intervals(), stride = layout_.stage_stride();
+  const std::size_t cps = layout_.constraints_per_stage(), np = params_.size();
+
+  auto stage = std::make_shared<ad::Tape>(
+      ad::record(stride + 2 * n, np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
+        return stage_function<Var>(chain, z, p);
+      }));
+  std::vector<std::uint32_t> all_params(np);
+  std::iota(all_params.begin(), all_params.end(), 0u);
+  ad::StageBlock stages{stage, N, {}, {}, all_params};
+  stages.input_map.reserve(N * (stride + 2 * n));
+  for (std::size_t k = 0; k < N; ++k) {
+    for (std::size_t i = 0; i < stride + 2 * n; ++i) {
+      stages.input_map.push_back(static_cast<std::uint32_t>(k * stride + i));
+    }
+    for (std::size_t r = 0; r < cps; ++r) {
+      stages.output_map.push_back(static_cast<std::int64_t>(1 + k * cps + r));
+    }
+    stages.output_map.push_back(0);  // the stage's objective terms
+  }
+  std::vector<ad::StageBlock> blocks{stages};
+  const std::size_t w = m + 2 * c;
+  if (w > 0) {
+    auto coupling = std::make_shared<ad::Tape>(
+        ad::record(2 * w, np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
+          return std::vector<Var>{coupling_function<Var>(m, c, z, p)};
+        }));
+    ad::StageBlock pairs{coupling, N - 1, {}, {}, all_params};
+    for (std::size_t k = 0; k + 1 < N; ++k) {
+      for (std::size_t j = 0; j < w; ++j)
+        pairs.input_map.push_back(static_cast<std::uint32_t>(layout_.u(k, j)));
+      for (std::size_t j = 0; j < w; ++j) {
+        pairs.input_map.push_back(static_cast<std::uint32_t>(layout_.u(k + 1, j)));
+      }
+      pairs.output_map.push_back(0);
+    }
+    blocks.push_back(std::move(pairs));
+  }
+  batch_ = std::make_unique<ad::BatchFunction>(
+      layout_.num_variables(), 1 + layout_.num_constraints(), np, std::move(blocks), batch_options);
+
+  // The constraint Jacobian is the batch Jacobian without row 0 (the objective gradient).
+  const SparsityPattern& all = batch_->jacobian_pattern();
+  gradient_entries_ = all.row_begin[1];
+  jac_pattern_.rows = layout_.num_constraints();
+  jac_pattern_.cols = layout_.num_variables();
+  jac_pattern_.row_begin.assign(all.row_begin.begin() + 1, all.row_begin.end());
+  for (auto& r : jac_pattern_.row_begin) r -= static_cast<std::uint32_t>(gradient_entries_);
+  jac_pattern_.col.assign(all.col.begin() + static_cast<std::ptrdiff_t>(gradient_entries_),
+                          all.col.end());
+  setup_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Bounds: joint, speed, torque limits; fixed initial and final states; fn >= fn_min.
+  const double inf = ProblemConfig::kInf;
+  x_lower_.assign(layout_.num_variables(), -inf);
+  x_upper_.assign(layout_.num_variables(), inf);
+  const std::vector<double> qf = config_.final_configuration();
+  for (std::size_t k = 0; k <= N; ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
+      double ql = config_.q_lower[i], qu = config_.q_upper[i];
+      double vl = -config_.qd_max[i], vu = config_.qd_max[i];
+      if (k == 0) ql = qu = config_.q_initial[i], vl = vu = config_.qd_initial[i];
+      if (k == N) ql = qu = qf[i], vl = vu = config_.qd_final[i];
+      x_lower_[layout_.q(k, i)] = ql;
+      x_upper_[layout_.q(k, i)] = qu;
+      x_lower_[layout_.qd(k, i)] = vl;
+      x_upper_[layout_.qd(k, i)] = vu;
+    }
+    if (k == N) break;
+    for (std::size_t j = 0; j < m; ++j) {
+      x_lower_[layout_.u(k, j)] = -config_.u_max[j];
+      x_upper_[layout_.u(k, j)] = config_.u_max[j];
+    }
+    for (std::size_t a = 0; a < c; ++a) x_lower_[layout_.fn(k, a)] = config_.fn_min;
+  }
+  g_bound_.assign(layout_.num_constraints(), 0.0);
+  x0_ = naive_guess(config_);
+
+  y_.resize(1 + layout_.num_constraints());
+  jac_all_.resize(all.nnz());
+  weights_.resize(1 + layout_.num_constraints());
+
+  // Names.
+  const auto act = chain.actuated_joints();
+  var_names_.resize(layout_.num_variables());
+  con_names_.resize(layout_.num_constraints());
+  auto contact_suffix = [&](std::size_t a) {
+    return c == 1 ? std::string() : "_" + chain.contacts[a].name;
+  };
+  for (std::size_t k = 0; k <= N; ++k) {
+    const std::string at = "[" + std::to_string(k) + "]";
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string& q = chain.joints[i].coordinate;
+      var_names_[layout_.q(k, i)] = q + at;
+      var_names_[layout_.qd(k, i)] = (q[0] == 'q' ? "qd" + q.substr(1) : q + "_dot") + at;
+      if (k < N) {
+        con_names_[layout_.kinematic_row(k, i)] = "kin_" + q + at;
+        con_names_[layout_.dynamic_row(k, i)] = "dyn_" + q + at;
+      }
+    }
+    if (k == N) break;
+    for (std::size_t j = 0; j < m; ++j) {
+      var_names_[layout_.u(k, j)] = control_name(chain.joints[act[j]].coordinate) + at;
+    }
+    for (std::size_t a = 0; a < c; ++a) {
+      var_names_[layout_.ft(k, a)] = "ft" + contact_suffix(a) + at;
+      var_names_[layout_.fn(k, a)] = "fn" + contact_suffix(a) + at;
+      con_names_[layout_.normal_contact_row(k, a)] = "contact_fn" + contact_suffix(a) + at;
+      con_names_[layout_.tangential_contact_row(k, a)] = "contact_ft" + contact_suffix(a) + at;
+    }
+  }
+}
+
+void CollocationNlp::set_initial_point(std::span<const double> x0) {
+  check_size("initial point", x0.size(), layout_.num_variables());
+  x0_.assign(x0.begin(), x0.end());
+}
+
+EvalStatus CollocationNlp::ensure_values(std::span<const double> x) {
+  check_size("x", x.size(), layout_.num_variables());
+  if (values_valid_ && same(x, values_x_)) return values_status_;
+  values_status_ = batch_->values(x, params_, y_);
+  if (!values_status_.ok) values_status_.context = describe(values_status_);
+  values_x_.assign(x.begin(), x.end());
+  values_valid_ = true;
+  return values_status_;
+}
+
+EvalStatus CollocationNlp::ensure_jacobian(std::span<const double> x) {
+  check_size("x", x.size(), layout_.num_variables());
+  if (jac_valid_ && same(x, jac_x_)) return jac_status_;
+  jac_status_ = batch_->jacobian(x, params_, jac_all_);
+  if (!jac_status_.ok)
+    jac_status_.context = "first-derivative tape of stage " + std::to_string(jac_status_.stage);
+  jac_x_.assign(x.begin(), x.end());
+  jac_valid_ = true;
+  return jac_status_;
+}
+
+EvalStatus CollocationNlp::objective(std::span<const double> x, double& f) {
+  const EvalStatus s = ensure_values(x);
+  f = y_[0];
+  return s;
+}
+
+EvalStatus CollocationNlp::constraints(std::span<const double> x, std::span<double> g) {
+  check_size("g", g.size(), layout_.num_constraints());
+  const EvalStatus s = ensure_values(x);
+  std::copy(y_.begin() + 1, y_.end(), g.begin());
+  return s;
+}
+
+EvalStatus CollocationNlp::gradient(std::span<const double> x, std::span<double> grad) {
+  check_size("gradient", grad.size(), layout_.num_variables());
+  const EvalStatus s = ensure_jacobian(x);
+  std::fill(grad.begin(), grad.end(), 0.0);
+  const auto& cols = batch_->jacobian_pattern().col;
+  for (std::size_t e = 0; e < gradient_entries_; ++e) grad[cols[e]] = jac_all_[e];
+  return s;
+}
+
+EvalStatus CollocationNlp::jacobian(std::span<const double> x, std::span<double> values) {
+  check_size("Jacobian values", values.size(), jac_pattern_.nnz());
+  const EvalStatus s = ensure_jacobian(x);
+  std::copy(jac_all_.begin() + static_cast<std::ptrdiff_t>(gradient_entries_), jac_all_.end(),
+            values.begin());
+  return s;
+}
+
+const SparsityPattern& CollocationNlp::hessian_pattern() const { return batch_->hessian_pattern(); }
+
+EvalStatus CollocationNlp::hessian(std::span<const double> x, double sigma,
+                                   std::span<const double> lambda, std::span<double> values) {
+  check_size("x", x.size(), layout_.num_variables());
+  check_size("lambda", lambda.size(), layout_.num_constraints());
+  weights_[0] = sigma;
+  std::copy(lambda.begin(), lambda.end(), weights_.begin() + 1);
+  EvalStatus s = batch_->hessian(x, params_, weights_, values);
+  if (!s.ok) s.context = "second-derivative tape of stage " + std::to_string(s.stage);
+  return s;
+}
+
+std::string CollocationNlp::variable_name(std::size_t i) const {
+  return i < var_names_.size() ? var_names_[i] : "x[" + std::to_string(i) + "]";
+}
+
+std::string CollocationNlp::constraint_name(std::size_t j) const {
+  return j < con_names_.size() ? con_names_[j] : "g[" + std::to_string(j) + "]";
+}
+
+std::string CollocationNlp::describe(const EvalStatus& status) const {
+  if (status.ok) return "ok";
+  if (status.stage < 0 || status.output < 0) return status.message();
+  // Value tapes: output k of stage s is constraint row s * cps + k, or the objective (last).
+  const std::size_t cps = layout_.constraints_per_stage();
+  const auto s = static_cast<std::size_t>(status.stage),
+             k = static_cast<std::size_t>(status.output);
+  if (k < cps) return "constraint " + constraint_name(s * cps + k);
+  return "objective terms of stage " + std::to_string(s);
+}
+
+}  // namespace stride::problem

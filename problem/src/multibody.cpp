@@ -1,0 +1,92 @@
+#include "stride/problem/multibody.hpp"
+
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "stride/problem/config_error.hpp"
+
+namespace stride::problem {
+namespace {
+
+[[noreturn]] void bad(const std::string& field, double value, const std::string& allowed) {
+  std::ostringstream v;
+  v << value;
+  throw ConfigError("problem.model." + field, v.str(), allowed);
+}
+
+}  // namespace
+
+std::size_t PlanarChain::num_actuated() const { return actuated_joints().size(); }
+
+std::vector<std::size_t> PlanarChain::actuated_joints() const {
+  std::vector<std::size_t> a;
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    if (joints[i].actuated) a.push_back(i);
+  }
+  return a;
+}
+
+void PlanarChain::validate() const {
+  if (joints.empty()) {
+    throw ConfigError("problem.model.joints", "[]", "at least one joint");
+  }
+  if (links.size() != joints.size()) {
+    throw ConfigError("problem.model.links", std::to_string(links.size()) + " links",
+                      std::to_string(joints.size()) + " links, one per joint");
+  }
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const std::string l = "links[" + std::to_string(i) + "]";
+    if (!(links[i].mass > 0)) bad(l + ".mass", links[i].mass, "must be > 0 (kg)");
+    if (!(links[i].length >= 0)) bad(l + ".length", links[i].length, "must be >= 0 (m)");
+    if (!(links[i].inertia >= 0)) bad(l + ".inertia", links[i].inertia, "must be >= 0 (kg m^2)");
+    const Joint& j = joints[i];
+    if (j.type == JointType::kPrismatic) {
+      const double norm = std::hypot(j.axis_x, j.axis_y);
+      if (!(std::fabs(norm - 1.0) < 1e-9)) {
+        bad("joints[" + std::to_string(i) + "].axis", norm, "must be a unit vector");
+      }
+    }
+    if (j.coordinate.empty()) {
+      throw ConfigError("problem.model.joints[" + std::to_string(i) + "].coordinate", "\"\"",
+                        "a non-empty name");
+    }
+  }
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    if (contacts[c].link >= links.size()) {
+      bad("contacts[" + std::to_string(c) + "].link", static_cast<double>(contacts[c].link),
+          "must name one of the " + std::to_string(links.size()) + " links (0-based)");
+    }
+  }
+}
+
+PlanarChain prr_chain(double track_height, double carriage_mass, double link_mass,
+                      double link_length) {
+  PlanarChain c;
+  Joint slide{"q1", JointType::kPrismatic, 0.0, track_height, 0.0, 1.0, 0.0, false};
+  Joint hip{"q2", JointType::kRevolute, 0.0, 0.0, -std::numbers::pi / 2, 1.0, 0.0, true};
+  Joint knee{"q3", JointType::kRevolute, link_length, 0.0, 0.0, 1.0, 0.0, true};
+  c.joints = {slide, hip, knee};
+  const double inertia = link_mass * link_length * link_length / 12;
+  c.links = {{"carriage", carriage_mass, 0.0, 0.0, 0.0, 0.0},
+             {"thigh", link_mass, link_length, link_length / 2, 0.0, inertia},
+             {"shank", link_mass, link_length, link_length / 2, 0.0, inertia}};
+  c.contacts = {{"foot", 2, link_length, 0.0}};
+  return c;
+}
+
+PlanarChain cart_double_pendulum() {
+  PlanarChain c;
+  c.base_y = 1.2;
+  Joint cart{"x", JointType::kPrismatic, 0.0, 0.0, 0.0, 1.0, 0.0, true};
+  Joint j1{"theta1", JointType::kRevolute, 0.0, 0.0, -std::numbers::pi / 2, 1.0, 0.0, false};
+  Joint j2{"theta2", JointType::kRevolute, 0.6, 0.0, 0.0, 1.0, 0.0, false};
+  c.joints = {cart, j1, j2};
+  c.links = {{"cart", 2.0, 0.3, 0.0, 0.0, 0.02},
+             {"pole1", 1.0, 0.6, 0.3, 0.0, 1.0 * 0.36 / 12},
+             {"pole2", 0.7, 0.4, 0.2, 0.03, 0.012}};
+  c.contacts = {{"tip", 2, 0.4, 0.0}};
+  return c;
+}
+
+}  // namespace stride::problem

@@ -1,0 +1,322 @@
+// The transcribed NLP: sizes and non-zero counts at N = 200, every Jacobian and Lagrangian
+// Hessian entry against central finite differences (and every FD non-zero inside the declared
+// pattern), the naive guess, interpolation between grids, names, and the values against an
+// independent hand-written evaluation of the spec.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "prr_closed_form.hpp"
+#include "stride/problem/collocation_nlp.hpp"
+
+namespace stride::problem {
+namespace {
+
+std::vector<double> random_point(const CollocationNlp& nlp, unsigned seed) {
+  // Around the naive guess, inside the bounds, with some contact, sliding and torque.
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> d(-1, 1);
+  std::vector<double> x(nlp.initial_point().begin(), nlp.initial_point().end());
+  const Layout& L = nlp.layout();
+  for (std::size_t k = 0; k <= L.intervals(); ++k) {
+    for (std::size_t i = 0; i < L.dof(); ++i) {
+      x[L.q(k, i)] += 0.1 * d(rng);
+      x[L.qd(k, i)] = 0.5 * d(rng);
+    }
+    if (k == L.intervals()) break;
+    for (std::size_t j = 0; j < L.actuated(); ++j) x[L.u(k, j)] = 20 * d(rng);
+    for (std::size_t c = 0; c < L.contacts(); ++c) {
+      x[L.ft(k, c)] = 10 * d(rng);
+      x[L.fn(k, c)] = 30 * (1 + d(rng));
+    }
+  }
+  return x;
+}
+
+/// The PRR stage written straight from the spec with doubles, closed-form B, C, G.
+std::vector<double> spec_stage(const ProblemConfig& c, const double* z) {
+  const double a = 0.5, b = 0.5, H = std::sqrt(2.0) / 2, h = c.step();
+  double q[3], qd[3], dqd[3];
+  for (int i = 0; i < 3; ++i) {
+    q[i] = 0.5 * (z[i] + z[10 + i]);
+    qd[i] = 0.5 * (z[3 + i] + z[13 + i]);
+    dqd[i] = z[13 + i] - z[3 + i];
+  }
+  const double u2 = z[6], u3 = z[7], ft = z[8], fn = z[9];
+  const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
+  const double s23 = std::sin(q[1] + q[2]), c23 = std::cos(q[1] + q[2]);
+  const stride::testing::PrrClosedForm cf(q, qd, c.slope, c.gravity);
+  const double gn = H - a * c2 - b * c23;
+  const double vt = qd[0] + (a * c2 + b * c23) * qd[1] + b * c23 * qd[2];
+  const double Q1 = ft, Q2 = (a * c2 + b * c23) * ft + (a * s2 + b * s23) * fn + u2,
+               Q3 = b * c23 * ft + b * s23 * fn + u3;
+  const auto& k = c.contact;
+  std::vector<double> out(9);
+  for (int i = 0; i < 3; ++i) out[i] = z[10 + i] - z[i] - h * qd[i];
+  const double Q[3] = {Q1, Q2, Q3};
+  for (int i = 0; i < 3; ++i) {
+    out[3 + i] = cf.B[i][0] * dqd[0] + cf.B[i][1] * dqd[1] + cf.B[i][2] * dqd[2] +
+                 h * (cf.Cqd[i] + cf.G[i] - Q[i]);
+  }
+  out[6] = fn - k.f0 * std::log2(1 + std::exp2(-k.kappa * gn / k.f0));
+  out[7] = ft - k.mu * fn * (-std::tanh(vt / k.vhat));
+  const double um = 50;
+  out[8] = h * (1.0 * (u2 * u2 + u3 * u3) / (um * um) +
+                1e-3 * (dqd[0] * dqd[0] + dqd[1] * dqd[1] + dqd[2] * dqd[2]) / (h * h) +
+                1e-2 * (-ft * vt));
+  return out;
+}
+
+TEST(Transcription, SizesAndNonzerosAtN200) {
+  CollocationNlp nlp{ProblemConfig{}};
+  EXPECT_EQ(nlp.num_variables(), 2006u);    // 2n(N+1) + (m+2)N
+  EXPECT_EQ(nlp.num_constraints(), 1600u);  // 8N
+  EXPECT_GT(nlp.setup_seconds(), 0.0);
+  // Per stage: kinematic rows 3 x 4; dynamic rows 11, 13, 13 (the prismatic row reads neither
+  // q1 nor fn nor the torques); normal contact 5 (fn, q2, q3 at both nodes); tangential 12.
+  EXPECT_EQ(nlp.jacobian_pattern().nnz(), 66u * 200);
+  const auto& jp = nlp.jacobian_pattern();
+  for (std::size_t r = 0; r < 8; ++r) {
+    const std::size_t len = jp.row_begin[r + 1] - jp.row_begin[r];
+    const std::size_t expect[8] = {4, 4, 4, 11, 13, 13, 5, 12};
+    EXPECT_EQ(len, expect[r]) << nlp.constraint_name(r);
+  }
+  // Every stage's Hessian block lives in its 16 variables (plus the coupling terms).
+  EXPECT_GT(nlp.hessian_pattern().nnz(), 50u * 200);
+  EXPECT_LT(nlp.hessian_pattern().nnz(), 136u * 200 + 36u * 200);
+  for (const auto& [i, j] : nlp.hessian_pattern().entries()) {
+    EXPECT_LE(i - j, 2 * nlp.layout().stage_stride());
+  }
+}
+
+TEST(Transcription, NamesReadLikeTheSpec) {
+  CollocationNlp nlp{ProblemConfig{}};
+  const Layout& L = nlp.layout();
+  EXPECT_EQ(nlp.variable_name(L.q(17, 1)), "q2[17]");
+  EXPECT_EQ(nlp.variable_name(L.qd(3, 0)), "qd1[3]");
+  EXPECT_EQ(nlp.variable_name(L.u(5, 1)), "u3[5]");
+  EXPECT_EQ(nlp.variable_name(L.ft(9, 0)), "ft[9]");
+  EXPECT_EQ(nlp.variable_name(L.fn(9, 0)), "fn[9]");
+  EXPECT_EQ(nlp.variable_name(L.q(200, 0)), "q1[200]");
+  EXPECT_EQ(nlp.constraint_name(L.dynamic_row(45, 0)), "dyn_q1[45]");
+  EXPECT_EQ(nlp.constraint_name(L.kinematic_row(2, 2)), "kin_q3[2]");
+  EXPECT_EQ(nlp.constraint_name(L.normal_contact_row(7, 0)), "contact_fn[7]");
+  EXPECT_EQ(nlp.constraint_name(L.tangential_contact_row(7, 0)), "contact_ft[7]");
+}
+
+TEST(Transcription, NaiveGuessIsThePapers) {
+  ProblemConfig c;
+  CollocationNlp nlp{c};
+  const auto x = nlp.initial_point();
+  const Layout& L = nlp.layout();
+  for (std::size_t k = 0; k <= 200; ++k) {
+    const double s = k / 200.0;
+    EXPECT_NEAR(x[L.q(k, 0)], 3 * (3 * s * s - 2 * s * s * s), 1e-14);
+    EXPECT_DOUBLE_EQ(x[L.q(k, 1)], M_PI / 4);
+    EXPECT_DOUBLE_EQ(x[L.q(k, 2)], -M_PI / 2);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(x[L.qd(k, i)], 0.0);
+    if (k < 200) {
+      for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(x[L.u(k, j)], 0.0);
+    }
+  }
+  // Bounds: fixed ends, joint and torque limits, fn >= 0, ft and q1 free.
+  const auto lo = nlp.variable_lower(), hi = nlp.variable_upper();
+  EXPECT_EQ(lo[L.q(0, 1)], M_PI / 4);
+  EXPECT_EQ(hi[L.q(0, 1)], M_PI / 4);
+  EXPECT_EQ(lo[L.q(200, 0)], 3.0);
+  EXPECT_EQ(hi[L.qd(200, 2)], 0.0);
+  EXPECT_EQ(lo[L.q(50, 2)], -M_PI + 0.05);
+  EXPECT_EQ(hi[L.q(50, 2)], 0.0);
+  EXPECT_EQ(hi[L.qd(50, 0)], 20.0);
+  EXPECT_EQ(lo[L.u(50, 0)], -50.0);
+  EXPECT_EQ(lo[L.fn(50, 0)], 0.0);
+  EXPECT_TRUE(std::isinf(lo[L.ft(50, 0)]) && std::isinf(hi[L.ft(50, 0)]));
+  EXPECT_TRUE(std::isinf(lo[L.q(50, 0)]));
+}
+
+TEST(Transcription, ValuesAgreeWithAHandWrittenEvaluationOfTheSpec) {
+  ProblemConfig c;
+  CollocationNlp nlp{c};
+  const Layout& L = nlp.layout();
+  for (unsigned seed : {1u, 2u}) {
+    const auto x = random_point(nlp, seed);
+    std::vector<double> g(nlp.num_constraints());
+    double f = 0;
+    ASSERT_TRUE(nlp.objective(x, f).ok);
+    ASSERT_TRUE(nlp.constraints(x, g).ok);
+    double f_ref = 0;
+    for (std::size_t k = 0; k < 200; ++k) {
+      const auto out = spec_stage(c, &x[L.q(k, 0)]);
+      for (std::size_t r = 0; r < 8; ++r) {
+        EXPECT_NEAR(g[k * 8 + r], out[r], 1e-11 * (1 + std::fabs(out[r])))
+            << nlp.constraint_name(k * 8 + r);
+      }
+      f_ref += out[8];
+    }
+    const double h = c.step();
+    for (std::size_t k = 0; k + 1 < 200; ++k) {
+      double du = 0, df = 0;
+      for (std::size_t j = 0; j < 2; ++j)
+        du += std::pow((x[L.u(k + 1, j)] - x[L.u(k, j)]) / h / 50, 2);
+      for (std::size_t j = 2; j < 4; ++j) df += std::pow((x[L.u(k + 1, j)] - x[L.u(k, j)]) / h, 2);
+      f_ref += h * (1e-3 * du + 1e-4 * df / 400);
+    }
+    EXPECT_NEAR(f, f_ref, 1e-11 * std::fabs(f_ref));
+  }
+}
+
+class Derivatives : public ::testing::TestWithParam<int> {};
+
+TEST_P(Derivatives, JacobianAndLagrangianHessianMatchFiniteDifferences) {
+  // Case 0: the spec's PRR at N = 200. Case 1: the cart + double pendulum, through the same
+  // transcription, on a short grid.
+  ProblemConfig c;
+  if (GetParam() == 1) {
+    c.model = cart_double_pendulum();
+    c.N = 12;
+    c.T = 1.2;
+    c.q_initial = {0.0, 0.3, -0.2};
+    c.q_lower = {-ProblemConfig::kInf, -ProblemConfig::kInf, -ProblemConfig::kInf};
+    c.q_upper = {ProblemConfig::kInf, ProblemConfig::kInf, ProblemConfig::kInf};
+    c.u_max = {100.0};
+    c.slope = 0.0;
+  }
+  CollocationNlp nlp{c};
+  const std::size_t n = nlp.num_variables(), m = nlp.num_constraints();
+  const auto x0 = random_point(nlp, 7);
+  std::vector<double> x = x0;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> d(-1, 1);
+  std::vector<double> lambda(m);
+  for (auto& l : lambda) l = d(rng);
+  const double sigma = 0.7;
+  // The spec's contact is stiff (tanh(Vt / 5e-3)): third derivatives near 1e9. Fourth-order
+  // central differences, (8 (f(x+h) - f(x-h)) - (f(x+2h) - f(x-2h))) / 12h, keep both the
+  // truncation and the round-off error far below the tolerance.
+  const double fd_step = 1e-5;
+
+  const auto& jp = nlp.jacobian_pattern();
+  std::vector<double> jac(jp.nnz()), grad(n);
+  ASSERT_TRUE(nlp.jacobian(x, jac).ok);
+  ASSERT_TRUE(nlp.gradient(x, grad).ok);
+  // Jacobian and gradient, column by column.
+  std::vector<double> gp(m), gm(m);
+  double worst_j = 0, worst_g = 0;
+  std::vector<double> gp2(m), gm2(m);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double step = fd_step * (1 + std::fabs(x0[j]));
+    double fp, fm, fp2, fm2;
+    auto eval_at = [&](double delta, std::vector<double>& gv, double& fv) {
+      x[j] = x0[j] + delta;
+      nlp.constraints(x, gv);
+      nlp.objective(x, fv);
+      x[j] = x0[j];
+    };
+    eval_at(step, gp, fp);
+    eval_at(-step, gm, fm);
+    eval_at(2 * step, gp2, fp2);
+    eval_at(-2 * step, gm2, fm2);
+    for (std::size_t i = 0; i < m; ++i) {
+      const double fd = (8 * (gp[i] - gm[i]) - (gp2[i] - gm2[i])) / (12 * step);
+      const auto e = jp.find(i, j);
+      if (e < 0) {
+        EXPECT_LT(std::fabs(fd), 1e-6) << "FD non-zero outside the pattern at "
+                                       << nlp.constraint_name(i) << " / " << nlp.variable_name(j);
+        continue;
+      }
+      const double v = jac[static_cast<std::size_t>(e)];
+      worst_j = std::max(worst_j, std::fabs(fd - v) / (1e-4 + std::fabs(v)));
+    }
+    const double fdg = (8 * (fp - fm) - (fp2 - fm2)) / (12 * step);
+    worst_g = std::max(worst_g, std::fabs(fdg - grad[j]) / (1e-4 + std::fabs(grad[j])));
+  }
+  EXPECT_LT(worst_j, 1e-5);
+  EXPECT_LT(worst_g, 1e-5);
+
+  // Lagrangian Hessian, column by column, from differences of the Lagrangian gradient.
+  const auto& hp = nlp.hessian_pattern();
+  std::vector<double> hv(hp.nnz());
+  ASSERT_TRUE(nlp.hessian(x, sigma, lambda, hv).ok);
+  auto lagrangian_gradient = [&](const std::vector<double>& at) {
+    std::vector<double> lg(n), jv(jp.nnz());
+    nlp.gradient(at, lg);
+    nlp.jacobian(at, jv);
+    for (auto& v : lg) v *= sigma;
+    for (std::size_t i = 0; i < m; ++i) {
+      for (auto k = jp.row_begin[i]; k < jp.row_begin[i + 1]; ++k)
+        lg[jp.col[k]] += lambda[i] * jv[k];
+    }
+    return lg;
+  };
+  double worst_h = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double step = fd_step * (1 + std::fabs(x0[j]));
+    x[j] = x0[j] + step;
+    const auto lp = lagrangian_gradient(x);
+    x[j] = x0[j] - step;
+    const auto lm = lagrangian_gradient(x);
+    x[j] = x0[j] + 2 * step;
+    const auto lp2 = lagrangian_gradient(x);
+    x[j] = x0[j] - 2 * step;
+    const auto lm2 = lagrangian_gradient(x);
+    x[j] = x0[j];
+    for (std::size_t i = 0; i < n; ++i) {
+      const double fd = (8 * (lp[i] - lm[i]) - (lp2[i] - lm2[i])) / (12 * step);
+      const auto e = i >= j ? hp.find(i, j) : hp.find(j, i);
+      if (e < 0) {
+        EXPECT_LT(std::fabs(fd), 1e-5)
+            << "FD non-zero outside the Hessian pattern at (" << nlp.variable_name(i) << ", "
+            << nlp.variable_name(j) << ")";
+        continue;
+      }
+      const double v = hv[static_cast<std::size_t>(e)];
+      worst_h = std::max(worst_h, std::fabs(fd - v) / (1e-3 + std::fabs(v)));
+    }
+  }
+  EXPECT_LT(worst_h, 1e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Chains, Derivatives, ::testing::Values(0, 1), [](const auto& info) {
+  return info.param == 0 ? "prr_N200" : "cart_pendulum";
+});
+
+TEST(Transcription, InterpolationIsExactOnATrajectoryLinearInTime) {
+  const Layout coarse(3, 2, 1, 7), fine(3, 2, 1, 20);
+  std::vector<double> x(coarse.num_variables());
+  auto state = [](std::size_t i, double s) { return 0.3 * static_cast<double>(i) + (1.5 - i) * s; };
+  for (std::size_t k = 0; k <= 7; ++k) {
+    for (std::size_t i = 0; i < 6; ++i) x[coarse.q(k, i)] = state(i, k / 7.0);
+    if (k < 7) {
+      for (std::size_t j = 0; j < 4; ++j) x[coarse.u(k, j)] = 10.0 * k + j;
+    }
+  }
+  const auto y = interpolate(coarse, x, fine);
+  ASSERT_EQ(y.size(), fine.num_variables());
+  for (std::size_t k = 0; k <= 20; ++k) {
+    for (std::size_t i = 0; i < 6; ++i) EXPECT_NEAR(y[fine.q(k, i)], state(i, k / 20.0), 1e-14);
+    if (k < 20) {
+      const std::size_t holder = static_cast<std::size_t>((k + 0.5) / 20.0 * 7.0);
+      for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(y[fine.u(k, j)], 10.0 * holder + j);
+    }
+  }
+  // Onto the same grid: the identity.
+  EXPECT_EQ(interpolate(coarse, x, coarse), x);
+}
+
+TEST(Transcription, AFailedEvaluationNamesTheConstraint) {
+  ProblemConfig c;
+  c.N = 10;
+  CollocationNlp nlp{c};
+  std::vector<double> x(nlp.initial_point().begin(), nlp.initial_point().end());
+  x[nlp.layout().q(4, 1)] = NAN;
+  std::vector<double> g(nlp.num_constraints());
+  const auto st = nlp.constraints(x, g);
+  EXPECT_FALSE(st.ok);
+  EXPECT_EQ(st.stage, 3);  // stage 3 reads node 4 first
+  EXPECT_NE(st.message().find("[3]"), std::string::npos) << st.message();
+}
+
+}  // namespace
+}  // namespace stride::problem

@@ -50,6 +50,7 @@ endif()
 
 add_subdirectory(ad)
 add_subdirectory(problem)
+add_subdirectory(backends)
 add_subdirectory(apps)
 
 if(STRIDE_BUILD_TESTS)

@@ -1,13 +1,24 @@
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.2 REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED CONFIG)
 
-add_executable(stride
-  stride_main.cpp
+# The plotting script travels inside the binary.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_solution.py PLOT_SCRIPT)
+configure_file(plot_script.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py)
+
+add_library(stride_app STATIC
   ad_demo.cpp
   output_dir.cpp
+  run_config.cpp
+  solve_command.cpp
+  trajectory_io.cpp
 )
-target_include_directories(stride PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stride PRIVATE stride::problem CLI11::CLI11 nlohmann_json::nlohmann_json
-                      stride_warnings)
-target_compile_definitions(stride PRIVATE STRIDE_VERSION="${PROJECT_VERSION}")
+target_include_directories(stride_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(stride_app PUBLIC stride::backends CLI11::CLI11 nlohmann_json::nlohmann_json
+                      yaml-cpp PRIVATE stride_warnings)
+target_compile_definitions(stride_app PUBLIC STRIDE_VERSION="${PROJECT_VERSION}")
+
+add_executable(stride stride_main.cpp)
+target_link_libraries(stride PRIVATE stride_app stride_warnings)
 install(TARGETS stride RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,11 +1,12 @@
-// The `stride` command. Until the transcription and the solver backends land (issues B, C) its
-// one job is the AD demonstration; `stride solve` follows.
+// The `stride` command: `solve` (the paper's reference problem by default), `check-derivatives`,
+// `ad-demo`.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
 #include "ad_demo.hpp"
+#include "solve_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"stride: trajectory optimisation of multibody systems through contact"};
@@ -29,6 +30,25 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   ad_demo->add_option("--out", demo.out, "output directory")->capture_default_str();
 
+  stride::apps::SolveCommandOptions solve;
+  CLI::App* solve_cmd = app.add_subcommand(
+      "solve", "Solve the problem (default: the spec's reference problem) and write its results");
+  solve_cmd->add_option("config", solve.config, "YAML configuration file")
+      ->check(CLI::ExistingFile);
+  solve_cmd->add_option("--set", solve.sets, "override a key, e.g. --set problem.N=100")
+      ->type_name("KEY=VALUE");
+  solve_cmd->add_option("--out", solve.out, "output directory")->capture_default_str();
+  solve_cmd->add_flag("--quiet", solve.quiet, "no per-iteration progress lines");
+
+  stride::apps::SolveCommandOptions check;
+  check.out.clear();
+  CLI::App* check_cmd = app.add_subcommand(
+      "check-derivatives",
+      "Compare the NLP's derivatives with finite differences at the initial and a random point");
+  check_cmd->add_option("config", check.config, "YAML configuration file")
+      ->check(CLI::ExistingFile);
+  check_cmd->add_option("--set", check.sets, "override a key")->type_name("KEY=VALUE");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -37,6 +57,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (*ad_demo) return stride::apps::run_ad_demo(demo);
+    if (*solve_cmd) return stride::apps::run_solve(solve);
+    if (*check_cmd) return stride::apps::run_check_derivatives(check);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "stride: %s\n", e.what());
     return 1;

@@ -11,3 +11,6 @@ endif()
 
 add_executable(stride_bench_problem problem_bench.cpp)
 target_link_libraries(stride_bench_problem PRIVATE stride::problem benchmark::benchmark)
+
+add_executable(stride_bench_solve solve_bench.cpp)
+target_link_libraries(stride_bench_solve PRIVATE stride::backends benchmark::benchmark)

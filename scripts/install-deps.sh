@@ -7,7 +7,9 @@ packages=(
   libeigen3-dev libtbb-dev
   coinor-libipopt-dev libnlopt-cxx-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
+  python3 python3-matplotlib  # the pictures of `stride solve`
+  libopenblas0-serial  # BLAS for MUMPS: serial (deterministic), faster than the ATLAS Ceres pulls in
   libadolc-dev libboost-system-dev  # ADOL-C: the AD competitor in bench/ (its .pc needs boost)
 )
 

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The main job. Until the solver lands (issue C) it is the AD demonstration: the derivatives of
-# the PRR-like transcription at N = 200, checked against finite differences and timed; results
-# in out/ad-demo/ad_demo.json. Extra arguments go to `stride ad-demo`.
+# The main job: the paper's reference problem (shared/spec/prr-benchmark.md: N = 200, slope
+# pi/30, the naive guess, Ipopt + MUMPS with the exact Hessian) solved, its results and pictures
+# written to out/reference/ (summary.json, trajectory.csv, trajectory.png, frames.png,
+# animation.html). Extra arguments go to `stride solve`, e.g. --set problem.slope=0.2094.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-STRIDE_BUILD_ARGS=${STRIDE_BUILD_ARGS:-}
-BUILD_DIR=${BUILD_DIR:-build} scripts/build.sh $STRIDE_BUILD_ARGS
-"${BUILD_DIR:-build}/apps/stride" ad-demo --out out/ad-demo "$@"
+BUILD_DIR=${BUILD_DIR:-build} scripts/build.sh
+"${BUILD_DIR:-build}/apps/stride" solve --out out/reference "$@"

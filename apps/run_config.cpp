@@ -1,0 +1,342 @@
+#include "run_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace stride::apps {
+namespace {
+
+using problem::ProblemConfig;
+
+std::string dump(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+[[noreturn]] void bad(const std::string& key, const YAML::Node& n, const std::string& allowed) {
+  throw ConfigError(key, n.IsDefined() ? dump(n) : "(missing)", allowed);
+}
+
+double as_double(const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) bad(key, n, "a number");
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    bad(key, n, "a number");
+  }
+}
+
+int as_int(const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) bad(key, n, "an integer");
+  try {
+    return n.as<int>();
+  } catch (const YAML::Exception&) {
+    bad(key, n, "an integer");
+  }
+}
+
+std::string as_string(const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) bad(key, n, "a string");
+  return n.as<std::string>();
+}
+
+std::vector<double> as_doubles(const YAML::Node& n, const std::string& key) {
+  if (!n.IsSequence()) bad(key, n, "a list of numbers, e.g. [0, 0.785, -1.571]");
+  std::vector<double> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    v.push_back(as_double(n[i], key + "[" + std::to_string(i) + "]"));
+  }
+  return v;
+}
+
+/// Fails on any key of `n` not in `known`.
+void only(const YAML::Node& n, const std::string& where, std::set<std::string> known) {
+  if (!n.IsMap()) bad(where, n, "a map");
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    if (!known.count(k)) {
+      std::string list;
+      for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
+      throw ConfigError(
+          where.empty() ? k : where + "." + k, dump(kv.second),
+          "a known key; " + (where.empty() ? std::string("top level") : where) + " has: " + list);
+    }
+  }
+}
+
+problem::PlanarChain read_model(const YAML::Node& n) {
+  const std::string key = "problem.model";
+  if (n.IsScalar()) {
+    const std::string name = n.as<std::string>();
+    if (name == "prr") return problem::prr_chain();
+    if (name == "cart_double_pendulum") return problem::cart_double_pendulum();
+    bad(key, n, "prr, cart_double_pendulum, or a map with base, joints, links, contacts");
+  }
+  only(n, key, {"base", "joints", "links", "contacts"});
+  problem::PlanarChain c;
+  if (n["base"]) {
+    only(n["base"], key + ".base", {"x", "y", "angle"});
+    if (n["base"]["x"]) c.base_x = as_double(n["base"]["x"], key + ".base.x");
+    if (n["base"]["y"]) c.base_y = as_double(n["base"]["y"], key + ".base.y");
+    if (n["base"]["angle"]) c.base_angle = as_double(n["base"]["angle"], key + ".base.angle");
+  }
+  if (!n["joints"] || !n["joints"].IsSequence()) bad(key + ".joints", n["joints"], "a list");
+  if (!n["links"] || !n["links"].IsSequence()) bad(key + ".links", n["links"], "a list");
+  for (std::size_t i = 0; i < n["joints"].size(); ++i) {
+    const YAML::Node j = n["joints"][i];
+    const std::string k = key + ".joints[" + std::to_string(i) + "]";
+    only(j, k, {"coordinate", "type", "offset", "angle_offset", "axis", "actuated"});
+    problem::Joint joint;
+    joint.coordinate = j["coordinate"] ? as_string(j["coordinate"], k + ".coordinate")
+                                       : "q" + std::to_string(i + 1);
+    const std::string type = j["type"] ? as_string(j["type"], k + ".type") : "revolute";
+    if (type == "revolute") {
+      joint.type = problem::JointType::kRevolute;
+    } else if (type == "prismatic") {
+      joint.type = problem::JointType::kPrismatic;
+    } else {
+      bad(k + ".type", j["type"], "revolute or prismatic");
+    }
+    if (j["offset"]) {
+      const auto o = as_doubles(j["offset"], k + ".offset");
+      if (o.size() != 2) bad(k + ".offset", j["offset"], "[x, y] in the parent frame (m)");
+      joint.offset_x = o[0];
+      joint.offset_y = o[1];
+    }
+    if (j["angle_offset"]) joint.angle_offset = as_double(j["angle_offset"], k + ".angle_offset");
+    if (j["axis"]) {
+      const auto a = as_doubles(j["axis"], k + ".axis");
+      if (a.size() != 2) bad(k + ".axis", j["axis"], "[x, y], a unit vector");
+      joint.axis_x = a[0];
+      joint.axis_y = a[1];
+    }
+    if (j["actuated"]) {
+      try {
+        joint.actuated = j["actuated"].as<bool>();
+      } catch (const YAML::Exception&) {
+        bad(k + ".actuated", j["actuated"], "true or false");
+      }
+    }
+    c.joints.push_back(joint);
+  }
+  for (std::size_t i = 0; i < n["links"].size(); ++i) {
+    const YAML::Node l = n["links"][i];
+    const std::string k = key + ".links[" + std::to_string(i) + "]";
+    only(l, k, {"name", "mass", "length", "com", "inertia"});
+    problem::Link link;
+    link.name = l["name"] ? as_string(l["name"], k + ".name") : "link" + std::to_string(i + 1);
+    if (l["mass"]) link.mass = as_double(l["mass"], k + ".mass");
+    if (l["length"]) link.length = as_double(l["length"], k + ".length");
+    if (l["com"]) {
+      const auto v = as_doubles(l["com"], k + ".com");
+      if (v.size() != 2) bad(k + ".com", l["com"], "[x, y] in the link frame (m)");
+      link.com_x = v[0];
+      link.com_y = v[1];
+    }
+    if (l["inertia"]) link.inertia = as_double(l["inertia"], k + ".inertia");
+    c.links.push_back(link);
+  }
+  if (n["contacts"]) {
+    if (!n["contacts"].IsSequence()) bad(key + ".contacts", n["contacts"], "a list");
+    for (std::size_t i = 0; i < n["contacts"].size(); ++i) {
+      const YAML::Node p = n["contacts"][i];
+      const std::string k = key + ".contacts[" + std::to_string(i) + "]";
+      only(p, k, {"name", "link", "point"});
+      problem::ContactPoint cp;
+      cp.name = p["name"] ? as_string(p["name"], k + ".name") : "contact" + std::to_string(i);
+      cp.link = static_cast<std::size_t>(as_int(p["link"], k + ".link"));
+      if (p["point"]) {
+        const auto v = as_doubles(p["point"], k + ".point");
+        if (v.size() != 2) bad(k + ".point", p["point"], "[x, y] in the link frame (m)");
+        cp.x = v[0];
+        cp.y = v[1];
+      }
+      c.contacts.push_back(cp);
+    }
+  }
+  return c;
+}
+
+void read_problem(const YAML::Node& n, ProblemConfig& c) {
+  const std::string w = "problem";
+  only(n, w,
+       {"model", "N", "T", "slope", "gravity", "distance", "travel_joint", "contact", "weights",
+        "q_initial", "qd_initial", "q_final", "qd_final", "q_lower", "q_upper", "qd_max", "u_max",
+        "fn_min"});
+  if (n["model"]) {
+    c.model = read_model(n["model"]);
+    // A new model: sizes of the per-coordinate defaults follow it unless given.
+    const std::size_t dof = c.model.dof(), m = c.model.num_actuated();
+    if (c.q_initial.size() != dof) c.q_initial.assign(dof, 0.0);
+    if (c.qd_initial.size() != dof) c.qd_initial.assign(dof, 0.0);
+    if (c.qd_final.size() != dof) c.qd_final.assign(dof, 0.0);
+    if (c.q_lower.size() != dof) c.q_lower.assign(dof, -ProblemConfig::kInf);
+    if (c.q_upper.size() != dof) c.q_upper.assign(dof, ProblemConfig::kInf);
+    if (c.qd_max.size() != dof) c.qd_max.assign(dof, 20.0);
+    if (c.u_max.size() != m) c.u_max.assign(m, 50.0);
+  }
+  if (n["N"]) c.N = as_int(n["N"], w + ".N");
+  if (n["T"]) c.T = as_double(n["T"], w + ".T");
+  if (n["slope"]) c.slope = as_double(n["slope"], w + ".slope");
+  if (n["gravity"]) c.gravity = as_double(n["gravity"], w + ".gravity");
+  if (n["distance"]) c.distance = as_double(n["distance"], w + ".distance");
+  if (n["travel_joint"]) {
+    const int j = as_int(n["travel_joint"], w + ".travel_joint");
+    if (j < 0) bad(w + ".travel_joint", n["travel_joint"], "an index >= 0");
+    c.travel_joint = static_cast<std::size_t>(j);
+  }
+  if (n["contact"]) {
+    const YAML::Node k = n["contact"];
+    only(k, w + ".contact", {"f0", "kappa", "mu", "vhat"});
+    if (k["f0"]) c.contact.f0 = as_double(k["f0"], w + ".contact.f0");
+    if (k["kappa"]) c.contact.kappa = as_double(k["kappa"], w + ".contact.kappa");
+    if (k["mu"]) c.contact.mu = as_double(k["mu"], w + ".contact.mu");
+    if (k["vhat"]) c.contact.vhat = as_double(k["vhat"], w + ".contact.vhat");
+  }
+  if (n["weights"]) {
+    const YAML::Node k = n["weights"];
+    only(k, w + ".weights", {"control", "acceleration", "sliding", "control_rate", "force_rate"});
+    auto& ws = c.weights;
+    if (k["control"]) ws.control = as_double(k["control"], w + ".weights.control");
+    if (k["acceleration"])
+      ws.acceleration = as_double(k["acceleration"], w + ".weights.acceleration");
+    if (k["sliding"]) ws.sliding = as_double(k["sliding"], w + ".weights.sliding");
+    if (k["control_rate"])
+      ws.control_rate = as_double(k["control_rate"], w + ".weights.control_rate");
+    if (k["force_rate"]) ws.force_rate = as_double(k["force_rate"], w + ".weights.force_rate");
+  }
+  if (n["q_initial"]) c.q_initial = as_doubles(n["q_initial"], w + ".q_initial");
+  if (n["qd_initial"]) c.qd_initial = as_doubles(n["qd_initial"], w + ".qd_initial");
+  if (n["q_final"]) c.q_final = as_doubles(n["q_final"], w + ".q_final");
+  if (n["qd_final"]) c.qd_final = as_doubles(n["qd_final"], w + ".qd_final");
+  if (n["q_lower"]) c.q_lower = as_doubles(n["q_lower"], w + ".q_lower");
+  if (n["q_upper"]) c.q_upper = as_doubles(n["q_upper"], w + ".q_upper");
+  if (n["qd_max"]) c.qd_max = as_doubles(n["qd_max"], w + ".qd_max");
+  if (n["u_max"]) c.u_max = as_doubles(n["u_max"], w + ".u_max");
+  if (n["fn_min"]) c.fn_min = as_double(n["fn_min"], w + ".fn_min");
+}
+
+backends::OptionValue option_value(const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) bad(key, n, "a number or a string");
+  const std::string s = n.Scalar();
+  try {
+    std::size_t used = 0;
+    const long long i = std::stoll(s, &used);
+    if (used == s.size()) return static_cast<std::int64_t>(i);
+  } catch (const std::exception&) {
+  }
+  try {
+    std::size_t used = 0;
+    const double d = std::stod(s, &used);
+    if (used == s.size()) return d;
+  } catch (const std::exception&) {
+  }
+  return s;
+}
+
+void read_solver(const YAML::Node& n, RunConfig& r) {
+  only(n, "solver", {"backend", "log", "option_file", "ipopt"});
+  if (n["backend"]) {
+    r.backend = as_string(n["backend"], "solver.backend");
+    if (r.backend != "ipopt") {
+      bad("solver.backend", n["backend"], "ipopt (slsqp and ceres arrive with issue E)");
+    }
+  }
+  if (n["log"]) {
+    const std::string log = as_string(n["log"], "solver.log");
+    if (log != "progress" && log != "solver") bad("solver.log", n["log"], "progress or solver");
+    r.solver_log = log == "solver";
+  }
+  if (n["option_file"]) r.option_file = as_string(n["option_file"], "solver.option_file");
+  if (n["ipopt"]) {
+    if (!n["ipopt"].IsMap()) bad("solver.ipopt", n["ipopt"], "a map of Ipopt options");
+    for (const auto& kv : n["ipopt"]) {
+      const std::string k = kv.first.as<std::string>();
+      r.ipopt[k] = option_value(kv.second, "solver.ipopt." + k);
+    }
+  }
+}
+
+/// Sets a dotted key in a YAML tree to the parsed value text.
+void set_path(YAML::Node root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("--set", assignment, "key=value, e.g. problem.N=100");
+  }
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(key, text, std::string("a YAML value (") + e.what() + ")");
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  if (parts.empty()) throw ConfigError("--set", assignment, "key=value");
+  // solver.ipopt.<option>: the option name itself may contain no dots; everything else nests.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = chain.back()[parts[i]];
+    if (next.IsDefined() && !next.IsMap()) {
+      throw ConfigError(key, text, "a key under a map; " + parts[i] + " is a value");
+    }
+    if (!next.IsDefined()) {
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next = chain.back()[parts[i]];
+    }
+    chain.push_back(next);
+  }
+  chain.back()[parts.back()] = value;
+}
+
+}  // namespace
+
+RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
+  YAML::Node root(YAML::NodeType::Map);
+  if (!path.empty()) {
+    std::ifstream in(path);
+    if (!in) throw ConfigError("config", path, "a readable YAML file");
+    try {
+      root = YAML::Load(in);
+    } catch (const YAML::ParserException& e) {
+      throw ConfigError("config", path + ":" + std::to_string(e.mark.line + 1),
+                        "well-formed YAML (" + e.msg + ")");
+    }
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  }
+  for (const auto& o : overrides) set_path(root, o);
+  only(root, "", {"problem", "solver", "warm_start"});
+  RunConfig r;
+  if (root["problem"]) read_problem(root["problem"], r.problem);
+  if (root["solver"]) read_solver(root["solver"], r);
+  if (root["warm_start"]) r.warm_start = as_string(root["warm_start"], "warm_start");
+  r.problem.validate();
+  return r;
+}
+
+std::string to_yaml(const RunConfig& r) {
+  const ProblemConfig& c = r.problem;
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "problem" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "N" << YAML::Value << c.N << YAML::Key << "T" << YAML::Value << c.T;
+  e << YAML::Key << "slope" << YAML::Value << c.slope << YAML::Key << "gravity" << YAML::Value
+    << c.gravity << YAML::Key << "distance" << YAML::Value << c.distance;
+  e << YAML::Key << "contact" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "f0"
+    << YAML::Value << c.contact.f0 << YAML::Key << "kappa" << YAML::Value << c.contact.kappa
+    << YAML::Key << "mu" << YAML::Value << c.contact.mu << YAML::Key << "vhat" << YAML::Value
+    << c.contact.vhat << YAML::EndMap;
+  e << YAML::EndMap;
+  e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap << YAML::Key << "backend"
+    << YAML::Value << r.backend << YAML::EndMap;
+  e << YAML::EndMap;
+  return e.c_str();
+}
+
+}  // namespace stride::apps

@@ -1,0 +1,44 @@
+#pragma once
+// What `stride solve` runs: the problem, the solver and its options, a warm start — read from a
+// YAML file and `--set key=value` overrides, checked strictly (unknown keys, wrong types and
+// out-of-range values are errors naming the key).
+//
+//   problem:   every ProblemConfig field (N, T, slope, gravity, distance, travel_joint,
+//              contact.{f0,kappa,mu,vhat}, weights.{control,acceleration,sliding,control_rate,
+//              force_rate}, q_initial, qd_initial, q_final, qd_final, q_lower, q_upper, qd_max,
+//              u_max, fn_min) and `model`: prr | cart_double_pendulum | {base, joints, links,
+//              contacts} (the chain as data)
+//   solver:    backend (ipopt), log (progress | solver), option_file, ipopt: {any Ipopt option}
+//   warm_start: path to an earlier trajectory.csv
+
+#include <string>
+#include <vector>
+
+#include "stride/backends/solver.hpp"
+#include "stride/problem/config.hpp"
+
+namespace YAML {
+class Node;
+}
+
+namespace stride::apps {
+
+using problem::ConfigError;
+
+struct RunConfig {
+  problem::ProblemConfig problem;
+  std::string backend = "ipopt";
+  backends::OptionMap ipopt;
+  std::string option_file;
+  bool solver_log = false;
+  std::string warm_start;  // path to a trajectory.csv, empty: the naive guess
+};
+
+/// Reads `path` (empty: the defaults) and applies the `key=value` overrides in order.
+/// Throws ConfigError.
+RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides);
+
+/// The effective configuration as YAML text (for summaries and reproducibility).
+std::string to_yaml(const RunConfig& config);
+
+}  // namespace stride::apps

@@ -1,0 +1,303 @@
+#include "solve_command.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "output_dir.hpp"
+#include "plot_script.hpp"
+#include "run_config.hpp"
+#include "trajectory_io.hpp"
+
+namespace stride::apps {
+namespace {
+
+namespace fs = std::filesystem;
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_sigint(int) { g_stop = true; }
+
+nlohmann::json timing_json(const backends::EvalTiming& t) {
+  return {{"wall_s", t.wall_s}, {"calls", t.calls}};
+}
+
+nlohmann::json option_json(const backends::OptionMap& m) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [k, v] : m) std::visit([&](const auto& x) { j[k] = x; }, v);
+  return j;
+}
+
+nlohmann::json parameters_json(const problem::ProblemConfig& c) {
+  return {{"N", c.N},
+          {"T", c.T},
+          {"h", c.step()},
+          {"slope", c.slope},
+          {"gravity", c.gravity},
+          {"distance", c.distance},
+          {"travel_joint", c.travel_joint},
+          {"contact",
+           {{"f0", c.contact.f0},
+            {"kappa", c.contact.kappa},
+            {"mu", c.contact.mu},
+            {"vhat", c.contact.vhat}}},
+          {"weights",
+           {{"control", c.weights.control},
+            {"acceleration", c.weights.acceleration},
+            {"sliding", c.weights.sliding},
+            {"control_rate", c.weights.control_rate},
+            {"force_rate", c.weights.force_rate}}},
+          {"q_initial", c.q_initial},
+          {"qd_initial", c.qd_initial},
+          {"q_final", c.final_configuration()},
+          {"qd_final", c.qd_final},
+          {"q_lower", c.q_lower},
+          {"q_upper", c.q_upper},
+          {"qd_max", c.qd_max},
+          {"u_max", c.u_max},
+          {"fn_min", c.fn_min}};
+}
+
+/// Runs the embedded plotting script with Debian's python3 (where python3-matplotlib lives).
+/// Returns an empty string on success, else why the pictures were skipped.
+std::string make_pictures(const fs::path& dir) {
+  const char* candidates[] = {"/usr/bin/python3", "python3"};
+  std::string python;
+  for (const char* c : candidates) {
+    const std::string probe = std::string(c) + " -c 'import matplotlib' > /dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) {
+      python = c;
+      break;
+    }
+  }
+  if (python.empty()) return "python3 with matplotlib not found (Debian: python3-matplotlib)";
+  const fs::path script = dir / ".plot_solution.py";
+  std::ofstream(script) << kPlotScript;
+  const std::string cmd = python + " " + script.string() + " " + dir.string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  fs::remove(script);
+  if (rc != 0) return "the plotting script failed (exit " + std::to_string(rc) + ")";
+  return {};
+}
+
+}  // namespace
+
+int run_solve(const SolveCommandOptions& o) {
+  RunConfig rc;
+  std::unique_ptr<problem::CollocationNlp> nlp;
+  backends::WarmStart warm;
+  try {
+    rc = load_run_config(o.config, o.sets);
+    nlp = std::make_unique<problem::CollocationNlp>(rc.problem);
+    if (!rc.warm_start.empty()) warm.x = read_trajectory(rc.warm_start, *nlp);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "stride solve: %s\n", e.what());
+    return 2;
+  }
+  const problem::ProblemConfig& pc = rc.problem;
+  if (!o.quiet) {
+    std::printf(
+        "stride solve: N = %d, T = %g s, slope = %.6g rad, kappa = %g, vhat = %g; %zu "
+        "variables, %zu constraints (%s start)\n",
+        pc.N, pc.T, pc.slope, pc.contact.kappa, pc.contact.vhat, nlp->num_variables(),
+        nlp->num_constraints(), rc.warm_start.empty() ? "naive" : "warm");
+  }
+
+  backends::SolveOptions so;
+  so.options = rc.ipopt;
+  so.option_file = rc.option_file;
+  so.solver_log = rc.solver_log;
+  so.stop = &g_stop;
+  if (!warm.x.empty()) so.warm_start = &warm;
+  if (!o.quiet) {
+    so.on_iteration = [](const backends::IterationInfo& i) {
+      if (i.iteration % 20 == 0) {
+        std::printf("%5s %14s %10s %10s %7s %10s %10s\n", "iter", "objective", "inf_pr", "inf_du",
+                    "lg(mu)", "alpha_pr", "lg(reg)");
+      }
+      std::printf("%4d%s %14.7e %10.3e %10.3e %7.2f %10.3e %10s\n", i.iteration,
+                  i.restoration ? "r" : " ", i.objective, i.primal_infeasibility,
+                  i.dual_infeasibility, std::log10(i.mu), i.step_primal,
+                  i.regularization > 0
+                      ? std::to_string(std::log10(i.regularization)).substr(0, 5).c_str()
+                      : "-");
+      std::fflush(stdout);
+    };
+  }
+  g_stop = false;
+  auto previous = std::signal(SIGINT, on_sigint);
+  const backends::SolveResult r = backends::make_ipopt_solver()->solve(*nlp, so);
+  std::signal(SIGINT, previous);
+
+  if (r.status == backends::SolveStatus::kInvalidOption) {
+    std::fprintf(stderr, "stride solve: solver.ipopt: %s\n", r.message.c_str());
+    return 2;
+  }
+
+  OutputDir out(o.out);
+  nlohmann::json s;
+  s["stride_version"] = STRIDE_VERSION;
+  s["problem"] = "prr-benchmark";
+  s["status"] = std::string(backends::status_name(r.status));
+  s["converged"] = r.converged();
+  s["interrupted"] = r.status == backends::SolveStatus::kInterrupted;
+  s["solver_message"] = r.message;
+  s["backend"] = r.backend;
+  s["iterations"] = r.iterations;
+  s["objective"] = r.objective;
+  s["constraint_violation"] = r.constraint_violation;
+  s["bound_violation"] = r.bound_violation;
+  s["wall_s"] = r.timings.wall_s;
+  s["cpu_s"] = r.timings.cpu_s;
+  s["eval_wall_s"] = r.timings.eval_wall_s();
+  s["solver_wall_s"] = r.timings.solver_wall_s();
+  s["eval"] = {{"f", timing_json(r.timings.f)},
+               {"grad_f", timing_json(r.timings.grad)},
+               {"g", timing_json(r.timings.g)},
+               {"jac_g", timing_json(r.timings.jac)},
+               {"hess", timing_json(r.timings.hess)}};
+  s["failed_evaluations"] = r.failed_evaluations;
+  s["last_failure"] = r.last_failure;
+  s["setup_s"] = nlp->setup_seconds();
+  s["n_variables"] = nlp->num_variables();
+  s["n_constraints"] = nlp->num_constraints();
+  s["jac_nnz"] = nlp->jacobian_pattern().nnz();
+  s["hess_nnz"] = nlp->hessian_pattern().nnz();
+  s["parameters"] = parameters_json(pc);
+  s["solver"] = {
+      {"backend", rc.backend}, {"options", option_json(rc.ipopt)}, {"option_file", rc.option_file}};
+  s["warm_start"] = rc.warm_start;
+  s["model"] = {{"dof", pc.model.dof()},
+                {"actuated", pc.model.num_actuated()},
+                {"contacts", pc.model.contacts.size()},
+                {"chain_points", pc.model.dof() + 1}};
+  s["outputs"] = {"summary.json",   "trajectory.csv", "skeleton.csv",
+                  "animation.html", "trajectory.png", "frames.png"};
+  {
+    std::ofstream(out.file("summary.json")) << s.dump(2) << "\n";  // plots read it
+  }
+  write_trajectory(out.file("trajectory.csv"), *nlp, r.x);
+  write_skeleton(out.file("skeleton.csv"), *nlp, r.x);
+  write_animation(out.file("animation.html"), *nlp, r.x);
+  const std::string skipped = make_pictures(out.file(""));
+  if (!skipped.empty()) {
+    s["skipped_pictures"] = {"trajectory.png", "frames.png"};
+    s["skipped_reason"] = skipped;
+    s["outputs"] = {"summary.json", "trajectory.csv", "skeleton.csv", "animation.html"};
+    std::ofstream(out.file("summary.json")) << s.dump(2) << "\n";
+    std::fprintf(stderr, "stride solve: skipped trajectory.png and frames.png: %s\n",
+                 skipped.c_str());
+  }
+  out.commit();
+
+  std::printf(
+      "stride solve: %s (%s) after %d iterations: objective %.8g, constraint violation "
+      "%.2e\n",
+      std::string(backends::status_name(r.status)).c_str(), r.message.c_str(), r.iterations,
+      r.objective, r.constraint_violation);
+  std::printf("  wall %.2f s (evaluations %.3f s, Ipopt %.2f s), cpu %.2f s; results in %s\n",
+              r.timings.wall_s, r.timings.eval_wall_s(), r.timings.solver_wall_s(), r.timings.cpu_s,
+              o.out.c_str());
+  if (r.status == backends::SolveStatus::kInterrupted) return 130;
+  return r.converged() ? 0 : 1;
+}
+
+int run_check_derivatives(const SolveCommandOptions& o) {
+  RunConfig rc;
+  std::unique_ptr<problem::CollocationNlp> nlp;
+  try {
+    rc = load_run_config(o.config, o.sets);
+    nlp = std::make_unique<problem::CollocationNlp>(rc.problem);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "stride check-derivatives: %s\n", e.what());
+    return 2;
+  }
+  const std::size_t n = nlp->num_variables(), m = nlp->num_constraints();
+  const auto& jp = nlp->jacobian_pattern();
+  const auto& hp = nlp->hessian_pattern();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> d(-1, 1);
+  std::vector<double> lambda(m);
+  for (auto& l : lambda) l = d(rng);
+  bool all_ok = true;
+  for (int which = 0; which < 2; ++which) {
+    std::vector<double> x(nlp->initial_point().begin(), nlp->initial_point().end());
+    if (which == 1) {
+      for (auto& v : x) v += 0.05 * d(rng);
+    }
+    struct Worst {
+      double err = 0;
+      std::string where;
+      double ad = 0, fd = 0;
+    };
+    Worst wj, wg, wh;
+    std::vector<double> jac(jp.nnz()), grad(n), hess(hp.nnz());
+    nlp->jacobian(x, jac);
+    nlp->gradient(x, grad);
+    nlp->hessian(x, 1.0, lambda, hess);
+    auto lag_grad = [&](const std::vector<double>& at, std::vector<double>& lg) {
+      std::vector<double> jv(jp.nnz());
+      nlp->gradient(at, lg);
+      nlp->jacobian(at, jv);
+      for (std::size_t i = 0; i < m; ++i) {
+        for (auto k = jp.row_begin[i]; k < jp.row_begin[i + 1]; ++k) {
+          lg[jp.col[k]] += lambda[i] * jv[k];
+        }
+      }
+    };
+    std::vector<double> gs[4], ls[4];
+    double fs[4];
+    for (auto& v : gs) v.resize(m);
+    for (auto& v : ls) v.resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double x0 = x[j], h = 1e-5 * (1 + std::fabs(x0));
+      const double off[4] = {h, -h, 2 * h, -2 * h};
+      for (int s = 0; s < 4; ++s) {
+        x[j] = x0 + off[s];
+        nlp->constraints(x, gs[s]);
+        nlp->objective(x, fs[s]);
+        lag_grad(x, ls[s]);
+      }
+      x[j] = x0;
+      auto fd = [&](double a, double b, double c, double e) {
+        return (8 * (a - b) - (c - e)) / (12 * h);
+      };
+      auto note = [](Worst& w, double ad, double fdv, double scale, const std::string& where) {
+        const double err = std::fabs(ad - fdv) / (scale + std::fabs(ad));
+        if (err > w.err) w = {err, where, ad, fdv};
+      };
+      for (std::size_t i = 0; i < m; ++i) {
+        const auto e = jp.find(i, j);
+        note(wj, e >= 0 ? jac[static_cast<std::size_t>(e)] : 0.0,
+             fd(gs[0][i], gs[1][i], gs[2][i], gs[3][i]), 1.0,
+             "d " + nlp->constraint_name(i) + " / d " + nlp->variable_name(j));
+      }
+      note(wg, grad[j], fd(fs[0], fs[1], fs[2], fs[3]), 1.0, "d f / d " + nlp->variable_name(j));
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto e = i >= j ? hp.find(i, j) : hp.find(j, i);
+        note(wh, e >= 0 ? hess[static_cast<std::size_t>(e)] : 0.0,
+             fd(ls[0][i], ls[1][i], ls[2][i], ls[3][i]), 1.0,
+             "d2 L / d " + nlp->variable_name(i) + " d " + nlp->variable_name(j));
+      }
+    }
+    std::printf("at the %s point:\n", which == 0 ? "initial" : "random");
+    for (const auto* w : {&wj, &wg, &wh}) {
+      const char* what = w == &wj ? "Jacobian" : w == &wg ? "gradient" : "Hessian";
+      std::printf("  %-9s worst relative error %.2e at %s (AD %.10g, FD %.10g)\n", what, w->err,
+                  w->where.c_str(), w->ad, w->fd);
+    }
+    // Errors relative to 1 + |value|: entries that vanish analytically meet FD noise.
+    all_ok = all_ok && wj.err < 1e-6 && wg.err < 1e-6 && wh.err < 1e-5;
+  }
+  std::printf("%s\n", all_ok ? "derivatives OK" : "DERIVATIVES DISAGREE with finite differences");
+  return all_ok ? 0 : 1;
+}
+
+}  // namespace stride::apps

@@ -1,0 +1,21 @@
+#pragma once
+// `stride solve` and `stride check-derivatives`.
+
+#include <string>
+#include <vector>
+
+namespace stride::apps {
+
+struct SolveCommandOptions {
+  std::string config;             // YAML file, empty: the spec's reference problem
+  std::vector<std::string> sets;  // key=value overrides
+  std::string out = "out/solve";
+  bool quiet = false;  // no per-iteration lines
+};
+
+/// Exit codes: 0 converged, 1 solver did not converge (results written), 2 bad input,
+/// 130 interrupted (last iterate written).
+int run_solve(const SolveCommandOptions& options);
+int run_check_derivatives(const SolveCommandOptions& options);
+
+}  // namespace stride::apps

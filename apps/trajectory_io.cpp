@@ -1,0 +1,183 @@
+#include "trajectory_io.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace stride::apps {
+namespace {
+
+using problem::ConfigError;
+
+std::string rate_name(const std::string& q) {
+  return q.size() > 1 && q[0] == 'q' ? "qd" + q.substr(1) : q + "_dot";
+}
+std::string control_name(const std::string& q) {
+  return q.size() > 1 && q[0] == 'q' ? "u" + q.substr(1) : "u_" + q;
+}
+
+/// Stick-figure points of one configuration: link origins, the last link's tip, contacts.
+std::vector<problem::Vec2<double>> skeleton(const problem::PlanarChain& chain,
+                                            std::span<const double> q) {
+  const auto pose = problem::chain_pose<double>(chain, q);
+  std::vector<problem::Vec2<double>> pts;
+  for (std::size_t i = 0; i < chain.dof(); ++i) pts.push_back(pose.origin[i]);
+  const std::size_t last = chain.dof() - 1;
+  pts.push_back(problem::point_position(pose, last, chain.links[last].length, 0.0));
+  for (const auto& c : chain.contacts)
+    pts.push_back(problem::point_position(pose, c.link, c.x, c.y));
+  return pts;
+}
+
+}  // namespace
+
+std::vector<std::string> trajectory_columns(const problem::CollocationNlp& nlp) {
+  const auto& chain = nlp.config().model;
+  std::vector<std::string> cols{"t"};
+  for (const auto& j : chain.joints) cols.push_back(j.coordinate);
+  for (const auto& j : chain.joints) cols.push_back(rate_name(j.coordinate));
+  for (auto a : chain.actuated_joints()) cols.push_back(control_name(chain.joints[a].coordinate));
+  for (const auto& c : chain.contacts) {
+    const std::string s = chain.contacts.size() == 1 ? "" : "_" + c.name;
+    cols.push_back("ft" + s);
+    cols.push_back("fn" + s);
+  }
+  return cols;
+}
+
+void write_trajectory(const std::string& path, const problem::CollocationNlp& nlp,
+                      std::span<const double> x) {
+  const auto& L = nlp.layout();
+  std::ofstream out(path);
+  const auto cols = trajectory_columns(nlp);
+  for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
+  out << "\n" << std::setprecision(17);
+  const double h = nlp.config().step();
+  const std::size_t w = L.actuated() + 2 * L.contacts();
+  for (std::size_t k = 0; k <= L.intervals(); ++k) {
+    out << static_cast<double>(k) * h;
+    for (std::size_t i = 0; i < 2 * L.dof(); ++i) out << "," << x[L.q(k, i)];
+    const std::size_t kc = std::min(k, L.intervals() - 1);
+    for (std::size_t j = 0; j < w; ++j) out << "," << x[L.u(kc, j)];
+    out << "\n";
+  }
+}
+
+std::vector<double> read_trajectory(const std::string& path, const problem::CollocationNlp& nlp) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("warm_start", path, "a readable trajectory.csv");
+  const auto cols = trajectory_columns(nlp);
+  std::string line;
+  std::getline(in, line);
+  std::string expected;
+  for (std::size_t i = 0; i < cols.size(); ++i) expected += (i ? "," : "") + cols[i];
+  if (line != expected) {
+    throw ConfigError("warm_start", path + ":1 header '" + line + "'",
+                      "a trajectory of this model, header '" + expected + "'");
+  }
+  std::vector<std::vector<double>> rows;
+  for (std::size_t lineno = 2; std::getline(in, line); ++lineno) {
+    if (line.empty()) continue;
+    std::vector<double> row;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) {
+      try {
+        std::size_t used = 0;
+        row.push_back(std::stod(cell, &used));
+        if (used != cell.size()) throw std::invalid_argument(cell);
+      } catch (const std::exception&) {
+        throw ConfigError("warm_start", path + ":" + std::to_string(lineno) + " '" + cell + "'",
+                          "numbers only");
+      }
+      if (!std::isfinite(row.back())) {
+        throw ConfigError("warm_start", path + ":" + std::to_string(lineno), "finite numbers");
+      }
+    }
+    if (row.size() != cols.size()) {
+      throw ConfigError(
+          "warm_start",
+          path + ":" + std::to_string(lineno) + " has " + std::to_string(row.size()) + " values",
+          std::to_string(cols.size()) + " values per row");
+    }
+    rows.push_back(std::move(row));
+  }
+  if (rows.size() < 3) {
+    throw ConfigError("warm_start", path + " with " + std::to_string(rows.size()) + " rows",
+                      "at least 3 rows (N >= 2 intervals)");
+  }
+  const auto& L = nlp.layout();
+  const problem::Layout from(L.dof(), L.actuated(), L.contacts(), rows.size() - 1);
+  std::vector<double> xf(from.num_variables());
+  const std::size_t w = L.actuated() + 2 * L.contacts();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (std::size_t i = 0; i < 2 * L.dof(); ++i) xf[from.q(k, i)] = rows[k][1 + i];
+    if (k + 1 < rows.size()) {
+      for (std::size_t j = 0; j < w; ++j) xf[from.u(k, j)] = rows[k][1 + 2 * L.dof() + j];
+    }
+  }
+  return problem::interpolate(from, xf, L);
+}
+
+void write_skeleton(const std::string& path, const problem::CollocationNlp& nlp,
+                    std::span<const double> x) {
+  const auto& L = nlp.layout();
+  const auto& chain = nlp.config().model;
+  std::ofstream out(path);
+  out << std::setprecision(10) << "t";
+  std::vector<double> q(L.dof());
+  const std::size_t npts = skeleton(chain, nlp.initial_point().subspan(0, L.dof())).size();
+  for (std::size_t p = 0; p < npts; ++p) out << ",x" << p << ",y" << p;
+  out << "\n";
+  for (std::size_t k = 0; k <= L.intervals(); ++k) {
+    for (std::size_t i = 0; i < L.dof(); ++i) q[i] = x[L.q(k, i)];
+    out << static_cast<double>(k) * nlp.config().step();
+    for (const auto& p : skeleton(chain, q)) out << "," << p.x << "," << p.y;
+    out << "\n";
+  }
+}
+
+void write_animation(const std::string& path, const problem::CollocationNlp& nlp,
+                     std::span<const double> x) {
+  const auto& L = nlp.layout();
+  const auto& chain = nlp.config().model;
+  std::ostringstream frames;
+  frames << std::setprecision(6) << "[";
+  std::vector<double> q(L.dof());
+  for (std::size_t k = 0; k <= L.intervals(); ++k) {
+    for (std::size_t i = 0; i < L.dof(); ++i) q[i] = x[L.q(k, i)];
+    frames << (k ? "," : "") << "[";
+    const auto pts = skeleton(chain, q);
+    for (std::size_t p = 0; p < pts.size(); ++p)
+      frames << (p ? "," : "") << pts[p].x << "," << pts[p].y;
+    frames << "]";
+  }
+  frames << "]";
+  const std::size_t chain_points = chain.dof() + 1;  // link origins, the last tip
+  std::ofstream out(path);
+  out << R"(<!doctype html><html><head><meta charset="utf-8"><title>stride: gait</title>
+<style>body{font-family:sans-serif;margin:1em}canvas{border:1px solid #ccc}</style></head><body>
+<h3>stride: optimal gait (animation)</h3><canvas id="c" width="900" height="380"></canvas>
+<div><button id="p">pause</button> <span id="t"></span></div><script>
+const F=)"
+      << frames.str() << ";\nconst SLOPE=" << nlp.config().slope << ", DT=" << nlp.config().step()
+      << ", CHAIN=" << chain_points << ";\n"
+      << R"(const cv=document.getElementById('c'),g=cv.getContext('2d');
+let xs=[],ys=[];F.forEach(f=>{for(let i=0;i<f.length;i+=2){xs.push(f[i]);ys.push(f[i+1]);}});
+const rot=(x,y)=>[x*Math.cos(SLOPE)-y*Math.sin(SLOPE),x*Math.sin(SLOPE)+y*Math.cos(SLOPE)];
+let X=[],Y=[];xs.forEach((x,i)=>{const r=rot(x,ys[i]);X.push(r[0]);Y.push(r[1]);});
+const x0=Math.min(...X)-0.3,x1=Math.max(...X)+0.3,y0=Math.min(...Y,0)-0.2,y1=Math.max(...Y)+0.2;
+const s=Math.min(cv.width/(x1-x0),cv.height/(y1-y0));
+const P=(x,y)=>{const r=rot(x,y);return[(r[0]-x0)*s,cv.height-(r[1]-y0)*s];};
+let k=0,run=true;document.getElementById('p').onclick=()=>{run=!run;};
+function draw(){g.clearRect(0,0,cv.width,cv.height);g.strokeStyle='#8a6';g.lineWidth=3;g.beginPath();
+let a=P(x0/Math.cos(SLOPE)-1,0),b=P(x1/Math.cos(SLOPE)+1,0);g.moveTo(...a);g.lineTo(...b);g.stroke();
+const f=F[k];g.strokeStyle='#234';g.lineWidth=4;g.beginPath();
+for(let i=0;i<CHAIN;i++){const p=P(f[2*i],f[2*i+1]);i?g.lineTo(...p):g.moveTo(...p);}g.stroke();
+g.fillStyle='#c33';for(let i=CHAIN;i<f.length/2;i++){const p=P(f[2*i],f[2*i+1]);g.beginPath();
+g.arc(p[0],p[1],5,0,7);g.fill();}document.getElementById('t').textContent='t = '+(k*DT).toFixed(2)+' s';
+if(run)k=(k+1)%F.length;}setInterval(draw,DT*1000);</script></body></html>
+)";
+}
+
+}  // namespace stride::apps

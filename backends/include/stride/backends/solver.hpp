@@ -1,0 +1,106 @@
+#pragma once
+// The solver-neutral interface: a backend takes a problem::Nlp and options and returns a
+// SolveResult. A solver's failure is a result (status, message, the last iterate), never an
+// exception; only misuse of the API throws.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "stride/problem/nlp.hpp"
+
+namespace stride::backends {
+
+enum class SolveStatus {
+  kConverged,   // Ipopt: Solve_Succeeded
+  kAcceptable,  // Ipopt: Solved_To_Acceptable_Level
+  kMaxIterations,
+  kInfeasible,       // locally infeasible
+  kInterrupted,      // stopped by the user (Ctrl-C) or the stop flag
+  kEvaluationError,  // the NLP could not be evaluated (NaN/Inf or an exception)
+  kInvalidOption,    // an option the solver rejected
+  kFailed,           // anything else (restoration failure, tiny steps, ...)
+};
+
+std::string_view status_name(SolveStatus s);
+inline bool converged(SolveStatus s) {
+  return s == SolveStatus::kConverged || s == SolveStatus::kAcceptable;
+}
+
+using OptionValue = std::variant<std::int64_t, double, std::string>;
+/// Backend options by name (e.g. Ipopt's "mu_strategy"), in a deterministic order.
+using OptionMap = std::map<std::string, OptionValue>;
+
+/// Starting point; multipliers optional (empty vectors: none).
+struct WarmStart {
+  std::vector<double> x, lambda, z_lower, z_upper;
+};
+
+struct IterationInfo {
+  int iteration = 0;
+  double objective = 0, primal_infeasibility = 0, dual_infeasibility = 0, mu = 0;
+  double step_primal = 0, step_dual = 0, regularization = 0;
+  bool restoration = false;
+};
+
+struct SolveOptions {
+  OptionMap options;        // passed through to the backend
+  std::string option_file;  // a solver option file (Ipopt: ipopt.opt); empty: none
+  bool solver_log = false;  // the solver's own log instead of `on_iteration`
+  std::function<void(const IterationInfo&)> on_iteration;  // progress, one call per iteration
+  const WarmStart* warm_start = nullptr;                   // default: the NLP's initial point
+  const std::atomic<bool>* stop = nullptr;  // becomes true: stop after this iteration
+};
+
+/// Wall time of one kind of evaluation, and how often it ran.
+struct EvalTiming {
+  double wall_s = 0;
+  std::int64_t calls = 0;
+};
+
+struct Timings {
+  double wall_s = 0, cpu_s = 0;      // the whole solve (cpu: the solving thread's clock)
+  EvalTiming f, grad, g, jac, hess;  // derivative evaluations
+  double eval_wall_s() const {
+    return f.wall_s + grad.wall_s + g.wall_s + jac.wall_s + hess.wall_s;
+  }
+  double solver_wall_s() const { return wall_s - eval_wall_s(); }  // the solver's own work
+};
+
+struct SolveResult {
+  std::string backend;
+  SolveStatus status = SolveStatus::kFailed;
+  std::string message;  // the solver's own status text
+  std::vector<double> x, lambda, z_lower, z_upper;
+  int iterations = 0;
+  double objective = 0;
+  /// Recomputed at the returned x: max violation of the constraint bounds and of the variable
+  /// bounds (the solver may relax bounds internally).
+  double constraint_violation = 0, bound_violation = 0;
+  Timings timings;
+  std::int64_t failed_evaluations = 0;
+  std::string last_failure;  // where the last failed evaluation happened
+  bool converged() const { return backends::converged(status); }
+};
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  virtual std::string name() const = 0;
+  virtual SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) = 0;
+};
+
+/// Ipopt (interior point), exact Hessian, MUMPS. Defaults: tol 1e-8, max_iter 5000.
+std::unique_ptr<Solver> make_ipopt_solver();
+
+/// Max violation of lower <= v <= upper.
+double bound_violation(std::span<const double> v, std::span<const double> lower,
+                       std::span<const double> upper);
+
+}  // namespace stride::backends

@@ -1,0 +1,369 @@
+// The Ipopt adapter: translates a problem::Nlp into Ipopt's TNLP and nothing more. The only file
+// of stride that includes Ipopt's headers.
+
+#include <time.h>
+
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+#include "stride/backends/solver.hpp"
+
+namespace stride::backends {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+using Clock = std::chrono::steady_clock;
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Ipopt reads |bound| >= 1e19 as infinite.
+double ipopt_bound(double b) {
+  if (std::isinf(b)) return b > 0 ? 2e19 : -2e19;
+  return b;
+}
+
+class NlpAdapter final : public Ipopt::TNLP {
+ public:
+  NlpAdapter(problem::Nlp& nlp, const SolveOptions& options, SolveResult& result)
+      : nlp_(nlp), options_(options), result_(result) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = static_cast<Index>(nlp_.num_variables());
+    m = static_cast<Index>(nlp_.num_constraints());
+    nnz_jac = static_cast<Index>(nlp_.jacobian_pattern().nnz());
+    nnz_h = static_cast<Index>(nlp_.hessian_pattern().nnz());
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = ipopt_bound(nlp_.variable_lower()[i]);
+      x_u[i] = ipopt_bound(nlp_.variable_upper()[i]);
+    }
+    for (Index j = 0; j < m; ++j) {
+      g_l[j] = ipopt_bound(nlp_.constraint_lower()[j]);
+      g_u[j] = ipopt_bound(nlp_.constraint_upper()[j]);
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_l, Number* z_u,
+                          Index m, bool init_lambda, Number* lambda) override {
+    const WarmStart* w = options_.warm_start;
+    if (init_x) {
+      const auto x0 = w && !w->x.empty() ? std::span<const double>(w->x) : nlp_.initial_point();
+      std::copy(x0.begin(), x0.end(), x);
+    }
+    if (init_z) {
+      if (!w || w->z_lower.size() != static_cast<std::size_t>(n) ||
+          w->z_upper.size() != static_cast<std::size_t>(n)) {
+        return fail("warm start asks for bound multipliers, none of the right size were given");
+      }
+      std::copy(w->z_lower.begin(), w->z_lower.end(), z_l);
+      std::copy(w->z_upper.begin(), w->z_upper.end(), z_u);
+    }
+    if (init_lambda) {
+      if (!w || w->lambda.size() != static_cast<std::size_t>(m)) {
+        return fail("warm start asks for constraint multipliers, none of the right size");
+      }
+      std::copy(w->lambda.begin(), w->lambda.end(), lambda);
+    }
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    return timed(result_.timings.f, [&] { return nlp_.objective({x, std::size_t(n)}, f); });
+  }
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
+    return timed(result_.timings.grad, [&] {
+      return nlp_.gradient({x, std::size_t(n)}, {grad, std::size_t(n)});
+    });
+  }
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    return timed(result_.timings.g, [&] {
+      return nlp_.constraints({x, std::size_t(n)}, {g, std::size_t(m)});
+    });
+  }
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele, Index* row, Index* col,
+                  Number* values) override {
+    const auto& p = nlp_.jacobian_pattern();
+    if (static_cast<std::size_t>(nele) != p.nnz()) return fail("Jacobian size mismatch");
+    if (values == nullptr) {
+      std::size_t e = 0;
+      for (std::size_t i = 0; i < p.rows; ++i) {
+        for (auto k = p.row_begin[i]; k < p.row_begin[i + 1]; ++k, ++e) {
+          row[e] = static_cast<Index>(i);
+          col[e] = static_cast<Index>(p.col[k]);
+        }
+      }
+      return true;
+    }
+    return timed(result_.timings.jac, [&] {
+      return nlp_.jacobian({x, std::size_t(n)}, {values, p.nnz()});
+    });
+  }
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
+              bool, Index nele, Index* row, Index* col, Number* values) override {
+    const auto& p = nlp_.hessian_pattern();
+    if (static_cast<std::size_t>(nele) != p.nnz()) return fail("Hessian size mismatch");
+    if (values == nullptr) {
+      std::size_t e = 0;
+      for (std::size_t i = 0; i < p.rows; ++i) {
+        for (auto k = p.row_begin[i]; k < p.row_begin[i + 1]; ++k, ++e) {
+          row[e] = static_cast<Index>(i);
+          col[e] = static_cast<Index>(p.col[k]);
+        }
+      }
+      return true;
+    }
+    return timed(result_.timings.hess, [&] {
+      return nlp_.hessian({x, std::size_t(n)}, obj_factor, {lambda, std::size_t(m)},
+                          {values, p.nnz()});
+    });
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l,
+                         const Number* z_u, Index m, const Number*, const Number* lambda,
+                         Number obj, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    result_.x.assign(x, x + n);
+    result_.z_lower.assign(z_l, z_l + n);
+    result_.z_upper.assign(z_u, z_u + n);
+    result_.lambda.assign(lambda, lambda + m);
+    result_.objective = obj;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj, Number inf_pr,
+                             Number inf_du, Number mu, Number, Number reg, Number alpha_du,
+                             Number alpha_pr, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    last_iteration_ = iter;
+    if (options_.on_iteration && !options_.solver_log) {
+      IterationInfo info;
+      info.iteration = iter;
+      info.objective = obj;
+      info.primal_infeasibility = inf_pr;
+      info.dual_infeasibility = inf_du;
+      info.mu = mu;
+      info.step_primal = alpha_pr;
+      info.step_dual = alpha_du;
+      info.regularization = reg;
+      info.restoration = mode == Ipopt::RestorationPhaseMode;
+      try {
+        options_.on_iteration(info);
+      } catch (...) {
+        // A failing progress printer must not take the solve down with it.
+      }
+    }
+    if (aborted_) return false;
+    return !(options_.stop && options_.stop->load());
+  }
+
+  int last_iteration() const { return last_iteration_; }
+  bool aborted() const { return aborted_; }
+
+ private:
+  bool fail(const std::string& why) {
+    result_.last_failure = why;
+    aborted_ = true;
+    return false;
+  }
+
+  /// Runs an evaluation: no exception crosses into Ipopt; a failed evaluation returns false
+  /// (Ipopt then shortens its step) and is counted; an exception stops the solve.
+  template <class F>
+  bool timed(EvalTiming& t, F&& eval) {
+    const auto t0 = Clock::now();
+    bool ok = false;
+    try {
+      const problem::EvalStatus s = eval();
+      ok = s.ok;
+      if (!ok) {
+        ++result_.failed_evaluations;
+        result_.last_failure = nlp_.describe(s);
+      }
+    } catch (const std::exception& e) {
+      fail(std::string("exception in evaluation: ") + e.what());
+    } catch (...) {
+      fail("unknown exception in evaluation");
+    }
+    t.wall_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    ++t.calls;
+    return ok;
+  }
+
+  problem::Nlp& nlp_;
+  const SolveOptions& options_;
+  SolveResult& result_;
+  int last_iteration_ = 0;
+  bool aborted_ = false;
+};
+
+std::string option_text(const OptionValue& v) {
+  std::ostringstream os;
+  std::visit([&](const auto& x) { os << x; }, v);
+  return os.str();
+}
+
+/// Sets one option; an integer may stand for a real, and text for either.
+bool set_option(Ipopt::OptionsList& list, const std::string& key, const OptionValue& v) {
+  if (const auto* i = std::get_if<std::int64_t>(&v)) {
+    return list.SetIntegerValue(key, static_cast<Index>(*i)) ||
+           list.SetNumericValue(key, static_cast<double>(*i));
+  }
+  if (const auto* d = std::get_if<double>(&v)) return list.SetNumericValue(key, *d);
+  return list.SetStringValue(key, std::get<std::string>(v));
+}
+
+SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+      return SolveStatus::kConverged;
+    case Ipopt::Solved_To_Acceptable_Level:
+      return SolveStatus::kAcceptable;
+    case Ipopt::Infeasible_Problem_Detected:
+      return SolveStatus::kInfeasible;
+    case Ipopt::User_Requested_Stop:
+      return SolveStatus::kInterrupted;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolveStatus::kMaxIterations;
+    case Ipopt::Invalid_Option:
+      return SolveStatus::kInvalidOption;
+    case Ipopt::Invalid_Number_Detected:
+      return SolveStatus::kEvaluationError;
+    default:
+      return SolveStatus::kFailed;
+  }
+}
+
+std::string ipopt_status_text(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    default:
+      return "Internal_Error";
+  }
+}
+
+class IpoptSolver final : public Solver {
+ public:
+  std::string name() const override { return "ipopt"; }
+
+  SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) override {
+    SolveResult result;
+    result.backend = name();
+    const auto wall0 = Clock::now();
+    const double cpu0 = thread_cpu_seconds();
+
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    Ipopt::OptionsList& opts = *app->Options();
+    // The spec's settings; anything in `options` overrides them.
+    opts.SetStringValue("hessian_approximation", "exact");
+    opts.SetStringValue("linear_solver", "mumps");
+    opts.SetNumericValue("tol", 1e-8);
+    opts.SetIntegerValue("max_iter", 5000);
+    opts.SetStringValue("sb", "yes");
+    opts.SetIntegerValue("print_level", options.solver_log ? 5 : 0);
+    if (options.warm_start && !options.warm_start->lambda.empty()) {
+      opts.SetStringValue("warm_start_init_point", "yes");
+    }
+    for (const auto& [key, value] : options.options) {
+      if (!set_option(opts, key, value)) {
+        result.status = SolveStatus::kInvalidOption;
+        result.message = "Ipopt rejected option " + key + " = " + option_text(value) +
+                         " (unknown name, wrong type or out of range)";
+        return result;
+      }
+    }
+    // An explicit option file only: Ipopt would otherwise read ./ipopt.opt silently.
+    const Ipopt::ApplicationReturnStatus init = app->Initialize(options.option_file);
+    if (init != Ipopt::Solve_Succeeded) {
+      result.status = SolveStatus::kInvalidOption;
+      result.message = "Ipopt could not initialise from option file '" + options.option_file +
+                       "': " + ipopt_status_text(init);
+      return result;
+    }
+
+    Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, options, result);
+    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
+
+    result.status = map_status(status);
+    result.message = ipopt_status_text(status);
+    if (adapter->aborted()) {
+      result.status = SolveStatus::kEvaluationError;
+      result.message += ": " + result.last_failure;
+    }
+    const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+    result.iterations = IsValid(stats) ? stats->IterationCount() : adapter->last_iteration();
+    if (result.x.empty()) {  // Ipopt stopped before finalize_solution
+      const auto x0 = nlp.initial_point();
+      result.x.assign(x0.begin(), x0.end());
+    }
+    // Violation at the returned point, recomputed: Ipopt relaxes bounds internally.
+    std::vector<double> g(nlp.num_constraints());
+    const problem::EvalStatus gs = nlp.constraints(result.x, g);
+    result.constraint_violation =
+        gs.ok ? bound_violation(g, nlp.constraint_lower(), nlp.constraint_upper()) : INFINITY;
+    result.bound_violation = bound_violation(result.x, nlp.variable_lower(), nlp.variable_upper());
+    double f = 0;
+    if (nlp.objective(result.x, f).ok) result.objective = f;
+    result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+    result.timings.cpu_s = thread_cpu_seconds() - cpu0;
+    return result;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Solver> make_ipopt_solver() { return std::make_unique<IpoptSolver>(); }
+
+}  // namespace stride::backends

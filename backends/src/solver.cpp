@@ -1,0 +1,40 @@
+#include "stride/backends/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stride::backends {
+
+std::string_view status_name(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::kConverged:
+      return "converged";
+    case SolveStatus::kAcceptable:
+      return "acceptable";
+    case SolveStatus::kMaxIterations:
+      return "max_iterations";
+    case SolveStatus::kInfeasible:
+      return "infeasible";
+    case SolveStatus::kInterrupted:
+      return "interrupted";
+    case SolveStatus::kEvaluationError:
+      return "evaluation_error";
+    case SolveStatus::kInvalidOption:
+      return "invalid_option";
+    case SolveStatus::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
+double bound_violation(std::span<const double> v, std::span<const double> lower,
+                       std::span<const double> upper) {
+  double worst = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (std::isnan(v[i])) return INFINITY;
+    worst = std::max({worst, lower[i] - v[i], v[i] - upper[i]});
+  }
+  return worst;
+}
+
+}  // namespace stride::backends

@@ -1,0 +1,126 @@
+// Configuration for `stride solve`: YAML files and --set overrides, strictly checked.
+
+#include "run_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace stride::apps {
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string error_key(const std::string& path, const std::vector<std::string>& sets) {
+  try {
+    load_run_config(path, sets);
+  } catch (const ConfigError& e) {
+    return e.key();
+  }
+  return "(no error)";
+}
+
+TEST(RunConfig, DefaultsAreTheSpec) {
+  const RunConfig r = load_run_config("", {});
+  EXPECT_EQ(r.problem.N, 200);
+  EXPECT_DOUBLE_EQ(r.problem.contact.kappa, 1e4);
+  EXPECT_EQ(r.backend, "ipopt");
+  EXPECT_TRUE(r.ipopt.empty());
+}
+
+TEST(RunConfig, KeysWorkInAFileAndWithSet) {
+  const std::string path = write_file("stride_cfg_ok.yaml", R"(
+problem:
+  N: 50
+  T: 5.5
+  slope: 0.1
+  distance: 2.0
+  contact: {kappa: 5000, vhat: 0.01, f0: 25, mu: 0.8}
+solver:
+  backend: ipopt
+  ipopt: {mu_strategy: adaptive, max_iter: 100, tol: 1e-7}
+warm_start: earlier/trajectory.csv
+)");
+  RunConfig r = load_run_config(path, {});
+  EXPECT_EQ(r.problem.N, 50);
+  EXPECT_DOUBLE_EQ(r.problem.T, 5.5);
+  EXPECT_DOUBLE_EQ(r.problem.slope, 0.1);
+  EXPECT_DOUBLE_EQ(r.problem.distance, 2.0);
+  EXPECT_DOUBLE_EQ(r.problem.contact.kappa, 5000);
+  EXPECT_DOUBLE_EQ(r.problem.contact.vhat, 0.01);
+  EXPECT_DOUBLE_EQ(r.problem.contact.f0, 25);
+  EXPECT_DOUBLE_EQ(r.problem.contact.mu, 0.8);
+  EXPECT_EQ(std::get<std::string>(r.ipopt.at("mu_strategy")), "adaptive");
+  EXPECT_EQ(std::get<std::int64_t>(r.ipopt.at("max_iter")), 100);
+  EXPECT_DOUBLE_EQ(std::get<double>(r.ipopt.at("tol")), 1e-7);
+  EXPECT_EQ(r.warm_start, "earlier/trajectory.csv");
+  r = load_run_config(
+      path, {"problem.N=80", "problem.T=4", "problem.slope=0.2", "problem.distance=1.5",
+             "problem.contact.kappa=2e4", "problem.contact.vhat=0.02", "problem.contact.f0=10",
+             "problem.contact.mu=0.5", "solver.backend=ipopt", "solver.ipopt.mumps_pivtol=1e-8",
+             "warm_start=other.csv"});
+  EXPECT_EQ(r.problem.N, 80);
+  EXPECT_DOUBLE_EQ(r.problem.T, 4);
+  EXPECT_DOUBLE_EQ(r.problem.slope, 0.2);
+  EXPECT_DOUBLE_EQ(r.problem.distance, 1.5);
+  EXPECT_DOUBLE_EQ(r.problem.contact.kappa, 2e4);
+  EXPECT_DOUBLE_EQ(r.problem.contact.vhat, 0.02);
+  EXPECT_DOUBLE_EQ(r.problem.contact.f0, 10);
+  EXPECT_DOUBLE_EQ(r.problem.contact.mu, 0.5);
+  EXPECT_DOUBLE_EQ(std::get<double>(r.ipopt.at("mumps_pivtol")), 1e-8);
+  EXPECT_EQ(r.warm_start, "other.csv");
+}
+
+TEST(RunConfig, TheModelIsData) {
+  const std::string path = write_file("stride_cfg_model.yaml", R"(
+problem:
+  model:
+    base: {x: 0, y: 1.2}
+    joints:
+      - {coordinate: x, type: prismatic, axis: [1, 0], actuated: true}
+      - {coordinate: th1, type: revolute, angle_offset: -1.5707963267948966, actuated: false}
+    links:
+      - {name: cart, mass: 2, length: 0.3}
+      - {name: pole, mass: 1, length: 0.6, com: [0.3, 0], inertia: 0.03}
+    contacts:
+      - {name: tip, link: 1, point: [0.6, 0]}
+  q_initial: [0, 0.2]
+  u_max: [80]
+)");
+  const RunConfig r = load_run_config(path, {});
+  ASSERT_EQ(r.problem.model.dof(), 2u);
+  EXPECT_EQ(r.problem.model.joints[1].coordinate, "th1");
+  EXPECT_FALSE(r.problem.model.joints[1].actuated);
+  EXPECT_DOUBLE_EQ(r.problem.model.links[1].com_x, 0.3);
+  EXPECT_EQ(r.problem.model.contacts[0].name, "tip");
+  EXPECT_EQ(r.problem.u_max.size(), 1u);
+}
+
+TEST(RunConfig, BadInputNamesTheKey) {
+  EXPECT_EQ(error_key("", {"problem.foo=1"}), "problem.foo");
+  EXPECT_EQ(error_key("", {"problem.N=abc"}), "problem.N");
+  EXPECT_EQ(error_key("", {"problem.N=1"}), "problem.N");
+  EXPECT_EQ(error_key("", {"problem.contact.kappa=-5"}), "problem.contact.kappa");
+  EXPECT_EQ(error_key("", {"problem.contact.stiffness=5"}), "problem.contact.stiffness");
+  EXPECT_EQ(error_key("", {"solver.backend=magic"}), "solver.backend");
+  EXPECT_EQ(error_key("", {"nonsense=3"}), "nonsense");
+  EXPECT_EQ(error_key("", {"problem.N"}), "--set");
+  EXPECT_EQ(error_key("", {"problem.q_initial=[0, 1]"}), "problem.q_initial");
+  EXPECT_EQ(error_key("/no/such/file.yaml", {}), "config");
+  const std::string broken = write_file("stride_cfg_bad.yaml", "problem:\n  N: [1, 2\n");
+  try {
+    load_run_config(broken, {});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "config");
+    EXPECT_NE(e.value().find(":"), std::string::npos) << e.what();  // the line
+  }
+}
+
+}  // namespace
+}  // namespace stride::apps

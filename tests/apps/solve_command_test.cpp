@@ -1,0 +1,172 @@
+// `stride solve` end to end, through the real binary: outputs complete and parseable, warm
+// start from a trajectory file, and every kind of bad input (exit 2, a message naming the key,
+// no output directory).
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int code;
+  std::string output;
+};
+
+CommandRun run_shell(const std::string& script) {
+  const std::string cmd = "sh -c '" + script + "' 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+CommandRun run(const std::string& args) { return run_shell(std::string(STRIDE_EXE) + " " + args); }
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("stride_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+TEST(SolveCommand, WritesCompleteParseableOutputs) {
+  const fs::path out = scratch("outputs");
+  const CommandRun r = run("solve --quiet --set problem.N=40 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  for (const char* key : {"status", "converged", "iterations", "objective", "constraint_violation",
+                          "wall_s", "cpu_s", "eval", "n_variables", "n_constraints", "jac_nnz",
+                          "hess_nnz", "parameters", "stride_version"}) {
+    EXPECT_TRUE(s.contains(key)) << key;
+  }
+  EXPECT_TRUE(s["converged"].get<bool>());
+  EXPECT_EQ(s["n_variables"].get<int>(), 2 * 3 * 41 + 4 * 40);
+  EXPECT_LE(s["constraint_violation"].get<double>(), 1e-6);
+  EXPECT_EQ(s["parameters"]["N"].get<int>(), 40);
+  std::ifstream csv(out / "trajectory.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t,q1,q2,q3,qd1,qd2,qd3,u2,u3,ft,fn");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    int commas = 0;
+    for (char c : line) commas += c == ',';
+    EXPECT_EQ(commas, 10);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 41);
+  EXPECT_TRUE(fs::exists(out / "animation.html"));
+  EXPECT_TRUE(fs::exists(out / "skeleton.csv"));
+  if (!s.contains("skipped_pictures")) {
+    EXPECT_GT(fs::file_size(out / "trajectory.png"), 10000u);
+    EXPECT_GT(fs::file_size(out / "frames.png"), 10000u);
+  }
+
+  // The same file back as a warm start, onto another grid.
+  const fs::path again = scratch("warm");
+  const CommandRun w =
+      run("solve --quiet --set problem.N=50 --set warm_start=" + (out / "trajectory.csv").string() +
+          " --out " + again.string());
+  EXPECT_EQ(w.code, 0) << w.output;
+  nlohmann::json s2;
+  std::ifstream(again / "summary.json") >> s2;
+  EXPECT_TRUE(s2["converged"].get<bool>());
+}
+
+TEST(SolveCommand, AConfigFileAndAnIterationLimit) {
+  const fs::path cfg = fs::temp_directory_path() / "stride_test_cfg.yaml";
+  std::ofstream(cfg) << "problem:\n  N: 30\nsolver:\n  ipopt:\n    max_iter: 3\n";
+  const fs::path out = scratch("limit");
+  const CommandRun r = run("solve --quiet " + cfg.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 1) << r.output;  // not converged, but a result
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  EXPECT_EQ(s["status"].get<std::string>(), "max_iterations");
+  EXPECT_EQ(s["iterations"].get<int>(), 3);
+  EXPECT_EQ(s["solver"]["options"]["max_iter"].get<int>(), 3);
+}
+
+struct BadInput {
+  std::string args, expect;
+};
+
+class SolveBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(SolveBadInput, ExitsWith2NamesTheProblemAndWritesNothing) {
+  const fs::path out = scratch("bad");
+  const CommandRun r = run("solve --quiet " + GetParam().args + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(GetParam().expect), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  // No temporary directory left beside it either.
+  for (const auto& e : fs::directory_iterator(out.parent_path())) {
+    EXPECT_EQ(e.path().filename().string().rfind("stride_test_bad.tmp", 0), std::string::npos);
+  }
+}
+
+std::string file_with(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SolveBadInput,
+    ::testing::Values(
+        BadInput{"--set problem.colour=red", "problem.colour"},
+        BadInput{"--set problem.N=many", "problem.N"},
+        BadInput{"--set problem.contact.kappa=-1", "problem.contact.kappa"},
+        BadInput{"--set problem.q_initial=[0,3,0]", "problem.q_initial[1]"},
+        BadInput{"--set solver.backend=gurobi", "solver.backend"},
+        BadInput{"--set solver.ipopt.no_such_option=1", "no_such_option"},
+        BadInput{"/no/such/config.yaml", "config"},
+        BadInput{file_with("stride_test_malformed.yaml", "problem:\n  N: [3\n"), ".yaml:"},
+        BadInput{"--set warm_start=" + file_with("stride_test_bad.csv", "t,a,b\n0,1,2\n"),
+                 "warm_start"},
+        BadInput{"--set warm_start=" +
+                     file_with("stride_test_short.csv",
+                               "t,q1,q2,q3,qd1,qd2,qd3,u2,u3,ft,fn\n0,0,0,0,0,0,0,0,0,0\n"),
+                 "warm_start"}),
+    [](const auto& info) { return "case" + std::to_string(info.index); });
+
+TEST(SolveCommand, CtrlCStopsCleanlyAndWritesTheLastIterate) {
+  const fs::path out = scratch("interrupt");
+  // The reference problem takes seconds; interrupt it after one.
+  const std::string script = std::string(STRIDE_EXE) + " solve --quiet --out " + out.string() +
+                             " & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo exit=$?";
+  const CommandRun r = run_shell(script);
+  EXPECT_NE(r.output.find("exit=130"), std::string::npos) << r.output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  EXPECT_EQ(s["status"].get<std::string>(), "interrupted");
+  EXPECT_TRUE(s["interrupted"].get<bool>());
+  EXPECT_TRUE(fs::exists(out / "trajectory.csv"));
+}
+
+TEST(Command, HelpAndVersion) {
+  EXPECT_EQ(run("--version").code, 0);
+  EXPECT_NE(run("--version").output.find("stride 0."), std::string::npos);
+  EXPECT_EQ(run("--help").code, 0);
+  const CommandRun h = run("solve --help");
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.output.find("--set"), std::string::npos);
+}
+
+TEST(Command, CheckDerivativesPassesOnASmallProblem) {
+  const CommandRun r = run("check-derivatives --set problem.N=10");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("derivatives OK"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,188 @@
+// The Ipopt backend on the PRR problem and on small NLPs with known behaviour.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "stride/backends/solver.hpp"
+#include "stride/problem/collocation_nlp.hpp"
+
+namespace stride::backends {
+namespace {
+
+problem::ProblemConfig small_prr() {
+  problem::ProblemConfig c;
+  c.N = 40;
+  return c;
+}
+
+/// minimise (x0 - 3)^2 + (x1 + 1)^2 subject to x0 + x1 = 1; f is NaN where x0 > `nan_above`.
+class TinyNlp final : public problem::Nlp {
+ public:
+  explicit TinyNlp(double nan_above = INFINITY) : nan_above_(nan_above) {
+    jac_ = ad::SparsityPattern::from_entries(1, 2, {{0, 0}, {0, 1}});
+    hess_ = ad::SparsityPattern::from_entries(2, 2, {{0, 0}, {1, 1}});
+  }
+  std::size_t num_variables() const override { return 2; }
+  std::size_t num_constraints() const override { return 1; }
+  std::span<const double> variable_lower() const override { return lo_; }
+  std::span<const double> variable_upper() const override { return hi_; }
+  std::span<const double> constraint_lower() const override { return g_; }
+  std::span<const double> constraint_upper() const override { return g_; }
+  std::span<const double> initial_point() const override { return x0_; }
+  problem::EvalStatus objective(std::span<const double> x, double& f) override {
+    f = x[0] > nan_above_ ? NAN : std::pow(x[0] - 3, 2) + std::pow(x[1] + 1, 2);
+    problem::EvalStatus s;
+    s.ok = std::isfinite(f);
+    return s;
+  }
+  problem::EvalStatus gradient(std::span<const double> x, std::span<double> g) override {
+    g[0] = 2 * (x[0] - 3);
+    g[1] = 2 * (x[1] + 1);
+    return {};
+  }
+  problem::EvalStatus constraints(std::span<const double> x, std::span<double> g) override {
+    g[0] = x[0] + x[1];
+    return {};
+  }
+  const ad::SparsityPattern& jacobian_pattern() const override { return jac_; }
+  problem::EvalStatus jacobian(std::span<const double>, std::span<double> v) override {
+    v[0] = v[1] = 1;
+    return {};
+  }
+  const ad::SparsityPattern& hessian_pattern() const override { return hess_; }
+  problem::EvalStatus hessian(std::span<const double>, double sigma, std::span<const double>,
+                              std::span<double> v) override {
+    v[0] = v[1] = 2 * sigma;
+    return {};
+  }
+  std::string variable_name(std::size_t i) const override { return "x" + std::to_string(i); }
+  std::string constraint_name(std::size_t) const override { return "sum"; }
+
+ private:
+  double nan_above_;
+  std::vector<double> lo_{-10, -10}, hi_{10, 10}, g_{1.0}, x0_{0.0, 0.0};
+  ad::SparsityPattern jac_, hess_;
+};
+
+TEST(Ipopt, SolvesASmallNlpExactly) {
+  TinyNlp nlp;
+  const SolveResult r = make_ipopt_solver()->solve(nlp, {});
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_NEAR(r.x[0], 2.5, 1e-8);
+  EXPECT_NEAR(r.x[1], -1.5, 1e-8);
+  EXPECT_NEAR(r.lambda[0], 1.0, 1e-6);  // Ipopt's sign: grad f + lambda grad g = 0
+  EXPECT_LE(r.iterations, 10);
+}
+
+TEST(Ipopt, FailedEvaluationsAreCountedAndReported) {
+  TinyNlp nlp(1.0);  // the unconstrained Newton step lands in the NaN region
+  SolveOptions o;
+  o.options["max_iter"] = std::int64_t{30};
+  const SolveResult r = make_ipopt_solver()->solve(nlp, o);
+  EXPECT_GT(r.failed_evaluations, 0);
+  EXPECT_FALSE(r.x.empty());
+}
+
+TEST(Ipopt, RejectsAnUnknownOptionByName) {
+  TinyNlp nlp;
+  SolveOptions o;
+  o.options["no_such_option"] = std::string("yes");
+  const SolveResult r = make_ipopt_solver()->solve(nlp, o);
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOption);
+  EXPECT_NE(r.message.find("no_such_option"), std::string::npos);
+}
+
+TEST(Ipopt, ReadsAnOptionFile) {
+  const std::string path = ::testing::TempDir() + "stride_ipopt.opt";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs("max_iter 2\n", f);
+  std::fclose(f);
+  problem::CollocationNlp nlp(small_prr());
+  SolveOptions o;
+  o.option_file = path;
+  const SolveResult r = make_ipopt_solver()->solve(nlp, o);
+  EXPECT_EQ(r.status, SolveStatus::kMaxIterations) << r.message;
+  EXPECT_EQ(r.iterations, 2);
+}
+
+TEST(Ipopt, TheReferenceProblemConvergesFromTheNaiveGuessAtTheThreeSlopes) {
+  // shared/spec/prr-benchmark.md: N = 200, the paper's slopes, the spec's solver settings.
+  for (double slope : {M_PI / 30, M_PI / 60, M_PI / 15}) {
+    problem::ProblemConfig c;
+    c.slope = slope;
+    problem::CollocationNlp nlp(c);
+    const SolveResult r = make_ipopt_solver()->solve(nlp, {});
+    EXPECT_TRUE(r.converged()) << "slope " << slope << ": " << r.message;
+    EXPECT_LE(r.constraint_violation, 1e-6) << slope;
+    std::printf("slope %.5f: %s, %d iterations, objective %.5f, %.1f s (evaluations %.2f s)\n",
+                slope, r.message.c_str(), r.iterations, r.objective, r.timings.wall_s,
+                r.timings.eval_wall_s());
+  }
+}
+
+TEST(Ipopt, SmallPrrInstanceConvergesAndRespectsBounds) {
+  problem::CollocationNlp nlp(small_prr());
+  const SolveResult r = make_ipopt_solver()->solve(nlp, {});
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_LE(r.constraint_violation, 1e-6);
+  EXPECT_LE(r.bound_violation, 0.0);
+  EXPECT_GT(r.iterations, 5);
+  EXPECT_GT(r.timings.hess.calls, 0);
+  EXPECT_GT(r.timings.wall_s, r.timings.eval_wall_s());
+  EXPECT_GT(r.objective, 0.0);
+  std::printf("N = 40: %d iterations, objective %.6f, %.2f s wall (%.2f s evaluations)\n",
+              r.iterations, r.objective, r.timings.wall_s, r.timings.eval_wall_s());
+}
+
+TEST(Ipopt, WarmStartFromItsOwnSolutionTakesAtMostThreeIterations) {
+  problem::CollocationNlp nlp(small_prr());
+  auto solver = make_ipopt_solver();
+  const SolveResult first = solver->solve(nlp, {});
+  ASSERT_TRUE(first.converged()) << first.message;
+  WarmStart w{first.x, first.lambda, first.z_lower, first.z_upper};
+  SolveOptions o;
+  o.warm_start = &w;
+  o.options["warm_start_bound_push"] = 1e-9;
+  o.options["warm_start_slack_bound_push"] = 1e-9;
+  o.options["warm_start_mult_bound_push"] = 1e-9;
+  o.options["mu_init"] = 1e-9;
+  const SolveResult again = solver->solve(nlp, o);
+  ASSERT_TRUE(again.converged()) << again.message;
+  EXPECT_LE(again.iterations, 3);
+  EXPECT_NEAR(again.objective, first.objective, 1e-6 * std::fabs(first.objective));
+}
+
+TEST(Ipopt, TwoSolvesGiveIdenticalIterates) {
+  auto solver = make_ipopt_solver();
+  problem::CollocationNlp a(small_prr()), b(small_prr());
+  std::vector<double> trace_a, trace_b;
+  SolveOptions oa, ob;
+  oa.on_iteration = [&](const IterationInfo& i) { trace_a.push_back(i.objective); };
+  ob.on_iteration = [&](const IterationInfo& i) { trace_b.push_back(i.objective); };
+  const SolveResult ra = solver->solve(a, oa);
+  const SolveResult rb = solver->solve(b, ob);
+  EXPECT_EQ(ra.iterations, rb.iterations);
+  EXPECT_EQ(trace_a, trace_b);
+  ASSERT_EQ(ra.x.size(), rb.x.size());
+  EXPECT_EQ(0, std::memcmp(ra.x.data(), rb.x.data(), ra.x.size() * sizeof(double)));
+}
+
+TEST(Ipopt, AStopRequestEndsTheSolveWithTheLastIterate) {
+  problem::CollocationNlp nlp(small_prr());
+  std::atomic<bool> stop{false};
+  SolveOptions o;
+  o.stop = &stop;
+  o.on_iteration = [&](const IterationInfo& i) {
+    if (i.iteration >= 3) stop = true;
+  };
+  const SolveResult r = make_ipopt_solver()->solve(nlp, o);
+  EXPECT_EQ(r.status, SolveStatus::kInterrupted);
+  EXPECT_EQ(r.x.size(), nlp.num_variables());
+  EXPECT_LE(r.iterations, 4);
+}
+
+}  // namespace
+}  // namespace stride::backends

@@ -68,10 +68,12 @@ nlohmann::json parameters_json(const problem::ProblemConfig& c) {
 /// Runs the embedded plotting script with Debian's python3 (where python3-matplotlib lives).
 /// Returns an empty string on success, else why the pictures were skipped.
 std::string make_pictures(const fs::path& dir) {
-  const char* candidates[] = {"/usr/bin/python3", "python3"};
+  // STRIDE_PYTHON picks the interpreter (and lets tests simulate a machine without one).
+  std::vector<std::string> candidates{"/usr/bin/python3", "python3"};
+  if (const char* p = std::getenv("STRIDE_PYTHON")) candidates = {p};
   std::string python;
-  for (const char* c : candidates) {
-    const std::string probe = std::string(c) + " -c 'import matplotlib' > /dev/null 2>&1";
+  for (const std::string& c : candidates) {
+    const std::string probe = c + " -c 'import matplotlib' > /dev/null 2>&1";
     if (std::system(probe.c_str()) == 0) {
       python = c;
       break;

@@ -84,6 +84,19 @@ TEST(SolveCommand, WritesCompleteParseableOutputs) {
   EXPECT_TRUE(s2["converged"].get<bool>());
 }
 
+TEST(SolveCommand, WithoutAPlottingToolTheSolveSucceedsAndSaysWhatItSkipped) {
+  const fs::path out = scratch("noplot");
+  const CommandRun r = run_shell("STRIDE_PYTHON=/nonexistent/python3 " + std::string(STRIDE_EXE) +
+                                 " solve --quiet --set problem.N=20 --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("skipped trajectory.png and frames.png"), std::string::npos) << r.output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  EXPECT_EQ(s["skipped_pictures"].size(), 2u);
+  EXPECT_FALSE(fs::exists(out / "trajectory.png"));
+  EXPECT_TRUE(fs::exists(out / "trajectory.csv"));
+}
+
 TEST(SolveCommand, AConfigFileAndAnIterationLimit) {
   const fs::path cfg = fs::temp_directory_path() / "stride_test_cfg.yaml";
   std::ofstream(cfg) << "problem:\n  N: 30\nsolver:\n  ipopt:\n    max_iter: 3\n";

@@ -51,6 +51,7 @@ endif()
 add_subdirectory(ad)
 add_subdirectory(problem)
 add_subdirectory(backends)
+add_subdirectory(strategies)
 add_subdirectory(apps)
 
 if(STRIDE_BUILD_TESTS)

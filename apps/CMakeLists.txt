@@ -15,7 +15,7 @@ add_library(stride_app STATIC
   trajectory_io.cpp
 )
 target_include_directories(stride_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(stride_app PUBLIC stride::backends CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(stride_app PUBLIC stride::strategies CLI11::CLI11 nlohmann_json::nlohmann_json
                       yaml-cpp PRIVATE stride_warnings)
 target_compile_definitions(stride_app PUBLIC STRIDE_VERSION="${PROJECT_VERSION}")
 

@@ -263,6 +263,55 @@ void read_solver(const YAML::Node& n, RunConfig& r) {
   }
 }
 
+/// A stage's problem: the target problem with `overrides` (the same keys as `problem`) applied.
+problem::ProblemConfig stage_problem(const problem::ProblemConfig& base,
+                                     const YAML::Node& overrides, const std::string& where) {
+  problem::ProblemConfig c = base;
+  if (overrides.IsDefined() && !overrides.IsNull()) {
+    try {
+      read_problem(overrides, c);
+      c.validate();
+    } catch (const ConfigError& e) {
+      std::string key = e.key();
+      if (key.rfind("problem", 0) == 0) key = where + key.substr(7);
+      throw ConfigError(key, e.value(), e.allowed());
+    }
+  }
+  return c;
+}
+
+void read_strategy(const YAML::Node& n, RunConfig& r) {
+  only(n, "strategy", {"type", "warm_start_mode", "stage1", "stages"});
+  if (n["type"]) {
+    r.strategy = as_string(n["type"], "strategy.type");
+    if (r.strategy != "single" && r.strategy != "two-stage" && r.strategy != "continuation") {
+      bad("strategy.type", n["type"], "single, two-stage or continuation");
+    }
+  }
+  if (n["warm_start_mode"]) {
+    r.warm_start_mode = as_string(n["warm_start_mode"], "strategy.warm_start_mode");
+    if (r.warm_start_mode != "primal" && r.warm_start_mode != "primal-dual" &&
+        r.warm_start_mode != "ipopt") {
+      bad("strategy.warm_start_mode", n["warm_start_mode"], "primal, primal-dual or ipopt");
+    }
+  }
+  if (r.strategy == "two-stage") {
+    problem::ProblemConfig first = r.problem;  // the paper's best cell by default
+    first.N = std::max(2, r.problem.N / 2);
+    first.contact.kappa = r.problem.contact.kappa / 2;
+    first.contact.vhat = 2 * r.problem.contact.vhat;
+    r.preliminary = {n["stage1"] ? stage_problem(first, n["stage1"], "strategy.stage1") : first};
+  } else if (r.strategy == "continuation") {
+    if (!n["stages"] || !n["stages"].IsSequence() || n["stages"].size() == 0) {
+      bad("strategy.stages", n["stages"], "a non-empty list of problem overrides");
+    }
+    for (std::size_t i = 0; i < n["stages"].size(); ++i) {
+      r.preliminary.push_back(
+          stage_problem(r.problem, n["stages"][i], "strategy.stages[" + std::to_string(i) + "]"));
+    }
+  }
+}
+
 /// Sets a dotted key in a YAML tree to the parsed value text.
 void set_path(YAML::Node root, const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -312,12 +361,13 @@ RunConfig load_run_config(const std::string& path, const std::vector<std::string
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   }
   for (const auto& o : overrides) set_path(root, o);
-  only(root, "", {"problem", "solver", "warm_start"});
+  only(root, "", {"problem", "solver", "warm_start", "strategy"});
   RunConfig r;
   if (root["problem"]) read_problem(root["problem"], r.problem);
   if (root["solver"]) read_solver(root["solver"], r);
   if (root["warm_start"]) r.warm_start = as_string(root["warm_start"], "warm_start");
   r.problem.validate();
+  if (root["strategy"]) read_strategy(root["strategy"], r);
   return r;
 }
 

@@ -10,6 +10,10 @@
 //              contacts} (the chain as data)
 //   solver:    backend (ipopt), log (progress | solver), option_file, ipopt: {any Ipopt option}
 //   warm_start: path to an earlier trajectory.csv
+//   strategy:  type (single | two-stage | continuation), warm_start_mode (primal | primal-dual |
+//              ipopt), stage1 (two-stage: problem overrides of the first stage; default the
+//              paper's best N/2, kappa/2, 2 vhat), stages (continuation: a list of problem
+//              overrides, solved in order before the problem itself)
 
 #include <string>
 #include <vector>
@@ -27,6 +31,11 @@ using problem::ConfigError;
 
 struct RunConfig {
   problem::ProblemConfig problem;
+  /// strategy.type: single | two-stage | continuation; the stages before the problem itself.
+  std::string strategy = "single";
+  // strategy.warm_start_mode; "ipopt" won on the paper's best cell (README, issue D notes).
+  std::string warm_start_mode = "ipopt";
+  std::vector<problem::ProblemConfig> preliminary;
   std::string backend = "ipopt";
   backends::OptionMap ipopt;
   std::string option_file;

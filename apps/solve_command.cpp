@@ -15,6 +15,7 @@
 #include "output_dir.hpp"
 #include "plot_script.hpp"
 #include "run_config.hpp"
+#include "stride/strategies/continuation.hpp"
 #include "trajectory_io.hpp"
 
 namespace stride::apps {
@@ -89,61 +90,11 @@ std::string make_pictures(const fs::path& dir) {
   return {};
 }
 
-}  // namespace
-
-int run_solve(const SolveCommandOptions& o) {
-  RunConfig rc;
-  std::unique_ptr<problem::CollocationNlp> nlp;
-  backends::WarmStart warm;
-  try {
-    rc = load_run_config(o.config, o.sets);
-    nlp = std::make_unique<problem::CollocationNlp>(rc.problem);
-    if (!rc.warm_start.empty()) warm.x = read_trajectory(rc.warm_start, *nlp);
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "stride solve: %s\n", e.what());
-    return 2;
-  }
-  const problem::ProblemConfig& pc = rc.problem;
-  if (!o.quiet) {
-    std::printf(
-        "stride solve: N = %d, T = %g s, slope = %.6g rad, kappa = %g, vhat = %g; %zu "
-        "variables, %zu constraints (%s start)\n",
-        pc.N, pc.T, pc.slope, pc.contact.kappa, pc.contact.vhat, nlp->num_variables(),
-        nlp->num_constraints(), rc.warm_start.empty() ? "naive" : "warm");
-  }
-
-  backends::SolveOptions so;
-  so.options = rc.ipopt;
-  so.option_file = rc.option_file;
-  so.solver_log = rc.solver_log;
-  so.stop = &g_stop;
-  if (!warm.x.empty()) so.warm_start = &warm;
-  if (!o.quiet) {
-    so.on_iteration = [](const backends::IterationInfo& i) {
-      if (i.iteration % 20 == 0) {
-        std::printf("%5s %14s %10s %10s %7s %10s %10s\n", "iter", "objective", "inf_pr", "inf_du",
-                    "lg(mu)", "alpha_pr", "lg(reg)");
-      }
-      std::printf("%4d%s %14.7e %10.3e %10.3e %7.2f %10.3e %10s\n", i.iteration,
-                  i.restoration ? "r" : " ", i.objective, i.primal_infeasibility,
-                  i.dual_infeasibility, std::log10(i.mu), i.step_primal,
-                  i.regularization > 0
-                      ? std::to_string(std::log10(i.regularization)).substr(0, 5).c_str()
-                      : "-");
-      std::fflush(stdout);
-    };
-  }
-  g_stop = false;
-  auto previous = std::signal(SIGINT, on_sigint);
-  const backends::SolveResult r = backends::make_ipopt_solver()->solve(*nlp, so);
-  std::signal(SIGINT, previous);
-
-  if (r.status == backends::SolveStatus::kInvalidOption) {
-    std::fprintf(stderr, "stride solve: solver.ipopt: %s\n", r.message.c_str());
-    return 2;
-  }
-
-  OutputDir out(o.out);
+/// summary.json, trajectory.csv, skeleton.csv, animation.html and the pictures of one solve.
+nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& nlp,
+                           const RunConfig& rc, const problem::ProblemConfig& pc,
+                           const backends::SolveResult& r, const std::string& warm_start) {
+  fs::create_directories(dir);
   nlohmann::json s;
   s["stride_version"] = STRIDE_VERSION;
   s["problem"] = "prr-benchmark";
@@ -167,48 +118,158 @@ int run_solve(const SolveCommandOptions& o) {
                {"hess", timing_json(r.timings.hess)}};
   s["failed_evaluations"] = r.failed_evaluations;
   s["last_failure"] = r.last_failure;
-  s["setup_s"] = nlp->setup_seconds();
-  s["n_variables"] = nlp->num_variables();
-  s["n_constraints"] = nlp->num_constraints();
-  s["jac_nnz"] = nlp->jacobian_pattern().nnz();
-  s["hess_nnz"] = nlp->hessian_pattern().nnz();
+  s["setup_s"] = nlp.setup_seconds();
+  s["n_variables"] = nlp.num_variables();
+  s["n_constraints"] = nlp.num_constraints();
+  s["jac_nnz"] = nlp.jacobian_pattern().nnz();
+  s["hess_nnz"] = nlp.hessian_pattern().nnz();
   s["parameters"] = parameters_json(pc);
   s["solver"] = {
       {"backend", rc.backend}, {"options", option_json(rc.ipopt)}, {"option_file", rc.option_file}};
-  s["warm_start"] = rc.warm_start;
+  s["warm_start"] = warm_start;
   s["model"] = {{"dof", pc.model.dof()},
                 {"actuated", pc.model.num_actuated()},
                 {"contacts", pc.model.contacts.size()},
                 {"chain_points", pc.model.dof() + 1}};
   s["outputs"] = {"summary.json",   "trajectory.csv", "skeleton.csv",
                   "animation.html", "trajectory.png", "frames.png"};
-  {
-    std::ofstream(out.file("summary.json")) << s.dump(2) << "\n";  // plots read it
-  }
-  write_trajectory(out.file("trajectory.csv"), *nlp, r.x);
-  write_skeleton(out.file("skeleton.csv"), *nlp, r.x);
-  write_animation(out.file("animation.html"), *nlp, r.x);
-  const std::string skipped = make_pictures(out.file(""));
+  std::ofstream((dir / "summary.json").string()) << s.dump(2) << "\n";  // the pictures read it
+  write_trajectory((dir / "trajectory.csv").string(), nlp, r.x);
+  write_skeleton((dir / "skeleton.csv").string(), nlp, r.x);
+  write_animation((dir / "animation.html").string(), nlp, r.x);
+  const std::string skipped = make_pictures(dir);
   if (!skipped.empty()) {
     s["skipped_pictures"] = {"trajectory.png", "frames.png"};
     s["skipped_reason"] = skipped;
     s["outputs"] = {"summary.json", "trajectory.csv", "skeleton.csv", "animation.html"};
-    std::ofstream(out.file("summary.json")) << s.dump(2) << "\n";
+    std::ofstream((dir / "summary.json").string()) << s.dump(2) << "\n";
     std::fprintf(stderr, "stride solve: skipped trajectory.png and frames.png: %s\n",
                  skipped.c_str());
   }
+  return s;
+}
+
+void print_iteration(const backends::IterationInfo& i) {
+  if (i.iteration % 20 == 0) {
+    std::printf("%5s %14s %10s %10s %7s %10s %7s\n", "iter", "objective", "inf_pr", "inf_du",
+                "lg(mu)", "alpha_pr", "lg(rg)");
+  }
+  char reg[16] = "-";
+  if (i.regularization > 0) std::snprintf(reg, sizeof reg, "%.1f", std::log10(i.regularization));
+  std::printf("%4d%s %14.7e %10.3e %10.3e %7.2f %10.3e %7s\n", i.iteration,
+              i.restoration ? "r" : " ", i.objective, i.primal_infeasibility, i.dual_infeasibility,
+              std::log10(i.mu), i.step_primal, reg);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run_solve(const SolveCommandOptions& o) {
+  RunConfig rc;
+  std::unique_ptr<problem::CollocationNlp> nlp;
+  backends::WarmStart warm;
+  try {
+    std::vector<std::string> sets = o.sets;
+    if (!o.strategy.empty()) sets.push_back("strategy.type=" + o.strategy);
+    rc = load_run_config(o.config, sets);
+    nlp = std::make_unique<problem::CollocationNlp>(rc.problem);
+    if (!rc.warm_start.empty()) warm.x = read_trajectory(rc.warm_start, *nlp);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "stride solve: %s\n", e.what());
+    return 2;
+  }
+  const problem::ProblemConfig& pc = rc.problem;
+
+  backends::SolveOptions so;
+  so.options = rc.ipopt;
+  so.option_file = rc.option_file;
+  so.solver_log = rc.solver_log;
+  so.stop = &g_stop;
+  if (!o.quiet) so.on_iteration = print_iteration;
+  g_stop = false;
+  auto previous = std::signal(SIGINT, on_sigint);
+  auto solver = backends::make_ipopt_solver();
+
+  // The stages: the preliminary ones of the strategy, then the problem itself.
+  std::vector<strategies::Stage> stages;
+  for (std::size_t i = 0; i < rc.preliminary.size(); ++i) {
+    stages.push_back({"stage" + std::to_string(i + 1), rc.preliminary[i], so});
+  }
+  stages.push_back(
+      {rc.preliminary.empty() ? "solve" : "stage" + std::to_string(stages.size() + 1), pc, so});
+  const strategies::WarmStartMode mode = strategies::parse_mode(rc.warm_start_mode);
+  const strategies::StrategyResult sr =
+      strategies::run_continuation(stages, *solver, mode, warm.x, [&](const strategies::Stage& st) {
+        if (o.quiet) return;
+        const problem::CollocationNlp sizes_only(st.config);
+        std::printf(
+            "stride solve [%s]: N = %d, T = %g s, slope = %.6g rad, kappa = %g, vhat = %g;"
+            " %zu variables, %zu constraints\n",
+            st.label.c_str(), st.config.N, st.config.T, st.config.slope, st.config.contact.kappa,
+            st.config.contact.vhat, sizes_only.num_variables(), sizes_only.num_constraints());
+      });
+  std::signal(SIGINT, previous);
+
+  const backends::SolveResult& r = sr.stages.back().result;
+  if (r.status == backends::SolveStatus::kInvalidOption) {
+    std::fprintf(stderr, "stride solve: solver.ipopt: %s\n", r.message.c_str());
+    return 2;
+  }
+
+  OutputDir out(o.out);
+  const fs::path root = out.file("");
+  if (stages.size() == 1) {
+    write_solve(root, *nlp, rc, pc, r, rc.warm_start);
+  } else {
+    nlohmann::json top;
+    top["stride_version"] = STRIDE_VERSION;
+    top["strategy"] = rc.strategy;
+    top["warm_start_mode"] = rc.warm_start_mode;
+    top["converged"] = sr.converged();
+    top["stopped_early"] = sr.stopped_early;
+    top["status"] = std::string(backends::status_name(r.status));
+    top["objective"] = r.objective;
+    top["constraint_violation"] = r.constraint_violation;
+    top["total_wall_s"] = sr.wall_s();
+    top["total_cpu_s"] = sr.cpu_s();
+    top["total_iterations"] = sr.iterations();
+    top["stages"] = nlohmann::json::array();
+    for (const auto& st : sr.stages) {
+      const problem::CollocationNlp stage_nlp(st.config);
+      write_solve(root / st.label, stage_nlp, rc, st.config, st.result, "");
+      top["stages"].push_back({{"label", st.label},
+                               {"N", st.config.N},
+                               {"kappa", st.config.contact.kappa},
+                               {"vhat", st.config.contact.vhat},
+                               {"slope", st.config.slope},
+                               {"status", std::string(backends::status_name(st.result.status))},
+                               {"iterations", st.result.iterations},
+                               {"objective", st.result.objective},
+                               {"wall_s", st.result.timings.wall_s},
+                               {"cpu_s", st.result.timings.cpu_s},
+                               {"dir", st.label}});
+    }
+    std::ofstream((root / "summary.json").string()) << top.dump(2) << "\n";
+  }
   out.commit();
 
-  std::printf(
-      "stride solve: %s (%s) after %d iterations: objective %.8g, constraint violation "
-      "%.2e\n",
-      std::string(backends::status_name(r.status)).c_str(), r.message.c_str(), r.iterations,
-      r.objective, r.constraint_violation);
-  std::printf("  wall %.2f s (evaluations %.3f s, Ipopt %.2f s), cpu %.2f s; results in %s\n",
-              r.timings.wall_s, r.timings.eval_wall_s(), r.timings.solver_wall_s(), r.timings.cpu_s,
-              o.out.c_str());
+  for (const auto& st : sr.stages) {
+    const auto& sres = st.result;
+    std::printf(
+        "stride solve [%s]: %s (%s) after %d iterations: objective %.8g, constraint "
+        "violation %.2e; wall %.2f s (evaluations %.3f s, Ipopt %.2f s), cpu %.2f s\n",
+        st.label.c_str(), std::string(backends::status_name(sres.status)).c_str(),
+        sres.message.c_str(), sres.iterations, sres.objective, sres.constraint_violation,
+        sres.timings.wall_s, sres.timings.eval_wall_s(), sres.timings.solver_wall_s(),
+        sres.timings.cpu_s);
+  }
+  if (sr.stages.size() > 1) {
+    std::printf("stride solve: %s strategy, %zu stages: %d iterations, %.2f s wall, %.2f s cpu\n",
+                rc.strategy.c_str(), sr.stages.size(), sr.iterations(), sr.wall_s(), sr.cpu_s());
+  }
+  std::printf("  results in %s\n", o.out.c_str());
   if (r.status == backends::SolveStatus::kInterrupted) return 130;
-  return r.converged() ? 0 : 1;
+  return sr.converged() ? 0 : 1;
 }
 
 int run_check_derivatives(const SolveCommandOptions& o) {

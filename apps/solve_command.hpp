@@ -10,7 +10,8 @@ struct SolveCommandOptions {
   std::string config;             // YAML file, empty: the spec's reference problem
   std::vector<std::string> sets;  // key=value overrides
   std::string out = "out/solve";
-  bool quiet = false;  // no per-iteration lines
+  bool quiet = false;    // no per-iteration lines
+  std::string strategy;  // --strategy: overrides strategy.type
 };
 
 /// Exit codes: 0 converged, 1 solver did not converge (results written), 2 bad input,

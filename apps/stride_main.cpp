@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   solve_cmd->add_option("--out", solve.out, "output directory")->capture_default_str();
   solve_cmd->add_flag("--quiet", solve.quiet, "no per-iteration progress lines");
+  solve_cmd
+      ->add_option("--strategy", solve.strategy,
+                   "single, two-stage (default stage 1: N/2, kappa/2, 2 vhat) or "
+                   "continuation (strategy.stages in the config)")
+      ->check(CLI::IsMember({"single", "two-stage", "continuation"}));
 
   stride::apps::SolveCommandOptions check;
   check.out.clear();

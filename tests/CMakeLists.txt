@@ -33,3 +33,6 @@ stride_add_test(stride_apps_tests apps/run_config_test.cpp apps/solve_command_te
 target_link_libraries(stride_apps_tests PRIVATE stride_app)
 target_compile_definitions(stride_apps_tests PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
 add_dependencies(stride_apps_tests stride)
+
+stride_add_test(stride_strategies_tests strategies/continuation_test.cpp)
+target_link_libraries(stride_strategies_tests PRIVATE stride::strategies)

@@ -72,4 +72,26 @@ std::vector<double> interpolate(const Layout& from, std::span<const double> x, c
   return y;
 }
 
+std::vector<double> interpolate_constraints(const Layout& from, std::span<const double> lambda,
+                                            const Layout& to) {
+  if (from.constraints_per_stage() != to.constraints_per_stage()) {
+    throw std::invalid_argument(
+        "stride::problem::interpolate_constraints: the two grids belong to different models");
+  }
+  if (lambda.size() != from.num_constraints()) {
+    throw std::invalid_argument("stride::problem::interpolate_constraints: lambda has " +
+                                std::to_string(lambda.size()) + " entries, the source grid " +
+                                std::to_string(from.num_constraints()));
+  }
+  const std::size_t cps = to.constraints_per_stage();
+  const double Nf = static_cast<double>(from.intervals()), Nt = static_cast<double>(to.intervals());
+  std::vector<double> out(to.num_constraints());
+  for (std::size_t k = 0; k < to.intervals(); ++k) {
+    const double mid = (static_cast<double>(k) + 0.5) * Nf / Nt;
+    const std::size_t j = std::min(static_cast<std::size_t>(mid), from.intervals() - 1);
+    for (std::size_t r = 0; r < cps; ++r) out[k * cps + r] = lambda[j * cps + r];
+  }
+  return out;
+}
+
 }  // namespace stride::problem

@@ -97,6 +97,43 @@ TEST(SolveCommand, WithoutAPlottingToolTheSolveSucceedsAndSaysWhatItSkipped) {
   EXPECT_TRUE(fs::exists(out / "trajectory.csv"));
 }
 
+TEST(SolveCommand, TwoStageWritesEachStageAndTheTotals) {
+  const fs::path out = scratch("twostage");
+  const CommandRun r =
+      run("solve --quiet --strategy two-stage --set problem.N=30 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json top;
+  std::ifstream(out / "summary.json") >> top;
+  EXPECT_EQ(top["strategy"].get<std::string>(), "two-stage");
+  ASSERT_EQ(top["stages"].size(), 2u);
+  EXPECT_EQ(top["stages"][0]["N"].get<int>(), 15);  // the paper's best cell: N/2, kappa/2, 2 vhat
+  EXPECT_DOUBLE_EQ(top["stages"][0]["kappa"].get<double>(), 5000.0);
+  EXPECT_DOUBLE_EQ(top["stages"][0]["vhat"].get<double>(), 0.01);
+  EXPECT_EQ(top["total_iterations"].get<int>(),
+            top["stages"][0]["iterations"].get<int>() + top["stages"][1]["iterations"].get<int>());
+  for (const char* stage : {"stage1", "stage2"}) {
+    EXPECT_TRUE(fs::exists(out / stage / "summary.json")) << stage;
+    EXPECT_TRUE(fs::exists(out / stage / "trajectory.csv")) << stage;
+  }
+}
+
+TEST(SolveCommand, AContinuationFromTheConfig) {
+  const fs::path cfg = fs::temp_directory_path() / "stride_test_cont.yaml";
+  std::ofstream(cfg) << "problem: {N: 30}\nstrategy:\n  type: continuation\n"
+                        "  warm_start_mode: primal\n  stages:\n"
+                        "    - {N: 10, contact: {kappa: 2500, vhat: 0.02}}\n"
+                        "    - {N: 20, contact: {kappa: 5000, vhat: 0.01}}\n";
+  const fs::path out = scratch("cont");
+  const CommandRun r = run("solve --quiet " + cfg.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json top;
+  std::ifstream(out / "summary.json") >> top;
+  ASSERT_EQ(top["stages"].size(), 3u);
+  EXPECT_EQ(top["stages"][1]["N"].get<int>(), 20);
+  EXPECT_EQ(top["stages"][2]["N"].get<int>(), 30);
+  EXPECT_TRUE(top["converged"].get<bool>());
+}
+
 TEST(SolveCommand, AConfigFileAndAnIterationLimit) {
   const fs::path cfg = fs::temp_directory_path() / "stride_test_cfg.yaml";
   std::ofstream(cfg) << "problem:\n  N: 30\nsolver:\n  ipopt:\n    max_iter: 3\n";
@@ -142,6 +179,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"--set problem.contact.kappa=-1", "problem.contact.kappa"},
         BadInput{"--set problem.q_initial=[0,3,0]", "problem.q_initial[1]"},
         BadInput{"--set solver.backend=gurobi", "solver.backend"},
+        BadInput{"--set strategy.type=three-stage", "strategy.type"},
+        BadInput{"--strategy two-stage --set strategy.stage1.N=1", "strategy.stage1.N"},
+        BadInput{"--set strategy.type=continuation", "strategy.stages"},
         BadInput{"--set solver.ipopt.no_such_option=1", "no_such_option"},
         BadInput{"/no/such/config.yaml", "config"},
         BadInput{file_with("stride_test_malformed.yaml", "problem:\n  N: [3\n"), ".yaml:"},

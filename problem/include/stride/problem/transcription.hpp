@@ -176,4 +176,9 @@ std::vector<double> naive_guess(const ProblemConfig& config);
 /// each target interval taking the source interval that holds its midpoint.
 std::vector<double> interpolate(const Layout& from, std::span<const double> x, const Layout& to);
 
+/// Constraint multipliers moved the way the controls are: each target interval takes the rows
+/// of the source interval that holds its midpoint.
+std::vector<double> interpolate_constraints(const Layout& from, std::span<const double> lambda,
+                                            const Layout& to);
+
 }  // namespace stride::problem

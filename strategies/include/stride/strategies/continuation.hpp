@@ -1,0 +1,68 @@
+#pragma once
+// Strategies that compose solves.
+//
+// A continuation is an ordered list of stages, each a complete problem (any parameter may differ
+// from the last: grid, kappa, vhat, f0, weights, slope, ...) with its solver options; each stage
+// starts from the last one's solution moved onto its grid (problem::interpolate). The paper's
+// two-stage strategy is a two-element continuation; a single solve is a one-element one.
+//
+// How much of the last solution is carried over is a WarmStartMode:
+//   kPrimal      x only (Ipopt initialises the multipliers itself);
+//   kPrimalDual  x, constraint multipliers (moved like the controls), bound multipliers (like
+//                the variables they belong to), with warm_start_init_point;
+//   kIpopt       kPrimalDual plus Ipopt's warm-start pushes (1e-9) and a small mu_init (1e-4),
+//                the setting Ipopt's documentation gives for a good warm start.
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "stride/backends/solver.hpp"
+#include "stride/problem/collocation_nlp.hpp"
+
+namespace stride::strategies {
+
+enum class WarmStartMode { kPrimal, kPrimalDual, kIpopt };
+
+std::string_view mode_name(WarmStartMode m);
+/// "primal", "primal-dual", "ipopt"; throws std::invalid_argument otherwise.
+WarmStartMode parse_mode(const std::string& name);
+
+struct Stage {
+  std::string label;
+  problem::ProblemConfig config;
+  backends::SolveOptions options;  // warm_start is set by the strategy
+};
+
+struct StageResult {
+  std::string label;
+  problem::ProblemConfig config;
+  backends::SolveResult result;
+  double setup_s = 0;  // recording + patterns of this stage's NLP
+};
+
+struct StrategyResult {
+  std::vector<StageResult> stages;
+  bool converged() const { return !stages.empty() && stages.back().result.converged(); }
+  /// Sums over the stages that ran.
+  double wall_s() const;
+  double cpu_s() const;
+  int iterations() const;
+  /// True when a stage did not converge and the chain stopped there.
+  bool stopped_early = false;
+};
+
+/// Runs the stages in order; a stage that does not converge ends the chain (its result kept),
+/// unless it is the last. `first_start`: the first stage's starting point (empty: its naive
+/// guess). `on_stage_start` is told each stage before it runs.
+StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solver& solver,
+                                WarmStartMode mode, std::span<const double> first_start = {},
+                                const std::function<void(const Stage&)>& on_stage_start = {});
+
+/// The paper's two-stage strategy: stage 1 on N', kappa', vhat' (everything else as `target`),
+/// from the naive guess; stage 2 the target problem, warm-started from stage 1.
+std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, double kappa1,
+                             double vhat1, const backends::SolveOptions& options = {});
+
+}  // namespace stride::strategies

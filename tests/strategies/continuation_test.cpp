@@ -1,0 +1,111 @@
+// Strategies: two-stage and longer continuations on small instances, the warm start between
+// stages, the warm-start modes.
+
+#include "stride/strategies/continuation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "stride/problem/transcription.hpp"
+
+namespace stride::strategies {
+namespace {
+
+problem::ProblemConfig target(int N) {
+  problem::ProblemConfig c;
+  c.N = N;
+  return c;
+}
+
+TEST(Continuation, TwoStageOnASmallInstanceConvergesAndItsWarmStartRespectsTheBounds) {
+  const problem::ProblemConfig t = target(40);
+  const auto stages = two_stage(t, 20, t.contact.kappa / 2, 2 * t.contact.vhat);
+  ASSERT_EQ(stages.size(), 2u);
+  EXPECT_EQ(stages[0].config.N, 20);
+  EXPECT_DOUBLE_EQ(stages[0].config.contact.kappa, 5e3);
+  EXPECT_DOUBLE_EQ(stages[0].config.contact.vhat, 1e-2);
+  auto solver = backends::make_ipopt_solver();
+  const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kPrimal);
+  ASSERT_EQ(r.stages.size(), 2u);
+  ASSERT_TRUE(r.stages[0].result.converged()) << r.stages[0].result.message;
+  ASSERT_TRUE(r.converged()) << r.stages[1].result.message;
+  EXPECT_LE(r.stages[1].result.constraint_violation, 1e-6);
+  EXPECT_EQ(r.iterations(), r.stages[0].result.iterations + r.stages[1].result.iterations);
+
+  // The warm start stage 2 received: stage 1's solution on the fine grid, inside the bounds.
+  problem::CollocationNlp fine(t);
+  problem::CollocationNlp coarse(stages[0].config);
+  const auto x = problem::interpolate(coarse.layout(), r.stages[0].result.x, fine.layout());
+  EXPECT_LE(backends::bound_violation(x, fine.variable_lower(), fine.variable_upper()), 0.0);
+  std::printf("two-stage N' = 20 -> N = 40: %d + %d iterations, objective %.5f\n",
+              r.stages[0].result.iterations, r.stages[1].result.iterations,
+              r.stages[1].result.objective);
+}
+
+TEST(Continuation, AChainOfThreeStagesConverges) {
+  const problem::ProblemConfig t = target(40);
+  std::vector<Stage> stages(3, Stage{"", t, {}});
+  stages[0].label = "coarse";
+  stages[0].config.N = 20;
+  stages[0].config.contact.kappa = t.contact.kappa / 4;
+  stages[0].config.contact.vhat = 4 * t.contact.vhat;
+  stages[1].label = "middle";
+  stages[1].config.N = 30;
+  stages[1].config.contact.kappa = t.contact.kappa / 2;
+  stages[1].config.contact.vhat = 2 * t.contact.vhat;
+  stages[2].label = "target";
+  auto solver = backends::make_ipopt_solver();
+  std::vector<std::string> seen;
+  const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kPrimalDual, {},
+                                            [&](const Stage& s) { seen.push_back(s.label); });
+  EXPECT_EQ(seen, (std::vector<std::string>{"coarse", "middle", "target"}));
+  ASSERT_EQ(r.stages.size(), 3u);
+  EXPECT_TRUE(r.converged()) << r.stages.back().result.message;
+  EXPECT_EQ(r.stages.back().result.x.size(), problem::Layout(t).num_variables());
+}
+
+TEST(Continuation, EveryWarmStartModeRuns) {
+  const problem::ProblemConfig t = target(30);
+  const auto stages = two_stage(t, 15, t.contact.kappa / 2, 2 * t.contact.vhat);
+  auto solver = backends::make_ipopt_solver();
+  for (auto mode : {WarmStartMode::kPrimal, WarmStartMode::kPrimalDual, WarmStartMode::kIpopt}) {
+    const StrategyResult r = run_continuation(stages, *solver, mode);
+    EXPECT_TRUE(r.converged()) << mode_name(mode) << ": " << r.stages.back().result.message;
+    std::printf("mode %-12s stage 2: %d iterations\n", std::string(mode_name(mode)).c_str(),
+                r.stages.back().result.iterations);
+  }
+}
+
+TEST(Continuation, AFailedFirstStageEndsTheChain) {
+  problem::ProblemConfig t = target(30);
+  std::vector<Stage> stages = two_stage(t, 15, t.contact.kappa, t.contact.vhat);
+  stages[0].options.options["max_iter"] = std::int64_t{2};
+  auto solver = backends::make_ipopt_solver();
+  const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kPrimal);
+  EXPECT_EQ(r.stages.size(), 1u);
+  EXPECT_TRUE(r.stopped_early);
+  EXPECT_FALSE(r.converged());
+}
+
+TEST(Continuation, ModesParseByName) {
+  EXPECT_EQ(parse_mode("primal"), WarmStartMode::kPrimal);
+  EXPECT_EQ(parse_mode("primal-dual"), WarmStartMode::kPrimalDual);
+  EXPECT_EQ(parse_mode("ipopt"), WarmStartMode::kIpopt);
+  EXPECT_THROW(parse_mode("dual"), std::invalid_argument);
+}
+
+TEST(Interpolation, ConstraintMultipliersMoveLikeControls) {
+  const problem::Layout coarse(3, 2, 1, 5), fine(3, 2, 1, 10);
+  std::vector<double> lambda(coarse.num_constraints());
+  for (std::size_t i = 0; i < lambda.size(); ++i) lambda[i] = static_cast<double>(i);
+  const auto out = problem::interpolate_constraints(coarse, lambda, fine);
+  ASSERT_EQ(out.size(), fine.num_constraints());
+  for (std::size_t k = 0; k < 10; ++k) {
+    for (std::size_t r = 0; r < 8; ++r) EXPECT_EQ(out[k * 8 + r], lambda[(k / 2) * 8 + r]);
+  }
+  EXPECT_EQ(problem::interpolate_constraints(coarse, lambda, coarse), lambda);
+}
+
+}  // namespace
+}  // namespace stride::strategies

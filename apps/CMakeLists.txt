@@ -4,14 +4,16 @@ find_package(yaml-cpp REQUIRED CONFIG)
 
 # The plotting script travels inside the binary.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_solution.py PLOT_SCRIPT)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_study.py STUDY_PLOT_SCRIPT)
 configure_file(plot_script.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.hpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py plot_study.py)
 
 add_library(stride_app STATIC
   ad_demo.cpp
   output_dir.cpp
   run_config.cpp
   solve_command.cpp
+  study.cpp
   trajectory_io.cpp
 )
 target_include_directories(stride_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

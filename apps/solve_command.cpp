@@ -68,7 +68,9 @@ nlohmann::json parameters_json(const problem::ProblemConfig& c) {
 
 /// Runs the embedded plotting script with Debian's python3 (where python3-matplotlib lives).
 /// Returns an empty string on success, else why the pictures were skipped.
-std::string make_pictures(const fs::path& dir) {
+}  // namespace
+
+std::string run_plot_script(const char* script_text, const fs::path& dir) {
   // STRIDE_PYTHON picks the interpreter (and lets tests simulate a machine without one).
   std::vector<std::string> candidates{"/usr/bin/python3", "python3"};
   if (const char* p = std::getenv("STRIDE_PYTHON")) candidates = {p};
@@ -81,14 +83,18 @@ std::string make_pictures(const fs::path& dir) {
     }
   }
   if (python.empty()) return "python3 with matplotlib not found (Debian: python3-matplotlib)";
-  const fs::path script = dir / ".plot_solution.py";
-  std::ofstream(script) << kPlotScript;
+  const fs::path script = dir / ".plot.py";
+  std::ofstream(script) << script_text;
   const std::string cmd = python + " " + script.string() + " " + dir.string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
   fs::remove(script);
   if (rc != 0) return "the plotting script failed (exit " + std::to_string(rc) + ")";
   return {};
 }
+
+namespace {
+
+std::string make_pictures(const fs::path& dir) { return run_plot_script(kPlotScript, dir); }
 
 /// summary.json, trajectory.csv, skeleton.csv, animation.html and the pictures of one solve.
 nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& nlp,

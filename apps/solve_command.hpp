@@ -1,6 +1,7 @@
 #pragma once
 // `stride solve` and `stride check-derivatives`.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct SolveCommandOptions {
 /// Exit codes: 0 converged, 1 solver did not converge (results written), 2 bad input,
 /// 130 interrupted (last iterate written).
 int run_solve(const SolveCommandOptions& options);
+/// Runs an embedded plotting script on `dir` with Debian's python3 and matplotlib (STRIDE_PYTHON
+/// overrides the interpreter). Empty on success, else why nothing was drawn.
+std::string run_plot_script(const char* script_text, const std::filesystem::path& dir);
 int run_check_derivatives(const SolveCommandOptions& options);
 
 }  // namespace stride::apps

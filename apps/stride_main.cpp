@@ -7,6 +7,7 @@
 
 #include "ad_demo.hpp"
 #include "solve_command.hpp"
+#include "study.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"stride: trajectory optimisation of multibody systems through contact"};
@@ -54,6 +55,22 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   check_cmd->add_option("--set", check.sets, "override a key")->type_name("KEY=VALUE");
 
+  stride::apps::StudyOptions study;
+  CLI::App* study_cmd = app.add_subcommand(
+      "study", "The paper's computational study (Tables 2-6) or a grid of one's own");
+  study_cmd->add_option("--grid", study.grid, "paper, or a YAML grid file")->capture_default_str();
+  study_cmd->add_option("--out", study.out, "output directory")->capture_default_str();
+  study_cmd->add_option("--jobs", study.jobs, "solves at a time (default: the number of cores)")
+      ->check(CLI::Range(0, 1024));
+  study_cmd->add_option("--shard", study.shard, "run the i-th of n deterministic slices, i/n");
+  study_cmd->add_option("--set", study.sets, "override a key of the base problem")
+      ->type_name("KEY=VALUE");
+  std::vector<std::string> merge_dirs;
+  std::string merge_out = "out/study-merged";
+  CLI::App* merge_cmd = study_cmd->add_subcommand("merge", "Join shard outputs into one report");
+  merge_cmd->add_option("dirs", merge_dirs, "study output directories")->required();
+  merge_cmd->add_option("--out", merge_out, "output directory")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -64,6 +81,8 @@ int main(int argc, char** argv) {
     if (*ad_demo) return stride::apps::run_ad_demo(demo);
     if (*solve_cmd) return stride::apps::run_solve(solve);
     if (*check_cmd) return stride::apps::run_check_derivatives(check);
+    if (*merge_cmd) return stride::apps::run_study_merge(merge_dirs, merge_out);
+    if (*study_cmd) return stride::apps::run_study(study);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "stride: %s\n", e.what());
     return 1;

@@ -1,0 +1,60 @@
+"""study.png: total CPU time per cell of a stride study (a heat map per kappa' for the paper's grid,
+bars otherwise). Usage: python3 plot_study.py OUTDIR   (reads study.json)"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(out):
+    with open(os.path.join(out, "study.json")) as f:
+        study = json.load(f)
+    cells = {c["id"]: c for c in study["cells"]}
+    paper = any(c["table"] in ("T2", "T3", "T4") for c in cells.values())
+    if paper:
+        fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))
+        ref = cells.get("reference", {}).get("cpu_s")
+        for ax, (table, kf, title) in zip(axes, [("T2", "1", "kappa' = kappa"),
+                                                  ("T3", "0.5", "kappa' = kappa/2"),
+                                                  ("T4", "0.25", "kappa' = kappa/4")]):
+            grid, text = [], []
+            for n1 in (75, 100, 125):
+                row, trow = [], []
+                for vf in ("1", "2", "4"):
+                    c = cells.get(f"{table}_N{n1}_k{kf}_v{vf}")
+                    if c is None or c.get("stage1_failed") or "cpu_s" not in c:
+                        row.append(float("nan"))
+                        trow.append("FAILED" if c is not None else "-")
+                    else:
+                        row.append(c["cpu_s"])
+                        trow.append(f"{c['cpu_s']:.1f} s")
+                grid.append(row)
+                text.append(trow)
+            im = ax.imshow(grid, cmap="viridis_r")
+            for i in range(3):
+                for j in range(3):
+                    ax.text(j, i, text[i][j], ha="center", va="center", color="w", fontsize=9)
+            ax.set_xticks(range(3), ["vhat", "2 vhat", "4 vhat"])
+            ax.set_yticks(range(3), ["N' = 75", "N' = 100", "N' = 125"])
+            ax.set_title(title)
+            fig.colorbar(im, ax=ax, shrink=0.8, label="total CPU s")
+        fig.suptitle("stride study: two-stage CPU time per cell" +
+                     (f" (single-stage reference: {ref:.1f} s)" if ref else ""))
+    else:
+        fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(cells)), 4))
+        ids = list(cells)
+        vals = [cells[i].get("cpu_s", 0) for i in ids]
+        ax.bar(range(len(ids)), vals, color=["tab:gray" if not cells[i]["two_stage"] else "tab:blue" for i in ids])
+        ax.set_xticks(range(len(ids)), ids, rotation=60, ha="right", fontsize=8)
+        ax.set_ylabel("total CPU s")
+        ax.set_title("stride study: CPU time per cell (gray: single stage)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "study.png"), dpi=110)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

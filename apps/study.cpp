@@ -1,0 +1,525 @@
+#include "study.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <thread>
+
+#include "plot_script.hpp"
+#include "run_config.hpp"
+#include "solve_command.hpp"
+
+extern char** environ;
+
+namespace stride::apps {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Cell {
+  std::string id, table;
+  double slope = 0;
+  bool two_stage = false;
+  int N1 = 0;
+  double kappa_factor = 1, vhat_factor = 1;
+};
+
+std::string num(double v, int precision = 6) {
+  std::ostringstream os;
+  os << std::setprecision(precision) << v;
+  return os.str();
+}
+
+/// Dotted --set overrides from a YAML map (e.g. the `base` of a grid file).
+void flatten(const YAML::Node& n, const std::string& prefix, std::vector<std::string>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) flatten(kv.second, prefix + "." + kv.first.as<std::string>(), out);
+    return;
+  }
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  out.push_back(prefix + "=" + e.c_str());
+}
+
+struct Grid {
+  bool paper = false;
+  std::vector<std::string> base_sets;
+  std::vector<Cell> cells;
+};
+
+std::vector<double> read_list(const YAML::Node& n, const std::string& key) {
+  if (!n.IsSequence() || n.size() == 0) {
+    throw ConfigError(key, n.IsDefined() ? "(not a list)" : "(missing)", "a non-empty list");
+  }
+  std::vector<double> v;
+  for (const auto& x : n) {
+    try {
+      v.push_back(x.as<double>());
+    } catch (const YAML::Exception&) {
+      throw ConfigError(key, x.as<std::string>(), "numbers");
+    }
+  }
+  return v;
+}
+
+Grid make_grid(const StudyOptions& o) {
+  Grid g;
+  g.base_sets = o.sets;
+  const double pi = std::numbers::pi;
+  if (o.grid == "paper") {
+    g.paper = true;
+    g.cells.push_back({"reference", "reference", pi / 30, false});
+    const char* tables[] = {"T2", "T3", "T4"};
+    const double kf[] = {1.0, 0.5, 0.25};
+    for (int t = 0; t < 3; ++t) {
+      for (int n1 : {75, 100, 125}) {
+        for (double vf : {1.0, 2.0, 4.0}) {
+          g.cells.push_back({std::string(tables[t]) + "_N" + std::to_string(n1) + "_k" +
+                                 num(kf[t]) + "_v" + num(vf),
+                             tables[t], pi / 30, true, n1, kf[t], vf});
+        }
+      }
+    }
+    for (const auto& [table, slope] : {std::pair{"T5", pi / 60}, std::pair{"T6", pi / 15}}) {
+      g.cells.push_back({std::string(table) + "_single", table, slope, false});
+      g.cells.push_back({std::string(table) + "_two_stage", table, slope, true, 100, 0.5, 2.0});
+    }
+    return g;
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(o.grid);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError("--grid", o.grid, "paper, or a readable YAML grid file");
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError("--grid", o.grid + ":" + std::to_string(e.mark.line + 1),
+                      "well-formed YAML (" + e.msg + ")");
+  }
+  if (!root.IsMap()) throw ConfigError("--grid", o.grid, "a YAML map");
+  for (const auto& kv : root) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "base" && k != "reference" && k != "slopes" && k != "N1" && k != "kappa_factor" &&
+        k != "vhat_factor") {
+      throw ConfigError("grid." + k, "(present)",
+                        "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor");
+    }
+  }
+  if (root["base"]) {
+    if (!root["base"].IsMap()) throw ConfigError("grid.base", "(not a map)", "problem overrides");
+    std::vector<std::string> sets;
+    flatten(root["base"], "problem", sets);
+    g.base_sets.insert(g.base_sets.begin(), sets.begin(), sets.end());
+  }
+  const RunConfig base = load_run_config("", g.base_sets);  // validates the base
+  const std::vector<double> slopes = root["slopes"] ? read_list(root["slopes"], "grid.slopes")
+                                                    : std::vector<double>{base.problem.slope};
+  const bool reference = !root["reference"] || root["reference"].as<bool>();
+  const auto N1 = read_list(root["N1"], "grid.N1");
+  const auto kf = read_list(root["kappa_factor"], "grid.kappa_factor");
+  const auto vf = read_list(root["vhat_factor"], "grid.vhat_factor");
+  for (std::size_t s = 0; s < slopes.size(); ++s) {
+    const std::string table = "slope" + std::to_string(s + 1);
+    if (reference) g.cells.push_back({table + "_single", table, slopes[s], false});
+    for (double n1 : N1) {
+      if (n1 < 2 || n1 != std::floor(n1)) throw ConfigError("grid.N1", num(n1), "integers >= 2");
+      for (double k : kf) {
+        if (!(k > 0)) throw ConfigError("grid.kappa_factor", num(k), "numbers > 0");
+        for (double v : vf) {
+          if (!(v > 0)) throw ConfigError("grid.vhat_factor", num(v), "numbers > 0");
+          g.cells.push_back({table + "_N" + num(n1) + "_k" + num(k) + "_v" + num(v), table,
+                             slopes[s], true, static_cast<int>(n1), k, v});
+        }
+      }
+    }
+  }
+  return g;
+}
+
+std::vector<std::string> cell_args(const Cell& c, const Grid& g, const RunConfig& base,
+                                   const fs::path& dir) {
+  std::vector<std::string> a{"solve", "--quiet", "--out", dir.string()};
+  for (const auto& s : g.base_sets) a.insert(a.end(), {"--set", s});
+  a.insert(a.end(), {"--set", "problem.slope=" + num(c.slope, 17)});
+  if (c.two_stage) {
+    a.insert(
+        a.end(),
+        {"--strategy", "two-stage", "--set", "strategy.stage1.N=" + std::to_string(c.N1), "--set",
+         "strategy.stage1.contact.kappa=" + num(base.problem.contact.kappa * c.kappa_factor, 17),
+         "--set",
+         "strategy.stage1.contact.vhat=" + num(base.problem.contact.vhat * c.vhat_factor, 17)});
+  } else {
+    a.insert(a.end(), {"--strategy", "single"});
+  }
+  return a;
+}
+
+/// The cells of shard i of n (1-based), by index modulo n: deterministic, balanced.
+std::vector<Cell> shard_cells(const std::vector<Cell>& all, const std::string& shard) {
+  if (shard.empty()) return all;
+  int i = 0, n = 0;
+  char slash = 0;
+  std::istringstream is(shard);
+  if (!(is >> i >> slash >> n) || slash != '/' || n < 1 || i < 1 || i > n || !is.eof()) {
+    throw ConfigError("--shard", shard, "i/n with 1 <= i <= n, e.g. 2/4");
+  }
+  std::vector<Cell> out;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (static_cast<int>(k % static_cast<std::size_t>(n)) == i - 1) out.push_back(all[k]);
+  }
+  return out;
+}
+
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<std::string> storage{exe};
+  storage.insert(storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& s : storage) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+
+/// One cell's outcome read from its summary.json.
+json cell_result(const Cell& c, const fs::path& dir) {
+  json r = {{"id", c.id},
+            {"table", c.table},
+            {"slope", c.slope},
+            {"two_stage", c.two_stage},
+            {"N1", c.N1},
+            {"kappa_factor", c.kappa_factor},
+            {"vhat_factor", c.vhat_factor}};
+  std::ifstream in((dir / "summary.json").string());
+  if (!in) {
+    r["status"] = "missing";
+    r["stage1_failed"] = c.two_stage;
+    return r;
+  }
+  json s;
+  in >> s;
+  auto ok = [](const std::string& st) { return st == "converged" || st == "acceptable"; };
+  if (!c.two_stage) {
+    r["status"] = s["status"];
+    r["converged"] = s["converged"];
+    r["cpu_s"] = s["cpu_s"];
+    r["wall_s"] = s["wall_s"];
+    r["iterations"] = s["iterations"];
+    r["objective"] = s["objective"];
+    return r;
+  }
+  const json& st = s["stages"];
+  r["status"] = s["status"];
+  r["converged"] = s["converged"];
+  r["stage1_failed"] = !ok(st[0]["status"].get<std::string>());
+  r["stage1"] = st[0];
+  if (st.size() > 1) r["stage2"] = st[1];
+  r["cpu_s"] = s["total_cpu_s"];
+  r["wall_s"] = s["total_wall_s"];
+  r["iterations"] = s["total_iterations"];
+  r["objective"] = s["objective"];
+  return r;
+}
+
+std::string cell_text(const json& r) {
+  if (r.value("stage1_failed", false)) return "FAILED";
+  if (r["status"] == "missing") return "(missing)";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1);
+  if (r["two_stage"].get<bool>()) {
+    os << r["stage1"]["cpu_s"].get<double>() << " + " << r["stage2"]["cpu_s"].get<double>() << " = "
+       << r["cpu_s"].get<double>();
+    os << "<br><small>" << r["stage1"]["iterations"].get<int>() << " + "
+       << r["stage2"]["iterations"].get<int>() << " it, J " << std::setprecision(4)
+       << r["objective"].get<double>();
+  } else {
+    os << r["cpu_s"].get<double>() << "<br><small>" << r["iterations"].get<int>() << " it, J "
+       << std::setprecision(4) << r["objective"].get<double>();
+  }
+  if (!r.value("converged", false)) os << ", " << r["status"].get<std::string>();
+  os << "</small>";
+  return os.str();
+}
+
+void write_report(const fs::path& out, const std::vector<json>& results, bool paper) {
+  fs::create_directories(out);
+  json all = json::array();
+  for (const auto& r : results) all.push_back(r);
+  std::map<std::string, json> by_id;
+  for (const auto& r : results) by_id[r["id"].get<std::string>()] = r;
+
+  // Savings against the single-stage reference of the same slope, measured in this run.
+  std::map<std::string, double> reference_cpu;  // table -> cpu
+  for (const auto& r : results) {
+    if (!r["two_stage"].get<bool>() && r.value("converged", false)) {
+      reference_cpu[paper && r["table"] == "reference" ? "ref" : r["table"].get<std::string>()] =
+          r["cpu_s"].get<double>();
+    }
+  }
+  auto ref_of = [&](const json& r) -> double {
+    const std::string t = r["table"].get<std::string>();
+    const std::string key = paper && (t == "T2" || t == "T3" || t == "T4") ? "ref" : t;
+    const auto it = reference_cpu.find(key);
+    return it == reference_cpu.end() ? NAN : it->second;
+  };
+  double saving_sum = 0;
+  int saving_n = 0;
+  const json* best = nullptr;
+  double best_saving = -INFINITY;
+  for (const auto& r : results) {
+    if (!r["two_stage"].get<bool>() || r.value("stage1_failed", true) || r["status"] == "missing") {
+      continue;
+    }
+    if (paper && r["table"] != "T2" && r["table"] != "T3" && r["table"] != "T4") continue;
+    const double ref = ref_of(r);
+    if (!std::isfinite(ref)) continue;
+    const double saving = 1.0 - r["cpu_s"].get<double>() / ref;
+    saving_sum += saving;
+    ++saving_n;
+    if (saving > best_saving) {
+      best_saving = saving;
+      best = &r;
+    }
+  }
+  json summary = {{"cells", all},
+                  {"mean_saving", saving_n ? saving_sum / saving_n : NAN},
+                  {"cells_with_stage1_converged", saving_n}};
+  if (best) summary["best"] = {{"id", (*best)["id"]}, {"saving", best_saving}};
+  std::ofstream((out / "study.json").string()) << summary.dump(2) << "\n";
+
+  std::ofstream csv((out / "study.csv").string());
+  csv << "id,table,slope,two_stage,N1,kappa_factor,vhat_factor,status,converged,stage1_cpu_s,"
+         "stage2_cpu_s,cpu_s,wall_s,stage1_iterations,stage2_iterations,iterations,objective\n";
+  for (const auto& r : results) {
+    const bool two = r["two_stage"].get<bool>() && r.contains("stage2");
+    csv << r["id"].get<std::string>() << "," << r["table"].get<std::string>() << ","
+        << num(r["slope"].get<double>(), 10) << "," << (r["two_stage"].get<bool>() ? 1 : 0) << ","
+        << r["N1"].get<int>() << "," << r["kappa_factor"].get<double>() << ","
+        << r["vhat_factor"].get<double>() << "," << r["status"].get<std::string>() << ","
+        << (r.value("converged", false) ? 1 : 0) << ","
+        << (two ? num(r["stage1"]["cpu_s"].get<double>()) : "") << ","
+        << (two ? num(r["stage2"]["cpu_s"].get<double>()) : "") << ","
+        << (r.contains("cpu_s") ? num(r["cpu_s"].get<double>()) : "") << ","
+        << (r.contains("wall_s") ? num(r["wall_s"].get<double>()) : "") << ","
+        << (two ? std::to_string(r["stage1"]["iterations"].get<int>()) : "") << ","
+        << (two ? std::to_string(r["stage2"]["iterations"].get<int>()) : "") << ","
+        << (r.contains("iterations") ? std::to_string(r["iterations"].get<int>()) : "") << ","
+        << (r.contains("objective") ? num(r["objective"].get<double>(), 10) : "") << "\n";
+  }
+
+  std::ofstream md((out / "study.md").string());
+  md << "# stride study\n\nCPU seconds of each solve (the solving thread's clock), "
+        "\"stage 1 + stage 2 = total\"; iterations and the final objective J below. FAILED: "
+        "stage 1 did not converge. Savings are against the single-stage reference of the same "
+        "slope measured in this run.\n\n";
+  if (paper) {
+    const json& ref = by_id["reference"];
+    md << "## Reference (single stage, N = 200, slope pi/30, naive guess)\n\n| | stride | paper "
+          "(i7-5500U, CasADi + Ipopt) |\n|---|---|---|\n| CPU s | "
+       << (ref.contains("cpu_s") ? num(ref["cpu_s"].get<double>(), 4) : "-") << " | 300 |\n| "
+       << "iterations | "
+       << (ref.contains("iterations") ? std::to_string(ref["iterations"].get<int>()) : "-")
+       << " | 671 |\n| objective | "
+       << (ref.contains("objective") ? num(ref["objective"].get<double>(), 6) : "-")
+       << " | - |\n\n";
+    const char* titles[] = {"Table 2: kappa' = kappa", "Table 3: kappa' = kappa/2",
+                            "Table 4: kappa' = kappa/4"};
+    const char* paper_tables[3][3][3] = {{{"32 + 110 = 142", "34 + 33 = 67", "20 + 125 = 145"},
+                                          {"97 + 82 = 179", "87 + 21 = 108", "19 + 51 = 70"},
+                                          {"63 + 27 = 90", "74 + 50 = 124", "76 + 74 = 120"}},
+                                         {{"37 + 372 = 409", "19 + 57 = 76", "16 + 51 = 67"},
+                                          {"230 + 60 = 290", "28 + 16 = 44", "15 + 68 = 83"},
+                                          {"FAILED", "82 + 22 = 104", "20 + 65 = 85"}},
+                                         {{"55 + 41 = 96", "73 + 28 = 101", "11 + 71 = 82"},
+                                          {"194 + 35 = 229", "35 + 120 = 155", "46 + 60 = 106"},
+                                          {"FAILED", "72 + 28 = 100", "22 + 317 = 339"}}};
+    const char* tid[] = {"T2", "T3", "T4"};
+    const double kf[] = {1.0, 0.5, 0.25};
+    const int n1s[] = {75, 100, 125};
+    const double vfs[] = {1, 2, 4};
+    for (int t = 0; t < 3; ++t) {
+      md << "## " << titles[t] << "\n\n| | vhat' = vhat | vhat' = 2 vhat | vhat' = 4 vhat |\n"
+         << "|---|---|---|---|\n";
+      for (int i = 0; i < 3; ++i) {
+        md << "| N' = " << n1s[i] << " |";
+        for (int j = 0; j < 3; ++j) {
+          const std::string id = std::string(tid[t]) + "_N" + std::to_string(n1s[i]) + "_k" +
+                                 num(kf[t]) + "_v" + num(vfs[j]);
+          md << " " << (by_id.count(id) ? cell_text(by_id[id]) : "-")
+             << "<br><small>paper: " << paper_tables[t][i][j] << "</small> |";
+        }
+        md << "\n";
+      }
+      md << "\n";
+    }
+    md << "## Savings\n\n| | stride | paper |\n|---|---|---|\n| mean saving over cells whose "
+          "stage 1 converged | "
+       << (saving_n
+               ? num(100 * saving_sum / saving_n, 3) + " % (" + std::to_string(saving_n) + " cells)"
+               : "-")
+       << " | 54.5 % |\n| best cell | "
+       << (best ? (*best)["id"].get<std::string>() + ": " + num(100 * best_saving, 3) + " %" : "-")
+       << " | N' = 100, kappa/2, 2 vhat: 85.3 % |\n\n";
+    md << "## Tables 5-6: other slopes (N' = N/2, kappa/2, 2 vhat)\n\n| slope | single stage | "
+          "two-stage | paper single | paper two-stage |\n|---|---|---|---|---|\n";
+    for (const auto& [t, label, ps, pt] : {std::tuple{"T5", "pi/60", "403", "31 + 60 = 91"},
+                                           std::tuple{"T6", "pi/15", "494", "32 + 43 = 75"}}) {
+      const std::string a = std::string(t) + "_single", b = std::string(t) + "_two_stage";
+      md << "| " << label << " | " << (by_id.count(a) ? cell_text(by_id[a]) : "-") << " | "
+         << (by_id.count(b) ? cell_text(by_id[b]) : "-") << " | " << ps << " | " << pt << " |\n";
+    }
+  } else {
+    md << "| cell | slope | N' | kappa'/kappa | vhat'/vhat | CPU s | saving |\n"
+          "|---|---|---|---|---|---|---|\n";
+    for (const auto& r : results) {
+      const bool two = r["two_stage"].get<bool>();
+      const double ref = ref_of(r);
+      std::string saving = "-";
+      if (two && r.contains("cpu_s") && !r.value("stage1_failed", true) && std::isfinite(ref)) {
+        saving = num(100 * (1 - r["cpu_s"].get<double>() / ref), 3) + " %";
+      }
+      md << "| " << r["id"].get<std::string>() << " | " << num(r["slope"].get<double>(), 5) << " | "
+         << (two ? std::to_string(r["N1"].get<int>()) : "single") << " | "
+         << (two ? num(r["kappa_factor"].get<double>()) : "-") << " | "
+         << (two ? num(r["vhat_factor"].get<double>()) : "-") << " | " << cell_text(r) << " | "
+         << saving << " |\n";
+    }
+    if (saving_n) {
+      md << "\nMean saving over cells whose stage 1 converged: "
+         << num(100 * saving_sum / saving_n, 3) << " % (" << saving_n
+         << " cells); best: " << (*best)["id"].get<std::string>() << " ("
+         << num(100 * best_saving, 3) << " %).\n";
+    }
+  }
+}
+
+}  // namespace
+
+int run_study(const StudyOptions& o) {
+  Grid grid;
+  std::vector<Cell> cells;
+  RunConfig base;
+  try {
+    grid = make_grid(o);
+    base = load_run_config("", grid.base_sets);
+    cells = shard_cells(grid.cells, o.shard);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "stride study: %s\n", e.what());
+    return 2;
+  }
+  const int jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::string exe = fs::read_symlink("/proc/self/exe").string();
+  const fs::path out(o.out);
+  fs::create_directories(out / "cells");
+  std::ofstream((out / "grid.json").string()) << json{{"grid", o.grid},
+                                                      {"paper", grid.paper},
+                                                      {"base_sets", grid.base_sets},
+                                                      {"shard", o.shard}}
+                                                     .dump(2)
+                                              << "\n";
+  std::printf("stride study: %zu solves (%s grid%s), %d at a time, into %s\n", cells.size(),
+              grid.paper ? "the paper's" : o.grid.c_str(),
+              o.shard.empty() ? "" : (", shard " + o.shard).c_str(), jobs, o.out.c_str());
+  std::map<pid_t, std::size_t> running;
+  std::size_t next = 0, done = 0;
+  while (done < cells.size()) {
+    while (next < cells.size() && static_cast<int>(running.size()) < jobs) {
+      const Cell& c = cells[next];
+      const fs::path dir = out / "cells" / c.id;
+      const pid_t pid = spawn(exe, cell_args(c, grid, base, dir), out / "cells" / (c.id + ".log"));
+      if (pid < 0) {
+        std::fprintf(stderr, "stride study: could not start a solve for %s\n", c.id.c_str());
+        return 1;
+      }
+      running[pid] = next++;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) break;
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Cell& c = cells[it->second];
+    running.erase(it);
+    ++done;
+    const json r = cell_result(c, out / "cells" / c.id);
+    const int width = 30, filled = static_cast<int>(width * done / cells.size());
+    std::printf("[%s%s] %3zu/%zu %-24s %s %s\n", std::string(filled, '#').c_str(),
+                std::string(width - filled, '.').c_str(), done, cells.size(), c.id.c_str(),
+                r.contains("cpu_s") ? (num(r["cpu_s"].get<double>(), 4) + " s cpu").c_str() : "",
+                r["status"].get<std::string>().c_str());
+    std::fflush(stdout);
+  }
+  std::vector<json> results;
+  for (const auto& c : cells) results.push_back(cell_result(c, out / "cells" / c.id));
+  write_report(out, results, grid.paper && o.shard.empty());
+  const std::string skipped = run_plot_script(kStudyPlotScript, out);
+  if (!skipped.empty())
+    std::fprintf(stderr, "stride study: skipped study.png: %s\n", skipped.c_str());
+  std::printf("stride study: wrote %s/study.md, study.csv, study.json%s\n", o.out.c_str(),
+              skipped.empty() ? ", study.png" : "");
+  return 0;
+}
+
+int run_study_merge(const std::vector<std::string>& dirs, const std::string& out) {
+  // Every cell directory of every shard, in the order of the full grid where known.
+  std::map<std::string, json> found;
+  bool paper = true;
+  StudyOptions whole;
+  for (const auto& d : dirs) {
+    std::ifstream g((fs::path(d) / "grid.json").string());
+    if (!g) {
+      std::fprintf(stderr, "stride study merge: %s has no grid.json: not a study directory\n",
+                   d.c_str());
+      return 2;
+    }
+    json gj;
+    g >> gj;
+    paper = paper && gj["paper"].get<bool>();
+    whole.grid = gj["grid"].get<std::string>();
+    whole.sets = gj["base_sets"].get<std::vector<std::string>>();
+  }
+  Grid grid;
+  try {
+    grid = make_grid(whole);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "stride study merge: %s\n", e.what());
+    return 2;
+  }
+  std::vector<json> results;
+  for (const auto& c : grid.cells) {
+    for (const auto& d : dirs) {
+      const fs::path dir = fs::path(d) / "cells" / c.id;
+      if (fs::exists(dir / "summary.json")) {
+        results.push_back(cell_result(c, dir));
+        break;
+      }
+    }
+  }
+  write_report(out, results, paper && grid.paper);
+  const std::string skipped = run_plot_script(kStudyPlotScript, out);
+  if (!skipped.empty())
+    std::fprintf(stderr, "stride study: skipped study.png: %s\n", skipped.c_str());
+  std::printf("stride study merge: %zu cells into %s/study.md\n", results.size(), out.c_str());
+  return 0;
+}
+
+}  // namespace stride::apps

@@ -1,0 +1,24 @@
+#pragma once
+// `stride study`: the paper's computational study (Tables 2-6) — or a grid of one's own — run in
+// parallel, one `stride solve` process per cell (so solves never share solver state and results
+// are the same whatever --jobs is), with deterministic shards and a merge step, reported as
+// study.md (the paper's layout, with its figures beside ours), study.csv and study.json.
+
+#include <string>
+#include <vector>
+
+namespace stride::apps {
+
+struct StudyOptions {
+  std::string grid = "paper";  // "paper" or a YAML grid file
+  std::string out = "out/study";
+  int jobs = 0;                   // 0: the number of cores
+  std::string shard;              // "i/n": the i-th of n slices (1-based)
+  std::vector<std::string> sets;  // overrides of the base problem, key=value
+};
+
+int run_study(const StudyOptions& options);
+/// Joins the cells of several study directories into one report in `out`.
+int run_study_merge(const std::vector<std::string>& dirs, const std::string& out);
+
+}  // namespace stride::apps

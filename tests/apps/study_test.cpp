@@ -1,0 +1,94 @@
+// `stride study` on a small grid of one's own: the same results whatever --jobs is, shards that
+// merge into the whole run, and clear errors for bad grid files.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args, std::string* output = nullptr) {
+  const std::string cmd = std::string(STRIDE_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = p ? pclose(p) : -1;
+  if (output) *output = out;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("stride_study_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+std::string grid_file() {
+  const fs::path p = fs::temp_directory_path() / "stride_study_grid.yaml";
+  std::ofstream(p) << "base: {N: 16}\nN1: [8]\nkappa_factor: [1, 0.5]\nvhat_factor: [2]\n";
+  return p.string();
+}
+
+/// id -> (status, iterations, objective) of every cell: everything but the timings.
+std::map<std::string, std::string> outcome(const fs::path& dir) {
+  nlohmann::json s;
+  std::ifstream((dir / "study.json").string()) >> s;
+  std::map<std::string, std::string> m;
+  for (const auto& c : s["cells"]) {
+    m[c["id"].get<std::string>()] = c["status"].get<std::string>() + " " +
+                                    std::to_string(c["iterations"].get<int>()) + " " +
+                                    c["objective"].dump();
+  }
+  return m;
+}
+
+TEST(Study, ResultsDoNotDependOnJobsAndShardsMergeIntoTheWhole) {
+  const std::string grid = grid_file();
+  const fs::path one = fresh("jobs1"), two = fresh("jobs2"), s1 = fresh("s1"), s2 = fresh("s2"),
+                 merged = fresh("merged");
+  std::string out;
+  ASSERT_EQ(run("study --grid " + grid + " --jobs 1 --out " + one.string(), &out), 0) << out;
+  ASSERT_EQ(run("study --grid " + grid + " --jobs 2 --out " + two.string(), &out), 0) << out;
+  const auto whole = outcome(one);
+  EXPECT_EQ(whole.size(), 3u);  // the reference and two two-stage cells
+  EXPECT_EQ(outcome(two), whole);
+  ASSERT_EQ(run("study --grid " + grid + " --shard 1/2 --out " + s1.string(), &out), 0) << out;
+  ASSERT_EQ(run("study --grid " + grid + " --shard 2/2 --out " + s2.string(), &out), 0) << out;
+  EXPECT_EQ(outcome(s1).size() + outcome(s2).size(), 3u);
+  ASSERT_EQ(
+      run("study merge " + s1.string() + " " + s2.string() + " --out " + merged.string(), &out), 0)
+      << out;
+  EXPECT_EQ(outcome(merged), whole);
+  for (const char* f : {"study.md", "study.csv", "study.json"}) {
+    EXPECT_TRUE(fs::exists(merged / f)) << f;
+  }
+}
+
+TEST(Study, BadGridsAndShardsAreClearErrors) {
+  const fs::path bad = fs::temp_directory_path() / "stride_study_bad.yaml";
+  std::string out;
+  std::ofstream(bad) << "N1: [8]\nkappa_factor: [1]\nvhat_factor: [2]\ncolour: blue\n";
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_NE(out.find("grid.colour"), std::string::npos) << out;
+  std::ofstream(bad) << "N1: [1]\nkappa_factor: [1]\nvhat_factor: [2]\n";
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_NE(out.find("grid.N1"), std::string::npos) << out;
+  std::ofstream(bad) << "N1: [8]\nvhat_factor: [2]\n";
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_NE(out.find("grid.kappa_factor"), std::string::npos) << out;
+  std::ofstream(bad) << "N1: [8\n";
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_NE(out.find("--grid"), std::string::npos) << out;
+  EXPECT_EQ(run("study --grid " + grid_file() + " --shard 3/2 --out /tmp/stride_study_x", &out), 2);
+  EXPECT_NE(out.find("--shard"), std::string::npos) << out;
+  EXPECT_EQ(run("study merge /nonexistent/dir", &out), 2);
+}
+
+}  // namespace

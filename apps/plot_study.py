@@ -18,6 +18,10 @@ def main(out):
     if paper:
         fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))
         ref = cells.get("reference", {}).get("cpu_s")
+        # One colour scale for the three tables, so that colours compare across them.
+        times = [c["cpu_s"] for c in cells.values()
+                 if c["table"] in ("T2", "T3", "T4") and "cpu_s" in c and not c.get("stage1_failed")]
+        vmin, vmax = (min(times), max(times)) if times else (0, 1)
         for ax, (table, kf, title) in zip(axes, [("T2", "1", "kappa' = kappa"),
                                                   ("T3", "0.5", "kappa' = kappa/2"),
                                                   ("T4", "0.25", "kappa' = kappa/4")]):
@@ -34,10 +38,13 @@ def main(out):
                         trow.append(f"{c['cpu_s']:.1f} s")
                 grid.append(row)
                 text.append(trow)
-            im = ax.imshow(grid, cmap="viridis_r")
+            im = ax.imshow(grid, cmap="viridis_r", vmin=vmin, vmax=vmax)
             for i in range(3):
                 for j in range(3):
-                    ax.text(j, i, text[i][j], ha="center", va="center", color="w", fontsize=9)
+                    v = grid[i][j]
+                    light = v == v and (v - vmin) < 0.5 * (vmax - vmin)  # yellow end of viridis_r
+                    ax.text(j, i, text[i][j], ha="center", va="center",
+                            color="k" if light else "w", fontsize=9)
             ax.set_xticks(range(3), ["vhat", "2 vhat", "4 vhat"])
             ax.set_yticks(range(3), ["N' = 75", "N' = 100", "N' = 125"])
             ax.set_title(title)

@@ -48,6 +48,23 @@ if(STRIDE_SANITIZE)
   target_link_options(stride_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# One library target per top-level folder: stride_<name>, alias stride::<name>, public headers
+# under <folder>/include/stride/<folder>/, installed and exported.
+function(stride_library name)
+  add_library(stride_${name} ${ARGN})
+  add_library(stride::${name} ALIAS stride_${name})
+  set_target_properties(stride_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME stride_${name})
+  target_include_directories(stride_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(stride_${name} PUBLIC cxx_std_20)
+  target_link_libraries(stride_${name} PRIVATE $<BUILD_INTERFACE:stride_warnings>)
+  install(TARGETS stride_${name} EXPORT strideTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
 add_subdirectory(ad)
 add_subdirectory(problem)
 add_subdirectory(backends)

@@ -10,6 +10,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py 
 
 add_library(stride_app STATIC
   ad_demo.cpp
+  fd_check.cpp
   output_dir.cpp
   run_config.cpp
   solve_command.cpp

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "fd_check.hpp"
 #include "output_dir.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 
@@ -65,51 +66,10 @@ int run_ad_demo(const AdDemoOptions& o) {
     }
   }
 
-  // Fourth-order central differences on every 7th column: the Jacobian and the gradient from
-  // values, the Lagrangian Hessian from Lagrangian gradients.
-  auto lagrangian_gradient = [&](const std::vector<double>& at, std::vector<double>& lg) {
-    std::vector<double> jv(jp.nnz());
-    nlp.gradient(at, lg);
-    nlp.jacobian(at, jv);
-    for (auto& v : lg) v *= sigma;
-    for (std::size_t i = 0; i < m; ++i) {
-      for (auto k = jp.row_begin[i]; k < jp.row_begin[i + 1]; ++k)
-        lg[jp.col[k]] += lambda[i] * jv[k];
-    }
-  };
-  double jac_err = 0, grad_err = 0, hess_err = 0;
-  std::vector<double> gs[4], ls[4];
-  for (auto& v : gs) v.resize(m);
-  for (auto& v : ls) v.resize(n);
-  for (std::size_t j = 0; j < n; j += 7) {
-    const double x0 = x[j], h = 1e-5 * (1 + std::fabs(x0));
-    const double offsets[4] = {h, -h, 2 * h, -2 * h};
-    double fs[4];
-    for (int s = 0; s < 4; ++s) {
-      x[j] = x0 + offsets[s];
-      nlp.objective(x, fs[s]);
-      nlp.constraints(x, gs[s]);
-      lagrangian_gradient(x, ls[s]);
-    }
-    x[j] = x0;
-    auto fd = [&](double a, double b, double c, double e) {
-      return (8 * (a - b) - (c - e)) / (12 * h);
-    };
-    for (std::size_t i = 0; i < m; ++i) {
-      const auto e = jp.find(i, j);
-      const double v = e >= 0 ? jac[static_cast<std::size_t>(e)] : 0.0;
-      jac_err = std::max(jac_err, std::fabs(fd(gs[0][i], gs[1][i], gs[2][i], gs[3][i]) - v) /
-                                      (1e-4 + std::fabs(v)));
-    }
-    grad_err = std::max(grad_err, std::fabs(fd(fs[0], fs[1], fs[2], fs[3]) - grad[j]) /
-                                      (1e-4 + std::fabs(grad[j])));
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto e = i >= j ? hp.find(i, j) : hp.find(j, i);
-      const double v = e >= 0 ? hess[static_cast<std::size_t>(e)] : 0.0;
-      hess_err = std::max(hess_err, std::fabs(fd(ls[0][i], ls[1][i], ls[2][i], ls[3][i]) - v) /
-                                        (1e-3 + std::fabs(v)));
-    }
-  }
+  // Fourth-order central differences on every 7th column.
+  const FdReport fd = check_with_finite_differences(nlp, x, sigma, lambda, 7);
+  const double jac_err = fd.jacobian.error, grad_err = fd.gradient.error,
+               hess_err = fd.hessian.error;
 
   // Timings; the NLP caches on x, so alternate between two points.
   std::vector<double> x2 = x;
@@ -140,7 +100,7 @@ int run_ad_demo(const AdDemoOptions& o) {
               1e6 * t_jac);
   std::printf("  %-34s %10zu %10.1f us\n", "Lagrangian Hessian, lower", hess.size(), 1e6 * t_hess);
   std::printf(
-      "  worst relative error against 4th-order central differences (every 7th column):\n"
+      "  worst |AD - FD| / (1 + |AD|), 4th-order central differences, every 7th column:\n"
       "    Jacobian %.1e, gradient %.1e, Hessian %.1e\n",
       jac_err, grad_err, hess_err);
 
@@ -162,7 +122,7 @@ int run_ad_demo(const AdDemoOptions& o) {
   j["time_per_call_s"] = {
       {"objective", t_f}, {"constraints", t_g}, {"jacobian", t_jac}, {"hessian", t_hess}};
   j["fd_max_rel_error"] = {{"jacobian", jac_err}, {"gradient", grad_err}, {"hessian", hess_err}};
-  const bool ok = jac_err < 1e-5 && grad_err < 1e-5 && hess_err < 1e-4;
+  const bool ok = fd.ok();
   j["derivatives_ok"] = ok;
 
   OutputDir out(o.out);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "fd_check.hpp"
 #include "output_dir.hpp"
 #include "plot_script.hpp"
 #include "run_config.hpp"
@@ -207,7 +208,7 @@ int run_solve(const SolveCommandOptions& o) {
   const strategies::StrategyResult sr =
       strategies::run_continuation(stages, *solver, mode, warm.x, [&](const strategies::Stage& st) {
         if (o.quiet) return;
-        const problem::CollocationNlp sizes_only(st.config);
+        const problem::Layout sizes_only(st.config);  // sizes without recording tapes
         std::printf(
             "stride solve [%s]: N = %d, T = %g s, slope = %.6g rad, kappa = %g, vhat = %g;"
             " %zu variables, %zu constraints\n",
@@ -288,12 +289,9 @@ int run_check_derivatives(const SolveCommandOptions& o) {
     std::fprintf(stderr, "stride check-derivatives: %s\n", e.what());
     return 2;
   }
-  const std::size_t n = nlp->num_variables(), m = nlp->num_constraints();
-  const auto& jp = nlp->jacobian_pattern();
-  const auto& hp = nlp->hessian_pattern();
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> d(-1, 1);
-  std::vector<double> lambda(m);
+  std::vector<double> lambda(nlp->num_constraints());
   for (auto& l : lambda) l = d(rng);
   bool all_ok = true;
   for (int which = 0; which < 2; ++which) {
@@ -301,69 +299,15 @@ int run_check_derivatives(const SolveCommandOptions& o) {
     if (which == 1) {
       for (auto& v : x) v += 0.05 * d(rng);
     }
-    struct Worst {
-      double err = 0;
-      std::string where;
-      double ad = 0, fd = 0;
-    };
-    Worst wj, wg, wh;
-    std::vector<double> jac(jp.nnz()), grad(n), hess(hp.nnz());
-    nlp->jacobian(x, jac);
-    nlp->gradient(x, grad);
-    nlp->hessian(x, 1.0, lambda, hess);
-    auto lag_grad = [&](const std::vector<double>& at, std::vector<double>& lg) {
-      std::vector<double> jv(jp.nnz());
-      nlp->gradient(at, lg);
-      nlp->jacobian(at, jv);
-      for (std::size_t i = 0; i < m; ++i) {
-        for (auto k = jp.row_begin[i]; k < jp.row_begin[i + 1]; ++k) {
-          lg[jp.col[k]] += lambda[i] * jv[k];
-        }
-      }
-    };
-    std::vector<double> gs[4], ls[4];
-    double fs[4];
-    for (auto& v : gs) v.resize(m);
-    for (auto& v : ls) v.resize(n);
-    for (std::size_t j = 0; j < n; ++j) {
-      const double x0 = x[j], h = 1e-5 * (1 + std::fabs(x0));
-      const double off[4] = {h, -h, 2 * h, -2 * h};
-      for (int s = 0; s < 4; ++s) {
-        x[j] = x0 + off[s];
-        nlp->constraints(x, gs[s]);
-        nlp->objective(x, fs[s]);
-        lag_grad(x, ls[s]);
-      }
-      x[j] = x0;
-      auto fd = [&](double a, double b, double c, double e) {
-        return (8 * (a - b) - (c - e)) / (12 * h);
-      };
-      auto note = [](Worst& w, double ad, double fdv, double scale, const std::string& where) {
-        const double err = std::fabs(ad - fdv) / (scale + std::fabs(ad));
-        if (err > w.err) w = {err, where, ad, fdv};
-      };
-      for (std::size_t i = 0; i < m; ++i) {
-        const auto e = jp.find(i, j);
-        note(wj, e >= 0 ? jac[static_cast<std::size_t>(e)] : 0.0,
-             fd(gs[0][i], gs[1][i], gs[2][i], gs[3][i]), 1.0,
-             "d " + nlp->constraint_name(i) + " / d " + nlp->variable_name(j));
-      }
-      note(wg, grad[j], fd(fs[0], fs[1], fs[2], fs[3]), 1.0, "d f / d " + nlp->variable_name(j));
-      for (std::size_t i = 0; i < n; ++i) {
-        const auto e = i >= j ? hp.find(i, j) : hp.find(j, i);
-        note(wh, e >= 0 ? hess[static_cast<std::size_t>(e)] : 0.0,
-             fd(ls[0][i], ls[1][i], ls[2][i], ls[3][i]), 1.0,
-             "d2 L / d " + nlp->variable_name(i) + " d " + nlp->variable_name(j));
-      }
-    }
+    const FdReport r = check_with_finite_differences(*nlp, x, 1.0, lambda);
     std::printf("at the %s point:\n", which == 0 ? "initial" : "random");
-    for (const auto* w : {&wj, &wg, &wh}) {
-      const char* what = w == &wj ? "Jacobian" : w == &wg ? "gradient" : "Hessian";
-      std::printf("  %-9s worst relative error %.2e at %s (AD %.10g, FD %.10g)\n", what, w->err,
+    for (const auto& [what, w] :
+         {std::pair{"Jacobian", &r.jacobian}, std::pair{"gradient", &r.gradient},
+          std::pair{"Hessian", &r.hessian}}) {
+      std::printf("  %-9s worst relative error %.2e at %s (AD %.10g, FD %.10g)\n", what, w->error,
                   w->where.c_str(), w->ad, w->fd);
     }
-    // Errors relative to 1 + |value|: entries that vanish analytically meet FD noise.
-    all_ok = all_ok && wj.err < 1e-6 && wg.err < 1e-6 && wh.err < 1e-5;
+    all_ok = all_ok && r.ok();
   }
   std::printf("%s\n", all_ok ? "derivatives OK" : "DERIVATIVES DISAGREE with finite differences");
   return all_ok ? 0 : 1;

@@ -33,6 +33,17 @@ double ipopt_bound(double b) {
   return b;
 }
 
+/// The (row, col) structure of a CSR pattern in Ipopt's triplet form.
+void fill_structure(const ad::SparsityPattern& p, Index* row, Index* col) {
+  std::size_t e = 0;
+  for (std::size_t i = 0; i < p.rows; ++i) {
+    for (auto k = p.row_begin[i]; k < p.row_begin[i + 1]; ++k, ++e) {
+      row[e] = static_cast<Index>(i);
+      col[e] = static_cast<Index>(p.col[k]);
+    }
+  }
+}
+
 class NlpAdapter final : public Ipopt::TNLP {
  public:
   NlpAdapter(problem::Nlp& nlp, const SolveOptions& options, SolveResult& result)
@@ -103,13 +114,7 @@ class NlpAdapter final : public Ipopt::TNLP {
     const auto& p = nlp_.jacobian_pattern();
     if (static_cast<std::size_t>(nele) != p.nnz()) return fail("Jacobian size mismatch");
     if (values == nullptr) {
-      std::size_t e = 0;
-      for (std::size_t i = 0; i < p.rows; ++i) {
-        for (auto k = p.row_begin[i]; k < p.row_begin[i + 1]; ++k, ++e) {
-          row[e] = static_cast<Index>(i);
-          col[e] = static_cast<Index>(p.col[k]);
-        }
-      }
+      fill_structure(p, row, col);
       return true;
     }
     return timed(result_.timings.jac, [&] {
@@ -121,13 +126,7 @@ class NlpAdapter final : public Ipopt::TNLP {
     const auto& p = nlp_.hessian_pattern();
     if (static_cast<std::size_t>(nele) != p.nnz()) return fail("Hessian size mismatch");
     if (values == nullptr) {
-      std::size_t e = 0;
-      for (std::size_t i = 0; i < p.rows; ++i) {
-        for (auto k = p.row_begin[i]; k < p.row_begin[i + 1]; ++k, ++e) {
-          row[e] = static_cast<Index>(i);
-          col[e] = static_cast<Index>(p.col[k]);
-        }
-      }
+      fill_structure(p, row, col);
       return true;
     }
     return timed(result_.timings.hess, [&] {

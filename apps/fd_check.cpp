@@ -1,0 +1,70 @@
+#include "fd_check.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace stride::apps {
+namespace {
+
+void note(FdWorst& w, double ad, double fd, const std::string& where) {
+  const double err = std::fabs(ad - fd) / (1.0 + std::fabs(ad));
+  if (err > w.error) w = {err, where, ad, fd};
+}
+
+}  // namespace
+
+FdReport check_with_finite_differences(problem::Nlp& nlp, std::span<const double> x0, double sigma,
+                                       std::span<const double> lambda, std::size_t column_stride) {
+  const std::size_t n = nlp.num_variables(), m = nlp.num_constraints();
+  const auto& jp = nlp.jacobian_pattern();
+  const auto& hp = nlp.hessian_pattern();
+  std::vector<double> x(x0.begin(), x0.end());
+  std::vector<double> jac(jp.nnz()), grad(n), hess(hp.nnz()), jv(jp.nnz());
+  nlp.jacobian(x, jac);
+  nlp.gradient(x, grad);
+  nlp.hessian(x, sigma, lambda, hess);
+  auto lagrangian_gradient = [&](std::vector<double>& lg) {
+    nlp.gradient(x, lg);
+    nlp.jacobian(x, jv);
+    for (auto& v : lg) v *= sigma;
+    for (std::size_t i = 0; i < m; ++i) {
+      for (auto k = jp.row_begin[i]; k < jp.row_begin[i + 1]; ++k)
+        lg[jp.col[k]] += lambda[i] * jv[k];
+    }
+  };
+  std::vector<double> gs[4], ls[4];
+  double fs[4];
+  for (auto& v : gs) v.resize(m);
+  for (auto& v : ls) v.resize(n);
+  FdReport r;
+  for (std::size_t j = 0; j < n; j += column_stride) {
+    const double xj = x[j], h = 1e-5 * (1 + std::fabs(xj));
+    const double offsets[4] = {h, -h, 2 * h, -2 * h};
+    for (int s = 0; s < 4; ++s) {
+      x[j] = xj + offsets[s];
+      nlp.constraints(x, gs[s]);
+      nlp.objective(x, fs[s]);
+      lagrangian_gradient(ls[s]);
+    }
+    x[j] = xj;
+    auto fd = [&](double a, double b, double c, double d) {
+      return (8 * (a - b) - (c - d)) / (12 * h);
+    };
+    for (std::size_t i = 0; i < m; ++i) {
+      const auto e = jp.find(i, j);
+      note(r.jacobian, e >= 0 ? jac[static_cast<std::size_t>(e)] : 0.0,
+           fd(gs[0][i], gs[1][i], gs[2][i], gs[3][i]),
+           "d " + nlp.constraint_name(i) + " / d " + nlp.variable_name(j));
+    }
+    note(r.gradient, grad[j], fd(fs[0], fs[1], fs[2], fs[3]), "d f / d " + nlp.variable_name(j));
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto e = i >= j ? hp.find(i, j) : hp.find(j, i);
+      note(r.hessian, e >= 0 ? hess[static_cast<std::size_t>(e)] : 0.0,
+           fd(ls[0][i], ls[1][i], ls[2][i], ls[3][i]),
+           "d2 L / d " + nlp.variable_name(i) + " d " + nlp.variable_name(j));
+    }
+  }
+  return r;
+}
+
+}  // namespace stride::apps

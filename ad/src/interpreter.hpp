@@ -50,37 +50,47 @@ void run_program(const Program& program, double* w) {
     break;                                                     \
   }
     switch (in.op) {
-      STRIDE_BINARY(kAdd, a + b)
-      STRIDE_BINARY(kSub, a - b)
-      STRIDE_BINARY(kMul, a * b)
-      STRIDE_BINARY(kAzMul, (a == 0.0 || b == 0.0) ? 0.0 : a * b)
-      STRIDE_BINARY(kDiv, a / b)
-      STRIDE_BINARY(kPow, std::pow(a, b))
-      STRIDE_BINARY(kPowConst, std::pow(a, b))
-      STRIDE_BINARY(kAtan2, std::atan2(a, b))
-      STRIDE_BINARY(kMin, a <= b ? a : b)
-      STRIDE_BINARY(kMax, a >= b ? a : b)
-      STRIDE_UNARY(kNeg, -a)
-      STRIDE_UNARY(kSquare, a * a)
-      STRIDE_UNARY(kSin, std::sin(a))
-      STRIDE_UNARY(kCos, std::cos(a))
-      STRIDE_UNARY(kTan, std::tan(a))
-      STRIDE_UNARY(kExp, std::exp(a))
-      STRIDE_UNARY(kLog, std::log(a))
-      STRIDE_UNARY(kLog2, std::log2(a))
-      STRIDE_UNARY(kExp2, std::exp2(a))
-      STRIDE_UNARY(kLog1p, std::log1p(a))
-      STRIDE_UNARY(kExpm1, std::expm1(a))
-      STRIDE_UNARY(kSqrt, std::sqrt(a))
-      STRIDE_UNARY(kTanh, std::tanh(a))
-      STRIDE_UNARY(kSinh, std::sinh(a))
-      STRIDE_UNARY(kCosh, std::cosh(a))
-      STRIDE_UNARY(kAbs, std::fabs(a))
-      STRIDE_UNARY(kSign, sign(a))
-      STRIDE_UNARY(kSoftplus2, softplus2(a))
-      STRIDE_UNARY(kSigmoid2, sigmoid2(a))
-      STRIDE_TERNARY(kIfPositive, a > 0.0 ? b : c)
-      STRIDE_TERNARY(kIfNonNegative, a >= 0.0 ? b : c)
+      case Op::kSinCos: {  // two results: sin to dst, cos straight into slot b
+        double* pc = w + static_cast<std::size_t>(in.b) * L;
+        for (int l = 0; l < L; ++l) {
+          double s, c;
+          ::sincos(pa[l], &s, &c);
+          t[l] = s;
+          pc[l] = c;
+        }
+        break;
+      }
+        STRIDE_BINARY(kAdd, a + b)
+        STRIDE_BINARY(kSub, a - b)
+        STRIDE_BINARY(kMul, a * b)
+        STRIDE_BINARY(kAzMul, (a == 0.0 || b == 0.0) ? 0.0 : a * b)
+        STRIDE_BINARY(kDiv, a / b)
+        STRIDE_BINARY(kPow, std::pow(a, b))
+        STRIDE_BINARY(kPowConst, std::pow(a, b))
+        STRIDE_BINARY(kAtan2, std::atan2(a, b))
+        STRIDE_BINARY(kMin, a <= b ? a : b)
+        STRIDE_BINARY(kMax, a >= b ? a : b)
+        STRIDE_UNARY(kNeg, -a)
+        STRIDE_UNARY(kSquare, a * a)
+        STRIDE_UNARY(kSin, std::sin(a))
+        STRIDE_UNARY(kCos, std::cos(a))
+        STRIDE_UNARY(kTan, std::tan(a))
+        STRIDE_UNARY(kExp, std::exp(a))
+        STRIDE_UNARY(kLog, std::log(a))
+        STRIDE_UNARY(kLog2, std::log2(a))
+        STRIDE_UNARY(kExp2, std::exp2(a))
+        STRIDE_UNARY(kLog1p, std::log1p(a))
+        STRIDE_UNARY(kExpm1, std::expm1(a))
+        STRIDE_UNARY(kSqrt, std::sqrt(a))
+        STRIDE_UNARY(kTanh, std::tanh(a))
+        STRIDE_UNARY(kSinh, std::sinh(a))
+        STRIDE_UNARY(kCosh, std::cosh(a))
+        STRIDE_UNARY(kAbs, std::fabs(a))
+        STRIDE_UNARY(kSign, sign(a))
+        STRIDE_UNARY(kSoftplus2, softplus2(a))
+        STRIDE_UNARY(kSigmoid2, sigmoid2(a))
+        STRIDE_TERNARY(kIfPositive, a > 0.0 ? b : c)
+        STRIDE_TERNARY(kIfNonNegative, a >= 0.0 ? b : c)
       default:
         for (int l = 0; l < L; ++l) t[l] = std::nan("");
         break;

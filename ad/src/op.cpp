@@ -72,6 +72,8 @@ std::string_view op_name(Op op) {
       return "if_positive";
     case Op::kIfNonNegative:
       return "if_non_negative";
+    case Op::kSinCos:
+      return "sincos";
     case Op::kCount:
       break;
   }

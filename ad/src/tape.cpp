@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include "interpreter.hpp"
 #include "op_eval.hpp"
@@ -102,20 +103,48 @@ void Tape::compile() {
   for (std::uint32_t k = 0; k < fixed; ++k) slot[k] = k;
   std::vector<std::uint32_t> free_slots;
   std::uint32_t next = fixed;
+  auto allocate = [&] {
+    if (free_slots.empty()) return next++;
+    const std::uint32_t s = free_slots.back();
+    free_slots.pop_back();
+    return s;
+  };
+  // sin(u) and cos(u) of one argument: computed together by one sincos instruction at the
+  // first of the two; the second is then already in its slot.
+  std::vector<std::uint32_t> partner(n, kNever);
+  {
+    std::unordered_map<std::uint32_t, std::uint32_t> sin_of, cos_of;
+    for (std::size_t k = first_operation_; k < n; ++k) {
+      if (nodes_[k].op == Op::kSin) sin_of.try_emplace(nodes_[k].a, static_cast<std::uint32_t>(k));
+      if (nodes_[k].op == Op::kCos) cos_of.try_emplace(nodes_[k].a, static_cast<std::uint32_t>(k));
+    }
+    for (const auto& [arg, s] : sin_of) {
+      const auto it = cos_of.find(arg);
+      if (it == cos_of.end()) continue;
+      partner[s] = it->second;
+      partner[it->second] = s;
+    }
+  }
+  std::vector<char> computed(n, 0);
   program_.code.reserve(n - first_operation_);
   for (std::size_t k = first_operation_; k < n; ++k) {
     const Node& nd = nodes_[k];
     const int ar = arity(nd.op);
-    std::uint32_t dst;
-    if (free_slots.empty()) {
-      dst = next++;
-    } else {
-      dst = free_slots.back();
-      free_slots.pop_back();
+    if (!computed[k]) {
+      const std::uint32_t dst = allocate();
+      slot[k] = dst;
+      const std::uint32_t p = partner[k];
+      if (p != kNever) {
+        slot[p] = allocate();
+        computed[p] = 1;
+        const bool is_sin = nd.op == Op::kSin;
+        program_.code.push_back(
+            {Op::kSinCos, is_sin ? dst : slot[p], slot[nd.a], is_sin ? slot[p] : dst, 0});
+      } else {
+        program_.code.push_back(
+            {nd.op, dst, slot[nd.a], ar >= 2 ? slot[nd.b] : 0, ar >= 3 ? slot[nd.c] : 0});
+      }
     }
-    slot[k] = dst;
-    program_.code.push_back(
-        {nd.op, dst, slot[nd.a], ar >= 2 ? slot[nd.b] : 0, ar >= 3 ? slot[nd.c] : 0});
     // Release the arguments whose last reader this is (each distinct argument once).
     const auto kk = static_cast<std::uint32_t>(k);
     const std::uint32_t args[3] = {nd.a, ar >= 2 ? nd.b : nd.a, ar >= 3 ? nd.c : nd.a};
@@ -125,7 +154,7 @@ void Tape::compile() {
       for (int j = 0; j < i; ++j) seen = seen || args[j] == arg;
       if (!seen && arg >= fixed && last_use[arg] == kk) free_slots.push_back(slot[arg]);
     }
-    if (last_use[k] == kNever) free_slots.push_back(dst);  // dead result (hand-built tapes)
+    if (last_use[k] == kNever) free_slots.push_back(slot[k]);  // dead result (hand-built tapes)
   }
   program_.num_slots = next;
   program_.output_slots.reserve(outputs_.size());

@@ -122,6 +122,24 @@ TEST(Recorder, CompiledProgramMatchesTheSsaReplay) {
   }
 }
 
+TEST(Recorder, SinAndCosOfOneArgumentShareOneInstruction) {
+  const Tape tape = record(2, 0, [](const std::vector<Var>& x, const std::vector<Var>&) {
+    const Var a = x[0] * x[1];
+    return std::vector<Var>{cos(a) * 2.0 + sin(a), sin(x[1])};  // cos first, then sin
+  });
+  int fused = 0, single = 0;
+  for (const auto& in : tape.program().code) {
+    fused += in.op == Op::kSinCos;
+    single += in.op == Op::kSin || in.op == Op::kCos;
+  }
+  EXPECT_EQ(fused, 1);
+  EXPECT_EQ(single, 1);  // sin(x1) has no cos partner
+  std::vector<double> y(2);
+  ASSERT_TRUE(tape.evaluate(std::vector<double>{0.7, -1.3}, {}, y).ok);
+  EXPECT_DOUBLE_EQ(y[0], 2 * std::cos(0.7 * -1.3) + std::sin(0.7 * -1.3));
+  EXPECT_DOUBLE_EQ(y[1], std::sin(-1.3));
+}
+
 TEST(Recorder, NonFiniteOutputNamesTheFirstOperationBehindIt) {
   const Tape tape = record(2, 0, [](const std::vector<Var>& x, const std::vector<Var>&) {
     const Var ok = x[0] * x[0];

@@ -48,6 +48,8 @@ enum class Op : std::uint8_t {
   // ternary
   kIfPositive,     // a > 0 ? b : c
   kIfNonNegative,  // a >= 0 ? b : c
+  // compiled programs only (never a tape node)
+  kSinCos,  // slot[dst] = sin(slot[a]), slot[b] = cos(slot[a])
   kCount
 };
 
@@ -58,6 +60,7 @@ constexpr int arity(Op op) {
   if (op <= Op::kConst) return 0;
   if (op <= Op::kMax) return 2;
   if (op <= Op::kSigmoid2) return 1;
+  if (op == Op::kSinCos) return 1;
   return 3;
 }
 

@@ -241,11 +241,11 @@ backends::OptionValue option_value(const YAML::Node& n, const std::string& key) 
 }
 
 void read_solver(const YAML::Node& n, RunConfig& r) {
-  only(n, "solver", {"backend", "log", "option_file", "ipopt"});
+  only(n, "solver", {"backend", "log", "option_file", "ipopt", "slsqp", "ceres"});
   if (n["backend"]) {
     r.backend = as_string(n["backend"], "solver.backend");
-    if (r.backend != "ipopt") {
-      bad("solver.backend", n["backend"], "ipopt (slsqp and ceres arrive with issue E)");
+    if (r.backend != "ipopt" && r.backend != "slsqp" && r.backend != "ceres") {
+      bad("solver.backend", n["backend"], "ipopt, slsqp or ceres");
     }
   }
   if (n["log"]) {
@@ -254,11 +254,14 @@ void read_solver(const YAML::Node& n, RunConfig& r) {
     r.solver_log = log == "solver";
   }
   if (n["option_file"]) r.option_file = as_string(n["option_file"], "solver.option_file");
-  if (n["ipopt"]) {
-    if (!n["ipopt"].IsMap()) bad("solver.ipopt", n["ipopt"], "a map of Ipopt options");
-    for (const auto& kv : n["ipopt"]) {
+  for (const auto& [name, map] :
+       {std::pair{"ipopt", &r.ipopt}, std::pair{"slsqp", &r.slsqp}, std::pair{"ceres", &r.ceres}}) {
+    const std::string key = std::string("solver.") + name;
+    if (!n[name]) continue;
+    if (!n[name].IsMap()) bad(key, n[name], std::string("a map of ") + name + " options");
+    for (const auto& kv : n[name]) {
       const std::string k = kv.first.as<std::string>();
-      r.ipopt[k] = option_value(kv.second, "solver.ipopt." + k);
+      (*map)[k] = option_value(kv.second, key + "." + k);
     }
   }
 }
@@ -284,8 +287,9 @@ void read_strategy(const YAML::Node& n, RunConfig& r) {
   only(n, "strategy", {"type", "warm_start_mode", "stage1", "stages"});
   if (n["type"]) {
     r.strategy = as_string(n["type"], "strategy.type");
-    if (r.strategy != "single" && r.strategy != "two-stage" && r.strategy != "continuation") {
-      bad("strategy.type", n["type"], "single, two-stage or continuation");
+    if (r.strategy != "single" && r.strategy != "two-stage" && r.strategy != "continuation" &&
+        r.strategy != "auto") {
+      bad("strategy.type", n["type"], "single, two-stage, continuation or auto");
     }
   }
   if (n["warm_start_mode"]) {

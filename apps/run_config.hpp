@@ -8,9 +8,11 @@
 //              force_rate}, q_initial, qd_initial, q_final, qd_final, q_lower, q_upper, qd_max,
 //              u_max, fn_min) and `model`: prr | cart_double_pendulum | {base, joints, links,
 //              contacts} (the chain as data)
-//   solver:    backend (ipopt), log (progress | solver), option_file, ipopt: {any Ipopt option}
+//   solver:    backend (ipopt | slsqp | ceres), log (progress | solver), option_file,
+//              ipopt: {any Ipopt option}, slsqp: {...}, ceres: {...} (backends/solver.hpp)
 //   warm_start: path to an earlier trajectory.csv
-//   strategy:  type (single | two-stage | continuation), warm_start_mode (primal | primal-dual |
+//   strategy:  type (single | two-stage | continuation | auto), warm_start_mode (primal |
+//   primal-dual |
 //              ipopt), stage1 (two-stage: problem overrides of the first stage; default the
 //              paper's best N/2, kappa/2, 2 vhat), stages (continuation: a list of problem
 //              overrides, solved in order before the problem itself)
@@ -31,13 +33,17 @@ using problem::ConfigError;
 
 struct RunConfig {
   problem::ProblemConfig problem;
-  /// strategy.type: single | two-stage | continuation; the stages before the problem itself.
+  /// strategy.type: single | two-stage | continuation | auto; the stages before the problem itself.
   std::string strategy = "single";
   // strategy.warm_start_mode; "ipopt" won on the paper's best cell (README, issue D notes).
   std::string warm_start_mode = "ipopt";
   std::vector<problem::ProblemConfig> preliminary;
   std::string backend = "ipopt";
-  backends::OptionMap ipopt;
+  backends::OptionMap ipopt, slsqp, ceres;
+  /// The option map of the selected backend.
+  const backends::OptionMap& backend_options() const {
+    return backend == "slsqp" ? slsqp : backend == "ceres" ? ceres : ipopt;
+  }
   std::string option_file;
   bool solver_log = false;
   std::string warm_start;  // path to a trajectory.csv, empty: the naive guess

@@ -111,6 +111,7 @@ nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& n
   s["solver_message"] = r.message;
   s["backend"] = r.backend;
   s["iterations"] = r.iterations;
+  s["outer_iterations"] = r.outer_iterations;  // penalty backends (Ceres): outer loops
   s["objective"] = r.objective;
   s["constraint_violation"] = r.constraint_violation;
   s["bound_violation"] = r.bound_violation;
@@ -131,8 +132,9 @@ nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& n
   s["jac_nnz"] = nlp.jacobian_pattern().nnz();
   s["hess_nnz"] = nlp.hessian_pattern().nnz();
   s["parameters"] = parameters_json(pc);
-  s["solver"] = {
-      {"backend", rc.backend}, {"options", option_json(rc.ipopt)}, {"option_file", rc.option_file}};
+  s["solver"] = {{"backend", rc.backend},
+                 {"options", option_json(rc.backend_options())},
+                 {"option_file", rc.option_file}};
   s["warm_start"] = warm_start;
   s["model"] = {{"dof", pc.model.dof()},
                 {"actuated", pc.model.num_actuated()},
@@ -188,22 +190,26 @@ int run_solve(const SolveCommandOptions& o) {
   const problem::ProblemConfig& pc = rc.problem;
 
   backends::SolveOptions so;
-  so.options = rc.ipopt;
+  so.options = rc.backend_options();
   so.option_file = rc.option_file;
   so.solver_log = rc.solver_log;
   so.stop = &g_stop;
   if (!o.quiet) so.on_iteration = print_iteration;
   g_stop = false;
   auto previous = std::signal(SIGINT, on_sigint);
-  auto solver = backends::make_ipopt_solver();
+  auto solver = backends::make_solver(rc.backend);
 
   // The stages: the preliminary ones of the strategy, then the problem itself.
   std::vector<strategies::Stage> stages;
-  for (std::size_t i = 0; i < rc.preliminary.size(); ++i) {
-    stages.push_back({"stage" + std::to_string(i + 1), rc.preliminary[i], so});
+  if (rc.strategy == "auto") {
+    stages = strategies::auto_schedule(pc, so);
+  } else {
+    for (std::size_t i = 0; i < rc.preliminary.size(); ++i) {
+      stages.push_back({"stage" + std::to_string(i + 1), rc.preliminary[i], so});
+    }
+    stages.push_back(
+        {rc.preliminary.empty() ? "solve" : "stage" + std::to_string(stages.size() + 1), pc, so});
   }
-  stages.push_back(
-      {rc.preliminary.empty() ? "solve" : "stage" + std::to_string(stages.size() + 1), pc, so});
   const strategies::WarmStartMode mode = strategies::parse_mode(rc.warm_start_mode);
   const strategies::StrategyResult sr =
       strategies::run_continuation(stages, *solver, mode, warm.x, [&](const strategies::Stage& st) {
@@ -218,8 +224,9 @@ int run_solve(const SolveCommandOptions& o) {
   std::signal(SIGINT, previous);
 
   const backends::SolveResult& r = sr.stages.back().result;
-  if (r.status == backends::SolveStatus::kInvalidOption) {
-    std::fprintf(stderr, "stride solve: solver.ipopt: %s\n", r.message.c_str());
+  if (r.status == backends::SolveStatus::kInvalidOption ||
+      r.status == backends::SolveStatus::kRefused) {
+    std::fprintf(stderr, "stride solve: solver.%s: %s\n", rc.backend.c_str(), r.message.c_str());
     return 2;
   }
 

@@ -1,6 +1,8 @@
 // The `stride` command: `solve` (the paper's reference problem by default), `check-derivatives`,
 // `ad-demo`.
 
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -10,6 +12,12 @@
 #include "study.hpp"
 
 int main(int argc, char** argv) {
+  // MUMPS allocates and frees its factorization workspace on every factorization, several
+  // times per Ipopt iteration; glibc serves blocks above 128 KiB with mmap, so each one
+  // comes back as fresh zeroed pages (page faults were ~10 % of an N = 50 solve). Keeping
+  // them in the heap made N = 50 solves ~25 % faster; nothing numerical changes.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{"stride: trajectory optimisation of multibody systems through contact"};
   app.set_version_flag("--version", std::string("stride ") + STRIDE_VERSION);
   app.require_subcommand(1);
@@ -42,9 +50,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--quiet", solve.quiet, "no per-iteration progress lines");
   solve_cmd
       ->add_option("--strategy", solve.strategy,
-                   "single, two-stage (default stage 1: N/2, kappa/2, 2 vhat) or "
-                   "continuation (strategy.stages in the config)")
-      ->check(CLI::IsMember({"single", "two-stage", "continuation"}));
+                   "single, two-stage (default stage 1: N/2, kappa/2, 2 vhat), "
+                   "continuation (strategy.stages in the config) or auto (stride's schedule)")
+      ->check(CLI::IsMember({"single", "two-stage", "continuation", "auto"}));
 
   stride::apps::SolveCommandOptions check;
   check.out.clear();

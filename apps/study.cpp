@@ -36,6 +36,10 @@ struct Cell {
   bool two_stage = false;
   int N1 = 0;
   double kappa_factor = 1, vhat_factor = 1;
+  /// `--strategy auto` instead of single/two-stage; `against`: the id of the single-stage cell
+  /// of the same slope it is measured against.
+  bool automatic = false;
+  std::string against{};
 };
 
 std::string num(double v, int precision = 6) {
@@ -97,6 +101,11 @@ Grid make_grid(const StudyOptions& o) {
     for (const auto& [table, slope] : {std::pair{"T5", pi / 60}, std::pair{"T6", pi / 15}}) {
       g.cells.push_back({std::string(table) + "_single", table, slope, false});
       g.cells.push_back({std::string(table) + "_two_stage", table, slope, true, 100, 0.5, 2.0});
+    }
+    for (const auto& [id, slope, against] : {std::tuple{"auto_pi30", pi / 30, "reference"},
+                                             std::tuple{"auto_pi60", pi / 60, "T5_single"},
+                                             std::tuple{"auto_pi15", pi / 15, "T6_single"}}) {
+      g.cells.push_back({id, "auto", slope, false, 0, 1, 1, true, against});
     }
     return g;
   }
@@ -162,7 +171,7 @@ std::vector<std::string> cell_args(const Cell& c, const Grid& g, const RunConfig
          "--set",
          "strategy.stage1.contact.vhat=" + num(base.problem.contact.vhat * c.vhat_factor, 17)});
   } else {
-    a.insert(a.end(), {"--strategy", "single"});
+    a.insert(a.end(), {"--strategy", c.automatic ? "auto" : "single"});
   }
   return a;
 }
@@ -207,7 +216,9 @@ json cell_result(const Cell& c, const fs::path& dir) {
             {"two_stage", c.two_stage},
             {"N1", c.N1},
             {"kappa_factor", c.kappa_factor},
-            {"vhat_factor", c.vhat_factor}};
+            {"vhat_factor", c.vhat_factor},
+            {"automatic", c.automatic},
+            {"against", c.against}};
   std::ifstream in((dir / "summary.json").string());
   if (!in) {
     r["status"] = "missing";
@@ -215,8 +226,25 @@ json cell_result(const Cell& c, const fs::path& dir) {
     return r;
   }
   json s;
-  in >> s;
+  try {
+    in >> s;
+    (void)s.at("status");
+  } catch (const json::exception&) {
+    r["status"] = "unreadable";  // a cell that crashed mid-write must not end the study
+    r["stage1_failed"] = c.two_stage;
+    return r;
+  }
   auto ok = [](const std::string& st) { return st == "converged" || st == "acceptable"; };
+  if (c.automatic) {
+    r["status"] = s["status"];
+    r["converged"] = s["converged"];
+    r["stages"] = s["stages"].size();
+    r["cpu_s"] = s["total_cpu_s"];
+    r["wall_s"] = s["total_wall_s"];
+    r["iterations"] = s["total_iterations"];
+    r["objective"] = s["objective"];
+    return r;
+  }
   if (!c.two_stage) {
     r["status"] = s["status"];
     r["converged"] = s["converged"];
@@ -259,6 +287,43 @@ std::string cell_text(const json& r) {
   return os.str();
 }
 
+/// `--strategy auto` at the three slopes against the single stage of the same slope, beside the
+/// paper's best two-stage figure for that slope and this run's best two-stage cell.
+void write_auto_section(std::ostream& md, std::map<std::string, json>& by_id, const json* best,
+                        double best_saving) {
+  md << "\n## Beyond the paper: `--strategy auto`\n\nstride's own continuation (N/4 with "
+        "kappa/8, 8 vhat from the naive guess; the target grid with contact forces recomputed; "
+        "then kappa/4, kappa/2, kappa on it). Target: objective at least as good as the single "
+        "stage and at most 25 % of its time.\n\n| slope | single stage | auto | auto time / "
+        "single | auto J - single J | paper's best two-stage (time / single) |\n"
+        "|---|---|---|---|---|---|\n";
+  for (const auto& [id, label, paper] :
+       {std::tuple{"auto_pi30", "pi/30", "N' = 100, kappa/2, 2 vhat: 44 / 300 s = 14.7 %"},
+        std::tuple{"auto_pi60", "pi/60", "91 / 403 s = 22.6 %"},
+        std::tuple{"auto_pi15", "pi/15", "75 / 494 s = 15.2 %"}}) {
+    if (!by_id.count(id)) continue;
+    const json& a = by_id[id];
+    const std::string against = a["against"].get<std::string>();
+    std::string ratio = "-", dj = "-", single = "-";
+    if (by_id.count(against)) {
+      const json& r = by_id[against];
+      single = cell_text(r);
+      if (a.contains("cpu_s") && r.contains("cpu_s") && r.value("converged", false) &&
+          a.value("converged", false)) {
+        ratio = num(100 * a["cpu_s"].get<double>() / r["cpu_s"].get<double>(), 3) + " %";
+        dj = num(a["objective"].get<double>() - r["objective"].get<double>(), 4);
+      }
+    }
+    md << "| " << label << " | " << single << " | " << cell_text(a) << " | " << ratio << " | " << dj
+       << " | " << paper << " |\n";
+  }
+  if (best) {
+    md << "\nThis run's best two-stage cell at pi/30: " << (*best)["id"].get<std::string>() << ", "
+       << num((*best)["cpu_s"].get<double>(), 3) << " s (" << num(100 * (1 - best_saving), 3)
+       << " % of the single stage).\n";
+  }
+}
+
 void write_report(const fs::path& out, const std::vector<json>& results, bool paper) {
   fs::create_directories(out);
   json all = json::array();
@@ -269,7 +334,8 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
   // Savings against the single-stage reference of the same slope, measured in this run.
   std::map<std::string, double> reference_cpu;  // table -> cpu
   for (const auto& r : results) {
-    if (!r["two_stage"].get<bool>() && r.value("converged", false)) {
+    if (!r["two_stage"].get<bool>() && !r.value("automatic", false) &&
+        r.value("converged", false)) {
       reference_cpu[paper && r["table"] == "reference" ? "ref" : r["table"].get<std::string>()] =
           r["cpu_s"].get<double>();
     }
@@ -386,6 +452,7 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
       md << "| " << label << " | " << (by_id.count(a) ? cell_text(by_id[a]) : "-") << " | "
          << (by_id.count(b) ? cell_text(by_id[b]) : "-") << " | " << ps << " | " << pt << " |\n";
     }
+    write_auto_section(md, by_id, best, best_saving);
   } else {
     md << "| cell | slope | N' | kappa'/kappa | vhat'/vhat | CPU s | saving |\n"
           "|---|---|---|---|---|---|---|\n";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace stride::backends {
 
@@ -21,10 +22,23 @@ std::string_view status_name(SolveStatus s) {
       return "evaluation_error";
     case SolveStatus::kInvalidOption:
       return "invalid_option";
+    case SolveStatus::kTimeLimit:
+      return "time_limit";
+    case SolveStatus::kRefused:
+      return "refused";
     case SolveStatus::kFailed:
       return "failed";
   }
   return "failed";
+}
+
+std::vector<std::string> backend_names() { return {"ipopt", "slsqp", "ceres"}; }
+
+std::unique_ptr<Solver> make_solver(const std::string& backend) {
+  if (backend == "ipopt") return make_ipopt_solver();
+  if (backend == "slsqp") return make_slsqp_solver();
+  if (backend == "ceres") return make_ceres_solver();
+  throw std::invalid_argument("backend '" + backend + "': allowed: ipopt, slsqp, ceres");
 }
 
 double bound_violation(std::span<const double> v, std::span<const double> lower,

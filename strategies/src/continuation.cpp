@@ -1,5 +1,7 @@
 #include "stride/strategies/continuation.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "stride/problem/transcription.hpp"
@@ -48,8 +50,9 @@ StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solv
                                 WarmStartMode mode, std::span<const double> first_start,
                                 const std::function<void(const Stage&)>& on_stage_start) {
   StrategyResult out;
-  backends::WarmStart warm;
-  std::unique_ptr<problem::Layout> previous;
+  // The stage the next one starts from: the last one that converged.
+  std::optional<std::size_t> source;
+  std::unique_ptr<problem::Layout> source_layout;
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const Stage& st = stages[i];
     if (on_stage_start) on_stage_start(st);
@@ -57,16 +60,27 @@ StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solv
     const problem::Layout& layout = nlp.layout();
     backends::SolveOptions options = st.options;
     backends::WarmStart start;
-    if (previous) {
-      // Move the last solution onto this stage's grid.
-      const backends::SolveResult& last = out.stages.back().result;
-      start.x = problem::interpolate(*previous, last.x, layout);
+    if (source) {
+      // Move that solution onto this stage's grid.
+      const backends::SolveResult& last = out.stages[*source].result;
+      const problem::ProblemConfig& last_config = out.stages[*source].config;
+      const bool regrid =
+          source_layout->intervals() != layout.intervals() || last_config.T != st.config.T;
+      start.x = problem::interpolate(*source_layout, last.x, layout);
+      const bool physical = regrid && st.physical_transfer;
+      if (physical) problem::project_contact_forces(st.config, start.x);
       if (mode != WarmStartMode::kPrimal && !last.lambda.empty()) {
-        start.lambda = problem::interpolate_constraints(*previous, last.lambda, layout);
-        start.z_lower = problem::interpolate(*previous, last.z_lower, layout);
-        start.z_upper = problem::interpolate(*previous, last.z_upper, layout);
+        start.lambda = problem::interpolate_constraints(*source_layout, last.lambda, layout);
+        start.z_lower = problem::interpolate(*source_layout, last.z_lower, layout);
+        start.z_upper = problem::interpolate(*source_layout, last.z_upper, layout);
+        if (physical) {
+          const double ratio = (st.config.T / st.config.N) / (last_config.T / last_config.N);
+          for (auto* v : {&start.lambda, &start.z_lower, &start.z_upper}) {
+            for (double& e : *v) e *= ratio;
+          }
+        }
       }
-      if (mode == WarmStartMode::kIpopt) {
+      if (mode == WarmStartMode::kIpopt && solver.name() == "ipopt") {
         options.options.try_emplace("warm_start_bound_push", 1e-9);
         options.options.try_emplace("warm_start_slack_bound_push", 1e-9);
         options.options.try_emplace("warm_start_mult_bound_push", 1e-9);
@@ -83,9 +97,13 @@ StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solv
     r.setup_s = nlp.setup_seconds();
     r.result = solver.solve(nlp, options);
     const bool ok = r.result.converged();
+    const bool interrupted = r.result.status == backends::SolveStatus::kInterrupted;
     out.stages.push_back(std::move(r));
-    previous = std::make_unique<problem::Layout>(layout);
-    if (!ok && i + 1 < stages.size()) {
+    if (ok) {
+      source = out.stages.size() - 1;
+      source_layout = std::make_unique<problem::Layout>(layout);
+    }
+    if (!ok && i + 1 < stages.size() && (!st.may_fail || interrupted)) {
       out.stopped_early = true;
       break;
     }
@@ -101,6 +119,26 @@ std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, doubl
   first.config.contact.vhat = vhat1;
   Stage second{"stage2", target, options};
   return {first, second};
+}
+
+std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
+                                 const backends::SolveOptions& options) {
+  std::vector<Stage> stages;
+  auto add = [&](int N, double relax) {
+    Stage s{"stage" + std::to_string(stages.size() + 1), target, options};
+    s.config.N = N;
+    s.config.contact.kappa = target.contact.kappa / relax;
+    s.config.contact.vhat = target.contact.vhat * relax;
+    s.physical_transfer = true;
+    s.may_fail = true;
+    stages.push_back(std::move(s));
+  };
+  const int coarse = std::max(10, target.N / 4);
+  if (coarse < target.N) add(coarse, 8);
+  for (double relax : {8.0, 4.0, 2.0}) add(target.N, relax);
+  add(target.N, 1);
+  stages.back().may_fail = false;
+  return stages;
 }
 
 }  // namespace stride::strategies

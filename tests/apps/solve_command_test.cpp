@@ -183,6 +183,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"--strategy two-stage --set strategy.stage1.N=1", "strategy.stage1.N"},
         BadInput{"--set strategy.type=continuation", "strategy.stages"},
         BadInput{"--set solver.ipopt.no_such_option=1", "no_such_option"},
+        BadInput{"--set solver.backend=slsqp --set solver.slsqp.tolerance=1", "tolerance"},
+        BadInput{"--set solver.backend=slsqp --set solver.slsqp.memory_limit_mb=1",
+                 "memory_limit_mb"},
+        BadInput{"--set solver.backend=ceres --set solver.ceres.linear_solver=magic",
+                 "linear_solver"},
         BadInput{"/no/such/config.yaml", "config"},
         BadInput{file_with("stride_test_malformed.yaml", "problem:\n  N: [3\n"), ".yaml:"},
         BadInput{"--set warm_start=" + file_with("stride_test_bad.csv", "t,a,b\n0,1,2\n"),
@@ -192,6 +197,22 @@ INSTANTIATE_TEST_SUITE_P(
                                "t,q1,q2,q3,qd1,qd2,qd3,u2,u3,ft,fn\n0,0,0,0,0,0,0,0,0,0\n"),
                  "warm_start"}),
     [](const auto& info) { return "case" + std::to_string(info.index); });
+
+TEST(SolveCommand, EveryBackendIsSelectableAndNamedInTheSummary) {
+  for (const std::string backend : {"slsqp", "ceres"}) {
+    const fs::path out = scratch("backend_" + backend);
+    const CommandRun r = run("solve --quiet --set problem.N=20 --set solver.backend=" + backend +
+                             " --set solver." + backend + ".max_time=5 --out " + out.string());
+    EXPECT_TRUE(r.code == 0 || r.code == 1) << r.output;  // converged or not: a result
+    std::ifstream in((out / "summary.json").string());
+    ASSERT_TRUE(in) << r.output;
+    nlohmann::json s;
+    in >> s;
+    EXPECT_EQ(s["backend"], backend);
+    EXPECT_EQ(s["solver"]["backend"], backend);
+    EXPECT_EQ(s["n_variables"], 206);
+  }
+}
 
 TEST(SolveCommand, CtrlCStopsCleanlyAndWritesTheLastIterate) {
   const fs::path out = scratch("interrupt");

@@ -305,6 +305,45 @@ TEST(Transcription, InterpolationIsExactOnATrajectoryLinearInTime) {
   EXPECT_EQ(interpolate(coarse, x, coarse), x);
 }
 
+TEST(Transcription, ProjectedContactForcesSatisfyTheContactLawsAndTouchNothingElse) {
+  ProblemConfig config;
+  config.N = 30;
+  CollocationNlp nlp(config);
+  const Layout& L = nlp.layout();
+  // A random motion near the naive guess (feet near the ground, slipping and sticking).
+  std::mt19937 rng(20261213);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<double> x(nlp.initial_point().begin(), nlp.initial_point().end());
+  for (std::size_t k = 0; k <= L.intervals(); ++k) {
+    for (std::size_t i = 0; i < L.dof(); ++i) {
+      x[L.q(k, i)] += 0.01 * noise(rng);
+      x[L.qd(k, i)] += 0.05 * noise(rng);
+    }
+  }
+  std::vector<double> y = x;
+  project_contact_forces(config, y);
+  std::vector<double> g(nlp.num_constraints());
+  ASSERT_TRUE(nlp.constraints(y, g).ok);
+  double moved_forces = 0;
+  for (std::size_t k = 0; k < L.intervals(); ++k) {
+    EXPECT_NEAR(g[L.normal_contact_row(k, 0)], 0.0, 1e-12) << k;
+    EXPECT_NEAR(g[L.tangential_contact_row(k, 0)], 0.0, 1e-12) << k;
+    moved_forces += std::abs(y[L.fn(k, 0)] - x[L.fn(k, 0)]);
+  }
+  EXPECT_GT(moved_forces, 1.0);  // the guess's zero forces were not the model's
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    bool force = false;
+    for (std::size_t k = 0; k < L.intervals(); ++k) {
+      force = force || i == L.fn(k, 0) || i == L.ft(k, 0);
+    }
+    if (!force) {
+      EXPECT_EQ(y[i], x[i]) << nlp.variable_name(i);
+    }
+  }
+  std::vector<double> short_x(3);
+  EXPECT_THROW(project_contact_forces(config, short_x), std::invalid_argument);
+}
+
 TEST(Transcription, AFailedEvaluationNamesTheConstraint) {
   ProblemConfig c;
   c.N = 10;

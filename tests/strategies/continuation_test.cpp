@@ -88,6 +88,44 @@ TEST(Continuation, AFailedFirstStageEndsTheChain) {
   EXPECT_FALSE(r.converged());
 }
 
+TEST(Continuation, AStageThatMayFailHandsOverTheLastConvergedSolution) {
+  const problem::ProblemConfig t = target(30);
+  std::vector<Stage> stages(3, Stage{"", t, {}});
+  stages[0].config.N = 15;
+  stages[1].options.options["max_iter"] = std::int64_t{1};
+  stages[1].may_fail = true;
+  auto solver = backends::make_ipopt_solver();
+  const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kIpopt);
+  ASSERT_EQ(r.stages.size(), 3u);
+  EXPECT_FALSE(r.stopped_early);
+  EXPECT_FALSE(r.stages[1].result.converged());
+  EXPECT_TRUE(r.converged()) << r.stages.back().result.message;
+}
+
+TEST(Continuation, TheAutoScheduleGoesFromCoarseAndSmoothToTheTarget) {
+  const problem::ProblemConfig t = target(40);
+  const std::vector<Stage> stages = auto_schedule(t);
+  ASSERT_EQ(stages.size(), 5u);
+  const int N[] = {10, 40, 40, 40, 40};
+  const double relax[] = {8, 8, 4, 2, 1};
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    EXPECT_EQ(stages[i].config.N, N[i]) << i;
+    EXPECT_DOUBLE_EQ(stages[i].config.contact.kappa, t.contact.kappa / relax[i]) << i;
+    EXPECT_DOUBLE_EQ(stages[i].config.contact.vhat, t.contact.vhat * relax[i]) << i;
+    EXPECT_TRUE(stages[i].physical_transfer);
+    EXPECT_EQ(stages[i].may_fail, i + 1 < stages.size());
+  }
+  auto solver = backends::make_ipopt_solver();
+  const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kIpopt);
+  ASSERT_EQ(r.stages.size(), 5u);
+  EXPECT_TRUE(r.converged()) << r.stages.back().result.message;
+  EXPECT_LE(r.stages.back().result.constraint_violation, 1e-6);
+  std::printf("auto N = 40: %d iterations in 5 stages, objective %.5f\n", r.iterations(),
+              r.stages.back().result.objective);
+  // A tiny target grid has no coarser one to start from.
+  EXPECT_EQ(auto_schedule(target(8)).size(), 4u);
+}
+
 TEST(Continuation, ModesParseByName) {
   EXPECT_EQ(parse_mode("primal"), WarmStartMode::kPrimal);
   EXPECT_EQ(parse_mode("primal-dual"), WarmStartMode::kPrimalDual);

@@ -12,6 +12,7 @@
 #include <exception>
 #include <sstream>
 
+#include "../backend_support.hpp"
 #include "stride/backends/solver.hpp"
 
 namespace stride::backends {
@@ -20,12 +21,6 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 using Clock = std::chrono::steady_clock;
-
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 /// Ipopt reads |bound| >= 1e19 as infinite.
 double ipopt_bound(double b) {
@@ -239,8 +234,9 @@ SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
     case Ipopt::User_Requested_Stop:
       return SolveStatus::kInterrupted;
     case Ipopt::Maximum_Iterations_Exceeded:
-    case Ipopt::Maximum_CpuTime_Exceeded:
       return SolveStatus::kMaxIterations;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolveStatus::kTimeLimit;
     case Ipopt::Invalid_Option:
       return SolveStatus::kInvalidOption;
     case Ipopt::Invalid_Number_Detected:

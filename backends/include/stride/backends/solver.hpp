@@ -25,6 +25,8 @@ enum class SolveStatus {
   kInterrupted,      // stopped by the user (Ctrl-C) or the stop flag
   kEvaluationError,  // the NLP could not be evaluated (NaN/Inf or an exception)
   kInvalidOption,    // an option the solver rejected
+  kTimeLimit,        // the solve's time limit was reached
+  kRefused,          // the backend declined the problem before starting (e.g. too large)
   kFailed,           // anything else (restoration failure, tiny steps, ...)
 };
 
@@ -79,6 +81,7 @@ struct SolveResult {
   std::string message;  // the solver's own status text
   std::vector<double> x, lambda, z_lower, z_upper;
   int iterations = 0;
+  int outer_iterations = 0;  // penalty / augmented-Lagrangian backends: outer loops (else 0)
   double objective = 0;
   /// Recomputed at the returned x: max violation of the constraint bounds and of the variable
   /// bounds (the solver may relax bounds internally).
@@ -98,6 +101,30 @@ class Solver {
 
 /// Ipopt (interior point), exact Hessian, MUMPS. Defaults: tol 1e-8, max_iter 5000.
 std::unique_ptr<Solver> make_ipopt_solver();
+
+/// NLopt's SLSQP (sequential quadratic programming, dense). Options (SolveOptions::options):
+///   constraint_tol (1e-8)  max |violation| of each constraint SLSQP aims at;
+///   ftol_rel (1e-12), xtol_rel (1e-10)  its stopping tolerances;
+///   max_eval (2000)        objective evaluations (one per SLSQP iteration, plus line searches);
+///   max_time (0: none)     seconds;
+///   memory_limit_mb (2048) the dense workspace SLSQP would need is estimated before starting
+///                          and a larger problem is refused (status kRefused, the estimate in
+///                          the message).
+std::unique_ptr<Solver> make_slsqp_solver();
+
+/// Ceres (Levenberg-Marquardt on bound-constrained least squares) on an augmented Lagrangian:
+/// residuals 1/2 |r_f|^2 (Nlp::least_squares(), else sqrt(2 (f + objective_offset))) plus
+/// sqrt(rho) (c + lambda / rho) per constraint; outer loop updates lambda and raises rho until
+/// max |c| <= constraint_tol. Options:
+///   constraint_tol (1e-8), max_outer (30), rho_init (10), rho_factor (10), rho_max (1e12),
+///   max_inner_iterations (500), max_time (0: none), objective_offset (0),
+///   linear_solver ("sparse_normal_cholesky" | "dense_qr"), threads (1).
+std::unique_ptr<Solver> make_ceres_solver();
+
+/// "ipopt", "slsqp" or "ceres"; std::invalid_argument otherwise.
+std::unique_ptr<Solver> make_solver(const std::string& backend);
+/// The backends make_solver knows, in a stable order.
+std::vector<std::string> backend_names();
 
 /// Max violation of lower <= v <= upper.
 double bound_violation(std::span<const double> v, std::span<const double> lower,

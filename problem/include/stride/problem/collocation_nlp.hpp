@@ -44,6 +44,9 @@ class CollocationNlp final : public Nlp {
   EvalStatus hessian(std::span<const double> x, double sigma, std::span<const double> lambda,
                      std::span<double> values) override;
 
+  /// Built on first use (its tapes are recorded then): problem/least_squares.hpp.
+  LeastSquaresObjective* least_squares() override;
+
   std::string variable_name(std::size_t i) const override;
   std::string constraint_name(std::size_t j) const override;
   std::string describe(const EvalStatus& status) const override;
@@ -65,6 +68,7 @@ class CollocationNlp final : public Nlp {
   bool values_valid_ = false, jac_valid_ = false;
   EvalStatus values_status_, jac_status_;
   std::vector<std::string> var_names_, con_names_;
+  std::unique_ptr<LeastSquaresObjective> least_squares_;
 };
 
 }  // namespace stride::problem

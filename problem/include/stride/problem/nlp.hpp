@@ -20,6 +20,17 @@ namespace stride::problem {
 using ad::EvalStatus;
 using ad::SparsityPattern;
 
+/// An objective written as a sum of squares, f(x) = 1/2 |r(x)|^2 wherever the constraints hold
+/// (least-squares solvers use it; see problem/least_squares.hpp).
+class LeastSquaresObjective {
+ public:
+  virtual ~LeastSquaresObjective() = default;
+  virtual std::size_t num_residuals() const = 0;
+  virtual const SparsityPattern& residual_jacobian_pattern() const = 0;
+  virtual EvalStatus residuals(std::span<const double> x, std::span<double> r) = 0;
+  virtual EvalStatus residual_jacobian(std::span<const double> x, std::span<double> values) = 0;
+};
+
 class Nlp {
  public:
   virtual ~Nlp() = default;
@@ -44,6 +55,9 @@ class Nlp {
   /// Human-readable names for messages, e.g. "q2[17]" and "dyn_q1[45]".
   virtual std::string variable_name(std::size_t i) const = 0;
   virtual std::string constraint_name(std::size_t j) const = 0;
+  /// The objective as least squares, when the problem knows one (nullptr: it does not).
+  virtual LeastSquaresObjective* least_squares() { return nullptr; }
+
   /// A failed evaluation in words.
   virtual std::string describe(const EvalStatus& status) const { return status.message(); }
 };

@@ -84,6 +84,26 @@ enum Param : std::size_t {
 
 std::vector<double> parameter_vector(const ProblemConfig& config);
 
+/// A contact point at a pose: its gap to the ground (y), its slip velocity along the ground
+/// (x-velocity at the joint rates qd), and the offsets its Jacobian columns are built from.
+template <class T>
+struct ContactState {
+  T gap, slip_velocity;
+  std::vector<Vec2<T>> offsets;
+};
+
+template <class T>
+ContactState<T> contact_state(const PlanarChain& chain, const ChainPose<T>& pose,
+                              const ContactPoint& cp, const std::vector<T>& qd) {
+  ContactState<T> s{point_position(pose, cp.link, cp.x, cp.y).y, T(0.0),
+                    point_offsets(pose, cp.link, cp.x, cp.y)};
+  for (std::size_t j = 0; j <= cp.link; ++j) {
+    s.slip_velocity =
+        s.slip_velocity + point_jacobian_column(chain, pose, s.offsets[j], j).x * qd[j];
+  }
+  return s;
+}
+
 /// Stage k: inputs z = (q[k], qd[k], u[k], fC[k], q[k+1], qd[k+1]) (contiguous in the decision
 /// vector), parameters P; outputs the n kinematic and n dynamic defects, the 2 contact laws per
 /// contact and the stage's objective terms (last output).
@@ -119,14 +139,10 @@ std::vector<T> stage_function(const PlanarChain& chain, std::span<const T> z,
     const ContactPoint& cp = chain.contacts[k];
     const T& ft = z[2 * n + m + 2 * k];
     const T& fn = z[2 * n + m + 2 * k + 1];
-    const Vec2<T> p = point_position(pose, cp.link, cp.x, cp.y);
-    const std::vector<Vec2<T>> offsets = point_offsets(pose, cp.link, cp.x, cp.y);
-    T vt = T(0.0);
-    for (std::size_t j = 0; j <= cp.link; ++j) {
-      vt = vt + point_jacobian_column(chain, pose, offsets[j], j).x * qdbar[j];
-    }
-    add_point_force<T>(chain, pose, offsets, {ft, fn}, Q);
-    out[2 * n + 2 * k] = fn - normal_force(p.y, P[kF0], P[kKappa]);
+    const ContactState<T> cs = contact_state(chain, pose, cp, qdbar);
+    const T& vt = cs.slip_velocity;
+    add_point_force<T>(chain, pose, cs.offsets, {ft, fn}, Q);
+    out[2 * n + 2 * k] = fn - normal_force(cs.gap, P[kF0], P[kKappa]);
     out[2 * n + 2 * k + 1] = ft - friction_force(fn, vt, P[kMu], P[kVhat]);
     sliding_power = sliding_power - ft * vt;
   }
@@ -180,5 +196,15 @@ std::vector<double> interpolate(const Layout& from, std::span<const double> x, c
 /// of the source interval that holds its midpoint.
 std::vector<double> interpolate_constraints(const Layout& from, std::span<const double> lambda,
                                             const Layout& to);
+
+/// Sets every interval's contact forces to what the contact model gives at that interval's
+/// midpoint state (qbar, qdbar), so the contact-law rows of x are exactly zero.
+///
+/// Why: with kappa = 1e4 N/m and vhat = 5 mm/s the contact laws are stiff, and a solution moved
+/// onto a finer grid evaluates them at new midpoints: 1 mm of gap is 10 N, 1 cm/s of slip flips
+/// the friction force. Copied forces then violate the laws by up to ~10 f0 and Ipopt spends
+/// hundreds of iterations (restorations included) undoing the interpolation; forces recomputed
+/// from the interpolated motion leave only the smooth dynamic defects to repair.
+void project_contact_forces(const ProblemConfig& config, std::span<double> x);
 
 }  // namespace stride::problem

@@ -33,6 +33,15 @@ struct Stage {
   std::string label;
   problem::ProblemConfig config;
   backends::SolveOptions options;  // warm_start is set by the strategy
+  /// Entering this stage from another grid: recompute the contact forces from the model at the
+  /// new midpoints (problem::project_contact_forces) instead of copying them, and scale the
+  /// multipliers by the ratio of the interval lengths (every Lagrangian term is h-weighted, so
+  /// a multiplier is proportional to its interval's h). Off for the paper's two-stage strategy,
+  /// whose spec moves everything piecewise constant.
+  bool physical_transfer = false;
+  /// When this stage does not converge the chain goes on, the next stage starting from the last
+  /// stage that did converge (or the first start); otherwise a failure ends the chain.
+  bool may_fail = false;
 };
 
 struct StageResult {
@@ -54,8 +63,8 @@ struct StrategyResult {
 };
 
 /// Runs the stages in order; a stage that does not converge ends the chain (its result kept),
-/// unless it is the last. `first_start`: the first stage's starting point (empty: its naive
-/// guess). `on_stage_start` is told each stage before it runs.
+/// unless it is the last or may fail. `first_start`: the first stage's starting point (empty: its
+/// naive guess). `on_stage_start` is told each stage before it runs.
 StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solver& solver,
                                 WarmStartMode mode, std::span<const double> first_start = {},
                                 const std::function<void(const Stage&)>& on_stage_start = {});
@@ -64,5 +73,19 @@ StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solv
 /// from the naive guess; stage 2 the target problem, warm-started from stage 1.
 std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, double kappa1,
                              double vhat1, const backends::SolveOptions& options = {});
+
+/// stride's own schedule (`--strategy auto`), for a target problem with N intervals, kappa, vhat:
+///   1. N/4 intervals (at least 10), kappa/8, 8 vhat, from the naive guess: a smooth contact on a
+///      coarse grid, cheap per iteration and far less nonlinear;
+///   2. the target grid, same contact, contact forces recomputed at the new midpoints;
+///   3.-5. kappa/4 with 4 vhat, kappa/2 with 2 vhat, then the target itself, each warm-started
+///      from the last on the same grid.
+/// Why this shape (measured at pi/30 on the reference problem, see README): refining the grid
+/// while the contact is stiff costs hundreds of iterations (the interpolated forces violate the
+/// stiff contact laws at the new midpoints), tightening the contact on the same grid costs tens,
+/// and the coarse smooth start is a quarter of a cold solve. Intermediate stages may fail: the
+/// chain then goes on from the last converged stage, so the target is always attempted.
+std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
+                                 const backends::SolveOptions& options = {});
 
 }  // namespace stride::strategies

@@ -1,0 +1,49 @@
+#pragma once
+// What every backend adapter needs besides its solver: the thread's CPU clock, typed reading of
+// the option map with a clear error for anything unknown, and the result's bookkeeping at the
+// returned point (objective and violations recomputed there).
+
+#include <time.h>
+
+#include <chrono>
+#include <set>
+#include <string>
+
+#include "stride/backends/solver.hpp"
+
+namespace stride::backends {
+
+inline double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Reads a backend's options by name; `error()` lists what went wrong (unknown names, wrong
+/// types), naming the backend, the key, the value and what is allowed.
+class OptionReader {
+ public:
+  OptionReader(std::string backend, const OptionMap& options)
+      : backend_(std::move(backend)), options_(options) {}
+
+  double number(const std::string& key, double fallback);
+  std::int64_t integer(const std::string& key, std::int64_t fallback);
+  std::string text(const std::string& key, const std::string& fallback,
+                   const std::set<std::string>& allowed);
+  /// Empty when every option was known and well-typed.
+  std::string error() const;
+
+ private:
+  std::string backend_;
+  const OptionMap& options_;
+  std::set<std::string> known_;
+  std::string error_;
+};
+
+/// Max violation of g_lower <= g(x) <= g_upper (INFINITY if g cannot be evaluated).
+double constraint_violation(problem::Nlp& nlp, std::span<const double> x);
+
+/// Fills objective, constraint_violation and bound_violation of `r` at r.x.
+void finish_result(problem::Nlp& nlp, SolveResult& r);
+
+}  // namespace stride::backends

@@ -1,0 +1,413 @@
+// The Ceres adapter: the Nlp as a bound-constrained least-squares problem on an augmented
+// Lagrangian, solved by Levenberg-Marquardt, with an outer loop on the multipliers and the
+// penalty. The only file of stride that includes Ceres's headers.
+//
+//   minimise 1/2 |r_f(x)|^2 + sum_i rho/2 (c_i(x) + lambda_i / rho)^2,   x_lower <= x <= x_upper
+//
+// r_f: the problem's own least-squares objective (Nlp::least_squares), else one residual
+// sqrt(2 (f + objective_offset)). c_i: each equality g_i - b_i, and each finite side of an
+// inequality as max(0, .) (the squared hinge is C^1). After each inner solve:
+// lambda += rho c (the first-order multiplier update), and rho *= rho_factor when the violation
+// fell by less than 4x. Every variable is its own parameter block and every residual its own
+// residual block over the variables its Jacobian row touches, so Ceres sees the NLP's sparsity;
+// all residuals and Jacobians come from one batch evaluation per point (an EvaluationCallback),
+// the cost functions only hand out their entries.
+
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "../backend_support.hpp"
+
+namespace stride::backends {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// One constraint side: value s (g_j - b), equality or hinge.
+struct Piece {
+  std::size_t row;
+  double sign, bound;
+  bool equality;
+};
+
+/// Everything evaluated at the current point, shared by the cost functions.
+struct Shared final : ceres::EvaluationCallback {
+  problem::Nlp* nlp = nullptr;
+  problem::LeastSquaresObjective* ls = nullptr;
+  double objective_offset = 0;
+  std::vector<double> x;  // the parameter blocks live here
+  std::vector<Piece> pieces;
+  std::vector<double> lambda;  // per piece
+  double rho = 10;
+  std::vector<double> r, rjac, g, gjac, grad;
+  double f_value = 0;
+  bool ok = true, have_jacobians = false;
+  std::string failure;
+  std::int64_t failures = 0;
+  double eval_s = 0;
+
+  void PrepareForEvaluation(bool evaluate_jacobians, bool new_point) override {
+    if (!new_point && (have_jacobians || !evaluate_jacobians)) return;
+    const auto t0 = Clock::now();
+    ok = true;
+    auto check = [&](const ad::EvalStatus& st, const char* what) {
+      if (st.ok || !ok) return;
+      ok = false;
+      ++failures;
+      failure = std::string(what) + ": " + nlp->describe(st);
+    };
+    if (ls) {
+      check(ls->residuals(x, r), "objective residuals");
+      if (evaluate_jacobians) check(ls->residual_jacobian(x, rjac), "objective residual Jacobian");
+    } else {
+      check(nlp->objective(x, f_value), "objective");
+      if (evaluate_jacobians) check(nlp->gradient(x, grad), "gradient");
+      if (ok && !(f_value + objective_offset > 0)) {
+        ok = false;
+        ++failures;
+        failure = "objective + objective_offset <= 0: no square root (raise objective_offset)";
+      }
+    }
+    check(nlp->constraints(x, g), "constraints");
+    if (evaluate_jacobians) check(nlp->jacobian(x, gjac), "constraint Jacobian");
+    have_jacobians = evaluate_jacobians;
+    eval_s += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+
+  /// Augmented-Lagrangian residual of piece p and its scale on the Jacobian row (0: inactive).
+  std::pair<double, double> piece_value(std::size_t p) const {
+    const Piece& q = pieces[p];
+    const double s = std::sqrt(rho);
+    const double t = q.sign * (g[q.row] - q.bound) + lambda[p] / rho;
+    if (q.equality || t > 0) return {s * t, s * q.sign};
+    return {0.0, 0.0};
+  }
+};
+
+/// A residual of the objective's least-squares form: row `row` of r_f.
+class ObjectiveResidual final : public ceres::CostFunction {
+ public:
+  ObjectiveResidual(const Shared& s, std::size_t row, std::size_t blocks) : s_(s), row_(row) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->assign(blocks, 1);
+  }
+  bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
+    if (!s_.ok) return false;
+    const ad::SparsityPattern& p = s_.ls->residual_jacobian_pattern();
+    residuals[0] = s_.r[row_];
+    if (jacobians) {
+      for (auto k = p.row_begin[row_], j = 0u; k < p.row_begin[row_ + 1]; ++k, ++j) {
+        if (jacobians[j]) jacobians[j][0] = s_.rjac[k];
+      }
+    }
+    return true;
+  }
+
+ private:
+  const Shared& s_;
+  std::size_t row_;
+};
+
+/// sqrt(2 (f + offset)) over every variable: for problems without a least-squares form.
+class ObjectiveRoot final : public ceres::CostFunction {
+ public:
+  ObjectiveRoot(const Shared& s, std::size_t n) : s_(s) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->assign(n, 1);
+  }
+  bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
+    if (!s_.ok) return false;
+    const double root = std::sqrt(2 * (s_.f_value + s_.objective_offset));
+    residuals[0] = root;
+    if (jacobians) {
+      for (std::size_t j = 0; j < s_.grad.size(); ++j) {
+        if (jacobians[j]) jacobians[j][0] = s_.grad[j] / root;
+      }
+    }
+    return true;
+  }
+
+ private:
+  const Shared& s_;
+};
+
+class ConstraintResidual final : public ceres::CostFunction {
+ public:
+  ConstraintResidual(const Shared& s, std::size_t piece, std::size_t blocks)
+      : s_(s), piece_(piece) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->assign(blocks, 1);
+  }
+  bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
+    if (!s_.ok) return false;
+    const auto [value, scale] = s_.piece_value(piece_);
+    residuals[0] = value;
+    if (jacobians) {
+      const ad::SparsityPattern& p = s_.nlp->jacobian_pattern();
+      const std::size_t row = s_.pieces[piece_].row;
+      for (auto k = p.row_begin[row], j = 0u; k < p.row_begin[row + 1]; ++k, ++j) {
+        if (jacobians[j]) jacobians[j][0] = scale * s_.gjac[k];
+      }
+    }
+    return true;
+  }
+
+ private:
+  const Shared& s_;
+  std::size_t piece_;
+};
+
+class Progress final : public ceres::IterationCallback {
+ public:
+  Progress(const SolveOptions& o, int& count) : o_(o), count_(count) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    ++count_;
+    if (o_.on_iteration && !o_.solver_log) {
+      IterationInfo info;
+      info.iteration = count_;
+      info.objective = s.cost;
+      info.dual_infeasibility = s.gradient_max_norm;
+      info.step_primal = s.step_norm;
+      o_.on_iteration(info);
+    }
+    if (o_.stop && o_.stop->load()) return ceres::SOLVER_ABORT;
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const SolveOptions& o_;
+  int& count_;
+};
+
+class CeresSolver final : public Solver {
+ public:
+  std::string name() const override { return "ceres"; }
+
+  SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) override {
+    SolveResult result;
+    result.backend = name();
+    const auto wall0 = Clock::now();
+    const double cpu0 = thread_cpu_seconds();
+    OptionReader read("ceres", options.options);
+    const double tol = read.number("constraint_tol", 1e-8);
+    const std::int64_t max_outer = read.integer("max_outer", 30);
+    const double rho_init = read.number("rho_init", 10);
+    const double rho_factor = read.number("rho_factor", 10);
+    const double rho_max = read.number("rho_max", 1e12);
+    const std::int64_t max_inner = read.integer("max_inner_iterations", 500);
+    const double max_time = read.number("max_time", 0);
+    const double offset = read.number("objective_offset", 0);
+    const std::string linear = read.text("linear_solver", "sparse_normal_cholesky",
+                                         {"sparse_normal_cholesky", "dense_qr"});
+    const std::int64_t threads = read.integer("threads", 1);
+    if (const std::string e = read.error(); !e.empty()) {
+      result.status = SolveStatus::kInvalidOption;
+      result.message = e;
+      return result;
+    }
+
+    const std::size_t n = nlp.num_variables(), m = nlp.num_constraints();
+    Shared s;
+    s.nlp = &nlp;
+    s.ls = nlp.least_squares();
+    s.objective_offset = offset;
+    s.rho = rho_init;
+    const WarmStart* w = options.warm_start;
+    const auto x0 = w && !w->x.empty() ? std::span<const double>(w->x) : nlp.initial_point();
+    s.x.assign(x0.begin(), x0.end());
+    const auto lo = nlp.variable_lower(), up = nlp.variable_upper();
+    for (std::size_t i = 0; i < n; ++i) s.x[i] = std::clamp(s.x[i], lo[i], up[i]);
+    for (std::size_t j = 0; j < m; ++j) {
+      const double gl = nlp.constraint_lower()[j], gu = nlp.constraint_upper()[j];
+      if (gl == gu) {
+        s.pieces.push_back({j, 1, gl, true});
+        continue;
+      }
+      if (std::isfinite(gu)) s.pieces.push_back({j, 1, gu, false});
+      if (std::isfinite(gl)) s.pieces.push_back({j, -1, gl, false});
+    }
+    s.lambda.assign(s.pieces.size(), 0.0);
+    if (w && w->lambda.size() == m) {  // Ipopt's sign convention is ours: L = f + lambda^T g
+      for (std::size_t p = 0; p < s.pieces.size(); ++p) {
+        s.lambda[p] = s.pieces[p].equality ? w->lambda[s.pieces[p].row] : 0.0;
+      }
+    }
+    s.g.resize(m);
+    s.gjac.resize(nlp.jacobian_pattern().nnz());
+    if (s.ls) {
+      s.r.resize(s.ls->num_residuals());
+      s.rjac.resize(s.ls->residual_jacobian_pattern().nnz());
+    } else {
+      s.grad.resize(n);
+    }
+
+    ceres::Problem::Options po;
+    po.evaluation_callback = &s;
+    ceres::Problem problem(po);
+    std::vector<double*> all;
+    for (std::size_t i = 0; i < n; ++i) {
+      problem.AddParameterBlock(&s.x[i], 1);
+      all.push_back(&s.x[i]);
+    }
+    auto blocks_of = [&](const ad::SparsityPattern& p, std::size_t row) {
+      std::vector<double*> b;
+      for (auto k = p.row_begin[row]; k < p.row_begin[row + 1]; ++k) b.push_back(&s.x[p.col[k]]);
+      return b;
+    };
+    if (s.ls) {
+      const ad::SparsityPattern& p = s.ls->residual_jacobian_pattern();
+      for (std::size_t r = 0; r < p.rows; ++r) {
+        if (p.row_begin[r] == p.row_begin[r + 1]) continue;  // a constant: no say in the minimum
+        const auto b = blocks_of(p, r);
+        problem.AddResidualBlock(new ObjectiveResidual(s, r, b.size()), nullptr, b);
+      }
+    } else {
+      problem.AddResidualBlock(new ObjectiveRoot(s, n), nullptr, all);
+    }
+    for (std::size_t q = 0; q < s.pieces.size(); ++q) {
+      if (nlp.jacobian_pattern().row_begin[s.pieces[q].row] ==
+          nlp.jacobian_pattern().row_begin[s.pieces[q].row + 1]) {
+        continue;
+      }
+      const auto b = blocks_of(nlp.jacobian_pattern(), s.pieces[q].row);
+      problem.AddResidualBlock(new ConstraintResidual(s, q, b.size()), nullptr, b);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!problem.HasParameterBlock(&s.x[i])) continue;
+      if (lo[i] == up[i]) {
+        problem.SetParameterBlockConstant(&s.x[i]);
+        continue;
+      }
+      if (std::isfinite(lo[i])) problem.SetParameterLowerBound(&s.x[i], 0, lo[i]);
+      if (std::isfinite(up[i])) problem.SetParameterUpperBound(&s.x[i], 0, up[i]);
+    }
+
+    ceres::Solver::Options so;
+    so.minimizer_type = ceres::TRUST_REGION;
+    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    if (linear == "dense_qr") {
+      so.linear_solver_type = ceres::DENSE_QR;
+    } else {
+      so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+      so.sparse_linear_algebra_library_type =
+          ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
+              ? ceres::SUITE_SPARSE
+              : ceres::EIGEN_SPARSE;
+    }
+    so.max_num_iterations = static_cast<int>(max_inner);
+    so.function_tolerance = 1e-14;
+    so.gradient_tolerance = 1e-14;
+    so.parameter_tolerance = 1e-14;
+    so.num_threads = static_cast<int>(threads);
+    so.logging_type = options.solver_log ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+    so.minimizer_progress_to_stdout = options.solver_log;
+    int inner_count = 0;
+    Progress progress(options, inner_count);
+    so.callbacks.push_back(&progress);
+
+    double violation = INFINITY, previous = INFINITY;
+    std::string why;
+    bool done = false, stopped = false, timed_out = false, stalled = false;
+    int outer = 0;
+    for (; outer < max_outer && !done; ++outer) {
+      if (max_time > 0) {
+        const double left = max_time - std::chrono::duration<double>(Clock::now() - wall0).count();
+        if (left <= 0) {
+          timed_out = true;
+          break;
+        }
+        so.max_solver_time_in_seconds = left;
+      }
+      if (!s.ls) {
+        // sqrt(2 (f + offset)) needs f + offset > 0; the offset does not move the minimum but a
+        // large one flattens the Gauss-Newton model, so add one only when f + offset < 1, then
+        // with a margin of 1 + 2|f| (a step below it fails and is retried shorter).
+        s.PrepareForEvaluation(false, true);
+        if (std::isfinite(s.f_value) && s.f_value + s.objective_offset < 1) {
+          s.objective_offset = std::max(offset, 1 + 2 * std::abs(s.f_value) - s.f_value);
+        }
+      }
+      ceres::Solver::Summary summary;
+      ceres::Solve(so, &problem, &summary);
+      why = summary.message;
+      if (summary.termination_type == ceres::USER_FAILURE) {
+        stopped = true;
+        ++outer;
+        break;
+      }
+      s.PrepareForEvaluation(false, true);
+      if (!s.ok) break;
+      violation = bound_violation(s.g, nlp.constraint_lower(), nlp.constraint_upper());
+      if (violation <= tol) {
+        done = true;
+        ++outer;
+        break;
+      }
+      for (std::size_t q = 0; q < s.pieces.size(); ++q) {
+        const Piece& p = s.pieces[q];
+        const double c = p.sign * (s.g[p.row] - p.bound);
+        s.lambda[q] = p.equality ? s.lambda[q] + s.rho * c : std::max(0.0, s.lambda[q] + s.rho * c);
+      }
+      if (violation > 0.25 * previous) {
+        if (s.rho * rho_factor > rho_max) {
+          stalled = true;
+          ++outer;
+          break;
+        }
+        s.rho *= rho_factor;
+      }
+      previous = violation;
+      if (summary.termination_type == ceres::NO_CONVERGENCE && max_time > 0 &&
+          std::chrono::duration<double>(Clock::now() - wall0).count() >= max_time) {
+        timed_out = true;
+        ++outer;
+        break;
+      }
+    }
+
+    result.x = s.x;
+    result.lambda.assign(m, 0.0);
+    for (std::size_t q = 0; q < s.pieces.size(); ++q) {
+      result.lambda[s.pieces[q].row] += s.pieces[q].sign * s.lambda[q];
+    }
+    result.iterations = inner_count;
+    result.outer_iterations = outer;
+    finish_result(nlp, result);
+    std::ostringstream msg;
+    msg << "augmented Lagrangian: " << outer << " outer iterations, rho = " << s.rho
+        << ", max violation " << result.constraint_violation << "; last inner solve: " << why;
+    result.message = msg.str();
+    if (!s.ok) {
+      result.status = SolveStatus::kEvaluationError;
+      result.last_failure = s.failure;
+      result.message += "; " + s.failure;
+    } else if (done) {
+      result.status = SolveStatus::kConverged;
+    } else if (stopped) {
+      result.status = SolveStatus::kInterrupted;
+    } else if (timed_out) {
+      result.status = SolveStatus::kTimeLimit;
+    } else if (stalled) {
+      result.status = SolveStatus::kInfeasible;
+      result.message += " (the violation stopped falling with rho at its limit " +
+                        std::to_string(rho_max) + ": locally infeasible)";
+    } else {
+      result.status = SolveStatus::kMaxIterations;
+    }
+    result.failed_evaluations = s.failures;
+    result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+    result.timings.cpu_s = thread_cpu_seconds() - cpu0;
+    result.timings.f.wall_s = s.eval_s;
+    return result;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Solver> make_ceres_solver() { return std::make_unique<CeresSolver>(); }
+
+}  // namespace stride::backends

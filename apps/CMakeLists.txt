@@ -5,11 +5,14 @@ find_package(yaml-cpp REQUIRED CONFIG)
 # The plotting script travels inside the binary.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_solution.py PLOT_SCRIPT)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_study.py STUDY_PLOT_SCRIPT)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_compare.py COMPARE_PLOT_SCRIPT)
 configure_file(plot_script.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.hpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py plot_study.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py plot_study.py
+                                                  plot_compare.py)
 
 add_library(stride_app STATIC
   ad_demo.cpp
+  compare.cpp
   fd_check.cpp
   output_dir.cpp
   run_config.cpp

@@ -12,10 +12,11 @@
 //              ipopt: {any Ipopt option}, slsqp: {...}, ceres: {...} (backends/solver.hpp)
 //   warm_start: path to an earlier trajectory.csv
 //   strategy:  type (single | two-stage | continuation | auto), warm_start_mode (primal |
-//   primal-dual |
-//              ipopt), stage1 (two-stage: problem overrides of the first stage; default the
-//              paper's best N/2, kappa/2, 2 vhat), stages (continuation: a list of problem
-//              overrides, solved in order before the problem itself)
+//              primal-dual | ipopt), stage1 (two-stage: problem overrides of the first stage;
+//              default the paper's best N/2, kappa/2, 2 vhat), stages (continuation: a list of
+//              problem overrides, solved in order before the problem itself),
+//              physical_transfer (continuation: recompute contact forces and scale multipliers
+//              when the grid changes; strategies::Stage::physical_transfer)
 
 #include <string>
 #include <vector>
@@ -37,12 +38,14 @@ struct RunConfig {
   std::string strategy = "single";
   // strategy.warm_start_mode; "ipopt" won on the paper's best cell (README, issue D notes).
   std::string warm_start_mode = "ipopt";
+  bool physical_transfer = false;  // strategy.physical_transfer (continuation stages)
   std::vector<problem::ProblemConfig> preliminary;
   std::string backend = "ipopt";
   backends::OptionMap ipopt, slsqp, ceres;
-  /// The option map of the selected backend.
-  const backends::OptionMap& backend_options() const {
-    return backend == "slsqp" ? slsqp : backend == "ceres" ? ceres : ipopt;
+  /// The option map of a backend (default: the selected one).
+  const backends::OptionMap& backend_options(const std::string& name = "") const {
+    const std::string& b = name.empty() ? backend : name;
+    return b == "slsqp" ? slsqp : b == "ceres" ? ceres : ipopt;
   }
   std::string option_file;
   bool solver_log = false;

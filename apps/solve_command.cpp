@@ -209,6 +209,7 @@ int run_solve(const SolveCommandOptions& o) {
     }
     stages.push_back(
         {rc.preliminary.empty() ? "solve" : "stage" + std::to_string(stages.size() + 1), pc, so});
+    for (auto& st : stages) st.physical_transfer = rc.physical_transfer;
   }
   const strategies::WarmStartMode mode = strategies::parse_mode(rc.warm_start_mode);
   const strategies::StrategyResult sr =

@@ -1,5 +1,5 @@
-// The `stride` command: `solve` (the paper's reference problem by default), `check-derivatives`,
-// `ad-demo`.
+// The `stride` command: `solve` (the paper's reference problem by default), `study`, `compare`,
+// `check-derivatives`, `ad-demo`.
 
 #include <malloc.h>
 
@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "ad_demo.hpp"
+#include "compare.hpp"
 #include "solve_command.hpp"
 #include "study.hpp"
 
@@ -79,6 +80,31 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("dirs", merge_dirs, "study output directories")->required();
   merge_cmd->add_option("--out", merge_out, "output directory")->capture_default_str();
 
+  stride::apps::CompareOptions compare;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "The same NLP at several grid sizes through every backend (Ipopt, SLSQP, Ceres)");
+  compare_cmd->add_option("config", compare.config, "YAML configuration file")
+      ->check(CLI::ExistingFile);
+  compare_cmd->add_option("--set", compare.sets, "override a key (problem or solver options)")
+      ->type_name("KEY=VALUE");
+  compare_cmd->add_option("--out", compare.out, "output directory")->capture_default_str();
+  compare_cmd->add_option("--sizes", compare.sizes, "grid sizes N")
+      ->delimiter(',')
+      ->check(CLI::Range(2, 100000))
+      ->capture_default_str();
+  compare_cmd->add_option("--backends", compare.backends, "backends to run")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"ipopt", "slsqp", "ceres"}))
+      ->capture_default_str();
+  compare_cmd->add_option("--starts", compare.starts, "naive (the paper's guess), relaxed")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"naive", "relaxed"}))
+      ->capture_default_str();
+  compare_cmd->add_option("--time-limit", compare.time_limit, "seconds per solve")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  compare_cmd->add_flag("--quiet", compare.quiet, "no line per finished solve");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -89,6 +115,7 @@ int main(int argc, char** argv) {
     if (*ad_demo) return stride::apps::run_ad_demo(demo);
     if (*solve_cmd) return stride::apps::run_solve(solve);
     if (*check_cmd) return stride::apps::run_check_derivatives(check);
+    if (*compare_cmd) return stride::apps::run_compare(compare);
     if (*merge_cmd) return stride::apps::run_study_merge(merge_dirs, merge_out);
     if (*study_cmd) return stride::apps::run_study(study);
   } catch (const std::exception& e) {

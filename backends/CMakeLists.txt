@@ -5,6 +5,21 @@ stride_library(backends
   src/nlopt/slsqp_solver.cpp
   src/solver.cpp
 )
+# Which BLAS serves MUMPS decides Ipopt's path (round-off): Debian's Ceres brings ATLAS's
+# libf77blas onto the link line, and whichever library comes first among the executable's NEEDED
+# entries provides dgemm_. Linking OpenBLAS (serial: deterministic; scripts/install-deps.sh
+# installs it) ahead of Ceres keeps the reference solve on the measured path (544 iterations with
+# OpenBLAS, 1468 with ATLAS). --no-as-needed: nothing of ours calls BLAS directly, so the linker
+# would otherwise drop it.
+find_library(STRIDE_OPENBLAS_LIBRARY NAMES openblas libopenblas.so.0)
+if(STRIDE_OPENBLAS_LIBRARY)
+  set(STRIDE_BLAS_FIRST "-Wl,--push-state,--no-as-needed" ${STRIDE_OPENBLAS_LIBRARY}
+                        "-Wl,--pop-state")
+else()
+  message(WARNING "OpenBLAS not found (libopenblas0-serial): MUMPS may use ATLAS, whose "
+                  "round-off takes Ipopt down another path")
+endif()
 # Solver libraries stay private: only backends/src/<solver>/ includes their headers.
-target_link_libraries(stride_backends PUBLIC stride::problem PRIVATE PkgConfig::IPOPT Ceres::ceres
-                                                                      NLopt::nlopt)
+target_link_libraries(stride_backends PUBLIC stride::problem
+                                      PRIVATE PkgConfig::IPOPT ${STRIDE_BLAS_FIRST} Ceres::ceres
+                                              NLopt::nlopt)

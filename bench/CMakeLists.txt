@@ -14,3 +14,6 @@ target_link_libraries(stride_bench_problem PRIVATE stride::problem benchmark::be
 
 add_executable(stride_bench_solve solve_bench.cpp)
 target_link_libraries(stride_bench_solve PRIVATE stride::backends benchmark::benchmark)
+
+add_executable(stride_bench_solvers solvers_bench.cpp)
+target_link_libraries(stride_bench_solvers PRIVATE stride::backends benchmark::benchmark)

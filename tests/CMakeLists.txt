@@ -30,7 +30,7 @@ stride_add_test(stride_backends_tests backends/ipopt_test.cpp backends/backend_s
 target_link_libraries(stride_backends_tests PRIVATE stride::backends Eigen3::Eigen)
 
 stride_add_test(stride_apps_tests apps/run_config_test.cpp apps/solve_command_test.cpp
-  apps/study_test.cpp)
+  apps/study_test.cpp apps/compare_test.cpp)
 target_link_libraries(stride_apps_tests PRIVATE stride_app)
 target_compile_definitions(stride_apps_tests PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
 add_dependencies(stride_apps_tests stride)

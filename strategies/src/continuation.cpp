@@ -80,6 +80,10 @@ StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solv
           }
         }
       }
+      if (solver.name() == "ipopt") {
+        for (const auto& [key, value] : st.ipopt_warm_options)
+          options.options.try_emplace(key, value);
+      }
       if (mode == WarmStartMode::kIpopt && solver.name() == "ipopt") {
         options.options.try_emplace("warm_start_bound_push", 1e-9);
         options.options.try_emplace("warm_start_slack_bound_push", 1e-9);
@@ -138,6 +142,9 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
   for (double relax : {8.0, 4.0, 2.0}) add(target.N, relax);
   add(target.N, 1);
   stages.back().may_fail = false;
+  for (std::size_t i = coarse < target.N ? 2 : 1; i < stages.size(); ++i) {
+    stages[i].ipopt_warm_options["mu_strategy"] = std::string("adaptive");
+  }
   return stages;
 }
 

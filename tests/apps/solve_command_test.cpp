@@ -180,6 +180,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"--set problem.q_initial=[0,3,0]", "problem.q_initial[1]"},
         BadInput{"--set solver.backend=gurobi", "solver.backend"},
         BadInput{"--set strategy.type=three-stage", "strategy.type"},
+        BadInput{"--set strategy.physical_transfer=maybe", "strategy.physical_transfer"},
         BadInput{"--strategy two-stage --set strategy.stage1.N=1", "strategy.stage1.N"},
         BadInput{"--set strategy.type=continuation", "strategy.stages"},
         BadInput{"--set solver.ipopt.no_such_option=1", "no_such_option"},

@@ -9,19 +9,14 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "run_command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 int run(const std::string& args, std::string* output = nullptr) {
-  const std::string cmd = std::string(STRIDE_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return stride::testing::run_stride(args, output);
 }
 
 fs::path fresh(const std::string& name) {

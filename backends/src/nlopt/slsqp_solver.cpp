@@ -255,6 +255,12 @@ class SlsqpSolver final : public Solver {
         break;
     }
     if (!c.failure.empty() && c.failure != "interrupted") result.message += ": " + c.failure;
+    if (!feasible && result.status != SolveStatus::kEvaluationError) {
+      std::ostringstream os;
+      os << " with the constraints violated by up to " << result.constraint_violation
+         << " (SLSQP has no restoration phase: inconsistent linearised constraints end it)";
+      result.message += os.str();
+    }
     result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
     result.timings.cpu_s = thread_cpu_seconds() - cpu0;
     result.timings.f.wall_s = c.eval_s;

@@ -42,6 +42,9 @@ struct Stage {
   /// When this stage does not converge the chain goes on, the next stage starting from the last
   /// stage that did converge (or the first start); otherwise a failure ends the chain.
   bool may_fail = false;
+  /// Ipopt options for this stage when it is warm-started and the solver is Ipopt (they go
+  /// nowhere else: other backends would reject them). Explicit `options` win.
+  backends::OptionMap ipopt_warm_options{};
 };
 
 struct StageResult {
@@ -80,11 +83,10 @@ std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, doubl
 ///   2. the target grid, same contact, contact forces recomputed at the new midpoints;
 ///   3.-5. kappa/4 with 4 vhat, kappa/2 with 2 vhat, then the target itself, each warm-started
 ///      from the last on the same grid.
-/// Why this shape (measured at pi/30 on the reference problem, see README): refining the grid
-/// while the contact is stiff costs hundreds of iterations (the interpolated forces violate the
-/// stiff contact laws at the new midpoints), tightening the contact on the same grid costs tens,
-/// and the coarse smooth start is a quarter of a cold solve. Intermediate stages may fail: the
-/// chain then goes on from the last converged stage, so the target is always attempted.
+/// The same-grid tightening stages (3-5) use Ipopt's adaptive barrier update (mu_strategy
+/// adaptive): from a near-optimal start on the same grid it cut their iterations at pi/30 from
+/// 220 to 177, at pi/60 from 175 to 70; on the cold first stage it costs more (200 against 155
+/// iterations at pi/30) and on the regridding stage 2 it lost at two slopes of three.
 std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
                                  const backends::SolveOptions& options = {});
 

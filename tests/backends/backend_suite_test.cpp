@@ -83,7 +83,8 @@ TEST_P(Backend, ASmallPrrInstanceEndsNearIpoptsObjectiveOrSaysWhyNot) {
   ASSERT_TRUE(ipopt.converged());
   problem::CollocationNlp nlp(c);
   SolveOptions o;
-  if (GetParam() != "ipopt") o.options["max_time"] = 10.0;  // SLSQP: dense, ~0.1 s per iteration here
+  if (GetParam() != "ipopt")
+    o.options["max_time"] = 10.0;  // SLSQP: dense, ~0.1 s per iteration here
   const SolveResult r = solver()->solve(nlp, o);
   std::printf(
       "%s PRR N = 40: %s, %d iterations (%d outer), J %.5f (Ipopt %.5f), violation %.2e, "

@@ -293,8 +293,9 @@ void write_auto_section(std::ostream& md, std::map<std::string, json>& by_id, co
                         double best_saving) {
   md << "\n## Beyond the paper: `--strategy auto`\n\nstride's own continuation (N/4 with "
         "kappa/8, 8 vhat from the naive guess; the target grid with contact forces recomputed; "
-        "then kappa/4, kappa/2, kappa on it). Target: objective at least as good as the single "
-        "stage and at most 25 % of its time.\n\n| slope | single stage | auto | auto time / "
+        "then kappa raised and vhat lowered on it by factors of 2^(1/3) up to the target). "
+        "Target: objective at least as good as the single stage and at most 25 % of its "
+        "time.\n\n| slope | single stage | auto | auto time / "
         "single | auto J - single J | paper's best two-stage (time / single) |\n"
         "|---|---|---|---|---|---|\n";
   for (const auto& [id, label, paper] :

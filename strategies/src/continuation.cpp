@@ -1,6 +1,7 @@
 #include "stride/strategies/continuation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -135,16 +136,22 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
     s.config.contact.vhat = target.contact.vhat * relax;
     s.physical_transfer = true;
     s.may_fail = true;
+    // A stage that needs this many iterations has left the path; the next one starts from the
+    // last converged stage instead (the target keeps the spec's 5000).
+    s.ipopt_warm_options["max_iter"] = std::int64_t{500};
     stages.push_back(std::move(s));
   };
+  constexpr int kSteps = 9;  // relax = 8 / 2^(k/3), k = 0..9: 8, 6.35, 5.04, 4, ..., 1.26, 1
   const int coarse = std::max(10, target.N / 4);
   if (coarse < target.N) add(coarse, 8);
-  for (double relax : {8.0, 4.0, 2.0}) add(target.N, relax);
+  for (int k = 0; k < kSteps; ++k) {
+    add(target.N, std::pow(2.0, 3.0 - static_cast<double>(k) / 3.0));
+    if (k > 0) stages.back().ipopt_warm_options["mu_strategy"] = std::string("adaptive");
+  }
   add(target.N, 1);
   stages.back().may_fail = false;
-  for (std::size_t i = coarse < target.N ? 2 : 1; i < stages.size(); ++i) {
-    stages[i].ipopt_warm_options["mu_strategy"] = std::string("adaptive");
-  }
+  stages.back().ipopt_warm_options.erase("max_iter");
+  stages.back().ipopt_warm_options["mu_strategy"] = std::string("adaptive");
   return stages;
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "stride/problem/transcription.hpp"
@@ -105,25 +106,32 @@ TEST(Continuation, AStageThatMayFailHandsOverTheLastConvergedSolution) {
 TEST(Continuation, TheAutoScheduleGoesFromCoarseAndSmoothToTheTarget) {
   const problem::ProblemConfig t = target(40);
   const std::vector<Stage> stages = auto_schedule(t);
-  ASSERT_EQ(stages.size(), 5u);
-  const int N[] = {10, 40, 40, 40, 40};
-  const double relax[] = {8, 8, 4, 2, 1};
+  ASSERT_EQ(stages.size(), 11u);
+  EXPECT_EQ(stages[0].config.N, 10);
+  EXPECT_DOUBLE_EQ(stages[0].config.contact.kappa, t.contact.kappa / 8);
+  EXPECT_DOUBLE_EQ(stages[0].config.contact.vhat, t.contact.vhat * 8);
+  for (std::size_t i = 1; i < stages.size(); ++i) {
+    EXPECT_EQ(stages[i].config.N, 40) << i;
+    // From kappa/8 to kappa by factors of 2^(1/3), vhat the other way.
+    const double relax = std::pow(2.0, 3.0 - static_cast<double>(i - 1) / 3.0);
+    EXPECT_NEAR(stages[i].config.contact.kappa, t.contact.kappa / relax, 1e-9) << i;
+    EXPECT_NEAR(stages[i].config.contact.vhat, t.contact.vhat * relax, 1e-15) << i;
+  }
+  EXPECT_DOUBLE_EQ(stages.back().config.contact.kappa, t.contact.kappa);
   for (std::size_t i = 0; i < stages.size(); ++i) {
-    EXPECT_EQ(stages[i].config.N, N[i]) << i;
-    EXPECT_DOUBLE_EQ(stages[i].config.contact.kappa, t.contact.kappa / relax[i]) << i;
-    EXPECT_DOUBLE_EQ(stages[i].config.contact.vhat, t.contact.vhat * relax[i]) << i;
     EXPECT_TRUE(stages[i].physical_transfer);
     EXPECT_EQ(stages[i].may_fail, i + 1 < stages.size());
+    EXPECT_EQ(stages[i].ipopt_warm_options.count("max_iter"), i + 1 < stages.size() ? 1u : 0u);
   }
   auto solver = backends::make_ipopt_solver();
   const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kIpopt);
-  ASSERT_EQ(r.stages.size(), 5u);
+  ASSERT_EQ(r.stages.size(), 11u);
   EXPECT_TRUE(r.converged()) << r.stages.back().result.message;
   EXPECT_LE(r.stages.back().result.constraint_violation, 1e-6);
-  std::printf("auto N = 40: %d iterations in 5 stages, objective %.5f\n", r.iterations(),
+  std::printf("auto N = 40: %d iterations in 11 stages, objective %.5f\n", r.iterations(),
               r.stages.back().result.objective);
   // A tiny target grid has no coarser one to start from.
-  EXPECT_EQ(auto_schedule(target(8)).size(), 4u);
+  EXPECT_EQ(auto_schedule(target(8)).size(), 10u);
 }
 
 TEST(Continuation, ModesParseByName) {

@@ -80,13 +80,18 @@ std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, doubl
 /// stride's own schedule (`--strategy auto`), for a target problem with N intervals, kappa, vhat:
 ///   1. N/4 intervals (at least 10), kappa/8, 8 vhat, from the naive guess: a smooth contact on a
 ///      coarse grid, cheap per iteration and far less nonlinear;
-///   2. the target grid, same contact, contact forces recomputed at the new midpoints;
-///   3.-5. kappa/4 with 4 vhat, kappa/2 with 2 vhat, then the target itself, each warm-started
-///      from the last on the same grid.
-/// The same-grid tightening stages (3-5) use Ipopt's adaptive barrier update (mu_strategy
-/// adaptive): from a near-optimal start on the same grid it cut their iterations at pi/30 from
-/// 220 to 177, at pi/60 from 175 to 70; on the cold first stage it costs more (200 against 155
-/// iterations at pi/30) and on the regridding stage 2 it lost at two slopes of three.
+///   2. the target grid, same contact, with the physical transfer (forces recomputed, multipliers
+///      scaled);
+///   3.-11. the contact tightened on that grid by factors of 2^(1/3): kappa/6.35, kappa/5.04,
+///      kappa/4, ..., kappa/1.26 (vhat likewise), then the target itself.
+/// Why this shape (measured on the reference problem, README): refining the grid while the
+/// contact is stiff costs hundreds of iterations (the interpolated forces violate the stiff
+/// contact laws at the new midpoints); tightening on a fixed grid costs few, and fewer the
+/// smaller the step — doubling kappa per stage took 41-104 iterations a stage, 2^(1/3) takes
+/// 5-19, so nine small steps cost less than three large ones. The tightening stages after the
+/// regrid use Ipopt's adaptive barrier update (mu_strategy adaptive; it lost on the cold and the
+/// regridding stages). Intermediate stages may fail (and stop at 500 iterations): the chain then
+/// goes on from the last converged stage, so the target is always attempted.
 std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
                                  const backends::SolveOptions& options = {});
 

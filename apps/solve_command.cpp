@@ -212,16 +212,19 @@ int run_solve(const SolveCommandOptions& o) {
     for (auto& st : stages) st.physical_transfer = rc.physical_transfer;
   }
   const strategies::WarmStartMode mode = strategies::parse_mode(rc.warm_start_mode);
+  const auto announce = [&](const strategies::Stage& st) {
+    if (o.quiet) return;
+    const problem::Layout sizes_only(st.config);  // sizes without recording tapes
+    std::printf(
+        "stride solve [%s]: N = %d, T = %g s, slope = %.6g rad, kappa = %g, vhat = %g;"
+        " %zu variables, %zu constraints\n",
+        st.label.c_str(), st.config.N, st.config.T, st.config.slope, st.config.contact.kappa,
+        st.config.contact.vhat, sizes_only.num_variables(), sizes_only.num_constraints());
+  };
   const strategies::StrategyResult sr =
-      strategies::run_continuation(stages, *solver, mode, warm.x, [&](const strategies::Stage& st) {
-        if (o.quiet) return;
-        const problem::Layout sizes_only(st.config);  // sizes without recording tapes
-        std::printf(
-            "stride solve [%s]: N = %d, T = %g s, slope = %.6g rad, kappa = %g, vhat = %g;"
-            " %zu variables, %zu constraints\n",
-            st.label.c_str(), st.config.N, st.config.T, st.config.slope, st.config.contact.kappa,
-            st.config.contact.vhat, sizes_only.num_variables(), sizes_only.num_constraints());
-      });
+      rc.strategy == "auto" && warm.x.empty()
+          ? strategies::run_auto(pc, *solver, mode, so, announce)
+          : strategies::run_continuation(stages, *solver, mode, warm.x, announce);
   std::signal(SIGINT, previous);
 
   const backends::SolveResult& r = sr.stages.back().result;
@@ -233,7 +236,7 @@ int run_solve(const SolveCommandOptions& o) {
 
   OutputDir out(o.out);
   const fs::path root = out.file("");
-  if (stages.size() == 1) {
+  if (stages.size() == 1 && sr.stages.size() == 1) {
     write_solve(root, *nlp, rc, pc, r, rc.warm_start);
   } else {
     nlohmann::json top;

@@ -291,9 +291,11 @@ std::string cell_text(const json& r) {
 /// paper's best two-stage figure for that slope and this run's best two-stage cell.
 void write_auto_section(std::ostream& md, std::map<std::string, json>& by_id, const json* best,
                         double best_saving) {
-  md << "\n## Beyond the paper: `--strategy auto`\n\nstride's own continuation (N/4 with "
-        "kappa/8, 8 vhat from the naive guess; the target grid with contact forces recomputed; "
-        "then kappa raised and vhat lowered on it by factors of 2^(1/3) up to the target). "
+  md << "\n## Beyond the paper: `--strategy auto`\n\nstride's own continuation "
+        "(strategies::run_auto): on N/4 a smooth start (kappa/32, 32 vhat from the naive guess, "
+        "tightened to kappa/8), the target grid with contact forces recomputed, then kappa raised "
+        "and vhat lowered by factors of 2^(1/3) up to the target, under a guard that falls back "
+        "to a kappa/8 coarse start when a stage needs too many iterations; every stage counted. "
         "Target: objective at least as good as the single stage and at most 25 % of its "
         "time.\n\n| slope | single stage | auto | auto time / "
         "single | auto J - single J | paper's best two-stage (time / single) |\n"

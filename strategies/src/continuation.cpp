@@ -47,13 +47,17 @@ int StrategyResult::iterations() const {
   return n;
 }
 
-StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solver& solver,
-                                WarmStartMode mode, std::span<const double> first_start,
-                                const std::function<void(const Stage&)>& on_stage_start) {
+namespace {
+
+StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stages,
+                         backends::Solver& solver, WarmStartMode mode,
+                         std::span<const double> first_start,
+                         const std::function<void(const Stage&)>& on_stage_start) {
   StrategyResult out;
-  // The stage the next one starts from: the last one that converged.
+  // The stage the next one starts from: the last one that converged (or the seed).
   std::optional<std::size_t> source;
   std::unique_ptr<problem::Layout> source_layout;
+  if (seed) source_layout = std::make_unique<problem::Layout>(seed->config);
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const Stage& st = stages[i];
     if (on_stage_start) on_stage_start(st);
@@ -61,10 +65,11 @@ StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solv
     const problem::Layout& layout = nlp.layout();
     backends::SolveOptions options = st.options;
     backends::WarmStart start;
-    if (source) {
+    const StageResult* from = source ? &out.stages[*source] : seed;
+    if (from) {
       // Move that solution onto this stage's grid.
-      const backends::SolveResult& last = out.stages[*source].result;
-      const problem::ProblemConfig& last_config = out.stages[*source].config;
+      const backends::SolveResult& last = from->result;
+      const problem::ProblemConfig& last_config = from->config;
       const bool regrid =
           source_layout->intervals() != layout.intervals() || last_config.T != st.config.T;
       start.x = problem::interpolate(*source_layout, last.x, layout);
@@ -116,6 +121,20 @@ StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solv
   return out;
 }
 
+}  // namespace
+
+StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solver& solver,
+                                WarmStartMode mode, std::span<const double> first_start,
+                                const std::function<void(const Stage&)>& on_stage_start) {
+  return run_chain(nullptr, stages, solver, mode, first_start, on_stage_start);
+}
+
+StrategyResult continue_from(const StageResult* from, const std::vector<Stage>& stages,
+                             backends::Solver& solver, WarmStartMode mode,
+                             const std::function<void(const Stage&)>& on_stage_start) {
+  return run_chain(from, stages, solver, mode, {}, on_stage_start);
+}
+
 std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, double kappa1,
                              double vhat1, const backends::SolveOptions& options) {
   Stage first{"stage1", target, options};
@@ -153,6 +172,46 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
   stages.back().ipopt_warm_options.erase("max_iter");
   stages.back().ipopt_warm_options["mu_strategy"] = std::string("adaptive");
   return stages;
+}
+
+StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
+                        WarmStartMode mode, const backends::SolveOptions& options,
+                        const std::function<void(const Stage&)>& on_stage_start) {
+  const std::vector<Stage> schedule = auto_schedule(target, options);
+  const int coarse = schedule.front().config.N;
+  if (coarse >= target.N) return run_continuation(schedule, solver, mode, {}, on_stage_start);
+  const std::vector<Stage> fine(schedule.begin() + 1, schedule.end());
+  auto append = [](StrategyResult& to, const StrategyResult& from) {
+    to.stages.insert(to.stages.end(), from.stages.begin(), from.stages.end());
+    to.stopped_early = from.stopped_early;
+  };
+
+  // First try: the smooth coarse chain, then the fine chain under a guard.
+  std::vector<Stage> smooth;
+  for (double relax : {32.0, 16 * std::sqrt(2.0), 16.0, 8 * std::sqrt(2.0), 8.0}) {
+    Stage s = schedule.front();
+    s.label = "smooth" + std::to_string(smooth.size() + 1);
+    s.config.contact.kappa = target.contact.kappa / relax;
+    s.config.contact.vhat = target.contact.vhat * relax;
+    smooth.push_back(std::move(s));
+  }
+  StrategyResult out = run_continuation(smooth, solver, mode, {}, on_stage_start);
+  const StageResult smooth_end = out.stages.back();
+  if (smooth_end.result.converged() &&
+      smooth_end.config.contact.kappa == fine[0].config.contact.kappa) {
+    std::vector<Stage> guarded = fine;
+    for (std::size_t i = 0; i < guarded.size(); ++i) {
+      guarded[i].label = "try-" + guarded[i].label;
+      guarded[i].may_fail = false;
+      guarded[i].ipopt_warm_options["max_iter"] = std::int64_t{i == 0 ? 100 : 60};
+    }
+    const StrategyResult tried = continue_from(&smooth_end, guarded, solver, mode, on_stage_start);
+    append(out, tried);
+    if (tried.converged() && tried.stages.size() == guarded.size()) return out;
+  }
+  // Fallback: the schedule as it is, from its direct coarse start.
+  append(out, run_continuation(schedule, solver, mode, {}, on_stage_start));
+  return out;
 }
 
 }  // namespace stride::strategies

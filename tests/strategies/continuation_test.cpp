@@ -134,6 +134,26 @@ TEST(Continuation, TheAutoScheduleGoesFromCoarseAndSmoothToTheTarget) {
   EXPECT_EQ(auto_schedule(target(8)).size(), 10u);
 }
 
+TEST(Continuation, RunAutoTriesTheSmoothStartFirstAndAlwaysEndsOnTheTarget) {
+  const problem::ProblemConfig t = target(40);
+  auto solver = backends::make_ipopt_solver();
+  std::vector<std::string> seen;
+  const StrategyResult r = run_auto(t, *solver, WarmStartMode::kIpopt, {},
+                                    [&](const Stage& s) { seen.push_back(s.label); });
+  ASSERT_GE(r.stages.size(), 15u);
+  EXPECT_EQ(seen.front(), "smooth1");
+  EXPECT_EQ(r.stages.front().config.N, 10);
+  EXPECT_DOUBLE_EQ(r.stages.front().config.contact.kappa, t.contact.kappa / 32);
+  const StageResult& last = r.stages.back();
+  EXPECT_EQ(last.config.N, 40);
+  EXPECT_DOUBLE_EQ(last.config.contact.kappa, t.contact.kappa);
+  EXPECT_DOUBLE_EQ(last.config.contact.vhat, t.contact.vhat);
+  EXPECT_TRUE(r.converged()) << last.result.message;
+  EXPECT_EQ(r.stages.size(), seen.size());  // every stage run is reported
+  std::printf("run_auto N = 40: %zu stages, %d iterations, objective %.5f\n", r.stages.size(),
+              r.iterations(), last.result.objective);
+}
+
 TEST(Continuation, ModesParseByName) {
   EXPECT_EQ(parse_mode("primal"), WarmStartMode::kPrimal);
   EXPECT_EQ(parse_mode("primal-dual"), WarmStartMode::kPrimalDual);

@@ -71,6 +71,11 @@ struct StrategyResult {
 StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solver& solver,
                                 WarmStartMode mode, std::span<const double> first_start = {},
                                 const std::function<void(const Stage&)>& on_stage_start = {});
+/// The same, the first stage starting from an earlier stage's result (moved onto its grid, with
+/// its multipliers, as between stages of one chain); `from` null: the naive guess.
+StrategyResult continue_from(const StageResult* from, const std::vector<Stage>& stages,
+                             backends::Solver& solver, WarmStartMode mode,
+                             const std::function<void(const Stage&)>& on_stage_start = {});
 
 /// The paper's two-stage strategy: stage 1 on N', kappa', vhat' (everything else as `target`),
 /// from the naive guess; stage 2 the target problem, warm-started from stage 1.
@@ -94,5 +99,15 @@ std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, doubl
 /// goes on from the last converged stage, so the target is always attempted.
 std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
                                  const backends::SolveOptions& options = {});
+
+/// `--strategy auto`. First a smoother coarse chain on N/4 (kappa/32 from the naive guess,
+/// tightened by sqrt(2) to kappa/8), then auto_schedule's fine chain from it under a guard (the
+/// regrid stage may take 100 iterations, every later one 60: a stage needing more has left the
+/// path); if the guard trips, auto_schedule as it is (kappa/8 from the naive guess). Why: the
+/// smoother start is cheaper and finds lower minima where it works (pi/30, pi/60), but at pi/15
+/// it leads the fine chain astray (README). Every stage run is reported and counted.
+StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
+                        WarmStartMode mode, const backends::SolveOptions& options = {},
+                        const std::function<void(const Stage&)>& on_stage_start = {});
 
 }  // namespace stride::strategies

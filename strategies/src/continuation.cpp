@@ -193,6 +193,12 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     s.label = "smooth" + std::to_string(smooth.size() + 1);
     s.config.contact.kappa = target.contact.kappa / relax;
     s.config.contact.vhat = target.contact.vhat * relax;
+    if (!smooth.empty()) {
+      // Guard: a sqrt(2) step on the coarse grid takes 9-17 iterations on a good path; at pi/15
+      // the path that later goes astray already needs 65 here.
+      s.may_fail = false;
+      s.ipopt_warm_options["max_iter"] = std::int64_t{30};
+    }
     smooth.push_back(std::move(s));
   }
   StrategyResult out = run_continuation(smooth, solver, mode, {}, on_stage_start);

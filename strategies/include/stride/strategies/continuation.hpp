@@ -101,9 +101,10 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
                                  const backends::SolveOptions& options = {});
 
 /// `--strategy auto`. First a smoother coarse chain on N/4 (kappa/32 from the naive guess,
-/// tightened by sqrt(2) to kappa/8), then auto_schedule's fine chain from it under a guard (the
-/// regrid stage may take 100 iterations, every later one 60: a stage needing more has left the
-/// path); if the guard trips, auto_schedule as it is (kappa/8 from the naive guess). Why: the
+/// tightened by sqrt(2) to kappa/8), then auto_schedule's fine chain from it, under a guard: each
+/// coarse tightening may take 30 iterations, the regrid stage 100, every later one 60 — a stage
+/// needing more has left the path; if the guard trips, auto_schedule as it is (kappa/8 from the
+/// naive guess). Why: the
 /// smoother start is cheaper and finds lower minima where it works (pi/30, pi/60), but at pi/15
 /// it leads the fine chain astray (README). Every stage run is reported and counted.
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,

@@ -33,11 +33,6 @@ std::string sci(double v) {
   return os.str();
 }
 
-/// The backend's own name for a time limit in seconds.
-const char* time_option(const std::string& backend) {
-  return backend == "ipopt" ? "max_cpu_time" : "max_time";
-}
-
 json run_json(int N, const std::string& start, const problem::CollocationNlp& nlp,
               const backends::SolveResult& r, double time_limit) {
   return {{"N", N},
@@ -138,7 +133,7 @@ int run_compare(const CompareOptions& o) {
         problem::CollocationNlp nlp(rc.problem);
         backends::SolveOptions so;
         so.options = rc.backend_options(name);
-        so.options.try_emplace(time_option(name), o.time_limit);
+        so.options.try_emplace(backends::time_limit_option(name), o.time_limit);
         if (!warm.x.empty()) so.warm_start = &warm;
         auto solver = backends::make_solver(name);
         const backends::SolveResult r = solver->solve(nlp, so);

@@ -34,6 +34,10 @@ std::string_view status_name(SolveStatus s) {
 
 std::vector<std::string> backend_names() { return {"ipopt", "slsqp", "ceres"}; }
 
+std::string time_limit_option(const std::string& backend) {
+  return backend == "ipopt" ? "max_cpu_time" : "max_time";
+}
+
 std::unique_ptr<Solver> make_solver(const std::string& backend) {
   if (backend == "ipopt") return make_ipopt_solver();
   if (backend == "slsqp") return make_slsqp_solver();

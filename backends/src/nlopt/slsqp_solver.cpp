@@ -41,13 +41,10 @@ struct Context {
   problem::Nlp* nlp = nullptr;
   nlopt_opt opt = nullptr;
   const SolveOptions* options = nullptr;
-  SolveResult* result = nullptr;
   Rows equalities, inequalities;
   std::vector<double> g, jac, grad;
   std::string failure;
   int evaluations = 0;
-  double best_feasible_f = INFINITY;
-  Clock::time_point start;
   double eval_s = 0;
 
   void fail(const std::string& why) {
@@ -154,7 +151,6 @@ class SlsqpSolver final : public Solver {
     Context c;
     c.nlp = &nlp;
     c.options = &options;
-    c.result = &result;
     for (std::size_t j = 0; j < m; ++j) {
       const double lo = nlp.constraint_lower()[j], up = nlp.constraint_upper()[j];
       if (lo == up) {

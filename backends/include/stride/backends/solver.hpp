@@ -125,6 +125,9 @@ std::unique_ptr<Solver> make_ceres_solver();
 std::unique_ptr<Solver> make_solver(const std::string& backend);
 /// The backends make_solver knows, in a stable order.
 std::vector<std::string> backend_names();
+/// The name of a backend's time limit option, in seconds ("max_cpu_time" for Ipopt, "max_time"
+/// for SLSQP and Ceres).
+std::string time_limit_option(const std::string& backend);
 
 /// Max violation of lower <= v <= upper.
 double bound_violation(std::span<const double> v, std::span<const double> lower,

@@ -284,13 +284,17 @@ problem::ProblemConfig stage_problem(const problem::ProblemConfig& base,
 }
 
 void read_strategy(const YAML::Node& n, RunConfig& r) {
-  only(n, "strategy", {"type", "warm_start_mode", "stage1", "stages", "physical_transfer"});
-  if (n["physical_transfer"]) {
-    const std::string v = as_string(n["physical_transfer"], "strategy.physical_transfer");
-    if (v != "true" && v != "false")
-      bad("strategy.physical_transfer", n["physical_transfer"], "true or false");
-    r.physical_transfer = v == "true";
-  }
+  only(n, "strategy",
+       {"type", "warm_start_mode", "stage1", "stages", "physical_transfer", "predict"});
+  const auto flag = [&](const char* name, bool& into) {
+    if (!n[name]) return;
+    const std::string key = std::string("strategy.") + name;
+    const std::string v = as_string(n[name], key);
+    if (v != "true" && v != "false") bad(key, n[name], "true or false");
+    into = v == "true";
+  };
+  flag("physical_transfer", r.physical_transfer);
+  flag("predict", r.predict);
   if (n["type"]) {
     r.strategy = as_string(n["type"], "strategy.type");
     if (r.strategy != "single" && r.strategy != "two-stage" && r.strategy != "continuation" &&

@@ -16,7 +16,9 @@
 //              default the paper's best N/2, kappa/2, 2 vhat), stages (continuation: a list of
 //              problem overrides, solved in order before the problem itself),
 //              physical_transfer (continuation: recompute contact forces and scale multipliers
-//              when the grid changes; strategies::Stage::physical_transfer)
+//              when the grid changes; strategies::Stage::physical_transfer), predict
+//              (continuation: start a stage from the secant of the two before it when all three
+//              share a grid; strategies::Stage::predict)
 
 #include <string>
 #include <vector>
@@ -39,6 +41,7 @@ struct RunConfig {
   // strategy.warm_start_mode; "ipopt" won on the paper's best cell (README, issue D notes).
   std::string warm_start_mode = "ipopt";
   bool physical_transfer = false;  // strategy.physical_transfer (continuation stages)
+  bool predict = false;            // strategy.predict (continuation stages)
   std::vector<problem::ProblemConfig> preliminary;
   std::string backend = "ipopt";
   backends::OptionMap ipopt, slsqp, ceres;

@@ -209,7 +209,10 @@ int run_solve(const SolveCommandOptions& o) {
     }
     stages.push_back(
         {rc.preliminary.empty() ? "solve" : "stage" + std::to_string(stages.size() + 1), pc, so});
-    for (auto& st : stages) st.physical_transfer = rc.physical_transfer;
+    for (auto& st : stages) {
+      st.physical_transfer = rc.physical_transfer;
+      st.predict = rc.predict;
+    }
   }
   const strategies::WarmStartMode mode = strategies::parse_mode(rc.warm_start_mode);
   const auto announce = [&](const strategies::Stage& st) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <variant>
 
 #include "stride/problem/transcription.hpp"
 
@@ -49,13 +50,45 @@ int StrategyResult::iterations() const {
 
 namespace {
 
+// The coordinate the secant predictor extrapolates in.
+double relaxation_coordinate(const problem::ProblemConfig& c) {
+  return std::log(c.contact.kappa) - std::log(c.contact.vhat);
+}
+
+// Stage `st` starting at x: when the two converged stages before it share its grid and its
+// model, x becomes their secant extrapolation (Stage::predict).
+// The secant prediction for stage `st` (Stage::predict) from the two converged stages before
+// it, or nothing when they are not on its grid or do not differ in relaxation.
+std::optional<std::vector<double>> predict_start(const StageResult& older, const StageResult& newer,
+                                                 const Stage& st, const problem::Nlp& nlp) {
+  const std::size_t n = nlp.num_variables();
+  if (older.result.x.size() != n || newer.result.x.size() != n || older.config.N != st.config.N ||
+      newer.config.N != st.config.N || older.config.T != st.config.T ||
+      newer.config.T != st.config.T)
+    return std::nullopt;
+  const double a = relaxation_coordinate(older.config), b = relaxation_coordinate(newer.config),
+               c = relaxation_coordinate(st.config);
+  if (!(std::abs(b - a) > 1e-12) || !std::isfinite(c)) return std::nullopt;
+  const double theta = (c - b) / (b - a);
+  const auto lo = nlp.variable_lower(), hi = nlp.variable_upper();
+  std::vector<double> x(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    const double now = newer.result.x[v];
+    x[v] = std::clamp(now + theta * (now - older.result.x[v]), lo[v], hi[v]);
+  }
+  // The extrapolated forces break the stiff contact laws the way interpolated ones do.
+  problem::project_contact_forces(st.config, x);
+  return x;
+}
+
 StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stages,
                          backends::Solver& solver, WarmStartMode mode,
                          std::span<const double> first_start,
                          const std::function<void(const Stage&)>& on_stage_start) {
   StrategyResult out;
   // The stage the next one starts from: the last one that converged (or the seed).
-  std::optional<std::size_t> source;
+  std::optional<std::size_t> source, previous_source;
+  bool predicting = true;
   std::unique_ptr<problem::Layout> source_layout;
   if (seed) source_layout = std::make_unique<problem::Layout>(seed->config);
   for (std::size_t i = 0; i < stages.size(); ++i) {
@@ -65,6 +98,7 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
     const problem::Layout& layout = nlp.layout();
     backends::SolveOptions options = st.options;
     backends::WarmStart start;
+    std::optional<std::vector<double>> predicted;
     const StageResult* from = source ? &out.stages[*source] : seed;
     if (from) {
       // Move that solution onto this stage's grid.
@@ -86,6 +120,9 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
           }
         }
       }
+      if (st.predict && predicting && !regrid && source && previous_source) {
+        predicted = predict_start(out.stages[*previous_source], out.stages[*source], st, nlp);
+      }
       if (solver.name() == "ipopt") {
         for (const auto& [key, value] : st.ipopt_warm_options)
           options.options.try_emplace(key, value);
@@ -105,11 +142,39 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
     r.label = st.label;
     r.config = st.config;
     r.setup_s = nlp.setup_seconds();
-    r.result = solver.solve(nlp, options);
+    if (predicted) {
+      // First from the prediction, on a short leash; if it does not converge within it, the
+      // stage is solved again from the plain start (both solves are reported and counted).
+      backends::WarmStart guess = start;
+      guess.x = std::move(*predicted);
+      backends::SolveOptions leash = options;
+      leash.warm_start = &guess;
+      if (solver.name() == "ipopt") {
+        const auto cap = leash.options.find("max_iter");
+        std::int64_t limit = st.predict_max_iterations;
+        if (cap != leash.options.end() && std::holds_alternative<std::int64_t>(cap->second))
+          limit = std::min(limit, std::get<std::int64_t>(cap->second));
+        leash.options["max_iter"] = limit;
+      }
+      r.result = solver.solve(nlp, leash);
+      const bool interrupted = r.result.status == backends::SolveStatus::kInterrupted;
+      if (!r.result.converged() && !interrupted) {
+        predicting = false;  // the path bends here; plain starts from now on
+        StageResult failed = r;
+        failed.label += "-predicted";
+        out.stages.push_back(std::move(failed));
+        if (on_stage_start) on_stage_start(st);  // every solve is announced
+        r.setup_s = 0;
+        r.result = solver.solve(nlp, options);
+      }
+    } else {
+      r.result = solver.solve(nlp, options);
+    }
     const bool ok = r.result.converged();
     const bool interrupted = r.result.status == backends::SolveStatus::kInterrupted;
     out.stages.push_back(std::move(r));
     if (ok) {
+      previous_source = source;
       source = out.stages.size() - 1;
       source_layout = std::make_unique<problem::Layout>(layout);
     }
@@ -165,9 +230,13 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
   if (coarse < target.N) add(coarse, 8);
   for (int k = 0; k < kSteps; ++k) {
     add(target.N, std::pow(2.0, 3.0 - static_cast<double>(k) / 3.0));
-    if (k > 0) stages.back().ipopt_warm_options["mu_strategy"] = std::string("adaptive");
+    if (k > 0) {
+      stages.back().ipopt_warm_options["mu_strategy"] = std::string("adaptive");
+      stages.back().predict = true;
+    }
   }
   add(target.N, 1);
+  stages.back().predict = true;
   stages.back().may_fail = false;
   stages.back().ipopt_warm_options.erase("max_iter");
   stages.back().ipopt_warm_options["mu_strategy"] = std::string("adaptive");
@@ -193,10 +262,15 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     s.label = "smooth" + std::to_string(smooth.size() + 1);
     s.config.contact.kappa = target.contact.kappa / relax;
     s.config.contact.vhat = target.contact.vhat * relax;
-    if (!smooth.empty()) {
+    s.may_fail = false;
+    if (smooth.empty()) {
+      // Guard: from the naive guess the smooth coarse problem takes 94-130 iterations where
+      // its solution leads somewhere (pi/60, pi/30); at pi/15 it needs 244 to reach a branch
+      // the tightening cannot follow.
+      if (solver.name() == "ipopt") s.options.options.try_emplace("max_iter", std::int64_t{180});
+    } else {
       // Guard: a sqrt(2) step on the coarse grid takes 9-17 iterations on a good path; at pi/15
       // the path that later goes astray already needs 65 here.
-      s.may_fail = false;
       s.ipopt_warm_options["max_iter"] = std::int64_t{30};
     }
     smooth.push_back(std::move(s));

@@ -134,6 +134,26 @@ TEST(SolveCommand, AContinuationFromTheConfig) {
   EXPECT_TRUE(top["converged"].get<bool>());
 }
 
+TEST(SolveCommand, AContinuationWithPredictedStarts) {
+  const fs::path cfg = fs::temp_directory_path() / "stride_test_predict.yaml";
+  std::ofstream(cfg) << "problem: {N: 30}\nstrategy:\n  type: continuation\n  predict: true\n"
+                        "  stages:\n"
+                        "    - {contact: {kappa: 6300, vhat: 0.0079}}\n"
+                        "    - {contact: {kappa: 7937, vhat: 0.0063}}\n";
+  const fs::path out = scratch("predict");
+  const CommandRun r = run("solve --quiet " + cfg.string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json top;
+  std::ifstream(out / "summary.json") >> top;
+  // The third stage starts from the prediction; if that had to be abandoned, its attempt is a
+  // stage of its own, with its own folder.
+  ASSERT_GE(top["stages"].size(), 3u);
+  for (const auto& st : top["stages"])
+    EXPECT_TRUE(fs::exists(out / st["dir"].get<std::string>() / "summary.json")) << st["dir"];
+  EXPECT_EQ(top["stages"].back()["label"].get<std::string>(), "stage3");
+  EXPECT_TRUE(top["converged"].get<bool>());
+}
+
 TEST(SolveCommand, AConfigFileAndAnIterationLimit) {
   const fs::path cfg = fs::temp_directory_path() / "stride_test_cfg.yaml";
   std::ofstream(cfg) << "problem:\n  N: 30\nsolver:\n  ipopt:\n    max_iter: 3\n";
@@ -181,6 +201,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"--set solver.backend=gurobi", "solver.backend"},
         BadInput{"--set strategy.type=three-stage", "strategy.type"},
         BadInput{"--set strategy.physical_transfer=maybe", "strategy.physical_transfer"},
+        BadInput{"--set strategy.predict=often", "strategy.predict"},
         BadInput{"--strategy two-stage --set strategy.stage1.N=1", "strategy.stage1.N"},
         BadInput{"--set strategy.type=continuation", "strategy.stages"},
         BadInput{"--set solver.ipopt.no_such_option=1", "no_such_option"},

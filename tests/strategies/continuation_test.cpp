@@ -103,6 +103,74 @@ TEST(Continuation, AStageThatMayFailHandsOverTheLastConvergedSolution) {
   EXPECT_TRUE(r.converged()) << r.stages.back().result.message;
 }
 
+// Three stages on one grid tightening kappa by 2^(1/3) (vhat the other way); the third may
+// start from the secant prediction of the first two.
+std::vector<Stage> tightening_chain(const problem::ProblemConfig& t) {
+  std::vector<Stage> stages;
+  for (int k = 2; k >= 0; --k) {
+    Stage s{"k" + std::to_string(k), t, {}};
+    const double relax = std::pow(2.0, k / 3.0);
+    s.config.contact.kappa = t.contact.kappa / relax;
+    s.config.contact.vhat = t.contact.vhat * relax;
+    stages.push_back(s);
+  }
+  stages.back().predict = true;
+  return stages;
+}
+
+TEST(Continuation, APredictedStageConvergesToTheSameSolutionAsAPlainOne) {
+  const problem::ProblemConfig t = target(30);
+  std::vector<Stage> plain = tightening_chain(t);
+  plain.back().predict = false;
+  auto solver = backends::make_ipopt_solver();
+  const StrategyResult a = run_continuation(plain, *solver, WarmStartMode::kIpopt);
+  std::vector<Stage> predicted = tightening_chain(t);
+  predicted.back().predict_max_iterations = 100;
+  const StrategyResult b = run_continuation(predicted, *solver, WarmStartMode::kIpopt);
+  ASSERT_TRUE(a.converged()) << a.stages.back().result.message;
+  ASSERT_TRUE(b.converged()) << b.stages.back().result.message;
+  ASSERT_EQ(b.stages.size(), 3u);  // the prediction was good enough: no second solve
+  EXPECT_EQ(b.stages.back().label, "k0");
+  EXPECT_NEAR(b.stages.back().result.objective, a.stages.back().result.objective, 1e-6);
+  EXPECT_LE(b.stages.back().result.constraint_violation, 1e-6);
+  std::printf("kappa step 2^(1/3) at N = 30: %d iterations plain, %d predicted\n",
+              a.stages.back().result.iterations, b.stages.back().result.iterations);
+}
+
+TEST(Continuation, APredictionThatDoesNotConvergeInItsLeashIsRetriedFromThePlainStart) {
+  const problem::ProblemConfig t = target(30);
+  std::vector<Stage> stages = tightening_chain(t);
+  stages.back().predict_max_iterations = 1;  // no stage converges in one iteration
+  auto solver = backends::make_ipopt_solver();
+  std::vector<std::string> seen;
+  const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kIpopt, {},
+                                            [&](const Stage& s) { seen.push_back(s.label); });
+  ASSERT_EQ(r.stages.size(), 4u);
+  EXPECT_EQ(r.stages[2].label, "k0-predicted");
+  EXPECT_EQ(r.stages[2].result.iterations, 1);
+  EXPECT_FALSE(r.stages[2].result.converged());
+  EXPECT_EQ(r.stages[3].label, "k0");
+  EXPECT_TRUE(r.converged()) << r.stages.back().result.message;
+  EXPECT_FALSE(r.stopped_early);
+  EXPECT_EQ(seen.size(), r.stages.size());  // both solves announced
+  // Both attempts count.
+  int total = 0;
+  for (const auto& s : r.stages) total += s.result.iterations;
+  EXPECT_EQ(r.iterations(), total);
+}
+
+TEST(Continuation, NoPredictionAcrossGrids) {
+  // The stage before the predicted one is on another grid: it starts from the interpolation.
+  const problem::ProblemConfig t = target(30);
+  std::vector<Stage> stages = tightening_chain(t);
+  stages[1].config.N = 20;
+  stages.back().predict_max_iterations = 1;  // a prediction would fail and show up as a stage
+  auto solver = backends::make_ipopt_solver();
+  const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kIpopt);
+  ASSERT_EQ(r.stages.size(), 3u);
+  EXPECT_TRUE(r.converged()) << r.stages.back().result.message;
+}
+
 TEST(Continuation, TheAutoScheduleGoesFromCoarseAndSmoothToTheTarget) {
   const problem::ProblemConfig t = target(40);
   const std::vector<Stage> stages = auto_schedule(t);
@@ -122,14 +190,22 @@ TEST(Continuation, TheAutoScheduleGoesFromCoarseAndSmoothToTheTarget) {
     EXPECT_TRUE(stages[i].physical_transfer);
     EXPECT_EQ(stages[i].may_fail, i + 1 < stages.size());
     EXPECT_EQ(stages[i].ipopt_warm_options.count("max_iter"), i + 1 < stages.size() ? 1u : 0u);
+    // The regrid has no two solutions on its grid to extrapolate; the tightening steps do.
+    EXPECT_EQ(stages[i].predict, i >= 2) << i;
   }
   auto solver = backends::make_ipopt_solver();
   const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kIpopt);
-  ASSERT_EQ(r.stages.size(), 11u);
+  // Every stage once, plus the predicted attempts that were abandoned for a plain start.
+  std::vector<std::string> solved;
+  for (const auto& s : r.stages) {
+    if (!s.label.ends_with("-predicted")) solved.push_back(s.label);
+  }
+  ASSERT_EQ(solved.size(), 11u);
+  EXPECT_EQ(solved.back(), stages.back().label);
   EXPECT_TRUE(r.converged()) << r.stages.back().result.message;
   EXPECT_LE(r.stages.back().result.constraint_violation, 1e-6);
-  std::printf("auto N = 40: %d iterations in 11 stages, objective %.5f\n", r.iterations(),
-              r.stages.back().result.objective);
+  std::printf("auto N = 40: %d iterations in %zu solves, objective %.5f\n", r.iterations(),
+              r.stages.size(), r.stages.back().result.objective);
   // A tiny target grid has no coarser one to start from.
   EXPECT_EQ(auto_schedule(target(8)).size(), 10u);
 }

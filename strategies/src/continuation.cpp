@@ -55,20 +55,24 @@ double relaxation_coordinate(const problem::ProblemConfig& c) {
   return std::log(c.contact.kappa) - std::log(c.contact.vhat);
 }
 
-// Stage `st` starting at x: when the two converged stages before it share its grid and its
-// model, x becomes their secant extrapolation (Stage::predict).
+// Whether two stages differ at most in the contact relaxation (kappa, vhat).
+bool same_but_relaxation(const problem::ProblemConfig& a, const problem::ProblemConfig& b) {
+  return a.N == b.N && a.T == b.T && a.slope == b.slope && a.gravity == b.gravity &&
+         a.contact.f0 == b.contact.f0 && a.contact.mu == b.contact.mu;
+}
+
 // The secant prediction for stage `st` (Stage::predict) from the two converged stages before
-// it, or nothing when they are not on its grid or do not differ in relaxation.
+// it, or nothing when the three differ in more than the relaxation or not in it.
 std::optional<std::vector<double>> predict_start(const StageResult& older, const StageResult& newer,
                                                  const Stage& st, const problem::Nlp& nlp) {
   const std::size_t n = nlp.num_variables();
-  if (older.result.x.size() != n || newer.result.x.size() != n || older.config.N != st.config.N ||
-      newer.config.N != st.config.N || older.config.T != st.config.T ||
-      newer.config.T != st.config.T)
+  if (older.result.x.size() != n || newer.result.x.size() != n ||
+      !same_but_relaxation(older.config, st.config) ||
+      !same_but_relaxation(newer.config, st.config))
     return std::nullopt;
   const double a = relaxation_coordinate(older.config), b = relaxation_coordinate(newer.config),
                c = relaxation_coordinate(st.config);
-  if (!(std::abs(b - a) > 1e-12) || !std::isfinite(c)) return std::nullopt;
+  if (!(std::abs(b - a) > 1e-12) || !(std::abs(c - b) > 1e-12)) return std::nullopt;
   const double theta = (c - b) / (b - a);
   const auto lo = nlp.variable_lower(), hi = nlp.variable_upper();
   std::vector<double> x(n);

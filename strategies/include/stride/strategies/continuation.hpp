@@ -44,11 +44,12 @@ struct Stage {
   /// stage that did converge (or the first start); otherwise a failure ends the chain.
   bool may_fail = false;
   /// Start from a secant prediction instead of the last solution, when the last two converged
-  /// stages are on this stage's grid: their solutions extrapolated linearly in the contact
-  /// relaxation log(kappa / vhat) to this stage's value, clipped to the bounds, the contact
-  /// forces recomputed from the model. Why: along a kappa-vhat path the solution moves smoothly
-  /// and nearly linearly in that coordinate over steps of 2^(1/3); started on the predicted
-  /// point a stage needs 4-7 iterations instead of 5-14. The path is not always that straight
+  /// stages differ from this one only in kappa and vhat (same grid, slope, gravity, f0, mu):
+  /// their solutions extrapolated linearly in the contact relaxation log(kappa / vhat) to this
+  /// stage's value, clipped to the bounds, the contact forces recomputed from the model. Why:
+  /// along a kappa-vhat path the solution moves smoothly and nearly linearly in that coordinate
+  /// over steps of 2^(1/3); started on the predicted point a stage of the reference problem
+  /// needs 4-7 iterations instead of 5-14. The path is not always that straight
   /// (at pi/15 a prediction can cost 60 iterations where the plain start takes 6), so a
   /// predicted solve gets at most `predict_max_iterations` (Ipopt) and the stage is solved again
   /// from the plain start when it does not converge within them; the rest of the chain then

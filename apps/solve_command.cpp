@@ -67,8 +67,6 @@ nlohmann::json parameters_json(const problem::ProblemConfig& c) {
           {"fn_min", c.fn_min}};
 }
 
-/// Runs the embedded plotting script with Debian's python3 (where python3-matplotlib lives).
-/// Returns an empty string on success, else why the pictures were skipped.
 }  // namespace
 
 std::string run_plot_script(const char* script_text, const fs::path& dir) {

@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--jobs", study.jobs, "solves at a time (default: the number of cores)")
       ->check(CLI::Range(0, 1024));
   study_cmd->add_option("--shard", study.shard, "run the i-th of n deterministic slices, i/n");
+  study_cmd
+      ->add_option("--repeat", study.repeat,
+                   "solve each cell this many times and report its median-CPU run")
+      ->capture_default_str();
   study_cmd->add_option("--set", study.sets, "override a key of the base problem")
       ->type_name("KEY=VALUE");
   std::vector<std::string> merge_dirs;

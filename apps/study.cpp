@@ -267,6 +267,41 @@ json cell_result(const Cell& c, const fs::path& dir) {
   return r;
 }
 
+/// Where run k (0-based) of a cell writes: the cell's folder for the first, siblings after.
+fs::path run_dir(const fs::path& cells, const Cell& c, int k) {
+  return cells / (k == 0 ? c.id : c.id + ".run" + std::to_string(k + 1));
+}
+
+/// A cell solved `repeat` times: the run with the median CPU time stands for it (all its fields
+/// from that one run, so stage times still add up), with every run's CPU time beside. Why:
+/// timings on a shared machine swing by a third from run to run while the iterates do not.
+json repeated_cell_result(const Cell& c, const fs::path& cells, int repeat) {
+  std::vector<json> runs;
+  for (int k = 0; k < repeat; ++k) runs.push_back(cell_result(c, run_dir(cells, c, k)));
+  if (repeat == 1) return runs.front();
+  std::vector<json> timed;
+  json cpu = json::array();
+  for (const auto& r : runs) {
+    if (!r.contains("cpu_s")) return r;  // a run without a result: the cell reports that
+    timed.push_back(r);
+    cpu.push_back(r["cpu_s"]);
+  }
+  std::sort(timed.begin(), timed.end(), [](const json& a, const json& b) {
+    return a["cpu_s"].get<double>() < b["cpu_s"].get<double>();
+  });
+  json r = timed[(timed.size() - 1) / 2];
+  r["cpu_s_runs"] = cpu;
+  // Every run solves the same problem from the same start: anything but the times differing
+  // is a determinism bug, and the report says so.
+  bool same = true;
+  for (const auto& t : runs) {
+    same = same && t["iterations"] == runs[0]["iterations"] &&
+           t["objective"] == runs[0]["objective"] && t["status"] == runs[0]["status"];
+  }
+  if (!same) r["runs_differ"] = true;
+  return r;
+}
+
 std::string cell_text(const json& r) {
   if (r.value("stage1_failed", false)) return "FAILED";
   if (r["status"] == "missing") return "(missing)";
@@ -294,7 +329,8 @@ void write_auto_section(std::ostream& md, std::map<std::string, json>& by_id, co
   md << "\n## Beyond the paper: `--strategy auto`\n\nstride's own continuation "
         "(strategies::run_auto): on N/4 a smooth start (kappa/32, 32 vhat from the naive guess, "
         "tightened to kappa/8), the target grid with contact forces recomputed, then kappa raised "
-        "and vhat lowered by factors of 2^(1/3) up to the target, under a guard that falls back "
+        "and vhat lowered by factors of 2^(1/3) up to the target, each step started from the "
+        "secant prediction of the two before it, under a guard that falls back "
         "to a kappa/8 coarse start when a stage needs too many iterations; every stage counted. "
         "Target: objective at least as good as the single stage and at most 25 % of its "
         "time.\n\n| slope | single stage | auto | auto time / "
@@ -394,11 +430,22 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
         << (r.contains("objective") ? num(r["objective"].get<double>(), 10) : "") << "\n";
   }
 
+  std::size_t runs = 1;
+  for (const auto& r : results) runs = std::max(runs, r.value("cpu_s_runs", json::array()).size());
   std::ofstream md((out / "study.md").string());
-  md << "# stride study\n\nCPU seconds of each solve (the solving thread's clock), "
+  md << "# stride study\n\nCPU seconds of each solve (the solving thread's clock"
+     << (runs > 1 ? "; each cell solved " + std::to_string(runs) +
+                        " times, the run with the median time shown"
+                  : std::string())
+     << "), "
         "\"stage 1 + stage 2 = total\"; iterations and the final objective J below. FAILED: "
         "stage 1 did not converge. Savings are against the single-stage reference of the same "
         "slope measured in this run.\n\n";
+  for (const auto& r : results) {
+    if (r.value("runs_differ", false))
+      md << "**Warning**: the runs of " << r["id"].get<std::string>()
+         << " differ in more than their times (status, iterations or objective).\n\n";
+  }
   if (paper) {
     const json& ref = by_id["reference"];
     md << "## Reference (single stage, N = 200, slope pi/30, naive guess)\n\n| | stride | paper "
@@ -497,25 +544,38 @@ int run_study(const StudyOptions& o) {
   }
   const int jobs =
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (o.repeat < 1) {
+    std::fprintf(stderr, "stride study: --repeat %d: allowed: 1 or more solves per cell\n",
+                 o.repeat);
+    return 2;
+  }
+  const int repeat = o.repeat;
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
   const fs::path out(o.out);
   fs::create_directories(out / "cells");
   std::ofstream((out / "grid.json").string()) << json{{"grid", o.grid},
                                                       {"paper", grid.paper},
                                                       {"base_sets", grid.base_sets},
-                                                      {"shard", o.shard}}
+                                                      {"shard", o.shard},
+                                                      {"repeat", repeat}}
                                                      .dump(2)
                                               << "\n";
-  std::printf("stride study: %zu solves (%s grid%s), %d at a time, into %s\n", cells.size(),
+  // One job per run of a cell, the runs of a cell next to each other.
+  const std::size_t total = cells.size() * static_cast<std::size_t>(repeat);
+  std::printf("stride study: %zu solves (%s grid%s%s), %d at a time, into %s\n", total,
               grid.paper ? "the paper's" : o.grid.c_str(),
-              o.shard.empty() ? "" : (", shard " + o.shard).c_str(), jobs, o.out.c_str());
+              o.shard.empty() ? "" : (", shard " + o.shard).c_str(),
+              repeat > 1 ? (", each cell " + std::to_string(repeat) + " times").c_str() : "", jobs,
+              o.out.c_str());
+  const fs::path cells_dir = out / "cells";
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
-  while (done < cells.size()) {
-    while (next < cells.size() && static_cast<int>(running.size()) < jobs) {
-      const Cell& c = cells[next];
-      const fs::path dir = out / "cells" / c.id;
-      const pid_t pid = spawn(exe, cell_args(c, grid, base, dir), out / "cells" / (c.id + ".log"));
+  while (done < total) {
+    while (next < total && static_cast<int>(running.size()) < jobs) {
+      const Cell& c = cells[next / repeat];
+      const fs::path dir = run_dir(cells_dir, c, static_cast<int>(next % repeat));
+      const fs::path log = dir.string() + ".log";
+      const pid_t pid = spawn(exe, cell_args(c, grid, base, dir), log);
       if (pid < 0) {
         std::fprintf(stderr, "stride study: could not start a solve for %s\n", c.id.c_str());
         return 1;
@@ -527,19 +587,22 @@ int run_study(const StudyOptions& o) {
     if (pid < 0) break;
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const Cell& c = cells[it->second];
+    const std::size_t job = it->second;
+    const Cell& c = cells[job / repeat];
+    const fs::path dir = run_dir(cells_dir, c, static_cast<int>(job % repeat));
     running.erase(it);
     ++done;
-    const json r = cell_result(c, out / "cells" / c.id);
-    const int width = 30, filled = static_cast<int>(width * done / cells.size());
+    const json r = cell_result(c, dir);
+    const int width = 30, filled = static_cast<int>(width * done / total);
     std::printf("[%s%s] %3zu/%zu %-24s %s %s\n", std::string(filled, '#').c_str(),
-                std::string(width - filled, '.').c_str(), done, cells.size(), c.id.c_str(),
+                std::string(width - filled, '.').c_str(), done, total,
+                dir.filename().string().c_str(),
                 r.contains("cpu_s") ? (num(r["cpu_s"].get<double>(), 4) + " s cpu").c_str() : "",
                 r["status"].get<std::string>().c_str());
     std::fflush(stdout);
   }
   std::vector<json> results;
-  for (const auto& c : cells) results.push_back(cell_result(c, out / "cells" / c.id));
+  for (const auto& c : cells) results.push_back(repeated_cell_result(c, cells_dir, repeat));
   write_report(out, results, grid.paper && o.shard.empty());
   const std::string skipped = run_plot_script(kStudyPlotScript, out);
   if (!skipped.empty())
@@ -554,6 +617,7 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
   std::map<std::string, json> found;
   bool paper = true;
   StudyOptions whole;
+  std::map<std::string, int> repeats;  // study directory -> runs per cell
   for (const auto& d : dirs) {
     std::ifstream g((fs::path(d) / "grid.json").string());
     if (!g) {
@@ -566,6 +630,7 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
     paper = paper && gj["paper"].get<bool>();
     whole.grid = gj["grid"].get<std::string>();
     whole.sets = gj["base_sets"].get<std::vector<std::string>>();
+    repeats[d] = gj.value("repeat", 1);
   }
   Grid grid;
   try {
@@ -579,7 +644,7 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
     for (const auto& d : dirs) {
       const fs::path dir = fs::path(d) / "cells" / c.id;
       if (fs::exists(dir / "summary.json")) {
-        results.push_back(cell_result(c, dir));
+        results.push_back(repeated_cell_result(c, fs::path(d) / "cells", repeats[d]));
         break;
       }
     }

@@ -14,6 +14,7 @@ struct StudyOptions {
   std::string out = "out/study";
   int jobs = 0;                   // 0: the number of cores
   std::string shard;              // "i/n": the i-th of n slices (1-based)
+  int repeat = 1;                 // solves per cell; the cell reports its median-CPU run
   std::vector<std::string> sets;  // overrides of the base problem, key=value
 };
 

@@ -3,10 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -64,6 +66,33 @@ TEST(Study, ResultsDoNotDependOnJobsAndShardsMergeIntoTheWhole) {
   for (const char* f : {"study.md", "study.csv", "study.json"}) {
     EXPECT_TRUE(fs::exists(merged / f)) << f;
   }
+}
+
+TEST(Study, RepeatedRunsReportTheirMedianAndAgreeInEverythingButTime) {
+  const std::string grid = grid_file();
+  const fs::path once = fresh("once"), thrice = fresh("thrice");
+  std::string out;
+  ASSERT_EQ(run("study --grid " + grid + " --jobs 2 --out " + once.string(), &out), 0) << out;
+  ASSERT_EQ(run("study --grid " + grid + " --jobs 2 --repeat 3 --out " + thrice.string(), &out), 0)
+      << out;
+  EXPECT_NE(out.find("9 solves"), std::string::npos) << out;
+  EXPECT_EQ(outcome(thrice), outcome(once));
+  nlohmann::json s;
+  std::ifstream((thrice / "study.json").string()) >> s;
+  for (const auto& c : s["cells"]) {
+    ASSERT_EQ(c["cpu_s_runs"].size(), 3u) << c["id"];
+    EXPECT_FALSE(c.contains("runs_differ")) << c["id"];
+    std::vector<double> t = c["cpu_s_runs"].get<std::vector<double>>();
+    std::sort(t.begin(), t.end());
+    EXPECT_DOUBLE_EQ(c["cpu_s"].get<double>(), t[1]) << c["id"];  // the median run
+    EXPECT_TRUE(
+        fs::exists(thrice / "cells" / (c["id"].get<std::string>() + ".run3") / "summary.json"));
+  }
+  std::ifstream md((thrice / "study.md").string());
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("each cell solved 3 times"), std::string::npos);
+  EXPECT_EQ(run("study --grid " + grid + " --repeat 0 --out " + fresh("r0").string(), &out), 2);
+  EXPECT_NE(out.find("--repeat"), std::string::npos) << out;
 }
 
 TEST(Study, BadGridsAndShardsAreClearErrors) {

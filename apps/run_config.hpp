@@ -17,8 +17,9 @@
 //              problem overrides, solved in order before the problem itself),
 //              physical_transfer (continuation: recompute contact forces and scale multipliers
 //              when the grid changes; strategies::Stage::physical_transfer), predict
-//              (continuation: start a stage from the secant of the two before it when all three
-//              share a grid; strategies::Stage::predict)
+//              (continuation: start a stage from the secant of the two converged stages before
+//              it when the three differ only in kappa and vhat; strategies::Stage::predict;
+//              `auto` always predicts, two-stage never can)
 
 #include <string>
 #include <vector>

@@ -266,6 +266,7 @@ int run_solve(const SolveCommandOptions& o) {
                                {"objective", st.result.objective},
                                {"wall_s", st.result.timings.wall_s},
                                {"cpu_s", st.result.timings.cpu_s},
+                               {"predicted", st.predicted},
                                {"dir", st.label}});
     }
     std::ofstream((root / "summary.json").string()) << top.dump(2) << "\n";

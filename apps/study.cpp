@@ -272,33 +272,34 @@ fs::path run_dir(const fs::path& cells, const Cell& c, int k) {
   return cells / (k == 0 ? c.id : c.id + ".run" + std::to_string(k + 1));
 }
 
-/// A cell solved `repeat` times: the run with the median CPU time stands for it (all its fields
-/// from that one run, so stage times still add up), with every run's CPU time beside. Why:
-/// timings on a shared machine swing by a third from run to run while the iterates do not.
+/// A cell solved `repeat` times: the run with the median CPU time (the lower median for an even
+/// count) stands for it — all its fields from that one run, so stage times still add up — with
+/// every run's CPU time beside. Why: timings on a shared machine swing by a third from run to
+/// run while the iterates do not. Runs without a result are left out and counted.
 json repeated_cell_result(const Cell& c, const fs::path& cells, int repeat) {
-  std::vector<json> runs;
+  std::vector<json> runs, timed;
   for (int k = 0; k < repeat; ++k) runs.push_back(cell_result(c, run_dir(cells, c, k)));
   if (repeat == 1) return runs.front();
-  std::vector<json> timed;
   json cpu = json::array();
   for (const auto& r : runs) {
-    if (!r.contains("cpu_s")) return r;  // a run without a result: the cell reports that
+    if (!r.contains("cpu_s")) continue;
     timed.push_back(r);
     cpu.push_back(r["cpu_s"]);
   }
+  if (timed.empty()) return runs.front();  // no run has a result: the cell reports why
   std::sort(timed.begin(), timed.end(), [](const json& a, const json& b) {
     return a["cpu_s"].get<double>() < b["cpu_s"].get<double>();
   });
   json r = timed[(timed.size() - 1) / 2];
   r["cpu_s_runs"] = cpu;
+  if (timed.size() < runs.size()) r["runs_missing"] = runs.size() - timed.size();
   // Every run solves the same problem from the same start: anything but the times differing
   // is a determinism bug, and the report says so.
-  bool same = true;
-  for (const auto& t : runs) {
-    same = same && t["iterations"] == runs[0]["iterations"] &&
-           t["objective"] == runs[0]["objective"] && t["status"] == runs[0]["status"];
+  for (const auto& t : timed) {
+    if (t["iterations"] != timed[0]["iterations"] || t["objective"] != timed[0]["objective"] ||
+        t["status"] != timed[0]["status"])
+      r["runs_differ"] = true;
   }
-  if (!same) r["runs_differ"] = true;
   return r;
 }
 
@@ -445,6 +446,9 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
     if (r.value("runs_differ", false))
       md << "**Warning**: the runs of " << r["id"].get<std::string>()
          << " differ in more than their times (status, iterations or objective).\n\n";
+    if (r.contains("runs_missing"))
+      md << "**Note**: " << r["runs_missing"].get<int>() << " of the runs of "
+         << r["id"].get<std::string>() << " left no result; the median is over the others.\n\n";
   }
   if (paper) {
     const json& ref = by_id["reference"];
@@ -560,8 +564,11 @@ int run_study(const StudyOptions& o) {
                                                       {"repeat", repeat}}
                                                      .dump(2)
                                               << "\n";
-  // One job per run of a cell, the runs of a cell next to each other.
+  // One job per run of a cell, run-major: the R runs of a cell are spread over the whole study,
+  // so a spell of machine load cannot hit all of them (what the median is for).
   const std::size_t total = cells.size() * static_cast<std::size_t>(repeat);
+  const auto job_cell = [&](std::size_t job) -> const Cell& { return cells[job % cells.size()]; };
+  const auto job_run = [&](std::size_t job) { return static_cast<int>(job / cells.size()); };
   std::printf("stride study: %zu solves (%s grid%s%s), %d at a time, into %s\n", total,
               grid.paper ? "the paper's" : o.grid.c_str(),
               o.shard.empty() ? "" : (", shard " + o.shard).c_str(),
@@ -572,9 +579,11 @@ int run_study(const StudyOptions& o) {
   std::size_t next = 0, done = 0;
   while (done < total) {
     while (next < total && static_cast<int>(running.size()) < jobs) {
-      const Cell& c = cells[next / repeat];
-      const fs::path dir = run_dir(cells_dir, c, static_cast<int>(next % repeat));
+      const Cell& c = job_cell(next);
+      const fs::path dir = run_dir(cells_dir, c, job_run(next));
       const fs::path log = dir.string() + ".log";
+      // An earlier study's output in the same place must not pass for this run's.
+      fs::remove_all(dir);
       const pid_t pid = spawn(exe, cell_args(c, grid, base, dir), log);
       if (pid < 0) {
         std::fprintf(stderr, "stride study: could not start a solve for %s\n", c.id.c_str());
@@ -588,8 +597,8 @@ int run_study(const StudyOptions& o) {
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const std::size_t job = it->second;
-    const Cell& c = cells[job / repeat];
-    const fs::path dir = run_dir(cells_dir, c, static_cast<int>(job % repeat));
+    const Cell& c = job_cell(job);
+    const fs::path dir = run_dir(cells_dir, c, job_run(job));
     running.erase(it);
     ++done;
     const json r = cell_result(c, dir);

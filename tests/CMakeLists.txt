@@ -35,5 +35,6 @@ target_link_libraries(stride_apps_tests PRIVATE stride_app)
 target_compile_definitions(stride_apps_tests PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>")
 add_dependencies(stride_apps_tests stride)
 
-stride_add_test(stride_strategies_tests strategies/continuation_test.cpp)
+stride_add_test(stride_strategies_tests strategies/continuation_test.cpp
+  strategies/predictor_test.cpp)
 target_link_libraries(stride_strategies_tests PRIVATE stride::strategies)

@@ -56,9 +56,19 @@ double relaxation_coordinate(const problem::ProblemConfig& c) {
 }
 
 // Whether two stages differ at most in the contact relaxation (kappa, vhat).
-bool same_but_relaxation(const problem::ProblemConfig& a, const problem::ProblemConfig& b) {
-  return a.N == b.N && a.T == b.T && a.slope == b.slope && a.gravity == b.gravity &&
-         a.contact.f0 == b.contact.f0 && a.contact.mu == b.contact.mu;
+bool same_but_relaxation(problem::ProblemConfig a, problem::ProblemConfig b) {
+  a.contact.kappa = b.contact.kappa;
+  a.contact.vhat = b.contact.vhat;
+  return a == b;
+}
+
+// Whether a solve that started from a prediction is worth repeating from the plain start: it
+// ran out of its leash or lost its way — not a user's stop, a time limit or a rejected option,
+// which the plain start would only meet again.
+bool worth_a_plain_retry(backends::SolveStatus s) {
+  using backends::SolveStatus;
+  return s == SolveStatus::kMaxIterations || s == SolveStatus::kFailed ||
+         s == SolveStatus::kInfeasible || s == SolveStatus::kEvaluationError;
 }
 
 // The secant prediction for stage `st` (Stage::predict) from the two converged stages before
@@ -90,14 +100,14 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
                          std::span<const double> first_start,
                          const std::function<void(const Stage&)>& on_stage_start) {
   StrategyResult out;
-  // The stage the next one starts from: the last one that converged (or the seed).
+  // The stage the next one starts from: the last one that converged (or the seed); and the
+  // converged one before it, the other end of the secant (Stage::predict).
   std::optional<std::size_t> source, previous_source;
-  bool predicting = true;
+  bool predicting = true;  // until a prediction fails
   std::unique_ptr<problem::Layout> source_layout;
   if (seed) source_layout = std::make_unique<problem::Layout>(seed->config);
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const Stage& st = stages[i];
-    if (on_stage_start) on_stage_start(st);
     problem::CollocationNlp nlp(st.config);
     const problem::Layout& layout = nlp.layout();
     backends::SolveOptions options = st.options;
@@ -142,6 +152,15 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
       start.x.assign(first_start.begin(), first_start.end());
       options.warm_start = &start;
     }
+    if (on_stage_start) {
+      if (predicted) {
+        Stage attempt = st;
+        attempt.label += "-predicted";
+        on_stage_start(attempt);
+      } else {
+        on_stage_start(st);
+      }
+    }
     StageResult r;
     r.label = st.label;
     r.config = st.config;
@@ -149,6 +168,7 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
     if (predicted) {
       // First from the prediction, on a short leash; if it does not converge within it, the
       // stage is solved again from the plain start (both solves are reported and counted).
+      r.predicted = true;
       backends::WarmStart guess = start;
       guess.x = std::move(*predicted);
       backends::SolveOptions leash = options;
@@ -161,13 +181,13 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
         leash.options["max_iter"] = limit;
       }
       r.result = solver.solve(nlp, leash);
-      const bool interrupted = r.result.status == backends::SolveStatus::kInterrupted;
-      if (!r.result.converged() && !interrupted) {
+      if (!r.result.converged()) r.label += "-predicted";
+      if (!r.result.converged() && worth_a_plain_retry(r.result.status)) {
         predicting = false;  // the path bends here; plain starts from now on
-        StageResult failed = r;
-        failed.label += "-predicted";
-        out.stages.push_back(std::move(failed));
+        out.stages.push_back(r);
         if (on_stage_start) on_stage_start(st);  // every solve is announced
+        r.label = st.label;
+        r.predicted = false;
         r.setup_s = 0;
         r.result = solver.solve(nlp, options);
       }
@@ -234,10 +254,9 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
   if (coarse < target.N) add(coarse, 8);
   for (int k = 0; k < kSteps; ++k) {
     add(target.N, std::pow(2.0, 3.0 - static_cast<double>(k) / 3.0));
-    if (k > 0) {
-      stages.back().ipopt_warm_options["mu_strategy"] = std::string("adaptive");
-      stages.back().predict = true;
-    }
+    if (k > 0) stages.back().ipopt_warm_options["mu_strategy"] = std::string("adaptive");
+    // The first step's two predecessors are on different grids: nothing to extrapolate.
+    if (k > 1) stages.back().predict = true;
   }
   add(target.N, 1);
   stages.back().predict = true;
@@ -291,7 +310,8 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     }
     const StrategyResult tried = continue_from(&smooth_end, guarded, solver, mode, on_stage_start);
     append(out, tried);
-    if (tried.converged() && tried.stages.size() == guarded.size()) return out;
+    // A chain that stopped early ends on the stage that failed.
+    if (tried.converged()) return out;
   }
   // Fallback: the schedule as it is, from its direct coarse start.
   append(out, run_continuation(schedule, solver, mode, {}, on_stage_start));

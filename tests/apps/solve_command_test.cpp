@@ -148,6 +148,8 @@ TEST(SolveCommand, AContinuationWithPredictedStarts) {
   // The third stage starts from the prediction; if that had to be abandoned, its attempt is a
   // stage of its own, with its own folder.
   ASSERT_GE(top["stages"].size(), 3u);
+  EXPECT_TRUE(top["stages"][2]["predicted"].get<bool>());
+  EXPECT_FALSE(top["stages"][1]["predicted"].get<bool>());
   for (const auto& st : top["stages"])
     EXPECT_TRUE(fs::exists(out / st["dir"].get<std::string>() / "summary.json")) << st["dir"];
   EXPECT_EQ(top["stages"].back()["label"].get<std::string>(), "stage3");

@@ -190,8 +190,9 @@ TEST(Continuation, TheAutoScheduleGoesFromCoarseAndSmoothToTheTarget) {
     EXPECT_TRUE(stages[i].physical_transfer);
     EXPECT_EQ(stages[i].may_fail, i + 1 < stages.size());
     EXPECT_EQ(stages[i].ipopt_warm_options.count("max_iter"), i + 1 < stages.size() ? 1u : 0u);
-    // The regrid has no two solutions on its grid to extrapolate; the tightening steps do.
-    EXPECT_EQ(stages[i].predict, i >= 2) << i;
+    // Predicted: the tightening steps from the second on (the first one's two predecessors,
+    // the coarse stage and the regrid, are on different grids).
+    EXPECT_EQ(stages[i].predict, i >= 3) << i;
   }
   auto solver = backends::make_ipopt_solver();
   const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kIpopt);

@@ -23,6 +23,7 @@ struct ObjectiveWeights {
   double sliding = 1e-2;       // w_s
   double control_rate = 1e-3;  // w_du
   double force_rate = 1e-4;    // w_df
+  bool operator==(const ObjectiveWeights&) const = default;
 };
 
 struct ProblemConfig {
@@ -51,6 +52,7 @@ struct ProblemConfig {
   double step() const { return T / N; }
   /// Throws ConfigError for the first value out of range.
   void validate() const;
+  bool operator==(const ProblemConfig&) const = default;
 };
 
 }  // namespace stride::problem

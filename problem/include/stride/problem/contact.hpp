@@ -16,6 +16,7 @@ struct ContactParams {
   double kappa = 1e4;  // N/m: stiffness as the penetration grows
   double mu = 1.0;     // friction coefficient
   double vhat = 5e-3;  // m/s: sliding speed at which |ft| reaches tanh(1) = 76 % of mu fn
+  bool operator==(const ContactParams&) const = default;
 };
 
 template <class T, class P>

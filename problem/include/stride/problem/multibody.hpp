@@ -30,6 +30,7 @@ struct Joint {
   double angle_offset = 0;            // added to the link angle (rad)
   double axis_x = 1, axis_y = 0;      // prismatic: unit axis in the parent frame
   bool actuated = true;
+  bool operator==(const Joint&) const = default;
 };
 
 struct Link {
@@ -38,12 +39,14 @@ struct Link {
   double length = 1;            // m (informative: drawing, defaults of tips)
   double com_x = 0, com_y = 0;  // centre of mass in the link frame (m)
   double inertia = 0;           // about the centre of mass (kg m^2)
+  bool operator==(const Link&) const = default;
 };
 
 struct ContactPoint {
   std::string name;
   std::size_t link = 0;
   double x = 0, y = 0;  // in the link frame (m)
+  bool operator==(const ContactPoint&) const = default;
 };
 
 struct PlanarChain {
@@ -57,6 +60,7 @@ struct PlanarChain {
   std::vector<std::size_t> actuated_joints() const;
   /// Throws std::invalid_argument naming the field for inconsistent data.
   void validate() const;
+  bool operator==(const PlanarChain&) const = default;
 };
 
 /// The PRR robot of shared/spec/prr-benchmark.md: carriage on a track at height `track_height`,

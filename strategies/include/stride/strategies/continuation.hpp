@@ -3,8 +3,10 @@
 //
 // A continuation is an ordered list of stages, each a complete problem (any parameter may differ
 // from the last: grid, kappa, vhat, f0, weights, slope, ...) with its solver options; each stage
-// starts from the last one's solution moved onto its grid (problem::interpolate). The paper's
-// two-stage strategy is a two-element continuation; a single solve is a one-element one.
+// starts from the last converged one's solution moved onto its grid (problem::interpolate), or
+// from the secant through the last two when only the contact relaxation changes
+// (Stage::predict). The paper's two-stage strategy is a two-element continuation; a single solve
+// is a one-element one.
 //
 // How much of the last solution is carried over is a WarmStartMode:
 //   kPrimal      x only (Ipopt initialises the multipliers itself);
@@ -55,6 +57,9 @@ struct Stage {
   /// from the plain start when it does not converge within them; the rest of the chain then
   /// starts plain.
   bool predict = false;
+  /// The leash of a predicted solve (Ipopt's max_iter; a smaller max_iter of the stage wins).
+  /// Successful predictions on the reference problem take 4-7. Like every iteration guard here
+  /// it is an option of the solve, so an Ipopt option file that sets max_iter overrides it.
   std::int64_t predict_max_iterations = 8;
   /// Ipopt options for this stage when it is warm-started and the solver is Ipopt (they go
   /// nowhere else: other backends would reject them). Explicit `options` win.
@@ -66,6 +71,9 @@ struct StageResult {
   problem::ProblemConfig config;
   backends::SolveResult result;
   double setup_s = 0;  // recording + patterns of this stage's NLP
+  /// This solve started from the secant prediction (Stage::predict). An abandoned prediction is
+  /// a result of its own, labelled `<label>-predicted`, followed by the plain solve.
+  bool predicted = false;
 };
 
 struct StrategyResult {
@@ -81,7 +89,8 @@ struct StrategyResult {
 
 /// Runs the stages in order; a stage that does not converge ends the chain (its result kept),
 /// unless it is the last or may fail. `first_start`: the first stage's starting point (empty: its
-/// naive guess). `on_stage_start` is told each stage before it runs.
+/// naive guess). `on_stage_start` is told of each solve before it runs: a stage whose predicted
+/// start is abandoned is announced twice, first labelled `<label>-predicted`.
 StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solver& solver,
                                 WarmStartMode mode, std::span<const double> first_start = {},
                                 const std::function<void(const Stage&)>& on_stage_start = {});
@@ -102,25 +111,27 @@ std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, doubl
 ///   2. the target grid, same contact, with the physical transfer (forces recomputed, multipliers
 ///      scaled);
 ///   3.-11. the contact tightened on that grid by factors of 2^(1/3): kappa/6.35, kappa/5.04,
-///      kappa/4, ..., kappa/1.26 (vhat likewise), then the target itself.
+///      kappa/4, ..., kappa/1.26 (vhat likewise), then the target itself; from the second of
+///      these on, each starts from the secant prediction of the two before it (Stage::predict).
 /// Why this shape (measured on the reference problem, README): refining the grid while the
 /// contact is stiff costs hundreds of iterations (the interpolated forces violate the stiff
 /// contact laws at the new midpoints); tightening on a fixed grid costs few, and fewer the
 /// smaller the step — doubling kappa per stage took 41-104 iterations a stage, 2^(1/3) takes
-/// 5-19, so nine small steps cost less than three large ones. The tightening stages after the
-/// regrid use Ipopt's adaptive barrier update (mu_strategy adaptive; it lost on the cold and the
-/// regridding stages). Intermediate stages may fail (and stop at 500 iterations): the chain then
-/// goes on from the last converged stage, so the target is always attempted.
+/// 5-19 and 4-7 when predicted, so nine small steps cost less than three large ones. The tightening
+/// stages after the regrid use Ipopt's adaptive barrier update (mu_strategy adaptive; it lost on
+/// the cold and the regridding stages). Intermediate stages may fail (and stop at 500 iterations):
+/// the chain then goes on from the last converged stage, so the target is always attempted.
 std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
                                  const backends::SolveOptions& options = {});
 
-/// `--strategy auto`. First a smoother coarse chain on N/4 (kappa/32 from the naive guess,
-/// tightened by sqrt(2) to kappa/8), then auto_schedule's fine chain from it, under a guard: each
-/// coarse tightening may take 30 iterations, the regrid stage 100, every later one 60 — a stage
-/// needing more has left the path; if the guard trips, auto_schedule as it is (kappa/8 from the
-/// naive guess). Why: the
-/// smoother start is cheaper and finds lower minima where it works (pi/30, pi/60), but at pi/15
-/// it leads the fine chain astray (README). Every stage run is reported and counted.
+/// `--strategy auto`. First a smoother coarse chain on N/4 (kappa/32 from the naive guess, at
+/// most 180 iterations, tightened by sqrt(2) to kappa/8), then auto_schedule's fine chain from
+/// it, under a guard: each coarse tightening may take 30 iterations, the regrid stage 100, every
+/// later one 60 — a stage needing more has left the path; if the guard trips, auto_schedule as it
+/// is (kappa/8 from the naive guess). Why: the smoother start is cheaper and finds lower minima
+/// where it works (pi/30, pi/60: 94-130 iterations), but at pi/15 it needs 244 to reach a branch
+/// the fine chain cannot follow (README). The iteration guards are Ipopt options (other backends
+/// run unguarded). Every solve is reported and counted.
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
                         WarmStartMode mode, const backends::SolveOptions& options = {},
                         const std::function<void(const Stage&)>& on_stage_start = {});

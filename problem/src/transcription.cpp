@@ -94,4 +94,16 @@ std::vector<double> interpolate_constraints(const Layout& from, std::span<const 
   return out;
 }
 
+void rescale_multipliers(const Layout& layout, double ratio, std::span<double> lambda) {
+  if (lambda.size() != layout.num_constraints()) {
+    throw std::invalid_argument(
+        "stride::problem::rescale_multipliers: " + std::to_string(lambda.size()) +
+        " multipliers for " + std::to_string(layout.num_constraints()) + " constraints");
+  }
+  const std::size_t per_stage = layout.constraints_per_stage(), defects = 2 * layout.dof();
+  for (std::size_t r = 0; r < lambda.size(); ++r) {
+    if (r % per_stage >= defects) lambda[r] *= ratio;
+  }
+}
+
 }  // namespace stride::problem

@@ -128,10 +128,8 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
         start.z_lower = problem::interpolate(*source_layout, last.z_lower, layout);
         start.z_upper = problem::interpolate(*source_layout, last.z_upper, layout);
         if (physical) {
-          const double ratio = (st.config.T / st.config.N) / (last_config.T / last_config.N);
-          for (auto* v : {&start.lambda, &start.z_lower, &start.z_upper}) {
-            for (double& e : *v) e *= ratio;
-          }
+          problem::rescale_multipliers(
+              layout, (st.config.T / st.config.N) / (last_config.T / last_config.N), start.lambda);
         }
       }
       if (st.predict && predicting && !regrid && source && previous_source) {

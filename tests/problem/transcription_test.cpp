@@ -344,6 +344,29 @@ TEST(Transcription, ProjectedContactForcesSatisfyTheContactLawsAndTouchNothingEl
   EXPECT_THROW(project_contact_forces(config, short_x), std::invalid_argument);
 }
 
+TEST(Transcription, RescaledMultipliersKeepTheDefectRowsAndScaleTheContactRows) {
+  ProblemConfig config;
+  config.N = 12;
+  const Layout L(config);
+  std::vector<double> lambda(L.num_constraints());
+  for (std::size_t r = 0; r < lambda.size(); ++r) lambda[r] = 1.0 + static_cast<double>(r);
+  const std::vector<double> before = lambda;
+  rescale_multipliers(L, 0.25, lambda);
+  for (std::size_t k = 0; k < L.intervals(); ++k) {
+    for (std::size_t i = 0; i < L.dof(); ++i) {
+      EXPECT_EQ(lambda[L.kinematic_row(k, i)], before[L.kinematic_row(k, i)]);
+      EXPECT_EQ(lambda[L.dynamic_row(k, i)], before[L.dynamic_row(k, i)]);
+    }
+    for (std::size_t c = 0; c < L.contacts(); ++c) {
+      EXPECT_EQ(lambda[L.normal_contact_row(k, c)], 0.25 * before[L.normal_contact_row(k, c)]);
+      EXPECT_EQ(lambda[L.tangential_contact_row(k, c)],
+                0.25 * before[L.tangential_contact_row(k, c)]);
+    }
+  }
+  std::vector<double> short_lambda(5);
+  EXPECT_THROW(rescale_multipliers(L, 0.5, short_lambda), std::invalid_argument);
+}
+
 TEST(Transcription, AFailedEvaluationNamesTheConstraint) {
   ProblemConfig c;
   c.N = 10;

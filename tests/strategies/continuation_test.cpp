@@ -44,6 +44,45 @@ TEST(Continuation, TwoStageOnASmallInstanceConvergesAndItsWarmStartRespectsTheBo
               r.stages[1].result.objective);
 }
 
+// The physical transfer's multiplier scaling against the multipliers the finer grid really
+// has: solve N = 50, refine to N = 100 and solve again (same smooth contact, same branch), then
+// compare the sizes of the N = 100 multipliers with the N = 50 ones moved across.
+TEST(Continuation, RefinedMultipliersMatchTheFineGridsWhereTheTransferScalesThem) {
+  problem::ProblemConfig coarse = target(50);
+  coarse.contact.kappa /= 8;
+  coarse.contact.vhat *= 8;
+  problem::ProblemConfig fine = coarse;
+  fine.N = 100;
+  std::vector<Stage> stages{{"coarse", coarse, {}}, {"fine", fine, {}}};
+  stages[1].physical_transfer = true;
+  auto solver = backends::make_ipopt_solver();
+  const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kPrimalDual);
+  ASSERT_TRUE(r.stages[0].result.converged()) << r.stages[0].result.message;
+  ASSERT_TRUE(r.converged()) << r.stages[1].result.message;
+  const problem::Layout from(coarse), to(fine);
+  const std::vector<double> moved =
+      problem::interpolate_constraints(from, r.stages[0].result.lambda, to);
+  const std::vector<double>& truth = r.stages[1].result.lambda;
+  // Root mean square of one kind of row (defects or contact laws) of a multiplier vector.
+  auto rms = [&](const std::vector<double>& lambda, bool defects) {
+    double sum = 0;
+    std::size_t count = 0;
+    for (std::size_t row = 0; row < lambda.size(); ++row) {
+      if ((row % to.constraints_per_stage() < 2 * to.dof()) != defects) continue;
+      sum += lambda[row] * lambda[row];
+      ++count;
+    }
+    return std::sqrt(sum / static_cast<double>(count));
+  };
+  const double defect_ratio = rms(truth, true) / rms(moved, true);
+  const double contact_ratio = rms(truth, false) / rms(moved, false);
+  std::printf("N = 50 -> 100 (h halved): defect multipliers x %.3f, contact-law ones x %.3f\n",
+              defect_ratio, contact_ratio);
+  // Costates keep their size; the h-weighted rows halve with h.
+  EXPECT_NEAR(defect_ratio, 1.0, 0.3);
+  EXPECT_NEAR(contact_ratio, 0.5, 0.15);
+}
+
 TEST(Continuation, AChainOfThreeStagesConverges) {
   const problem::ProblemConfig t = target(40);
   std::vector<Stage> stages(3, Stage{"", t, {}});

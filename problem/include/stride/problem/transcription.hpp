@@ -197,6 +197,16 @@ std::vector<double> interpolate(const Layout& from, std::span<const double> x, c
 std::vector<double> interpolate_constraints(const Layout& from, std::span<const double> lambda,
                                             const Layout& to);
 
+/// Rescales constraint multipliers moved onto a grid whose interval is `ratio` times the
+/// source's (h'/h). The defect rows (5), (6) are not divided by h: their multipliers are the
+/// costates, O(1) and continuous in time, and stay as they are. The contact-law rows balance
+/// h-weighted terms (h Q in (6), the objective) against unit slopes: theirs scale with h'/h.
+/// Measured on the auto strategy's refinement (N = 50 -> 200 at kappa/8, pi/60 and pi/30, rms
+/// of the fine solution's multipliers over the moved ones): kinematic rows x0.84-0.98, dynamic
+/// x1.15-1.23, contact laws x0.28-0.29; N = 50 -> 100: contact laws x0.55-0.59. Bound
+/// multipliers did not shrink (x0.9-4), so they are left alone too.
+void rescale_multipliers(const Layout& layout, double ratio, std::span<double> lambda);
+
 /// Sets every interval's contact forces to what the contact model gives at that interval's
 /// midpoint state (qbar, qdbar), so the contact-law rows of x are exactly zero.
 ///

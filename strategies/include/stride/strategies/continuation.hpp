@@ -38,9 +38,9 @@ struct Stage {
   backends::SolveOptions options;  // warm_start is set by the strategy
   /// Entering this stage from another grid: recompute the contact forces from the model at the
   /// new midpoints (problem::project_contact_forces) instead of copying them, and scale the
-  /// multipliers by the ratio of the interval lengths (every Lagrangian term is h-weighted, so
-  /// a multiplier is proportional to its interval's h). Off for the paper's two-stage strategy,
-  /// whose spec moves everything piecewise constant.
+  /// contact-law multipliers by the ratio of the interval lengths (problem::rescale_multipliers;
+  /// the defect multipliers are costates and the bound multipliers do not shrink with h).
+  /// Off for the paper's two-stage strategy, whose spec moves everything piecewise constant.
   bool physical_transfer = false;
   /// When this stage does not converge the chain goes on, the next stage starting from the last
   /// stage that did converge (or the first start); otherwise a failure ends the chain.

@@ -1,5 +1,5 @@
 """study.png: total CPU time per cell of a stride study (a heat map per kappa' for the paper's grid,
-bars otherwise). Usage: python3 plot_study.py OUTDIR   (reads study.json)"""
+time and objective against the slope for a grid with auto cells, bars otherwise). Usage: python3 plot_study.py OUTDIR   (reads study.json)"""
 import json
 import os
 import sys
@@ -51,6 +51,33 @@ def main(out):
             fig.colorbar(im, ax=ax, shrink=0.8, label="total CPU s")
         fig.suptitle("stride study: two-stage CPU time per cell" +
                      (f" (single-stage reference: {ref:.1f} s)" if ref else ""))
+    elif any(c.get("automatic") for c in cells.values()):
+        # A sweep over slopes: time and objective against the slope, one line per strategy.
+        fig, (ax_t, ax_j) = plt.subplots(1, 2, figsize=(12, 4.2))
+        kinds = [("single stage", lambda c: not c["two_stage"] and not c.get("automatic"), "tab:gray", "o"),
+                 ("auto", lambda c: c.get("automatic"), "tab:green", "s"),
+                 ("two-stage", lambda c: c["two_stage"], "tab:blue", "^")]
+        for label, pick, colour, marker in kinds:
+            pts = sorted((c["slope"], c["cpu_s"], c["objective"]) for c in cells.values()
+                         if pick(c) and c.get("converged") and "cpu_s" in c)
+            if not pts:
+                continue
+            xs = [p[0] for p in pts]
+            ax_t.plot(xs, [p[1] for p in pts], marker=marker, ls="-" if label != "two-stage" else "",
+                      color=colour, label=label)
+            ax_j.plot(xs, [p[2] for p in pts], marker=marker, ls="-" if label != "two-stage" else "",
+                      color=colour, label=label)
+        ax_t.set_yscale("log")
+        ax_t.set_xlabel("slope (rad)")
+        ax_t.set_ylabel("total CPU s (log)")
+        ax_t.set_title("time per solve (converged)")
+        ax_j.set_xlabel("slope (rad)")
+        ax_j.set_ylabel("objective J")
+        ax_j.set_title("objective reached")
+        for ax in (ax_t, ax_j):
+            ax.grid(alpha=0.3)
+            ax.legend()
+        fig.suptitle("stride study: strategies across slopes")
     else:
         fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(cells)), 4))
         ids = list(cells)

@@ -80,6 +80,17 @@ std::vector<double> read_list(const YAML::Node& n, const std::string& key) {
   return v;
 }
 
+bool read_flag(const YAML::Node& root, const std::string& key, bool fallback) {
+  const YAML::Node n = root[key];
+  if (!n) return fallback;
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError("grid." + key, n.IsScalar() ? n.as<std::string>() : "(not a scalar)",
+                      "true or false");
+  }
+}
+
 Grid make_grid(const StudyOptions& o) {
   Grid g;
   g.base_sets = o.sets;
@@ -122,9 +133,10 @@ Grid make_grid(const StudyOptions& o) {
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (k != "base" && k != "reference" && k != "slopes" && k != "N1" && k != "kappa_factor" &&
-        k != "vhat_factor") {
-      throw ConfigError("grid." + k, "(present)",
-                        "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor");
+        k != "vhat_factor" && k != "auto") {
+      throw ConfigError(
+          "grid." + k, "(present)",
+          "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, auto");
     }
   }
   if (root["base"]) {
@@ -136,13 +148,28 @@ Grid make_grid(const StudyOptions& o) {
   const RunConfig base = load_run_config("", g.base_sets);  // validates the base
   const std::vector<double> slopes = root["slopes"] ? read_list(root["slopes"], "grid.slopes")
                                                     : std::vector<double>{base.problem.slope};
-  const bool reference = !root["reference"] || root["reference"].as<bool>();
-  const auto N1 = read_list(root["N1"], "grid.N1");
-  const auto kf = read_list(root["kappa_factor"], "grid.kappa_factor");
-  const auto vf = read_list(root["vhat_factor"], "grid.vhat_factor");
+  const bool reference = read_flag(root, "reference", true);
+  const bool automatic = read_flag(root, "auto", false);
+  // The two-stage axes come together or not at all (a sweep of single and auto solves).
+  const bool two_stage = root["N1"] || root["kappa_factor"] || root["vhat_factor"];
+  std::vector<double> N1, kf, vf;
+  if (two_stage) {
+    N1 = read_list(root["N1"], "grid.N1");
+    kf = read_list(root["kappa_factor"], "grid.kappa_factor");
+    vf = read_list(root["vhat_factor"], "grid.vhat_factor");
+  }
+  if (!reference && !automatic && !two_stage) {
+    throw ConfigError("--grid", o.grid,
+                      "at least one kind of cell: reference: true, auto: true, or the two-stage "
+                      "axes N1, kappa_factor, vhat_factor");
+  }
   for (std::size_t s = 0; s < slopes.size(); ++s) {
     const std::string table = "slope" + std::to_string(s + 1);
     if (reference) g.cells.push_back({table + "_single", table, slopes[s], false});
+    if (automatic) {
+      g.cells.push_back(
+          {table + "_auto", table, slopes[s], false, 0, 1, 1, true, table + "_single"});
+    }
     for (double n1 : N1) {
       if (n1 < 2 || n1 != std::floor(n1)) throw ConfigError("grid.N1", num(n1), "integers >= 2");
       for (double k : kf) {
@@ -364,6 +391,50 @@ void write_auto_section(std::ostream& md, std::map<std::string, json>& by_id, co
   }
 }
 
+/// A grid of one's own with `auto: true`: each slope's auto solve against its single stage, and
+/// how many slopes meet the targets (at most 25 % of the time, J no worse).
+void write_custom_auto_section(std::ostream& md, const std::vector<json>& results,
+                               std::map<std::string, json>& by_id) {
+  std::vector<double> ratios;
+  int rows = 0, fast = 0, better = 0;
+  std::ostringstream table;
+  for (const auto& a : results) {
+    if (!a.value("automatic", false)) continue;
+    ++rows;
+    const std::string against = a["against"].get<std::string>();
+    std::string ratio = "-", dj = "-", single = "-";
+    if (by_id.count(against)) {
+      const json& r = by_id[against];
+      single = cell_text(r);
+      if (a.contains("cpu_s") && r.contains("cpu_s") && r.value("converged", false) &&
+          a.value("converged", false)) {
+        const double q = a["cpu_s"].get<double>() / r["cpu_s"].get<double>();
+        const double d = a["objective"].get<double>() - r["objective"].get<double>();
+        ratios.push_back(q);
+        fast += q <= 0.25;
+        better += d <= 0;
+        ratio = num(100 * q, 3) + " %";
+        dj = num(d, 4);
+      }
+    }
+    table << "| " << num(a["slope"].get<double>(), 5) << " | " << single << " | " << cell_text(a)
+          << " | " << ratio << " | " << dj << " |\n";
+  }
+  if (!rows) return;
+  md << "\n## `--strategy auto` against the single stage of each slope\n\n| slope | single stage "
+        "| auto | auto time / single | auto J - single J |\n|---|---|---|---|---|\n"
+     << table.str();
+  if (!ratios.empty()) {
+    std::sort(ratios.begin(), ratios.end());
+    const std::size_t n = ratios.size();
+    const double median = n % 2 ? ratios[n / 2] : 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]);
+    md << "\nOver the " << n << " slopes where both converged: auto time / single "
+       << num(100 * ratios.front(), 3) << "-" << num(100 * ratios.back(), 3) << " %, median "
+       << num(100 * median, 3) << " %; at most 25 % at " << fast << ", objective at least as good "
+       << "at " << better << ".\n";
+  }
+}
+
 void write_report(const fs::path& out, const std::vector<json>& results, bool paper) {
   fs::create_directories(out);
   json all = json::array();
@@ -412,15 +483,19 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
   std::ofstream((out / "study.json").string()) << summary.dump(2) << "\n";
 
   std::ofstream csv((out / "study.csv").string());
-  csv << "id,table,slope,two_stage,N1,kappa_factor,vhat_factor,status,converged,stage1_cpu_s,"
+  csv << "id,table,slope,strategy,two_stage,N1,kappa_factor,vhat_factor,status,converged,"
+         "stage1_cpu_s,"
          "stage2_cpu_s,cpu_s,wall_s,stage1_iterations,stage2_iterations,iterations,objective\n";
   for (const auto& r : results) {
     const bool two = r["two_stage"].get<bool>() && r.contains("stage2");
     csv << r["id"].get<std::string>() << "," << r["table"].get<std::string>() << ","
-        << num(r["slope"].get<double>(), 10) << "," << (r["two_stage"].get<bool>() ? 1 : 0) << ","
-        << r["N1"].get<int>() << "," << r["kappa_factor"].get<double>() << ","
-        << r["vhat_factor"].get<double>() << "," << r["status"].get<std::string>() << ","
-        << (r.value("converged", false) ? 1 : 0) << ","
+        << num(r["slope"].get<double>(), 10) << ","
+        << (r.value("automatic", false)  ? "auto"
+            : r["two_stage"].get<bool>() ? "two-stage"
+                                         : "single")
+        << "," << (r["two_stage"].get<bool>() ? 1 : 0) << "," << r["N1"].get<int>() << ","
+        << r["kappa_factor"].get<double>() << "," << r["vhat_factor"].get<double>() << ","
+        << r["status"].get<std::string>() << "," << (r.value("converged", false) ? 1 : 0) << ","
         << (two ? num(r["stage1"]["cpu_s"].get<double>()) : "") << ","
         << (two ? num(r["stage2"]["cpu_s"].get<double>()) : "") << ","
         << (r.contains("cpu_s") ? num(r["cpu_s"].get<double>()) : "") << ","
@@ -518,11 +593,14 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
         saving = num(100 * (1 - r["cpu_s"].get<double>() / ref), 3) + " %";
       }
       md << "| " << r["id"].get<std::string>() << " | " << num(r["slope"].get<double>(), 5) << " | "
-         << (two ? std::to_string(r["N1"].get<int>()) : "single") << " | "
-         << (two ? num(r["kappa_factor"].get<double>()) : "-") << " | "
+         << (two                           ? std::to_string(r["N1"].get<int>())
+             : r.value("automatic", false) ? "auto"
+                                           : "single")
+         << " | " << (two ? num(r["kappa_factor"].get<double>()) : "-") << " | "
          << (two ? num(r["vhat_factor"].get<double>()) : "-") << " | " << cell_text(r) << " | "
          << saving << " |\n";
     }
+    write_custom_auto_section(md, results, by_id);
     if (saving_n) {
       md << "\nMean saving over cells whose stage 1 converged: "
          << num(100 * saving_sum / saving_n, 3) << " % (" << saving_n

@@ -95,6 +95,29 @@ TEST(Study, RepeatedRunsReportTheirMedianAndAgreeInEverythingButTime) {
   EXPECT_NE(out.find("--repeat"), std::string::npos) << out;
 }
 
+TEST(Study, ASlopeSweepWithAutoComparesEachSlopeWithItsSingleStage) {
+  const fs::path grid = fs::temp_directory_path() / "stride_study_auto.yaml";
+  std::ofstream(grid) << "base: {N: 16}\nslopes: [0.05, 0.1]\nauto: true\n";
+  const fs::path out_dir = fresh("auto");
+  std::string out;
+  ASSERT_EQ(run("study --grid " + grid.string() + " --jobs 2 --out " + out_dir.string(), &out), 0)
+      << out;
+  const auto cells = outcome(out_dir);
+  EXPECT_EQ(cells.size(), 4u);  // no two-stage axes: a single stage and auto per slope
+  for (const char* id : {"slope1_single", "slope1_auto", "slope2_single", "slope2_auto"}) {
+    EXPECT_TRUE(cells.count(id)) << id;
+  }
+  std::ifstream md((out_dir / "study.md").string());
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("`--strategy auto` against the single stage of each slope"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("Over the 2 slopes where both converged"), std::string::npos) << text;
+  std::ifstream csv((out_dir / "study.csv").string());
+  const std::string table((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  EXPECT_NE(table.find(",auto,"), std::string::npos) << table;
+}
+
 TEST(Study, BadGridsAndShardsAreClearErrors) {
   const fs::path bad = fs::temp_directory_path() / "stride_study_bad.yaml";
   std::string out;
@@ -107,6 +130,13 @@ TEST(Study, BadGridsAndShardsAreClearErrors) {
   std::ofstream(bad) << "N1: [8]\nvhat_factor: [2]\n";
   EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
   EXPECT_NE(out.find("grid.kappa_factor"), std::string::npos) << out;
+  std::ofstream(bad) << "auto: maybe\n";
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_NE(out.find("grid.auto"), std::string::npos) << out;
+  EXPECT_NE(out.find("true or false"), std::string::npos) << out;
+  std::ofstream(bad) << "reference: false\n";  // nothing to solve
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_NE(out.find("at least one kind of cell"), std::string::npos) << out;
   std::ofstream(bad) << "N1: [8\n";
   EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
   EXPECT_NE(out.find("--grid"), std::string::npos) << out;

@@ -1,6 +1,7 @@
 """study.png: total CPU time per cell of a stride study (a heat map per kappa' for the paper's grid,
 time and objective against the slope for a grid with auto cells, bars otherwise). Usage: python3 plot_study.py OUTDIR   (reads study.json)"""
 import json
+import math
 import os
 import sys
 
@@ -67,6 +68,15 @@ def main(out):
                       color=colour, label=label)
             ax_j.plot(xs, [p[2] for p in pts], marker=marker, ls="-" if label != "two-stage" else "",
                       color=colour, label=label)
+        # The spec's three slopes, where the issue sets the auto targets.
+        lo = min(c["slope"] for c in cells.values())
+        hi = max(c["slope"] for c in cells.values())
+        for name, slope in (("pi/60", math.pi / 60), ("pi/30", math.pi / 30), ("pi/15", math.pi / 15)):
+            if lo - 1e-9 <= slope <= hi + 1e-9:
+                for ax in (ax_t, ax_j):
+                    ax.axvline(slope, color="k", ls=":", lw=0.8, alpha=0.5)
+                ax_j.annotate(name, (slope, 1), xycoords=("data", "axes fraction"),
+                              xytext=(2, -12), textcoords="offset points", fontsize=8)
         ax_t.set_yscale("log")
         ax_t.set_xlabel("slope (rad)")
         ax_t.set_ylabel("total CPU s (log)")

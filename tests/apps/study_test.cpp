@@ -116,6 +116,10 @@ TEST(Study, ASlopeSweepWithAutoComparesEachSlopeWithItsSingleStage) {
   std::ifstream csv((out_dir / "study.csv").string());
   const std::string table((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
   EXPECT_NE(table.find(",auto,"), std::string::npos) << table;
+  // The slope plot drew, unless there is no matplotlib to draw it with.
+  if (out.find("python3 with matplotlib not found") == std::string::npos) {
+    EXPECT_TRUE(fs::exists(out_dir / "study.png")) << out;
+  }
 }
 
 TEST(Study, BadGridsAndShardsAreClearErrors) {

@@ -350,6 +350,30 @@ std::string cell_text(const json& r) {
   return os.str();
 }
 
+/// An auto cell against the single-stage cell it names in `against`.
+struct AutoComparison {
+  std::string single = "-";  // the single stage's cell text
+  bool both_converged = false;
+  double ratio = NAN, dj = NAN;  // auto CPU / single CPU; auto J - single J
+  std::string ratio_text() const { return both_converged ? num(100 * ratio, 3) + " %" : "-"; }
+  std::string dj_text() const { return both_converged ? num(dj, 4) : "-"; }
+};
+
+AutoComparison compare_auto(const json& a, std::map<std::string, json>& by_id) {
+  AutoComparison c;
+  const auto it = by_id.find(a["against"].get<std::string>());
+  if (it == by_id.end()) return c;
+  const json& r = it->second;
+  c.single = cell_text(r);
+  c.both_converged = a.contains("cpu_s") && r.contains("cpu_s") && r.value("converged", false) &&
+                     a.value("converged", false);
+  if (c.both_converged) {
+    c.ratio = a["cpu_s"].get<double>() / r["cpu_s"].get<double>();
+    c.dj = a["objective"].get<double>() - r["objective"].get<double>();
+  }
+  return c;
+}
+
 /// `--strategy auto` at the three slopes against the single stage of the same slope, beside the
 /// paper's best two-stage figure for that slope and this run's best two-stage cell.
 void write_auto_section(std::ostream& md, std::map<std::string, json>& by_id, const json* best,
@@ -370,19 +394,9 @@ void write_auto_section(std::ostream& md, std::map<std::string, json>& by_id, co
         std::tuple{"auto_pi15", "pi/15", "75 / 494 s = 15.2 %"}}) {
     if (!by_id.count(id)) continue;
     const json& a = by_id[id];
-    const std::string against = a["against"].get<std::string>();
-    std::string ratio = "-", dj = "-", single = "-";
-    if (by_id.count(against)) {
-      const json& r = by_id[against];
-      single = cell_text(r);
-      if (a.contains("cpu_s") && r.contains("cpu_s") && r.value("converged", false) &&
-          a.value("converged", false)) {
-        ratio = num(100 * a["cpu_s"].get<double>() / r["cpu_s"].get<double>(), 3) + " %";
-        dj = num(a["objective"].get<double>() - r["objective"].get<double>(), 4);
-      }
-    }
-    md << "| " << label << " | " << single << " | " << cell_text(a) << " | " << ratio << " | " << dj
-       << " | " << paper << " |\n";
+    const AutoComparison c = compare_auto(a, by_id);
+    md << "| " << label << " | " << c.single << " | " << cell_text(a) << " | " << c.ratio_text()
+       << " | " << c.dj_text() << " | " << paper << " |\n";
   }
   if (best) {
     md << "\nThis run's best two-stage cell at pi/30: " << (*best)["id"].get<std::string>() << ", "
@@ -401,24 +415,14 @@ void write_custom_auto_section(std::ostream& md, const std::vector<json>& result
   for (const auto& a : results) {
     if (!a.value("automatic", false)) continue;
     ++rows;
-    const std::string against = a["against"].get<std::string>();
-    std::string ratio = "-", dj = "-", single = "-";
-    if (by_id.count(against)) {
-      const json& r = by_id[against];
-      single = cell_text(r);
-      if (a.contains("cpu_s") && r.contains("cpu_s") && r.value("converged", false) &&
-          a.value("converged", false)) {
-        const double q = a["cpu_s"].get<double>() / r["cpu_s"].get<double>();
-        const double d = a["objective"].get<double>() - r["objective"].get<double>();
-        ratios.push_back(q);
-        fast += q <= 0.25;
-        better += d <= 0;
-        ratio = num(100 * q, 3) + " %";
-        dj = num(d, 4);
-      }
+    const AutoComparison c = compare_auto(a, by_id);
+    if (c.both_converged) {
+      ratios.push_back(c.ratio);
+      fast += c.ratio <= 0.25;
+      better += c.dj <= 0;
     }
-    table << "| " << num(a["slope"].get<double>(), 5) << " | " << single << " | " << cell_text(a)
-          << " | " << ratio << " | " << dj << " |\n";
+    table << "| " << num(a["slope"].get<double>(), 5) << " | " << c.single << " | " << cell_text(a)
+          << " | " << c.ratio_text() << " | " << c.dj_text() << " |\n";
   }
   if (!rows) return;
   md << "\n## `--strategy auto` against the single stage of each slope\n\n| slope | single stage "

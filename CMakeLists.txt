@@ -4,6 +4,7 @@ project(stride VERSION 0.1.0 DESCRIPTION "Trajectory optimisation through contac
 option(STRIDE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(STRIDE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(STRIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STRIDE_BUILD_FUZZERS "Build the libFuzzer targets (needs Clang; see fuzz/)" OFF)
 option(STRIDE_NATIVE "Tune for this machine's CPU (-march=native); off for portable binaries" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -47,6 +48,14 @@ if(STRIDE_SANITIZE)
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(stride_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(STRIDE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STRIDE_BUILD_FUZZERS needs Clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  # Coverage for libFuzzer in every library the fuzzers reach; the fuzzer targets link the
+  # driver itself.
+  target_compile_options(stride_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 
 # One library target per top-level folder: stride_<name>, alias stride::<name>, public headers
 # under <folder>/include/stride/<folder>/, installed and exported.
@@ -78,6 +87,7 @@ endif()
 if(STRIDE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(fuzz)
 
 # --- Installation: find_package(stride) for users' own projects ------------------------------
 install(EXPORT strideTargets NAMESPACE stride:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride)

@@ -18,6 +18,7 @@ add_library(stride_app STATIC
   run_config.cpp
   solve_command.cpp
   study.cpp
+  study_grid.cpp
   trajectory_io.cpp
 )
 target_include_directories(stride_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

@@ -37,6 +37,12 @@ double time_per_call(int repeat, F&& f) {
 }  // namespace
 
 int run_ad_demo(const AdDemoOptions& o) {
+  try {
+    OutputDir::check(o.out);
+  } catch (const problem::ConfigError& e) {
+    std::fprintf(stderr, "stride ad-demo: %s\n", e.what());
+    return 2;
+  }
   problem::ProblemConfig config;  // the spec's reference problem
   config.N = o.stages;
   problem::CollocationNlp nlp(config, ad::BatchOptions{o.threads, true, true});
@@ -106,7 +112,7 @@ int run_ad_demo(const AdDemoOptions& o) {
 
   nlohmann::json j;
   j["stride_version"] = STRIDE_VERSION;
-  j["problem"] = "prr-benchmark";
+  j["problem"] = "prr-benchmark";  // ad-demo always times the spec's robot
   j["N"] = o.stages;
   j["threads"] = o.threads;
   j["n_variables"] = n;

@@ -72,6 +72,11 @@ void write_markdown(const std::string& path, const json& all, const CompareOptio
   for (const auto& r : all["runs"]) {
     const bool has_x = !r["objective"].is_null();
     std::string note = r["converged"].get<bool>() ? "" : r["message"].get<std::string>();
+    const std::string start_status = r.value("start_status", "");
+    if (r["start"] == "relaxed" && start_status != "converged" && start_status != "acceptable") {
+      note = "start not converged (Ipopt's relaxed solve: " + start_status + ")" +
+             (note.empty() ? "" : "; " + note);
+    }
     if (note.size() > 160) note = note.substr(0, 157) + "...";
     for (char& ch : note) {
       if (ch == '|') ch = '/';
@@ -110,6 +115,7 @@ int run_compare(const CompareOptions& o) {
     if (!(o.time_limit > 0)) {
       throw ConfigError("--time-limit", std::to_string(o.time_limit), "seconds > 0");
     }
+    OutputDir::check(o.out);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride compare: %s\n", e.what());
     return 2;
@@ -122,12 +128,17 @@ int run_compare(const CompareOptions& o) {
     for (std::size_t i = 0; i < o.sizes.size(); ++i) {
       const RunConfig& rc = configs[i];
       backends::WarmStart warm;
+      std::string start_status = "naive guess";
       if (start == "relaxed") {
         problem::ProblemConfig relaxed = rc.problem;
         relaxed.contact.kappa /= 8;
         relaxed.contact.vhat *= 8;
         problem::CollocationNlp relaxed_nlp(relaxed);
-        warm.x = backends::make_ipopt_solver()->solve(relaxed_nlp, {}).x;
+        const backends::SolveResult made = backends::make_ipopt_solver()->solve(relaxed_nlp, {});
+        warm.x = made.x;
+        // A start that did not converge is still a start, but not the one the table promises:
+        // every row from it says so.
+        start_status = std::string(backends::status_name(made.status));
       }
       for (const auto& name : o.backends) {
         problem::CollocationNlp nlp(rc.problem);
@@ -141,7 +152,9 @@ int run_compare(const CompareOptions& o) {
           std::fprintf(stderr, "stride compare: solver.%s: %s\n", name.c_str(), r.message.c_str());
           return 2;
         }
-        all["runs"].push_back(run_json(o.sizes[i], start, nlp, r, o.time_limit));
+        json row = run_json(o.sizes[i], start, nlp, r, o.time_limit);
+        row["start_status"] = start_status;
+        all["runs"].push_back(row);
         if (!r.x.empty()) {
           const std::string dir = "runs/" + start + "_N" + std::to_string(o.sizes[i]) + "_" + name;
           std::filesystem::create_directories(out.file(dir));

@@ -6,9 +6,12 @@
 namespace stride::apps {
 namespace {
 
+/// Keeps the worst entry; a NaN or Inf on either side is the worst there is (a comparison with
+/// NaN is false, so `err > w.error` alone would pass it over).
 void note(FdWorst& w, double ad, double fd, const std::string& where) {
-  const double err = std::fabs(ad - fd) / (1.0 + std::fabs(ad));
-  if (err > w.error) w = {err, where, ad, fd};
+  double err = std::fabs(ad - fd) / (1.0 + std::fabs(ad));
+  if (!std::isfinite(err)) err = INFINITY;
+  if (err > w.error || (err == INFINITY && w.where.empty())) w = {err, where, ad, fd};
 }
 
 }  // namespace
@@ -20,12 +23,18 @@ FdReport check_with_finite_differences(problem::Nlp& nlp, std::span<const double
   const auto& hp = nlp.hessian_pattern();
   std::vector<double> x(x0.begin(), x0.end());
   std::vector<double> jac(jp.nnz()), grad(n), hess(hp.nnz()), jv(jp.nnz());
-  nlp.jacobian(x, jac);
-  nlp.gradient(x, grad);
-  nlp.hessian(x, sigma, lambda, hess);
+  FdReport r;
+  // A failed evaluation is a failed check, with where it happened: its values mean nothing.
+  const auto checked = [&](const problem::EvalStatus& s, const char* what) {
+    if (!s.ok && r.failed_evaluation.empty())
+      r.failed_evaluation = std::string(what) + ": " + nlp.describe(s);
+  };
+  checked(nlp.jacobian(x, jac), "Jacobian");
+  checked(nlp.gradient(x, grad), "gradient");
+  checked(nlp.hessian(x, sigma, lambda, hess), "Hessian");
   auto lagrangian_gradient = [&](std::vector<double>& lg) {
-    nlp.gradient(x, lg);
-    nlp.jacobian(x, jv);
+    checked(nlp.gradient(x, lg), "gradient");
+    checked(nlp.jacobian(x, jv), "Jacobian");
     for (auto& v : lg) v *= sigma;
     for (std::size_t i = 0; i < m; ++i) {
       for (auto k = jp.row_begin[i]; k < jp.row_begin[i + 1]; ++k)
@@ -36,14 +45,13 @@ FdReport check_with_finite_differences(problem::Nlp& nlp, std::span<const double
   double fs[4];
   for (auto& v : gs) v.resize(m);
   for (auto& v : ls) v.resize(n);
-  FdReport r;
   for (std::size_t j = 0; j < n; j += column_stride) {
     const double xj = x[j], h = 1e-5 * (1 + std::fabs(xj));
     const double offsets[4] = {h, -h, 2 * h, -2 * h};
     for (int s = 0; s < 4; ++s) {
       x[j] = xj + offsets[s];
-      nlp.constraints(x, gs[s]);
-      nlp.objective(x, fs[s]);
+      checked(nlp.constraints(x, gs[s]), "constraints");
+      checked(nlp.objective(x, fs[s]), "objective");
       lagrangian_gradient(ls[s]);
     }
     x[j] = xj;

@@ -17,7 +17,12 @@ struct FdWorst {
 
 struct FdReport {
   FdWorst jacobian, gradient, hessian;
-  bool ok() const { return jacobian.error < 1e-6 && gradient.error < 1e-6 && hessian.error < 1e-5; }
+  std::string failed_evaluation;  // the first evaluation that failed (NaN/Inf), if one did
+  /// Every error small and finite (a NaN anywhere fails), and no evaluation failed.
+  bool ok() const {
+    return failed_evaluation.empty() && jacobian.error < 1e-6 && gradient.error < 1e-6 &&
+           hessian.error < 1e-5;
+  }
 };
 
 /// Checks every `column_stride`-th column at x, the Hessian for (sigma, lambda).

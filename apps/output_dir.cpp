@@ -1,20 +1,104 @@
 #include "output_dir.hpp"
 
-#include <unistd.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
 
-#include <stdexcept>
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <set>
 #include <system_error>
+#include <vector>
+
+#include "stride/problem/config_error.hpp"
 
 namespace stride::apps {
+namespace {
 
 namespace fs = std::filesystem;
+using problem::ConfigError;
 
-OutputDir::OutputDir(fs::path target) : target_(std::move(target)) {
+const std::string kAllowed =
+    "a new directory, an empty one, or an earlier stride output holding nothing else";
+
+/// The target as given, without trailing separators ("out/" is "out").
+fs::path normalised(const fs::path& p) {
+  fs::path n = p.lexically_normal();
+  if (!n.has_filename() && n.has_parent_path() && n != n.root_path()) n = n.parent_path();
+  return n;
+}
+
+/// Every entry under `dir`, relative to it, symbolic links not followed; the manifest left out.
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator();
+       ++it) {
+    const std::string rel = it->path().lexically_relative(dir).generic_string();
+    if (rel != OutputDir::kManifest) out.push_back(rel);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// The entries an earlier output says it wrote; empty when it has no (readable) manifest.
+std::set<std::string> manifest_of(const fs::path& dir) {
+  std::set<std::string> listed;
+  std::ifstream in(dir / OutputDir::kManifest);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("stride output", 0) != 0) return listed;
+  while (std::getline(in, line)) {
+    if (!line.empty()) listed.insert(line);
+  }
+  return listed;
+}
+
+/// Why `target` may not be replaced, or empty when it may.
+std::string refusal(const fs::path& target) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(target, ec);
+  if (ec || !fs::exists(st)) return {};
+  if (fs::is_symlink(st)) return "it is a symbolic link";
+  if (!fs::is_directory(st)) return "it is a file";
+  const fs::path here = fs::weakly_canonical(fs::current_path());
+  const fs::path there = fs::weakly_canonical(target);
+  const auto [a, b] = std::mismatch(there.begin(), there.end(), here.begin(), here.end());
+  if (a == there.end()) return "it is the current directory or holds it";
+  const std::vector<std::string> held = entries(target);
+  if (held.empty()) return {};
+  const std::set<std::string> listed = manifest_of(target);
+  for (const std::string& e : held) {
+    if (!listed.count(e)) {
+      return listed.empty() ? "it holds '" + e + "', and it is not a stride output"
+                            : "it holds '" + e + "', which stride did not write";
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+void OutputDir::check(const fs::path& target) {
+  const fs::path t = normalised(target);
+  if (t.empty()) throw ConfigError("--out", "''", "a directory name");
+  const std::string why = refusal(t);
+  if (!why.empty()) {
+    throw ConfigError("--out", t.string() + " (" + why + ")",
+                      kAllowed + "; choose another --out, or empty or move that one yourself");
+  }
+}
+
+OutputDir::OutputDir(fs::path target) : target_(normalised(target)) {
+  check(target_);
   if (target_.has_parent_path()) fs::create_directories(target_.parent_path());
-  temp_ = target_;
-  temp_ += ".tmp-" + std::to_string(::getpid());
-  fs::remove_all(temp_);
-  fs::create_directories(temp_);
+  // mkdtemp makes a directory of a new name, so nothing already there is ever taken over.
+  std::string pattern = target_.string() + ".tmp-XXXXXX";
+  if (!mkdtemp(pattern.data())) {
+    throw ConfigError("--out", target_.string(),
+                      "a directory stride can create (" + std::string(std::strerror(errno)) + ")");
+  }
+  temp_ = pattern;
 }
 
 OutputDir::~OutputDir() {
@@ -25,9 +109,32 @@ OutputDir::~OutputDir() {
 }
 
 void OutputDir::commit() {
+  {
+    std::ofstream m(temp_ / kManifest);
+    m << "stride output: the files stride wrote here; it replaces this directory only while it "
+         "holds nothing else\n";
+    for (const std::string& e : entries(temp_)) m << e << "\n";
+  }
+  const std::string why = refusal(target_);
+  if (!why.empty()) {
+    throw ConfigError("--out", target_.string() + " (" + why + ", since the run began)",
+                      kAllowed + "; the results are in " + temp_.string());
+  }
   std::error_code ec;
-  fs::remove_all(target_, ec);
-  fs::rename(temp_, target_);
+  if (!fs::exists(fs::symlink_status(target_, ec))) {
+    fs::rename(temp_, target_);
+  } else if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) ==
+             0) {
+    // The earlier output now sits at the temporary name: ours, checked above.
+    fs::remove_all(temp_);
+  } else {
+    // A file system without atomic exchange: move the old output aside, then ours in.
+    std::string aside = target_.string() + ".old-XXXXXX";
+    if (!mkdtemp(aside.data())) throw std::system_error(errno, std::generic_category(), aside);
+    fs::rename(target_, fs::path(aside) / "old");
+    fs::rename(temp_, target_);
+    fs::remove_all(aside);
+  }
   committed_ = true;
 }
 

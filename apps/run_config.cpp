@@ -1,9 +1,13 @@
 #include "run_config.hpp"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <iterator>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -224,20 +228,7 @@ void read_problem(const YAML::Node& n, ProblemConfig& c) {
 
 backends::OptionValue option_value(const YAML::Node& n, const std::string& key) {
   if (!n.IsScalar()) bad(key, n, "a number or a string");
-  const std::string s = n.Scalar();
-  try {
-    std::size_t used = 0;
-    const long long i = std::stoll(s, &used);
-    if (used == s.size()) return static_cast<std::int64_t>(i);
-  } catch (const std::exception&) {
-  }
-  try {
-    std::size_t used = 0;
-    const double d = std::stod(s, &used);
-    if (used == s.size()) return d;
-  } catch (const std::exception&) {
-  }
-  return s;
+  return backends::parse_option_value(n.Scalar());
 }
 
 void read_solver(const YAML::Node& n, RunConfig& r) {
@@ -359,30 +350,97 @@ void set_path(YAML::Node root, const std::string& assignment) {
   chain.back()[parts.back()] = value;
 }
 
-}  // namespace
+/// What a solve of `c` needs in memory, measured on the PRR (~27 KB per interval at N = 20000,
+/// tapes, patterns and MUMPS's factors together), with a margin.
+constexpr double kBytesPerInterval = 40e3;
 
-RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
-  YAML::Node root(YAML::NodeType::Map);
-  if (!path.empty()) {
-    std::ifstream in(path);
-    if (!in) throw ConfigError("config", path, "a readable YAML file");
-    try {
-      root = YAML::Load(in);
-    } catch (const YAML::ParserException& e) {
-      throw ConfigError("config", path + ":" + std::to_string(e.mark.line + 1),
-                        "well-formed YAML (" + e.msg + ")");
-    }
-    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+void check_memory(const ProblemConfig& c, const std::string& key) {
+  const double pages = static_cast<double>(sysconf(_SC_PHYS_PAGES));
+  const double page = static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (!(pages > 0 && page > 0)) return;  // unknown: nothing to judge by
+  const double per = kBytesPerInterval * static_cast<double>(c.model.dof()) / 3.0;
+  const double fits = pages * page / std::max(per, kBytesPerInterval / 3.0);
+  if (static_cast<double>(c.N) > fits) {
+    std::ostringstream os;
+    os << "at most " << static_cast<long long>(fits) << " intervals on this machine (a solve needs "
+       << "about " << static_cast<long long>(per / 1e3) << " KB per interval; "
+       << std::setprecision(3) << pages * page / 1e9 << " GB of memory here)";
+    throw ConfigError(key, std::to_string(c.N), os.str());
   }
+}
+
+RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& overrides) {
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) bad("config", root, "a map with problem, solver, warm_start, strategy");
   for (const auto& o : overrides) set_path(root, o);
   only(root, "", {"problem", "solver", "warm_start", "strategy"});
   RunConfig r;
-  if (root["problem"]) read_problem(root["problem"], r.problem);
+  if (root["problem"]) {
+    if (root["problem"]["model"] && root["problem"]["model"].IsScalar()) {
+      r.model_name = root["problem"]["model"].Scalar();
+    } else if (root["problem"]["model"]) {
+      r.model_name = "custom";
+    }
+    read_problem(root["problem"], r.problem);
+  }
   if (root["solver"]) read_solver(root["solver"], r);
   if (root["warm_start"]) r.warm_start = as_string(root["warm_start"], "warm_start");
   r.problem.validate();
   if (root["strategy"]) read_strategy(root["strategy"], r);
+  if (!r.option_file.empty()) {
+    std::error_code ec;
+    std::ifstream probe(r.option_file);
+    if (std::filesystem::is_directory(r.option_file, ec) || !probe) {
+      throw ConfigError("solver.option_file", r.option_file, "a readable Ipopt option file");
+    }
+    if (r.backend != "ipopt") {
+      throw ConfigError("solver.option_file", r.option_file,
+                        "only with solver.backend = ipopt (" + r.backend +
+                            " takes its options from solver." + r.backend + ")");
+    }
+  }
+  check_memory(r.problem, "problem.N");
+  for (std::size_t i = 0; i < r.preliminary.size(); ++i) {
+    check_memory(r.preliminary[i], r.strategy == "two-stage"
+                                       ? "strategy.stage1.N"
+                                       : "strategy.stages[" + std::to_string(i) + "].N");
+  }
   return r;
+}
+
+}  // namespace
+
+RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
+  std::string text;
+  if (!path.empty()) {
+    std::error_code ec;
+    std::ifstream in(path, std::ios::binary);
+    if (std::filesystem::is_directory(path, ec) || !in) {
+      throw ConfigError("config", path, "a readable YAML file");
+    }
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return parse_run_config_text(text, path.empty() ? "config" : path, overrides);
+}
+
+RunConfig parse_run_config_text(const std::string& text, const std::string& name,
+                                const std::vector<std::string>& overrides) {
+  YAML::Node root(YAML::NodeType::Map);
+  try {
+    if (!text.empty()) root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError("config", name + ":" + std::to_string(e.mark.line + 1),
+                      "well-formed YAML (" + e.msg + ")");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("config", name, std::string("well-formed YAML (") + e.what() + ")");
+  }
+  try {
+    return parse_run_config(root, overrides);
+  } catch (const YAML::Exception& e) {
+    // A shape the readers above did not expect (e.g. a key that is itself a map).
+    throw ConfigError("config", name,
+                      std::string("a configuration of known shape (") + e.what() + ")");
+  }
 }
 
 std::string to_yaml(const RunConfig& r) {

@@ -54,11 +54,17 @@ struct RunConfig {
   std::string option_file;
   bool solver_log = false;
   std::string warm_start;  // path to a trajectory.csv, empty: the naive guess
+  /// problem.model as given: prr (the default), cart_double_pendulum, or custom (a chain as data).
+  std::string model_name = "prr";
 };
 
-/// Reads `path` (empty: the defaults) and applies the `key=value` overrides in order.
-/// Throws ConfigError.
+/// Reads `path` (empty: the defaults) and applies the `key=value` overrides in order. Throws
+/// ConfigError, and nothing else for any text: the option file named must be readable, and the
+/// problem (and every stage's) must fit in this machine's memory.
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides);
+/// The same from YAML text; `name` stands for it in messages.
+RunConfig parse_run_config_text(const std::string& text, const std::string& name,
+                                const std::vector<std::string>& overrides);
 
 /// The effective configuration as YAML text (for summaries and reproducibility).
 std::string to_yaml(const RunConfig& config);

@@ -1,8 +1,12 @@
 #include "solve_command.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -10,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 
 #include "fd_check.hpp"
@@ -18,6 +23,8 @@
 #include "run_config.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "trajectory_io.hpp"
+
+extern char** environ;
 
 namespace stride::apps {
 namespace {
@@ -69,14 +76,41 @@ nlohmann::json parameters_json(const problem::ProblemConfig& c) {
 
 }  // namespace
 
+namespace {
+
+/// Runs `argv` (argv[0] looked up on PATH) without a shell, so no path is ever parsed as shell
+/// text; `quiet` sends its output to /dev/null. Its exit code, or -1 if it could not start.
+int run_program(const std::vector<std::string>& args, bool quiet) {
+  std::vector<std::string> storage = args;
+  std::vector<char*> argv;
+  for (auto& a : storage) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  if (quiet) {
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  }
+  pid_t pid = -1;
+  const int spawned = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (spawned != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
 std::string run_plot_script(const char* script_text, const fs::path& dir) {
   // STRIDE_PYTHON picks the interpreter (and lets tests simulate a machine without one).
   std::vector<std::string> candidates{"/usr/bin/python3", "python3"};
   if (const char* p = std::getenv("STRIDE_PYTHON")) candidates = {p};
   std::string python;
   for (const std::string& c : candidates) {
-    const std::string probe = c + " -c 'import matplotlib' > /dev/null 2>&1";
-    if (std::system(probe.c_str()) == 0) {
+    if (run_program({c, "-c", "import matplotlib"}, true) == 0) {
       python = c;
       break;
     }
@@ -84,8 +118,7 @@ std::string run_plot_script(const char* script_text, const fs::path& dir) {
   if (python.empty()) return "python3 with matplotlib not found (Debian: python3-matplotlib)";
   const fs::path script = dir / ".plot.py";
   std::ofstream(script) << script_text;
-  const std::string cmd = python + " " + script.string() + " " + dir.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
+  const int rc = run_program({python, script.string(), dir.string()}, false);
   fs::remove(script);
   if (rc != 0) return "the plotting script failed (exit " + std::to_string(rc) + ")";
   return {};
@@ -98,11 +131,13 @@ std::string make_pictures(const fs::path& dir) { return run_plot_script(kPlotScr
 /// summary.json, trajectory.csv, skeleton.csv, animation.html and the pictures of one solve.
 nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& nlp,
                            const RunConfig& rc, const problem::ProblemConfig& pc,
-                           const backends::SolveResult& r, const std::string& warm_start) {
+                           const backends::SolveResult& r, const std::string& warm_start,
+                           bool pictures) {
   fs::create_directories(dir);
   nlohmann::json s;
   s["stride_version"] = STRIDE_VERSION;
-  s["problem"] = "prr-benchmark";
+  // The spec's benchmark is the PRR robot; any other model is named as the config names it.
+  s["problem"] = rc.model_name == "prr" ? "prr-benchmark" : rc.model_name;
   s["status"] = std::string(backends::status_name(r.status));
   s["converged"] = r.converged();
   s["interrupted"] = r.status == backends::SolveStatus::kInterrupted;
@@ -144,16 +179,26 @@ nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& n
   write_trajectory((dir / "trajectory.csv").string(), nlp, r.x);
   write_skeleton((dir / "skeleton.csv").string(), nlp, r.x);
   write_animation((dir / "animation.html").string(), nlp, r.x);
-  const std::string skipped = make_pictures(dir);
+  const std::string skipped = pictures ? make_pictures(dir) : "not asked for (--no-pictures)";
   if (!skipped.empty()) {
     s["skipped_pictures"] = {"trajectory.png", "frames.png"};
     s["skipped_reason"] = skipped;
     s["outputs"] = {"summary.json", "trajectory.csv", "skeleton.csv", "animation.html"};
     std::ofstream((dir / "summary.json").string()) << s.dump(2) << "\n";
-    std::fprintf(stderr, "stride solve: skipped trajectory.png and frames.png: %s\n",
-                 skipped.c_str());
+    if (pictures) {
+      std::fprintf(stderr, "stride solve: skipped trajectory.png and frames.png: %s\n",
+                   skipped.c_str());
+    }
   }
   return s;
+}
+
+/// The solver's name as people write it, for the progress lines.
+std::string backend_label(const std::string& backend) {
+  if (backend == "ipopt") return "Ipopt";
+  if (backend == "slsqp") return "SLSQP";
+  if (backend == "ceres") return "Ceres";
+  return backend;
 }
 
 void print_iteration(const backends::IterationInfo& i) {
@@ -174,13 +219,14 @@ void print_iteration(const backends::IterationInfo& i) {
 int run_solve(const SolveCommandOptions& o) {
   RunConfig rc;
   std::unique_ptr<problem::CollocationNlp> nlp;
-  backends::WarmStart warm;
+  std::optional<strategies::StartPoint> warm;
   try {
     std::vector<std::string> sets = o.sets;
     if (!o.strategy.empty()) sets.push_back("strategy.type=" + o.strategy);
     rc = load_run_config(o.config, sets);
+    OutputDir::check(o.out);  // before any solving: a refusal comes at once
+    if (!rc.warm_start.empty()) warm = read_trajectory(rc.warm_start, rc.problem.model);
     nlp = std::make_unique<problem::CollocationNlp>(rc.problem);
-    if (!rc.warm_start.empty()) warm.x = read_trajectory(rc.warm_start, *nlp);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride solve: %s\n", e.what());
     return 2;
@@ -222,23 +268,30 @@ int run_solve(const SolveCommandOptions& o) {
         st.label.c_str(), st.config.N, st.config.T, st.config.slope, st.config.contact.kappa,
         st.config.contact.vhat, sizes_only.num_variables(), sizes_only.num_constraints());
   };
+  const strategies::StartPoint* start = warm ? &*warm : nullptr;
   const strategies::StrategyResult sr =
-      rc.strategy == "auto" && warm.x.empty()
-          ? strategies::run_auto(pc, *solver, mode, so, announce)
-          : strategies::run_continuation(stages, *solver, mode, warm.x, announce);
+      rc.strategy == "auto" ? strategies::run_auto(pc, *solver, mode, so, announce, start)
+                            : strategies::run_continuation(stages, *solver, mode, start, announce);
   std::signal(SIGINT, previous);
 
   const backends::SolveResult& r = sr.stages.back().result;
   if (r.status == backends::SolveStatus::kInvalidOption ||
       r.status == backends::SolveStatus::kRefused) {
-    std::fprintf(stderr, "stride solve: solver.%s: %s\n", rc.backend.c_str(), r.message.c_str());
+    std::fprintf(stderr, "stride solve: %s\n", r.message.c_str());
     return 2;
   }
 
-  OutputDir out(o.out);
+  std::unique_ptr<OutputDir> made;
+  try {
+    made = std::make_unique<OutputDir>(o.out);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "stride solve: %s\n", e.what());
+    return 2;
+  }
+  OutputDir& out = *made;
   const fs::path root = out.file("");
   if (stages.size() == 1 && sr.stages.size() == 1) {
-    write_solve(root, *nlp, rc, pc, r, rc.warm_start);
+    write_solve(root, *nlp, rc, pc, r, rc.warm_start, o.pictures);
   } else {
     nlohmann::json top;
     top["stride_version"] = STRIDE_VERSION;
@@ -255,7 +308,8 @@ int run_solve(const SolveCommandOptions& o) {
     top["stages"] = nlohmann::json::array();
     for (const auto& st : sr.stages) {
       const problem::CollocationNlp stage_nlp(st.config);
-      write_solve(root / st.label, stage_nlp, rc, st.config, st.result, "");
+      write_solve(root / st.label, stage_nlp, rc, st.config, st.result,
+                  &st == &sr.stages.front() ? rc.warm_start : "", o.pictures);
       top["stages"].push_back({{"label", st.label},
                                {"N", st.config.N},
                                {"kappa", st.config.contact.kappa},
@@ -277,11 +331,11 @@ int run_solve(const SolveCommandOptions& o) {
     const auto& sres = st.result;
     std::printf(
         "stride solve [%s]: %s (%s) after %d iterations: objective %.8g, constraint "
-        "violation %.2e; wall %.2f s (evaluations %.3f s, Ipopt %.2f s), cpu %.2f s\n",
+        "violation %.2e; wall %.2f s (evaluations %.3f s, %s %.2f s), cpu %.2f s\n",
         st.label.c_str(), std::string(backends::status_name(sres.status)).c_str(),
         sres.message.c_str(), sres.iterations, sres.objective, sres.constraint_violation,
-        sres.timings.wall_s, sres.timings.eval_wall_s(), sres.timings.solver_wall_s(),
-        sres.timings.cpu_s);
+        sres.timings.wall_s, sres.timings.eval_wall_s(), backend_label(sres.backend).c_str(),
+        sres.timings.solver_wall_s(), sres.timings.cpu_s);
   }
   if (sr.stages.size() > 1) {
     std::printf("stride solve: %s strategy, %zu stages: %d iterations, %.2f s wall, %.2f s cpu\n",
@@ -320,6 +374,8 @@ int run_check_derivatives(const SolveCommandOptions& o) {
       std::printf("  %-9s worst relative error %.2e at %s (AD %.10g, FD %.10g)\n", what, w->error,
                   w->where.c_str(), w->ad, w->fd);
     }
+    if (!r.failed_evaluation.empty())
+      std::printf("  an evaluation failed: %s\n", r.failed_evaluation.c_str());
     all_ok = all_ok && r.ok();
   }
   std::printf("%s\n", all_ok ? "derivatives OK" : "DERIVATIVES DISAGREE with finite differences");

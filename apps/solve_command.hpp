@@ -13,10 +13,11 @@ struct SolveCommandOptions {
   std::string out = "out/solve";
   bool quiet = false;    // no per-iteration lines
   std::string strategy;  // --strategy: overrides strategy.type
+  bool pictures = true;  // trajectory.png and frames.png (--no-pictures: without)
 };
 
 /// Exit codes: 0 converged, 1 solver did not converge (results written), 2 bad input,
-/// 130 interrupted (last iterate written).
+/// 130 interrupted (last iterate written); main adds 3 for an internal error (a bug).
 int run_solve(const SolveCommandOptions& options);
 /// Runs an embedded plotting script on `dir` with Debian's python3 and matplotlib (STRIDE_PYTHON
 /// overrides the interpreter). Empty on success, else why nothing was drawn.

@@ -10,6 +10,7 @@
 #include "ad_demo.hpp"
 #include "compare.hpp"
 #include "solve_command.hpp"
+#include "stride/problem/config_error.hpp"
 #include "study.hpp"
 
 int main(int argc, char** argv) {
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   solve_cmd->add_option("--out", solve.out, "output directory")->capture_default_str();
   solve_cmd->add_flag("--quiet", solve.quiet, "no per-iteration progress lines");
+  bool no_pictures = false;
+  solve_cmd->add_flag("--no-pictures", no_pictures,
+                      "skip trajectory.png and frames.png (the CSVs and animation.html stay)");
   solve_cmd
       ->add_option("--strategy", solve.strategy,
                    "single, two-stage (default stage 1: N/2, kappa/2, 2 vhat), "
@@ -78,6 +82,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   study_cmd->add_option("--set", study.sets, "override a key of the base problem")
       ->type_name("KEY=VALUE");
+  study_cmd->add_flag("--cell-pictures", study.cell_pictures,
+                      "draw trajectory.png and frames.png of every cell (off: a plotting process "
+                      "beside the solves would disturb their timings)");
   std::vector<std::string> merge_dirs;
   std::string merge_out = "out/study-merged";
   CLI::App* merge_cmd = study_cmd->add_subcommand("merge", "Join shard outputs into one report");
@@ -115,6 +122,9 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  solve.pictures = !no_pictures;
+  // Exit codes: 0 done (converged), 1 a solver did not converge (results written), 2 bad input,
+  // 3 an internal error, 130 interrupted.
   try {
     if (*ad_demo) return stride::apps::run_ad_demo(demo);
     if (*solve_cmd) return stride::apps::run_solve(solve);
@@ -122,9 +132,18 @@ int main(int argc, char** argv) {
     if (*compare_cmd) return stride::apps::run_compare(compare);
     if (*merge_cmd) return stride::apps::run_study_merge(merge_dirs, merge_out);
     if (*study_cmd) return stride::apps::run_study(study);
-  } catch (const std::exception& e) {
+  } catch (const stride::problem::ConfigError& e) {
     std::fprintf(stderr, "stride: %s\n", e.what());
-    return 1;
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr,
+                 "stride: internal error: %s\nThis is a bug in stride, not in your input: please "
+                 "report it with the command line that led here.\n",
+                 e.what());
+    return 3;
+  } catch (...) {
+    std::fprintf(stderr, "stride: internal error (an unknown exception): a bug in stride\n");
+    return 3;
   }
   return 0;
 }

@@ -4,10 +4,12 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,9 +20,11 @@
 #include <sstream>
 #include <thread>
 
+#include "output_dir.hpp"
 #include "plot_script.hpp"
 #include "run_config.hpp"
 #include "solve_command.hpp"
+#include "study_grid.hpp"
 
 extern char** environ;
 
@@ -30,193 +34,13 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Cell {
-  std::string id, table;
-  double slope = 0;
-  bool two_stage = false;
-  int N1 = 0;
-  double kappa_factor = 1, vhat_factor = 1;
-  /// `--strategy auto` instead of single/two-stage; `against`: the id of the single-stage cell
-  /// of the same slope it is measured against.
-  bool automatic = false;
-  std::string against{};
-};
-
-std::string num(double v, int precision = 6) {
-  std::ostringstream os;
-  os << std::setprecision(precision) << v;
-  return os.str();
-}
-
-/// Dotted --set overrides from a YAML map (e.g. the `base` of a grid file).
-void flatten(const YAML::Node& n, const std::string& prefix, std::vector<std::string>& out) {
-  if (n.IsMap()) {
-    for (const auto& kv : n) flatten(kv.second, prefix + "." + kv.first.as<std::string>(), out);
-    return;
-  }
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  out.push_back(prefix + "=" + e.c_str());
-}
-
-struct Grid {
-  bool paper = false;
-  std::vector<std::string> base_sets;
-  std::vector<Cell> cells;
-};
-
-std::vector<double> read_list(const YAML::Node& n, const std::string& key) {
-  if (!n.IsSequence() || n.size() == 0) {
-    throw ConfigError(key, n.IsDefined() ? "(not a list)" : "(missing)", "a non-empty list");
-  }
-  std::vector<double> v;
-  for (const auto& x : n) {
-    try {
-      v.push_back(x.as<double>());
-    } catch (const YAML::Exception&) {
-      throw ConfigError(key, x.as<std::string>(), "numbers");
-    }
-  }
-  return v;
-}
-
-bool read_flag(const YAML::Node& root, const std::string& key, bool fallback) {
-  const YAML::Node n = root[key];
-  if (!n) return fallback;
-  try {
-    return n.as<bool>();
-  } catch (const YAML::Exception&) {
-    throw ConfigError("grid." + key, n.IsScalar() ? n.as<std::string>() : "(not a scalar)",
-                      "true or false");
-  }
-}
-
-Grid make_grid(const StudyOptions& o) {
-  Grid g;
-  g.base_sets = o.sets;
-  const double pi = std::numbers::pi;
-  if (o.grid == "paper") {
-    g.paper = true;
-    g.cells.push_back({"reference", "reference", pi / 30, false});
-    const char* tables[] = {"T2", "T3", "T4"};
-    const double kf[] = {1.0, 0.5, 0.25};
-    for (int t = 0; t < 3; ++t) {
-      for (int n1 : {75, 100, 125}) {
-        for (double vf : {1.0, 2.0, 4.0}) {
-          g.cells.push_back({std::string(tables[t]) + "_N" + std::to_string(n1) + "_k" +
-                                 num(kf[t]) + "_v" + num(vf),
-                             tables[t], pi / 30, true, n1, kf[t], vf});
-        }
-      }
-    }
-    for (const auto& [table, slope] : {std::pair{"T5", pi / 60}, std::pair{"T6", pi / 15}}) {
-      g.cells.push_back({std::string(table) + "_single", table, slope, false});
-      g.cells.push_back({std::string(table) + "_two_stage", table, slope, true, 100, 0.5, 2.0});
-    }
-    for (const auto& [id, slope, against] : {std::tuple{"auto_pi30", pi / 30, "reference"},
-                                             std::tuple{"auto_pi60", pi / 60, "T5_single"},
-                                             std::tuple{"auto_pi15", pi / 15, "T6_single"}}) {
-      g.cells.push_back({id, "auto", slope, false, 0, 1, 1, true, against});
-    }
-    return g;
-  }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(o.grid);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError("--grid", o.grid, "paper, or a readable YAML grid file");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError("--grid", o.grid + ":" + std::to_string(e.mark.line + 1),
-                      "well-formed YAML (" + e.msg + ")");
-  }
-  if (!root.IsMap()) throw ConfigError("--grid", o.grid, "a YAML map");
-  for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
-    if (k != "base" && k != "reference" && k != "slopes" && k != "N1" && k != "kappa_factor" &&
-        k != "vhat_factor" && k != "auto") {
-      throw ConfigError(
-          "grid." + k, "(present)",
-          "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, auto");
-    }
-  }
-  if (root["base"]) {
-    if (!root["base"].IsMap()) throw ConfigError("grid.base", "(not a map)", "problem overrides");
-    std::vector<std::string> sets;
-    flatten(root["base"], "problem", sets);
-    g.base_sets.insert(g.base_sets.begin(), sets.begin(), sets.end());
-  }
-  const RunConfig base = load_run_config("", g.base_sets);  // validates the base
-  const std::vector<double> slopes = root["slopes"] ? read_list(root["slopes"], "grid.slopes")
-                                                    : std::vector<double>{base.problem.slope};
-  const bool reference = read_flag(root, "reference", true);
-  const bool automatic = read_flag(root, "auto", false);
-  // The two-stage axes come together or not at all (a sweep of single and auto solves).
-  const bool two_stage = root["N1"] || root["kappa_factor"] || root["vhat_factor"];
-  std::vector<double> N1, kf, vf;
-  if (two_stage) {
-    N1 = read_list(root["N1"], "grid.N1");
-    kf = read_list(root["kappa_factor"], "grid.kappa_factor");
-    vf = read_list(root["vhat_factor"], "grid.vhat_factor");
-  }
-  if (!reference && !automatic && !two_stage) {
-    throw ConfigError("--grid", o.grid,
-                      "at least one kind of cell: reference: true, auto: true, or the two-stage "
-                      "axes N1, kappa_factor, vhat_factor");
-  }
-  for (std::size_t s = 0; s < slopes.size(); ++s) {
-    const std::string table = "slope" + std::to_string(s + 1);
-    if (reference) g.cells.push_back({table + "_single", table, slopes[s], false});
-    if (automatic) {
-      g.cells.push_back(
-          {table + "_auto", table, slopes[s], false, 0, 1, 1, true, table + "_single"});
-    }
-    for (double n1 : N1) {
-      if (n1 < 2 || n1 != std::floor(n1)) throw ConfigError("grid.N1", num(n1), "integers >= 2");
-      for (double k : kf) {
-        if (!(k > 0)) throw ConfigError("grid.kappa_factor", num(k), "numbers > 0");
-        for (double v : vf) {
-          if (!(v > 0)) throw ConfigError("grid.vhat_factor", num(v), "numbers > 0");
-          g.cells.push_back({table + "_N" + num(n1) + "_k" + num(k) + "_v" + num(v), table,
-                             slopes[s], true, static_cast<int>(n1), k, v});
-        }
-      }
-    }
-  }
-  return g;
-}
-
+/// The `stride solve` command line of a cell, writing into `dir`.
 std::vector<std::string> cell_args(const Cell& c, const Grid& g, const RunConfig& base,
-                                   const fs::path& dir) {
+                                   const fs::path& dir, bool pictures) {
   std::vector<std::string> a{"solve", "--quiet", "--out", dir.string()};
-  for (const auto& s : g.base_sets) a.insert(a.end(), {"--set", s});
-  a.insert(a.end(), {"--set", "problem.slope=" + num(c.slope, 17)});
-  if (c.two_stage) {
-    a.insert(
-        a.end(),
-        {"--strategy", "two-stage", "--set", "strategy.stage1.N=" + std::to_string(c.N1), "--set",
-         "strategy.stage1.contact.kappa=" + num(base.problem.contact.kappa * c.kappa_factor, 17),
-         "--set",
-         "strategy.stage1.contact.vhat=" + num(base.problem.contact.vhat * c.vhat_factor, 17)});
-  } else {
-    a.insert(a.end(), {"--strategy", c.automatic ? "auto" : "single"});
-  }
+  if (!pictures) a.push_back("--no-pictures");
+  for (const auto& s : cell_sets(c, g, base)) a.insert(a.end(), {"--set", s});
   return a;
-}
-
-/// The cells of shard i of n (1-based), by index modulo n: deterministic, balanced.
-std::vector<Cell> shard_cells(const std::vector<Cell>& all, const std::string& shard) {
-  if (shard.empty()) return all;
-  int i = 0, n = 0;
-  char slash = 0;
-  std::istringstream is(shard);
-  if (!(is >> i >> slash >> n) || slash != '/' || n < 1 || i < 1 || i > n || !is.eof()) {
-    throw ConfigError("--shard", shard, "i/n with 1 <= i <= n, e.g. 2/4");
-  }
-  std::vector<Cell> out;
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    if (static_cast<int>(k % static_cast<std::size_t>(n)) == i - 1) out.push_back(all[k]);
-  }
-  return out;
 }
 
 pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const fs::path& log) {
@@ -236,7 +60,30 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const 
 }
 
 /// One cell's outcome read from its summary.json.
+json cell_result_from(const Cell& c, const fs::path& dir);
+
+/// One cell's outcome read from its summary.json; a summary that cannot be read (a cell that
+/// crashed mid-write, a file of another shape) is "unreadable", never the end of the study.
 json cell_result(const Cell& c, const fs::path& dir) {
+  try {
+    return cell_result_from(c, dir);
+  } catch (const json::exception&) {
+    json r = {{"id", c.id},
+              {"table", c.table},
+              {"slope", c.slope},
+              {"two_stage", c.two_stage},
+              {"N1", c.N1},
+              {"kappa_factor", c.kappa_factor},
+              {"vhat_factor", c.vhat_factor},
+              {"automatic", c.automatic},
+              {"against", c.against},
+              {"status", "unreadable"},
+              {"stage1_failed", c.two_stage}};
+    return r;
+  }
+}
+
+json cell_result_from(const Cell& c, const fs::path& dir) {
   json r = {{"id", c.id},
             {"table", c.table},
             {"slope", c.slope},
@@ -616,32 +463,41 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
 
 }  // namespace
 
+namespace {
+
+std::atomic<bool> g_study_stop{false};
+extern "C" void on_study_sigint(int) { g_study_stop = true; }
+
+}  // namespace
+
 int run_study(const StudyOptions& o) {
   Grid grid;
   std::vector<Cell> cells;
   RunConfig base;
   try {
-    grid = make_grid(o);
+    grid = make_grid(o.grid, o.sets);
     base = load_run_config("", grid.base_sets);
     cells = shard_cells(grid.cells, o.shard);
+    if (o.repeat < 1) {
+      throw ConfigError("--repeat", std::to_string(o.repeat), "1 or more solves per cell");
+    }
+    OutputDir::check(o.out);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride study: %s\n", e.what());
     return 2;
   }
   const int jobs =
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (o.repeat < 1) {
-    std::fprintf(stderr, "stride study: --repeat %d: allowed: 1 or more solves per cell\n",
-                 o.repeat);
-    return 2;
-  }
   const int repeat = o.repeat;
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
-  const fs::path out(o.out);
+  // Everything goes into a temporary directory that becomes --out only when the study is done:
+  // an interrupted study leaves nothing that could pass for a whole one.
+  OutputDir output(o.out);
+  const fs::path out = output.root();
   fs::create_directories(out / "cells");
   std::ofstream((out / "grid.json").string()) << json{{"grid", o.grid},
                                                       {"paper", grid.paper},
-                                                      {"base_sets", grid.base_sets},
+                                                      {"base_sets", o.sets},
                                                       {"shard", o.shard},
                                                       {"repeat", repeat}}
                                                      .dump(2)
@@ -656,26 +512,38 @@ int run_study(const StudyOptions& o) {
               o.shard.empty() ? "" : (", shard " + o.shard).c_str(),
               repeat > 1 ? (", each cell " + std::to_string(repeat) + " times").c_str() : "", jobs,
               o.out.c_str());
+  std::fflush(stdout);
+  g_study_stop = false;
+  auto previous = std::signal(SIGINT, on_study_sigint);
   const fs::path cells_dir = out / "cells";
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
-  while (done < total) {
-    while (next < total && static_cast<int>(running.size()) < jobs) {
+  bool forwarded = false;
+  while (done < total && !(g_study_stop && running.empty())) {
+    while (!g_study_stop && next < total && static_cast<int>(running.size()) < jobs) {
       const Cell& c = job_cell(next);
       const fs::path dir = run_dir(cells_dir, c, job_run(next));
       const fs::path log = dir.string() + ".log";
-      // An earlier study's output in the same place must not pass for this run's.
-      fs::remove_all(dir);
-      const pid_t pid = spawn(exe, cell_args(c, grid, base, dir), log);
+      const pid_t pid = spawn(exe, cell_args(c, grid, base, dir, o.cell_pictures), log);
       if (pid < 0) {
         std::fprintf(stderr, "stride study: could not start a solve for %s\n", c.id.c_str());
+        std::signal(SIGINT, previous);
         return 1;
       }
       running[pid] = next++;
     }
+    if (g_study_stop && !forwarded) {
+      // Each solve stops at its next iteration and writes its last iterate; wait for them all.
+      for (const auto& [pid, job] : running) kill(pid, SIGINT);
+      forwarded = true;
+    }
+    if (running.empty()) continue;
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) break;
+    if (pid < 0) {
+      if (errno == EINTR) continue;  // Ctrl-C: handled above
+      break;
+    }
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const std::size_t job = it->second;
@@ -683,6 +551,7 @@ int run_study(const StudyOptions& o) {
     const fs::path dir = run_dir(cells_dir, c, job_run(job));
     running.erase(it);
     ++done;
+    if (g_study_stop) continue;
     const json r = cell_result(c, dir);
     const int width = 30, filled = static_cast<int>(width * done / total);
     std::printf("[%s%s] %3zu/%zu %-24s %s %s\n", std::string(filled, '#').c_str(),
@@ -692,10 +561,22 @@ int run_study(const StudyOptions& o) {
                 r["status"].get<std::string>().c_str());
     std::fflush(stdout);
   }
+  std::signal(SIGINT, previous);
+  if (g_study_stop) {
+    std::fprintf(stderr, "stride study: interrupted after %zu of %zu solves; %s not written\n",
+                 done, total, o.out.c_str());
+    return 130;
+  }
   std::vector<json> results;
   for (const auto& c : cells) results.push_back(repeated_cell_result(c, cells_dir, repeat));
   write_report(out, results, grid.paper && o.shard.empty());
   const std::string skipped = run_plot_script(kStudyPlotScript, out);
+  try {
+    output.commit();
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "stride study: %s\n", e.what());
+    return 2;
+  }
   if (!skipped.empty())
     std::fprintf(stderr, "stride study: skipped study.png: %s\n", skipped.c_str());
   std::printf("stride study: wrote %s/study.md, study.csv, study.json%s\n", o.out.c_str(),
@@ -705,27 +586,30 @@ int run_study(const StudyOptions& o) {
 
 int run_study_merge(const std::vector<std::string>& dirs, const std::string& out) {
   // Every cell directory of every shard, in the order of the full grid where known.
-  std::map<std::string, json> found;
   bool paper = true;
-  StudyOptions whole;
+  std::string grid_name;
+  std::vector<std::string> sets;
   std::map<std::string, int> repeats;  // study directory -> runs per cell
-  for (const auto& d : dirs) {
-    std::ifstream g((fs::path(d) / "grid.json").string());
-    if (!g) {
-      std::fprintf(stderr, "stride study merge: %s has no grid.json: not a study directory\n",
-                   d.c_str());
-      return 2;
-    }
-    json gj;
-    g >> gj;
-    paper = paper && gj["paper"].get<bool>();
-    whole.grid = gj["grid"].get<std::string>();
-    whole.sets = gj["base_sets"].get<std::vector<std::string>>();
-    repeats[d] = gj.value("repeat", 1);
-  }
   Grid grid;
   try {
-    grid = make_grid(whole);
+    for (const auto& d : dirs) {
+      std::ifstream g((fs::path(d) / "grid.json").string());
+      json gj;
+      const ConfigError not_a_study("study merge", d,
+                                    "a study output directory (with a readable grid.json)");
+      if (!g) throw not_a_study;
+      try {
+        g >> gj;
+        paper = paper && gj.at("paper").get<bool>();
+        grid_name = gj.at("grid").get<std::string>();
+        sets = gj.at("base_sets").get<std::vector<std::string>>();
+        repeats[d] = gj.value("repeat", 1);
+      } catch (const json::exception&) {
+        throw not_a_study;
+      }
+    }
+    grid = make_grid(grid_name, sets);
+    OutputDir::check(out);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride study merge: %s\n", e.what());
     return 2;
@@ -740,8 +624,15 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
       }
     }
   }
-  write_report(out, results, paper && grid.paper);
-  const std::string skipped = run_plot_script(kStudyPlotScript, out);
+  OutputDir output(out);
+  write_report(output.root(), results, paper && grid.paper);
+  const std::string skipped = run_plot_script(kStudyPlotScript, output.root());
+  try {
+    output.commit();
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "stride study merge: %s\n", e.what());
+    return 2;
+  }
   if (!skipped.empty())
     std::fprintf(stderr, "stride study: skipped study.png: %s\n", skipped.c_str());
   std::printf("stride study merge: %zu cells into %s/study.md\n", results.size(), out.c_str());

@@ -16,6 +16,7 @@ struct StudyOptions {
   std::string shard;              // "i/n": the i-th of n slices (1-based)
   int repeat = 1;                 // solves per cell; the cell reports its median-CPU run
   std::vector<std::string> sets;  // overrides of the base problem, key=value
+  bool cell_pictures = false;     // each cell's trajectory.png and frames.png
 };
 
 int run_study(const StudyOptions& options);

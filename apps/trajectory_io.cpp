@@ -1,6 +1,8 @@
 #include "trajectory_io.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -30,10 +32,47 @@ std::vector<problem::Vec2<double>> skeleton(const problem::PlanarChain& chain,
   return pts;
 }
 
+/// One line without its end: LF or CRLF.
+bool read_line(std::istream& in, std::string& line) {
+  if (!std::getline(in, line)) return false;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return true;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', begin);
+    cells.push_back(line.substr(begin, comma - begin));
+    if (comma == std::string::npos) return cells;
+    begin = comma + 1;
+  }
+}
+
+/// `text` with what a terminal would not show written as escapes (\t, \r, \xNN).
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c < 0x20 || c >= 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
-std::vector<std::string> trajectory_columns(const problem::CollocationNlp& nlp) {
-  const auto& chain = nlp.config().model;
+std::vector<std::string> trajectory_columns(const problem::PlanarChain& chain) {
   std::vector<std::string> cols{"t"};
   for (const auto& j : chain.joints) cols.push_back(j.coordinate);
   for (const auto& j : chain.joints) cols.push_back(rate_name(j.coordinate));
@@ -50,7 +89,7 @@ void write_trajectory(const std::string& path, const problem::CollocationNlp& nl
                       std::span<const double> x) {
   const auto& L = nlp.layout();
   std::ofstream out(path);
-  const auto cols = trajectory_columns(nlp);
+  const auto cols = trajectory_columns(nlp.config().model);
   for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
   out << "\n" << std::setprecision(17);
   const double h = nlp.config().step();
@@ -64,59 +103,81 @@ void write_trajectory(const std::string& path, const problem::CollocationNlp& nl
   }
 }
 
-std::vector<double> read_trajectory(const std::string& path, const problem::CollocationNlp& nlp) {
-  std::ifstream in(path);
+strategies::StartPoint read_trajectory(const std::string& path, const problem::PlanarChain& model) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError("warm_start", path + " (a directory)", "a readable trajectory.csv");
+  }
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("warm_start", path, "a readable trajectory.csv");
-  const auto cols = trajectory_columns(nlp);
+  return parse_trajectory(in, path, model);
+}
+
+strategies::StartPoint parse_trajectory(std::istream& in, const std::string& name,
+                                        const problem::PlanarChain& model) {
+  const auto cols = trajectory_columns(model);
   std::string line;
-  std::getline(in, line);
-  std::string expected;
-  for (std::size_t i = 0; i < cols.size(); ++i) expected += (i ? "," : "") + cols[i];
-  if (line != expected) {
-    throw ConfigError("warm_start", path + ":1 header '" + line + "'",
-                      "a trajectory of this model, header '" + expected + "'");
+  read_line(in, line);
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte order mark
+  const std::vector<std::string> header = split(line);
+  if (header != cols) {
+    std::size_t i = 0;
+    while (i < header.size() && i < cols.size() && header[i] == cols[i]) ++i;
+    std::string expected;
+    for (std::size_t k = 0; k < cols.size(); ++k) expected += (k ? "," : "") + cols[k];
+    const std::string got = i < header.size() ? "'" + escaped(header[i]) + "'" : "missing";
+    const std::string want = i < cols.size() ? "'" + cols[i] + "'" : "no column";
+    throw ConfigError(
+        "warm_start", name + ":1 header column " + std::to_string(i + 1) + " is " + got,
+        want + " there: a trajectory of this model has the header '" + expected + "'");
   }
   std::vector<std::vector<double>> rows;
-  for (std::size_t lineno = 2; std::getline(in, line); ++lineno) {
+  for (std::size_t lineno = 2; read_line(in, line); ++lineno) {
     if (line.empty()) continue;
+    if (rows.size() == kMaxTrajectoryRows) {
+      throw ConfigError(
+          "warm_start", name + " (more than " + std::to_string(kMaxTrajectoryRows) + " rows)",
+          "a trajectory of at most " + std::to_string(kMaxTrajectoryRows - 1) + " intervals");
+    }
     std::vector<double> row;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) {
+    for (const std::string& cell : split(line)) {
       try {
         std::size_t used = 0;
         row.push_back(std::stod(cell, &used));
         if (used != cell.size()) throw std::invalid_argument(cell);
       } catch (const std::exception&) {
-        throw ConfigError("warm_start", path + ":" + std::to_string(lineno) + " '" + cell + "'",
+        throw ConfigError("warm_start",
+                          name + ":" + std::to_string(lineno) + " '" + escaped(cell) + "'",
                           "numbers only");
       }
       if (!std::isfinite(row.back())) {
-        throw ConfigError("warm_start", path + ":" + std::to_string(lineno), "finite numbers");
+        throw ConfigError("warm_start", name + ":" + std::to_string(lineno) + " '" + cell + "'",
+                          "finite numbers");
       }
     }
     if (row.size() != cols.size()) {
       throw ConfigError(
           "warm_start",
-          path + ":" + std::to_string(lineno) + " has " + std::to_string(row.size()) + " values",
+          name + ":" + std::to_string(lineno) + " has " + std::to_string(row.size()) + " values",
           std::to_string(cols.size()) + " values per row");
     }
     rows.push_back(std::move(row));
   }
   if (rows.size() < 3) {
-    throw ConfigError("warm_start", path + " with " + std::to_string(rows.size()) + " rows",
+    throw ConfigError("warm_start", name + " with " + std::to_string(rows.size()) + " rows",
                       "at least 3 rows (N >= 2 intervals)");
   }
-  const auto& L = nlp.layout();
-  const problem::Layout from(L.dof(), L.actuated(), L.contacts(), rows.size() - 1);
+  const problem::Layout from(model.dof(), model.num_actuated(), model.contacts.size(),
+                             rows.size() - 1);
   std::vector<double> xf(from.num_variables());
-  const std::size_t w = L.actuated() + 2 * L.contacts();
+  const std::size_t w = from.actuated() + 2 * from.contacts();
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    for (std::size_t i = 0; i < 2 * L.dof(); ++i) xf[from.q(k, i)] = rows[k][1 + i];
+    for (std::size_t i = 0; i < 2 * from.dof(); ++i) xf[from.q(k, i)] = rows[k][1 + i];
     if (k + 1 < rows.size()) {
-      for (std::size_t j = 0; j < w; ++j) xf[from.u(k, j)] = rows[k][1 + 2 * L.dof() + j];
+      for (std::size_t j = 0; j < w; ++j) xf[from.u(k, j)] = rows[k][1 + 2 * from.dof() + j];
     }
   }
-  return problem::interpolate(from, xf, L);
+  return {from, std::move(xf)};
 }
 
 void write_skeleton(const std::string& path, const problem::CollocationNlp& nlp,

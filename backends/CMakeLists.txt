@@ -2,6 +2,7 @@ stride_library(backends
   src/backend_support.cpp
   src/ceres/ceres_solver.cpp
   src/ipopt/ipopt_solver.cpp
+  src/ipopt/option_file.cpp
   src/nlopt/slsqp_solver.cpp
   src/solver.cpp
 )

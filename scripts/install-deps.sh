@@ -11,6 +11,7 @@ packages=(
   python3 python3-matplotlib  # the pictures of `stride solve`
   libopenblas0-serial  # BLAS for MUMPS: serial (deterministic), faster than the ATLAS Ceres pulls in
   libadolc-dev libboost-system-dev  # ADOL-C: the AD competitor in bench/ (its .pc needs boost)
+  clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for the fuzzers (fuzz/)
 )
 
 missing=()

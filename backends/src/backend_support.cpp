@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 namespace stride::backends {
@@ -49,8 +50,12 @@ std::string OptionReader::text(const std::string& key, const std::string& fallba
   return fallback;
 }
 
-std::string OptionReader::error() const {
+std::string OptionReader::error(const std::string& option_file) const {
   std::string e = error_;
+  if (!option_file.empty()) {
+    e += "solver.option_file = " + option_file + ": only the ipopt backend reads an option file (" +
+         backend_ + " takes its options from solver." + backend_ + "). ";
+  }
   for (const auto& [key, value] : options_) {
     if (!known_.count(key)) {
       std::string list;
@@ -61,6 +66,23 @@ std::string OptionReader::error() const {
   }
   if (!e.empty()) e.pop_back();
   return e;
+}
+
+void check_warm_start(const problem::Nlp& nlp, const WarmStart* w, const std::string& backend) {
+  if (!w) return;
+  const std::size_t n = nlp.num_variables(), m = nlp.num_constraints();
+  const std::pair<const char*, std::pair<const std::vector<double>*, std::size_t>> parts[] = {
+      {"x", {&w->x, n}},
+      {"lambda", {&w->lambda, m}},
+      {"z_lower", {&w->z_lower, n}},
+      {"z_upper", {&w->z_upper, n}}};
+  for (const auto& [name, v] : parts) {
+    if (!v.first->empty() && v.first->size() != v.second) {
+      throw std::invalid_argument(backend + " solve: warm_start." + name + " holds " +
+                                  std::to_string(v.first->size()) + " values, the NLP needs " +
+                                  std::to_string(v.second));
+    }
+  }
 }
 
 double constraint_violation(problem::Nlp& nlp, std::span<const double> x) {

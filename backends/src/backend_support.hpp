@@ -30,8 +30,9 @@ class OptionReader {
   std::int64_t integer(const std::string& key, std::int64_t fallback);
   std::string text(const std::string& key, const std::string& fallback,
                    const std::set<std::string>& allowed);
-  /// Empty when every option was known and well-typed.
-  std::string error() const;
+  /// Empty when every option was known and well-typed, and no option file was given (only
+  /// Ipopt reads one).
+  std::string error(const std::string& option_file = "") const;
 
  private:
   std::string backend_;
@@ -39,6 +40,11 @@ class OptionReader {
   std::set<std::string> known_;
   std::string error_;
 };
+
+/// Throws std::invalid_argument naming `backend` and the vector when a warm start does not fit
+/// `nlp` (x: num_variables, lambda: num_constraints, z_lower/z_upper: num_variables; an empty
+/// vector means none). A start of another size is a caller's bug: it is never copied.
+void check_warm_start(const problem::Nlp& nlp, const WarmStart* start, const std::string& backend);
 
 /// Max violation of g_lower <= g(x) <= g_upper (INFINITY if g cannot be evaluated).
 double constraint_violation(problem::Nlp& nlp, std::span<const double> x);

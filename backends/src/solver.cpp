@@ -16,6 +16,8 @@ std::string_view status_name(SolveStatus s) {
       return "max_iterations";
     case SolveStatus::kInfeasible:
       return "infeasible";
+    case SolveStatus::kStalled:
+      return "stalled";
     case SolveStatus::kInterrupted:
       return "interrupted";
     case SolveStatus::kEvaluationError:
@@ -30,6 +32,22 @@ std::string_view status_name(SolveStatus s) {
       return "failed";
   }
   return "failed";
+}
+
+OptionValue parse_option_value(const std::string& s) {
+  try {
+    std::size_t used = 0;
+    const long long i = std::stoll(s, &used);
+    if (used == s.size()) return static_cast<std::int64_t>(i);
+  } catch (const std::exception&) {
+  }
+  try {
+    std::size_t used = 0;
+    const double d = std::stod(s, &used);
+    if (used == s.size()) return d;
+  } catch (const std::exception&) {
+  }
+  return s;
 }
 
 std::vector<std::string> backend_names() { return {"ipopt", "slsqp", "ceres"}; }

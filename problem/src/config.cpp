@@ -42,7 +42,8 @@ std::vector<double> ProblemConfig::final_configuration() const {
 void ProblemConfig::validate() const {
   model.validate();
   const std::size_t n = model.dof(), m = model.num_actuated();
-  require(N >= 2, "problem.N", N, "an integer >= 2");
+  require(N >= 2 && N <= kMaxIntervals, "problem.N", N,
+          "an integer in [2, " + std::to_string(kMaxIntervals) + "]");
   require(std::isfinite(T) && T > 0, "problem.T", T, "a finite number > 0 (s)");
   require(std::isfinite(slope) && std::fabs(slope) < std::numbers::pi / 2, "problem.slope", slope,
           "a number in (-pi/2, pi/2) (rad)");

@@ -1,5 +1,6 @@
 #include "stride/problem/multibody.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -28,6 +29,33 @@ std::vector<std::size_t> PlanarChain::actuated_joints() const {
 }
 
 void PlanarChain::validate() const {
+  const auto finite = [](const std::string& field, double v, const char* unit) {
+    if (!std::isfinite(v)) bad(field, v, std::string("a finite number (") + unit + ")");
+  };
+  finite("base.x", base_x, "m");
+  finite("base.y", base_y, "m");
+  finite("base.angle", base_angle, "rad");
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const std::string j = "joints[" + std::to_string(i) + "]";
+    finite(j + ".offset[0]", joints[i].offset_x, "m");
+    finite(j + ".offset[1]", joints[i].offset_y, "m");
+    finite(j + ".angle_offset", joints[i].angle_offset, "rad");
+    finite(j + ".axis[0]", joints[i].axis_x, "unit vector");
+    finite(j + ".axis[1]", joints[i].axis_y, "unit vector");
+  }
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const std::string l = "links[" + std::to_string(i) + "]";
+    finite(l + ".mass", links[i].mass, "kg");
+    finite(l + ".length", links[i].length, "m");
+    finite(l + ".com[0]", links[i].com_x, "m");
+    finite(l + ".com[1]", links[i].com_y, "m");
+    finite(l + ".inertia", links[i].inertia, "kg m^2");
+  }
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const std::string k = "contacts[" + std::to_string(c) + "]";
+    finite(k + ".point[0]", contacts[c].x, "m");
+    finite(k + ".point[1]", contacts[c].y, "m");
+  }
   if (joints.empty()) {
     throw ConfigError("problem.model.joints", "[]", "at least one joint");
   }

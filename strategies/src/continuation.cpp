@@ -68,7 +68,8 @@ bool same_but_relaxation(problem::ProblemConfig a, problem::ProblemConfig b) {
 bool worth_a_plain_retry(backends::SolveStatus s) {
   using backends::SolveStatus;
   return s == SolveStatus::kMaxIterations || s == SolveStatus::kFailed ||
-         s == SolveStatus::kInfeasible || s == SolveStatus::kEvaluationError;
+         s == SolveStatus::kInfeasible || s == SolveStatus::kStalled ||
+         s == SolveStatus::kEvaluationError;
 }
 
 // The secant prediction for stage `st` (Stage::predict) from the two converged stages before
@@ -95,9 +96,31 @@ std::optional<std::vector<double>> predict_start(const StageResult& older, const
   return x;
 }
 
+/// `v` moved from one grid onto another by `move`, or nothing when there is none of the right
+/// size (a backend without bound multipliers, e.g. Ceres, returns none).
+template <class Move>
+std::vector<double> moved_if_present(const std::vector<double>& v, std::size_t expected,
+                                     Move&& move) {
+  if (v.empty() || v.size() != expected) return {};
+  return move(v);
+}
+
+void check_start(const StartPoint& s, const problem::Layout& stage) {
+  const problem::Layout& l = s.layout;
+  if (l.dof() != stage.dof() || l.actuated() != stage.actuated() ||
+      l.contacts() != stage.contacts()) {
+    throw std::invalid_argument("run_continuation: first_start is a trajectory of another model");
+  }
+  if (s.x.size() != l.num_variables()) {
+    throw std::invalid_argument("run_continuation: first_start.x holds " +
+                                std::to_string(s.x.size()) + " values, its layout " +
+                                std::to_string(l.num_variables()));
+  }
+}
+
 StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stages,
                          backends::Solver& solver, WarmStartMode mode,
-                         std::span<const double> first_start,
+                         const StartPoint* first_start,
                          const std::function<void(const Stage&)>& on_stage_start) {
   StrategyResult out;
   // The stage the next one starts from: the last one that converged (or the seed); and the
@@ -123,11 +146,17 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
       start.x = problem::interpolate(*source_layout, last.x, layout);
       const bool physical = regrid && st.physical_transfer;
       if (physical) problem::project_contact_forces(st.config, start.x);
-      if (mode != WarmStartMode::kPrimal && !last.lambda.empty()) {
-        start.lambda = problem::interpolate_constraints(*source_layout, last.lambda, layout);
-        start.z_lower = problem::interpolate(*source_layout, last.z_lower, layout);
-        start.z_upper = problem::interpolate(*source_layout, last.z_upper, layout);
-        if (physical) {
+      if (mode != WarmStartMode::kPrimal) {
+        const std::size_t n = source_layout->num_variables(), m = source_layout->num_constraints();
+        const auto vars = [&](const std::vector<double>& v) {
+          return problem::interpolate(*source_layout, v, layout);
+        };
+        start.lambda = moved_if_present(last.lambda, m, [&](const std::vector<double>& v) {
+          return problem::interpolate_constraints(*source_layout, v, layout);
+        });
+        start.z_lower = moved_if_present(last.z_lower, n, vars);
+        start.z_upper = moved_if_present(last.z_upper, n, vars);
+        if (physical && !start.lambda.empty()) {
           problem::rescale_multipliers(
               layout, (st.config.T / st.config.N) / (last_config.T / last_config.N), start.lambda);
         }
@@ -146,8 +175,9 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
         options.options.try_emplace("mu_init", 1e-4);
       }
       options.warm_start = &start;
-    } else if (!first_start.empty()) {
-      start.x.assign(first_start.begin(), first_start.end());
+    } else if (first_start) {
+      check_start(*first_start, layout);
+      start.x = problem::interpolate(first_start->layout, first_start->x, layout);
       options.warm_start = &start;
     }
     if (on_stage_start) {
@@ -211,7 +241,7 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
 }  // namespace
 
 StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solver& solver,
-                                WarmStartMode mode, std::span<const double> first_start,
+                                WarmStartMode mode, const StartPoint* first_start,
                                 const std::function<void(const Stage&)>& on_stage_start) {
   return run_chain(nullptr, stages, solver, mode, first_start, on_stage_start);
 }
@@ -219,7 +249,7 @@ StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solv
 StrategyResult continue_from(const StageResult* from, const std::vector<Stage>& stages,
                              backends::Solver& solver, WarmStartMode mode,
                              const std::function<void(const Stage&)>& on_stage_start) {
-  return run_chain(from, stages, solver, mode, {}, on_stage_start);
+  return run_chain(from, stages, solver, mode, nullptr, on_stage_start);
 }
 
 std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, double kappa1,
@@ -266,10 +296,12 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
 
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
                         WarmStartMode mode, const backends::SolveOptions& options,
-                        const std::function<void(const Stage&)>& on_stage_start) {
+                        const std::function<void(const Stage&)>& on_stage_start,
+                        const StartPoint* first_start) {
   const std::vector<Stage> schedule = auto_schedule(target, options);
   const int coarse = schedule.front().config.N;
-  if (coarse >= target.N) return run_continuation(schedule, solver, mode, {}, on_stage_start);
+  if (coarse >= target.N || first_start)
+    return run_continuation(schedule, solver, mode, first_start, on_stage_start);
   const std::vector<Stage> fine(schedule.begin() + 1, schedule.end());
   auto append = [](StrategyResult& to, const StrategyResult& from) {
     to.stages.insert(to.stages.end(), from.stages.begin(), from.stages.end());
@@ -296,7 +328,7 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     }
     smooth.push_back(std::move(s));
   }
-  StrategyResult out = run_continuation(smooth, solver, mode, {}, on_stage_start);
+  StrategyResult out = run_continuation(smooth, solver, mode, nullptr, on_stage_start);
   const StageResult smooth_end = out.stages.back();
   if (smooth_end.result.converged() &&
       smooth_end.config.contact.kappa == fine[0].config.contact.kappa) {
@@ -312,7 +344,7 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     if (tried.converged()) return out;
   }
   // Fallback: the schedule as it is, from its direct coarse start.
-  append(out, run_continuation(schedule, solver, mode, {}, on_stage_start));
+  append(out, run_continuation(schedule, solver, mode, nullptr, on_stage_start));
   return out;
 }
 

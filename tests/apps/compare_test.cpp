@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "run_command.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 using stride::testing::run_stride;
 
 fs::path fresh(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("stride_compare_" + name);
+  const fs::path p = stride::testing::process_dir() / ("compare_" + name);
   fs::remove_all(p);
   return p;
 }

@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "temp_dir.hpp"
+
 namespace stride::apps {
 namespace {
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
+  const auto path = stride::testing::process_dir() / name;
   std::ofstream(path) << text;
   return path.string();
 }

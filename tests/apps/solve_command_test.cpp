@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "temp_dir.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -34,7 +36,7 @@ CommandRun run_shell(const std::string& script) {
 CommandRun run(const std::string& args) { return run_shell(std::string(STRIDE_EXE) + " " + args); }
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("stride_test_" + name);
+  const fs::path p = stride::testing::process_dir() / ("stride_test_" + name);
   fs::remove_all(p);
   return p;
 }
@@ -118,7 +120,7 @@ TEST(SolveCommand, TwoStageWritesEachStageAndTheTotals) {
 }
 
 TEST(SolveCommand, AContinuationFromTheConfig) {
-  const fs::path cfg = fs::temp_directory_path() / "stride_test_cont.yaml";
+  const fs::path cfg = stride::testing::process_dir() / "stride_test_cont.yaml";
   std::ofstream(cfg) << "problem: {N: 30}\nstrategy:\n  type: continuation\n"
                         "  warm_start_mode: primal\n  stages:\n"
                         "    - {N: 10, contact: {kappa: 2500, vhat: 0.02}}\n"
@@ -135,7 +137,7 @@ TEST(SolveCommand, AContinuationFromTheConfig) {
 }
 
 TEST(SolveCommand, AContinuationWithPredictedStarts) {
-  const fs::path cfg = fs::temp_directory_path() / "stride_test_predict.yaml";
+  const fs::path cfg = stride::testing::process_dir() / "stride_test_predict.yaml";
   std::ofstream(cfg) << "problem: {N: 30}\nstrategy:\n  type: continuation\n  predict: true\n"
                         "  stages:\n"
                         "    - {contact: {kappa: 6300, vhat: 0.0079}}\n"
@@ -157,7 +159,7 @@ TEST(SolveCommand, AContinuationWithPredictedStarts) {
 }
 
 TEST(SolveCommand, AConfigFileAndAnIterationLimit) {
-  const fs::path cfg = fs::temp_directory_path() / "stride_test_cfg.yaml";
+  const fs::path cfg = stride::testing::process_dir() / "stride_test_cfg.yaml";
   std::ofstream(cfg) << "problem:\n  N: 30\nsolver:\n  ipopt:\n    max_iter: 3\n";
   const fs::path out = scratch("limit");
   const CommandRun r = run("solve --quiet " + cfg.string() + " --out " + out.string());
@@ -188,7 +190,7 @@ TEST_P(SolveBadInput, ExitsWith2NamesTheProblemAndWritesNothing) {
 }
 
 std::string file_with(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / name;
+  const fs::path p = stride::testing::process_dir() / name;
   std::ofstream(p) << text;
   return p.string();
 }

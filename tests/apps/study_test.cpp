@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -21,14 +22,14 @@ int run(const std::string& args, std::string* output = nullptr) {
   return stride::testing::run_stride(args, output);
 }
 
-fs::path fresh(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("stride_study_" + name);
-  fs::remove_all(p);
-  return p;
-}
+using stride::testing::TempDir;
 
-std::string grid_file() {
-  const fs::path p = fs::temp_directory_path() / "stride_study_grid.yaml";
+/// Where a study of this test writes: inside the test's own directory (never shared by tests
+/// running at the same time).
+fs::path fresh(const TempDir& t, const std::string& name) { return t / name; }
+
+std::string grid_file(const TempDir& t) {
+  const fs::path p = t / "grid.yaml";
   std::ofstream(p) << "base: {N: 16}\nN1: [8]\nkappa_factor: [1, 0.5]\nvhat_factor: [2]\n";
   return p.string();
 }
@@ -47,9 +48,10 @@ std::map<std::string, std::string> outcome(const fs::path& dir) {
 }
 
 TEST(Study, ResultsDoNotDependOnJobsAndShardsMergeIntoTheWhole) {
-  const std::string grid = grid_file();
-  const fs::path one = fresh("jobs1"), two = fresh("jobs2"), s1 = fresh("s1"), s2 = fresh("s2"),
-                 merged = fresh("merged");
+  TempDir t("study");
+  const std::string grid = grid_file(t);
+  const fs::path one = fresh(t, "jobs1"), two = fresh(t, "jobs2"), s1 = fresh(t, "s1"),
+                 s2 = fresh(t, "s2"), merged = fresh(t, "merged");
   std::string out;
   ASSERT_EQ(run("study --grid " + grid + " --jobs 1 --out " + one.string(), &out), 0) << out;
   ASSERT_EQ(run("study --grid " + grid + " --jobs 2 --out " + two.string(), &out), 0) << out;
@@ -69,8 +71,9 @@ TEST(Study, ResultsDoNotDependOnJobsAndShardsMergeIntoTheWhole) {
 }
 
 TEST(Study, RepeatedRunsReportTheirMedianAndAgreeInEverythingButTime) {
-  const std::string grid = grid_file();
-  const fs::path once = fresh("once"), thrice = fresh("thrice");
+  TempDir t("study");
+  const std::string grid = grid_file(t);
+  const fs::path once = fresh(t, "once"), thrice = fresh(t, "thrice");
   std::string out;
   ASSERT_EQ(run("study --grid " + grid + " --jobs 2 --out " + once.string(), &out), 0) << out;
   ASSERT_EQ(run("study --grid " + grid + " --jobs 2 --repeat 3 --out " + thrice.string(), &out), 0)
@@ -91,14 +94,15 @@ TEST(Study, RepeatedRunsReportTheirMedianAndAgreeInEverythingButTime) {
   std::ifstream md((thrice / "study.md").string());
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("each cell solved 3 times"), std::string::npos);
-  EXPECT_EQ(run("study --grid " + grid + " --repeat 0 --out " + fresh("r0").string(), &out), 2);
+  EXPECT_EQ(run("study --grid " + grid + " --repeat 0 --out " + fresh(t, "r0").string(), &out), 2);
   EXPECT_NE(out.find("--repeat"), std::string::npos) << out;
 }
 
 TEST(Study, ASlopeSweepWithAutoComparesEachSlopeWithItsSingleStage) {
-  const fs::path grid = fs::temp_directory_path() / "stride_study_auto.yaml";
+  TempDir t("study");
+  const fs::path grid = t / "auto.yaml";
   std::ofstream(grid) << "base: {N: 16}\nslopes: [0.05, 0.1]\nauto: true\n";
-  const fs::path out_dir = fresh("auto");
+  const fs::path out_dir = fresh(t, "auto");
   std::string out;
   ASSERT_EQ(run("study --grid " + grid.string() + " --jobs 2 --out " + out_dir.string(), &out), 0)
       << out;
@@ -123,28 +127,30 @@ TEST(Study, ASlopeSweepWithAutoComparesEachSlopeWithItsSingleStage) {
 }
 
 TEST(Study, BadGridsAndShardsAreClearErrors) {
-  const fs::path bad = fs::temp_directory_path() / "stride_study_bad.yaml";
+  TempDir t("study");
+  const fs::path bad = t / "bad.yaml";
   std::string out;
   std::ofstream(bad) << "N1: [8]\nkappa_factor: [1]\nvhat_factor: [2]\ncolour: blue\n";
-  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out " + t.str("x"), &out), 2);
   EXPECT_NE(out.find("grid.colour"), std::string::npos) << out;
   std::ofstream(bad) << "N1: [1]\nkappa_factor: [1]\nvhat_factor: [2]\n";
-  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out " + t.str("x"), &out), 2);
   EXPECT_NE(out.find("grid.N1"), std::string::npos) << out;
   std::ofstream(bad) << "N1: [8]\nvhat_factor: [2]\n";
-  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out " + t.str("x"), &out), 2);
   EXPECT_NE(out.find("grid.kappa_factor"), std::string::npos) << out;
   std::ofstream(bad) << "auto: maybe\n";
-  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out " + t.str("x"), &out), 2);
   EXPECT_NE(out.find("grid.auto"), std::string::npos) << out;
   EXPECT_NE(out.find("true or false"), std::string::npos) << out;
   std::ofstream(bad) << "reference: false\n";  // nothing to solve
-  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out " + t.str("x"), &out), 2);
   EXPECT_NE(out.find("at least one kind of cell"), std::string::npos) << out;
   std::ofstream(bad) << "N1: [8\n";
-  EXPECT_EQ(run("study --grid " + bad.string() + " --out /tmp/stride_study_x", &out), 2);
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out " + t.str("x"), &out), 2);
   EXPECT_NE(out.find("--grid"), std::string::npos) << out;
-  EXPECT_EQ(run("study --grid " + grid_file() + " --shard 3/2 --out /tmp/stride_study_x", &out), 2);
+  EXPECT_EQ(run("study --grid " + grid_file(t) + " --shard 3/2 --out /tmp/stride_study_x", &out),
+            2);
   EXPECT_NE(out.find("--shard"), std::string::npos) << out;
   EXPECT_EQ(run("study merge /nonexistent/dir", &out), 2);
 }

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cstdio>
+#include <stdexcept>
 
 #include "dense_nlp.hpp"
 #include "stride/backends/solver.hpp"
@@ -75,35 +76,90 @@ TEST_P(Backend, RejectsAnUnknownOptionByName) {
   EXPECT_NE(r.message.find("no_such_option"), std::string::npos) << r.message;
 }
 
-TEST_P(Backend, ASmallPrrInstanceEndsNearIpoptsObjectiveOrSaysWhyNot) {
-  problem::ProblemConfig c;
-  c.N = 40;
-  problem::CollocationNlp reference_nlp(c);
-  const SolveResult ipopt = make_ipopt_solver()->solve(reference_nlp, {});
-  ASSERT_TRUE(ipopt.converged());
-  problem::CollocationNlp nlp(c);
-  SolveOptions o;
-  if (GetParam() != "ipopt")
-    o.options["max_time"] = 10.0;  // SLSQP: dense, ~0.1 s per iteration here
-  const SolveResult r = solver()->solve(nlp, o);
-  std::printf(
-      "%s PRR N = 40: %s, %d iterations (%d outer), J %.5f (Ipopt %.5f), violation %.2e, "
-      "%.2f s\n",
-      GetParam().c_str(), std::string(status_name(r.status)).c_str(), r.iterations,
-      r.outer_iterations, r.objective, ipopt.objective, r.constraint_violation, r.timings.wall_s);
-  ASSERT_EQ(r.x.size(), nlp.num_variables());
-  EXPECT_LE(r.bound_violation, 1e-8);
-  if (r.converged()) {
-    EXPECT_LE(r.constraint_violation, 1e-6);
-    // Another local minimum is allowed; a wildly different value is not.
-    EXPECT_LT(r.objective, 3 * ipopt.objective + 0.5);
-  } else {
-    EXPECT_FALSE(r.message.empty());  // it says why
+/// A start that does not fit the NLP is a caller's bug: refused before anything is copied.
+TEST_P(Backend, AWarmStartOfAnotherSizeIsRefusedNeverCopied) {
+  auto nlp = testing::hs71();
+  for (const auto& [x, lambda] : {std::pair{std::vector<double>(3, 1.0), std::vector<double>{}},
+                                  std::pair{std::vector<double>(9, 1.0), std::vector<double>{}},
+                                  std::pair{std::vector<double>(4, 1.0), std::vector<double>(5)}}) {
+    WarmStart w;
+    w.x = x;
+    w.lambda = lambda;
+    SolveOptions o;
+    o.warm_start = &w;
+    EXPECT_THROW(solver()->solve(nlp, o), std::invalid_argument) << x.size();
   }
+}
+
+TEST_P(Backend, AnOptionFileIsReadOnlyByIpopt) {
+  auto nlp = testing::hs71();
+  SolveOptions o;
+  o.option_file = "/no/such/ipopt.opt";
+  const SolveResult r = solver()->solve(nlp, o);
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOption);
+  EXPECT_NE(r.message.find("solver.option_file"), std::string::npos) << r.message;
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBackends, Backend, ::testing::Values("ipopt", "slsqp", "ceres"),
                          [](const auto& info) { return info.param; });
+
+// The PRR at N = 40 through each backend, asserting what each really does there, so that a
+// change of behaviour shows: Ipopt solves it from the naive guess; SLSQP cannot leave the naive
+// guess (its linearised constraints are rank-deficient there and it has no restoration phase);
+// Ceres's augmented Lagrangian stalls from the naive guess and converges to Ipopt's objective
+// from Ipopt's solution.
+class PrrN40 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    config_.N = 40;
+    problem::CollocationNlp nlp(config_);
+    reference_ = make_ipopt_solver()->solve(nlp, {});
+  }
+  static problem::ProblemConfig config_;
+  static SolveResult reference_;
+};
+problem::ProblemConfig PrrN40::config_;
+SolveResult PrrN40::reference_;
+
+TEST_F(PrrN40, IpoptConvergesFromTheNaiveGuess) {
+  ASSERT_TRUE(reference_.converged()) << reference_.message;
+  EXPECT_LE(reference_.constraint_violation, 1e-6);
+  EXPECT_LE(reference_.bound_violation, 1e-8);
+  EXPECT_GT(reference_.objective, 0.0);
+}
+
+TEST_F(PrrN40, SlsqpCannotLeaveTheNaiveGuess) {
+  problem::CollocationNlp nlp(config_);
+  SolveOptions o;
+  o.options["max_eval"] = std::int64_t{40};
+  const SolveResult r = make_slsqp_solver()->solve(nlp, o);
+  EXPECT_EQ(r.status, SolveStatus::kMaxIterations) << r.message;
+  ASSERT_EQ(r.x.size(), nlp.num_variables());
+  EXPECT_GT(r.constraint_violation, 1.0);  // still at the guess: 3 m away from the goal
+  EXPECT_LE(r.bound_violation, 1e-8);
+}
+
+TEST_F(PrrN40, CeresStallsFromTheNaiveGuessAndConvergesToIpoptsObjectiveFromItsSolution) {
+  ASSERT_TRUE(reference_.converged());
+  problem::CollocationNlp nlp(config_);
+  const SolveResult naive = make_ceres_solver()->solve(nlp, {});
+  EXPECT_EQ(naive.status, SolveStatus::kStalled) << naive.message;
+  EXPECT_GT(naive.constraint_violation, 1e-4);
+  // Ipopt's multipliers and a stiff first penalty keep the augmented Lagrangian in the basin of
+  // Ipopt's minimum (with lambda = 0 and rho = 10 it wanders to another local minimum).
+  WarmStart w;
+  w.x = reference_.x;
+  w.lambda = reference_.lambda;
+  SolveOptions o;
+  o.warm_start = &w;
+  o.options["rho_init"] = 1e4;
+  const SolveResult warm = make_ceres_solver()->solve(nlp, o);
+  ASSERT_TRUE(warm.converged()) << status_name(warm.status) << ": " << warm.message;
+  EXPECT_LE(warm.constraint_violation, 1e-8);
+  EXPECT_NEAR(warm.objective, reference_.objective, 1e-4 * reference_.objective);
+  std::printf("ceres from Ipopt's solution: %d iterations (%d outer), J %.8f (Ipopt %.8f)\n",
+              warm.iterations, warm.outer_iterations, warm.objective, reference_.objective);
+}
 
 TEST(Slsqp, RefusesAProblemWhoseDenseWorkspaceWouldNotFit) {
   problem::ProblemConfig c;  // N = 200: 2006 variables, 1600 constraints

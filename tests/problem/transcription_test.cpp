@@ -14,6 +14,11 @@
 namespace stride::problem {
 namespace {
 
+/// The larger error; NaN counts as infinite (std::max would drop it: NaN compares false).
+double worse(double worst, double error) {
+  return std::isnan(error) ? INFINITY : std::max(worst, error);
+}
+
 std::vector<double> random_point(const CollocationNlp& nlp, unsigned seed) {
   // Around the naive guess, inside the bounds, with some contact, sliding and torque.
   std::mt19937 rng(seed);
@@ -210,8 +215,8 @@ TEST_P(Derivatives, JacobianAndLagrangianHessianMatchFiniteDifferences) {
     double fp, fm, fp2, fm2;
     auto eval_at = [&](double delta, std::vector<double>& gv, double& fv) {
       x[j] = x0[j] + delta;
-      nlp.constraints(x, gv);
-      nlp.objective(x, fv);
+      EXPECT_TRUE(nlp.constraints(x, gv).ok) << nlp.variable_name(j);
+      EXPECT_TRUE(nlp.objective(x, fv).ok) << nlp.variable_name(j);
       x[j] = x0[j];
     };
     eval_at(step, gp, fp);
@@ -227,10 +232,10 @@ TEST_P(Derivatives, JacobianAndLagrangianHessianMatchFiniteDifferences) {
         continue;
       }
       const double v = jac[static_cast<std::size_t>(e)];
-      worst_j = std::max(worst_j, std::fabs(fd - v) / (1e-4 + std::fabs(v)));
+      worst_j = worse(worst_j, std::fabs(fd - v) / (1e-4 + std::fabs(v)));
     }
     const double fdg = (8 * (fp - fm) - (fp2 - fm2)) / (12 * step);
-    worst_g = std::max(worst_g, std::fabs(fdg - grad[j]) / (1e-4 + std::fabs(grad[j])));
+    worst_g = worse(worst_g, std::fabs(fdg - grad[j]) / (1e-4 + std::fabs(grad[j])));
   }
   EXPECT_LT(worst_j, 1e-5);
   EXPECT_LT(worst_g, 1e-5);
@@ -241,8 +246,8 @@ TEST_P(Derivatives, JacobianAndLagrangianHessianMatchFiniteDifferences) {
   ASSERT_TRUE(nlp.hessian(x, sigma, lambda, hv).ok);
   auto lagrangian_gradient = [&](const std::vector<double>& at) {
     std::vector<double> lg(n), jv(jp.nnz());
-    nlp.gradient(at, lg);
-    nlp.jacobian(at, jv);
+    EXPECT_TRUE(nlp.gradient(at, lg).ok);
+    EXPECT_TRUE(nlp.jacobian(at, jv).ok);
     for (auto& v : lg) v *= sigma;
     for (std::size_t i = 0; i < m; ++i) {
       for (auto k = jp.row_begin[i]; k < jp.row_begin[i + 1]; ++k)
@@ -272,7 +277,7 @@ TEST_P(Derivatives, JacobianAndLagrangianHessianMatchFiniteDifferences) {
         continue;
       }
       const double v = hv[static_cast<std::size_t>(e)];
-      worst_h = std::max(worst_h, std::fabs(fd - v) / (1e-3 + std::fabs(v)));
+      worst_h = worse(worst_h, std::fabs(fd - v) / (1e-3 + std::fabs(v)));
     }
   }
   EXPECT_LT(worst_h, 1e-4);

@@ -48,34 +48,42 @@ struct Shared final : ceres::EvaluationCallback {
   bool ok = true, have_jacobians = false;
   std::string failure;
   std::int64_t failures = 0;
-  double eval_s = 0;
+  Timings timings;  // only the evaluation parts: objective residuals under f, their Jacobian
+                    // under grad
 
   void PrepareForEvaluation(bool evaluate_jacobians, bool new_point) override {
     if (!new_point && (have_jacobians || !evaluate_jacobians)) return;
-    const auto t0 = Clock::now();
     ok = true;
-    auto check = [&](const ad::EvalStatus& st, const char* what) {
+    auto check = [&](EvalTiming& t, const char* what, auto&& eval) {
+      const auto t0 = Clock::now();
+      const ad::EvalStatus st = eval();
+      t.wall_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      ++t.calls;
       if (st.ok || !ok) return;
       ok = false;
       ++failures;
       failure = std::string(what) + ": " + nlp->describe(st);
     };
     if (ls) {
-      check(ls->residuals(x, r), "objective residuals");
-      if (evaluate_jacobians) check(ls->residual_jacobian(x, rjac), "objective residual Jacobian");
+      check(timings.f, "objective residuals", [&] { return ls->residuals(x, r); });
+      if (evaluate_jacobians) {
+        check(timings.grad, "objective residual Jacobian",
+              [&] { return ls->residual_jacobian(x, rjac); });
+      }
     } else {
-      check(nlp->objective(x, f_value), "objective");
-      if (evaluate_jacobians) check(nlp->gradient(x, grad), "gradient");
+      check(timings.f, "objective", [&] { return nlp->objective(x, f_value); });
+      if (evaluate_jacobians)
+        check(timings.grad, "gradient", [&] { return nlp->gradient(x, grad); });
       if (ok && !(f_value + objective_offset > 0)) {
         ok = false;
         ++failures;
         failure = "objective + objective_offset <= 0: no square root (raise objective_offset)";
       }
     }
-    check(nlp->constraints(x, g), "constraints");
-    if (evaluate_jacobians) check(nlp->jacobian(x, gjac), "constraint Jacobian");
+    check(timings.g, "constraints", [&] { return nlp->constraints(x, g); });
+    if (evaluate_jacobians)
+      check(timings.jac, "constraint Jacobian", [&] { return nlp->jacobian(x, gjac); });
     have_jacobians = evaluate_jacobians;
-    eval_s += std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
   /// Augmented-Lagrangian residual of piece p and its scale on the Jacobian row (0: inactive).
@@ -192,6 +200,7 @@ class CeresSolver final : public Solver {
     result.backend = name();
     const auto wall0 = Clock::now();
     const double cpu0 = thread_cpu_seconds();
+    check_warm_start(nlp, options.warm_start, name());
     OptionReader read("ceres", options.options);
     const double tol = read.number("constraint_tol", 1e-8);
     const std::int64_t max_outer = read.integer("max_outer", 30);
@@ -204,7 +213,7 @@ class CeresSolver final : public Solver {
     const std::string linear = read.text("linear_solver", "sparse_normal_cholesky",
                                          {"sparse_normal_cholesky", "dense_qr"});
     const std::int64_t threads = read.integer("threads", 1);
-    if (const std::string e = read.error(); !e.empty()) {
+    if (const std::string e = read.error(options.option_file); !e.empty()) {
       result.status = SolveStatus::kInvalidOption;
       result.message = e;
       return result;
@@ -231,7 +240,7 @@ class CeresSolver final : public Solver {
       if (std::isfinite(gl)) s.pieces.push_back({j, -1, gl, false});
     }
     s.lambda.assign(s.pieces.size(), 0.0);
-    if (w && w->lambda.size() == m) {  // Ipopt's sign convention is ours: L = f + lambda^T g
+    if (w && !w->lambda.empty()) {  // Ipopt's sign convention is ours: L = f + lambda^T g
       for (std::size_t p = 0; p < s.pieces.size(); ++p) {
         s.lambda[p] = s.pieces[p].equality ? w->lambda[s.pieces[p].row] : 0.0;
       }
@@ -392,16 +401,19 @@ class CeresSolver final : public Solver {
     } else if (timed_out) {
       result.status = SolveStatus::kTimeLimit;
     } else if (stalled) {
-      result.status = SolveStatus::kInfeasible;
+      result.status = SolveStatus::kStalled;
       result.message += " (the violation stopped falling with rho at its limit " +
-                        std::to_string(rho_max) + ": locally infeasible)";
+                        std::to_string(rho_max) + ": stalled, which shows no infeasibility)";
     } else {
       result.status = SolveStatus::kMaxIterations;
     }
     result.failed_evaluations = s.failures;
     result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
     result.timings.cpu_s = thread_cpu_seconds() - cpu0;
-    result.timings.f.wall_s = s.eval_s;
+    result.timings.f = s.timings.f;
+    result.timings.grad = s.timings.grad;
+    result.timings.g = s.timings.g;
+    result.timings.jac = s.timings.jac;
     return result;
   }
 };

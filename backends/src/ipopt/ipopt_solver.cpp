@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "../backend_support.hpp"
+#include "option_file.hpp"
 #include "stride/backends/solver.hpp"
 
 namespace stride::backends {
@@ -299,32 +300,52 @@ class IpoptSolver final : public Solver {
     const auto wall0 = Clock::now();
     const double cpu0 = thread_cpu_seconds();
 
+    check_warm_start(nlp, options.warm_start, name());
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     Ipopt::OptionsList& opts = *app->Options();
-    // The spec's settings; anything in `options` overrides them.
+    // The spec's settings, then the option file's, then `options`: each later one wins.
     opts.SetStringValue("hessian_approximation", "exact");
     opts.SetStringValue("linear_solver", "mumps");
     opts.SetNumericValue("tol", 1e-8);
     opts.SetIntegerValue("max_iter", 5000);
     opts.SetStringValue("sb", "yes");
     opts.SetIntegerValue("print_level", options.solver_log ? 5 : 0);
-    if (options.warm_start && !options.warm_start->lambda.empty()) {
+    const WarmStart* w = options.warm_start;
+    if (w && !w->lambda.empty() && !w->z_lower.empty() && !w->z_upper.empty()) {
       opts.SetStringValue("warm_start_init_point", "yes");
+    }
+    if (!options.option_file.empty()) {
+      std::vector<FileOption> from_file;
+      std::string error;
+      if (!read_ipopt_option_file(options.option_file, from_file, error)) {
+        result.status = SolveStatus::kInvalidOption;
+        result.message = "solver.option_file = " + error;
+        return result;
+      }
+      for (const FileOption& o : from_file) {
+        if (!set_option(opts, o.name, o.value)) {
+          result.status = SolveStatus::kInvalidOption;
+          result.message = "solver.option_file = " + options.option_file + ":" +
+                           std::to_string(o.line) + ": Ipopt rejected option " + o.name + " = " +
+                           option_text(o.value) + " (unknown name, wrong type or out of range)";
+          return result;
+        }
+      }
     }
     for (const auto& [key, value] : options.options) {
       if (!set_option(opts, key, value)) {
         result.status = SolveStatus::kInvalidOption;
-        result.message = "Ipopt rejected option " + key + " = " + option_text(value) +
-                         " (unknown name, wrong type or out of range)";
+        result.message = "solver.ipopt." + key + " = " + option_text(value) +
+                         ": Ipopt rejected it (unknown name, wrong type or out of range)";
         return result;
       }
     }
-    // An explicit option file only: Ipopt would otherwise read ./ipopt.opt silently.
-    const Ipopt::ApplicationReturnStatus init = app->Initialize(options.option_file);
+    // No file here: Ipopt would otherwise read ./ipopt.opt silently. Initialize after the
+    // options are set: it configures the console log from them.
+    const Ipopt::ApplicationReturnStatus init = app->Initialize(std::string());
     if (init != Ipopt::Solve_Succeeded) {
       result.status = SolveStatus::kInvalidOption;
-      result.message = "Ipopt could not initialise from option file '" + options.option_file +
-                       "': " + ipopt_status_text(init);
+      result.message = "Ipopt could not initialise: " + ipopt_status_text(init);
       return result;
     }
 

@@ -45,7 +45,7 @@ struct Context {
   std::vector<double> g, jac, grad;
   std::string failure;
   int evaluations = 0;
-  double eval_s = 0;
+  Timings timings;  // only the evaluation parts
 
   void fail(const std::string& why) {
     if (failure.empty()) failure = why;
@@ -53,25 +53,34 @@ struct Context {
   }
 };
 
+/// Runs `eval`, booking its wall time and one call under `t`.
+template <class F>
+auto timed(EvalTiming& t, F&& eval) {
+  const auto t0 = Clock::now();
+  auto status = eval();
+  t.wall_s += std::chrono::duration<double>(Clock::now() - t0).count();
+  ++t.calls;
+  return status;
+}
+
 double objective_trampoline(unsigned n, const double* x, double* grad, void* data) {
   auto& c = *static_cast<Context*>(data);
   try {
-    const auto t0 = Clock::now();
     const std::span<const double> xs(x, n);
     double f = NAN;
-    const auto st = c.nlp->objective(xs, f);
+    const auto st = timed(c.timings.f, [&] { return c.nlp->objective(xs, f); });
     if (!st.ok) {
       c.fail("objective: " + c.nlp->describe(st));
       return HUGE_VAL;
     }
     if (grad) {
-      const auto sg = c.nlp->gradient(xs, std::span<double>(grad, n));
+      const auto sg =
+          timed(c.timings.grad, [&] { return c.nlp->gradient(xs, std::span<double>(grad, n)); });
       if (!sg.ok) {
         c.fail("gradient: " + c.nlp->describe(sg));
         return HUGE_VAL;
       }
     }
-    c.eval_s += std::chrono::duration<double>(Clock::now() - t0).count();
     ++c.evaluations;
     if (c.options->on_iteration) {
       IterationInfo info;
@@ -90,15 +99,14 @@ double objective_trampoline(unsigned n, const double* x, double* grad, void* dat
 void constraint_trampoline(const Rows& rows, unsigned m, double* result, unsigned n,
                            const double* x, double* grad, Context& c) {
   try {
-    const auto t0 = Clock::now();
     const std::span<const double> xs(x, n);
-    const auto st = c.nlp->constraints(xs, c.g);
+    const auto st = timed(c.timings.g, [&] { return c.nlp->constraints(xs, c.g); });
     if (!st.ok) return c.fail("constraints: " + c.nlp->describe(st));
     for (unsigned i = 0; i < m; ++i) {
       result[i] = rows.sign[i] * (c.g[rows.row[i]] - rows.bound[i]);
     }
     if (grad) {
-      const auto sj = c.nlp->jacobian(xs, c.jac);
+      const auto sj = timed(c.timings.jac, [&] { return c.nlp->jacobian(xs, c.jac); });
       if (!sj.ok) return c.fail("constraint Jacobian: " + c.nlp->describe(sj));
       // Our sparse rows scattered into NLopt's dense, row-major m x n block.
       const ad::SparsityPattern& p = c.nlp->jacobian_pattern();
@@ -111,7 +119,6 @@ void constraint_trampoline(const Rows& rows, unsigned m, double* result, unsigne
         }
       }
     }
-    c.eval_s += std::chrono::duration<double>(Clock::now() - t0).count();
   } catch (const std::exception& e) {
     c.fail(std::string("exception in the constraints: ") + e.what());
   }
@@ -135,6 +142,7 @@ class SlsqpSolver final : public Solver {
     result.backend = name();
     const auto wall0 = Clock::now();
     const double cpu0 = thread_cpu_seconds();
+    check_warm_start(nlp, options.warm_start, name());
     OptionReader read("slsqp", options.options);
     const double constraint_tol = read.number("constraint_tol", 1e-8);
     const double ftol_rel = read.number("ftol_rel", 1e-12);
@@ -142,7 +150,7 @@ class SlsqpSolver final : public Solver {
     const std::int64_t max_eval = read.integer("max_eval", 2000);
     const double max_time = read.number("max_time", 0);
     const double memory_limit_mb = read.number("memory_limit_mb", 2048);
-    if (const std::string e = read.error(); !e.empty()) {
+    if (const std::string e = read.error(options.option_file); !e.empty()) {
       result.status = SolveStatus::kInvalidOption;
       result.message = e;
       return result;
@@ -221,11 +229,13 @@ class SlsqpSolver final : public Solver {
       case NLOPT_FTOL_REACHED:
       case NLOPT_XTOL_REACHED:
       case NLOPT_STOPVAL_REACHED:
-        result.status = feasible ? SolveStatus::kConverged : SolveStatus::kInfeasible;
+        // A stop with the constraints violated shows no infeasibility: SLSQP has no
+        // restoration phase and ends on inconsistent linearised constraints.
+        result.status = feasible ? SolveStatus::kConverged : SolveStatus::kStalled;
         break;
       case NLOPT_ROUNDOFF_LIMITED:
         // SLSQP stopped on round-off: usable when feasible, and said so.
-        result.status = feasible ? SolveStatus::kAcceptable : SolveStatus::kFailed;
+        result.status = feasible ? SolveStatus::kAcceptable : SolveStatus::kStalled;
         break;
       case NLOPT_MAXEVAL_REACHED:
         result.status = SolveStatus::kMaxIterations;
@@ -259,8 +269,10 @@ class SlsqpSolver final : public Solver {
     }
     result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
     result.timings.cpu_s = thread_cpu_seconds() - cpu0;
-    result.timings.f.wall_s = c.eval_s;
-    result.timings.f.calls = c.evaluations;
+    result.timings.f = c.timings.f;
+    result.timings.grad = c.timings.grad;
+    result.timings.g = c.timings.g;
+    result.timings.jac = c.timings.jac;
     return result;
   }
 };

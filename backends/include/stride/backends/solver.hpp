@@ -21,7 +21,11 @@ enum class SolveStatus {
   kConverged,   // Ipopt: Solve_Succeeded
   kAcceptable,  // Ipopt: Solved_To_Acceptable_Level
   kMaxIterations,
-  kInfeasible,       // locally infeasible
+  kInfeasible,       // locally infeasible (Ipopt's restoration phase converged to a point of
+                     // minimal infeasibility)
+  kStalled,          // stopped short of feasibility with no evidence of infeasibility: an augmented
+                     // Lagrangian whose penalty reached its limit, an SLSQP stop with violated
+                     // constraints
   kInterrupted,      // stopped by the user (Ctrl-C) or the stop flag
   kEvaluationError,  // the NLP could not be evaluated (NaN/Inf or an exception)
   kInvalidOption,    // an option the solver rejected
@@ -38,8 +42,13 @@ inline bool converged(SolveStatus s) {
 using OptionValue = std::variant<std::int64_t, double, std::string>;
 /// Backend options by name (e.g. Ipopt's "mu_strategy"), in a deterministic order.
 using OptionMap = std::map<std::string, OptionValue>;
+/// An option's value from text: an integer if all of it reads as one, else a number, else the
+/// text itself ("100" -> 100, "1e-8" -> 1e-8, "adaptive" -> "adaptive").
+OptionValue parse_option_value(const std::string& text);
 
 /// Starting point; multipliers optional (empty vectors: none).
+/// Every backend checks the sizes (std::invalid_argument when one does not fit the NLP, never a
+/// copy); Ipopt uses the multipliers only when all three are given.
 struct WarmStart {
   std::vector<double> x, lambda, z_lower, z_upper;
 };
@@ -52,8 +61,10 @@ struct IterationInfo {
 };
 
 struct SolveOptions {
-  OptionMap options;        // passed through to the backend
-  std::string option_file;  // a solver option file (Ipopt: ipopt.opt); empty: none
+  OptionMap options;  // passed through to the backend
+  /// Ipopt's option file (ipopt.opt format), read before `options`, which win over it; empty:
+  /// none (Ipopt's own ./ipopt.opt is never read silently). Other backends reject one.
+  std::string option_file;
   bool solver_log = false;  // the solver's own log instead of `on_iteration`
   std::function<void(const IterationInfo&)> on_iteration;  // progress, one call per iteration
   const WarmStart* warm_start = nullptr;                   // default: the NLP's initial point

@@ -29,6 +29,10 @@ struct ObjectiveWeights {
 struct ProblemConfig {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
+  /// The most intervals a problem may have: its sparsity patterns index non-zeros with 32 bits
+  /// (a few hundred per interval), and memory runs out long before (apps check that first).
+  static constexpr int kMaxIntervals = 1'000'000;
+
   PlanarChain model = prr_chain();
   int N = 200;                           // intervals
   double T = 6.0;                        // horizon (s)

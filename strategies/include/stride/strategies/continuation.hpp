@@ -76,6 +76,14 @@ struct StageResult {
   bool predicted = false;
 };
 
+/// A starting point on a grid of its own (e.g. a trajectory.csv of another N, read back): a
+/// strategy moves it onto the grid of each stage it starts (problem::interpolate). `x` must hold
+/// layout.num_variables() values.
+struct StartPoint {
+  problem::Layout layout;
+  std::vector<double> x;
+};
+
 struct StrategyResult {
   std::vector<StageResult> stages;
   bool converged() const { return !stages.empty() && stages.back().result.converged(); }
@@ -88,11 +96,13 @@ struct StrategyResult {
 };
 
 /// Runs the stages in order; a stage that does not converge ends the chain (its result kept),
-/// unless it is the last or may fail. `first_start`: the first stage's starting point (empty: its
-/// naive guess). `on_stage_start` is told of each solve before it runs: a stage whose predicted
-/// start is abandoned is announced twice, first labelled `<label>-predicted`.
+/// unless it is the last or may fail. `first_start`: the first stage's starting point, on any grid
+/// of the same model (null: its naive guess); std::invalid_argument when it is of another model
+/// or its size does not match its layout. `on_stage_start` is told of each solve before it runs:
+/// a stage whose predicted start is abandoned is announced twice, first labelled
+/// `<label>-predicted`.
 StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solver& solver,
-                                WarmStartMode mode, std::span<const double> first_start = {},
+                                WarmStartMode mode, const StartPoint* first_start = nullptr,
                                 const std::function<void(const Stage&)>& on_stage_start = {});
 /// The same, the first stage starting from an earlier stage's result (moved onto its grid, with
 /// its multipliers, as between stages of one chain); `from` null: the naive guess.
@@ -131,9 +141,11 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
 /// is (kappa/8 from the naive guess). Why: the smoother start is cheaper and finds lower minima
 /// where it works (pi/30, pi/60: 94-130 iterations), but at pi/15 it needs 244 to reach a branch
 /// the fine chain cannot follow (README). The iteration guards are Ipopt options (other backends
-/// run unguarded). Every solve is reported and counted.
+/// run unguarded). Every solve is reported and counted. With a `first_start` (a user's warm
+/// start) there is no smooth chain to try: auto_schedule runs from it.
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
                         WarmStartMode mode, const backends::SolveOptions& options = {},
-                        const std::function<void(const Stage&)>& on_stage_start = {});
+                        const std::function<void(const Stage&)>& on_stage_start = {},
+                        const StartPoint* first_start = nullptr);
 
 }  // namespace stride::strategies

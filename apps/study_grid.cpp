@@ -1,0 +1,254 @@
+#include "study_grid.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iterator>
+#include <numbers>
+#include <sstream>
+
+namespace stride::apps {
+namespace {
+
+using problem::ProblemConfig;
+
+/// More cells than any study could solve in a day is a mistake in the file, said at once.
+constexpr std::size_t kMaxCells = 10000;
+
+/// Dotted --set overrides from a YAML map (e.g. the `base` of a grid file).
+void flatten(const YAML::Node& n, const std::string& prefix, std::vector<std::string>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) flatten(kv.second, prefix + "." + kv.first.as<std::string>(), out);
+    return;
+  }
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  out.push_back(prefix + "=" + e.c_str());
+}
+
+std::vector<double> read_list(const YAML::Node& n, const std::string& key) {
+  if (!n.IsSequence() || n.size() == 0) {
+    throw ConfigError(key, n.IsDefined() ? "(not a list)" : "(missing)", "a non-empty list");
+  }
+  std::vector<double> v;
+  for (const auto& x : n) {
+    try {
+      v.push_back(x.as<double>());
+    } catch (const YAML::Exception&) {
+      throw ConfigError(key, x.as<std::string>(), "numbers");
+    }
+  }
+  return v;
+}
+
+bool read_flag(const YAML::Node& root, const std::string& key, bool fallback) {
+  const YAML::Node n = root[key];
+  if (!n) return fallback;
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError("grid." + key, n.IsScalar() ? n.as<std::string>() : "(not a scalar)",
+                      "true or false");
+  }
+}
+
+/// A grid file's cells.
+Grid grid_from_yaml(YAML::Node root, const std::string& name,
+                    const std::vector<std::string>& sets) {
+  Grid g;
+  g.base_sets = sets;
+  if (!root.IsMap()) throw ConfigError("--grid", name, "a YAML map");
+  for (const auto& kv : root) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "base" && k != "reference" && k != "slopes" && k != "N1" && k != "kappa_factor" &&
+        k != "vhat_factor" && k != "auto") {
+      throw ConfigError(
+          "grid." + k, "(present)",
+          "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, auto");
+    }
+  }
+  if (root["base"]) {
+    if (!root["base"].IsMap()) throw ConfigError("grid.base", "(not a map)", "problem overrides");
+    std::vector<std::string> sets;
+    flatten(root["base"], "problem", sets);
+    g.base_sets.insert(g.base_sets.begin(), sets.begin(), sets.end());
+  }
+  const RunConfig base = load_run_config("", g.base_sets);  // validates the base
+  const std::vector<double> slopes = root["slopes"] ? read_list(root["slopes"], "grid.slopes")
+                                                    : std::vector<double>{base.problem.slope};
+  const bool reference = read_flag(root, "reference", true);
+  const bool automatic = read_flag(root, "auto", false);
+  for (std::size_t s = 0; s < slopes.size(); ++s) {
+    ProblemConfig c = base.problem;
+    c.slope = slopes[s];
+    try {
+      c.validate();
+    } catch (const ConfigError& e) {
+      throw ConfigError("grid.slopes[" + std::to_string(s) + "]", e.value(), e.allowed());
+    }
+  }
+  // The two-stage axes come together or not at all (a sweep of single and auto solves).
+  const bool two_stage = root["N1"] || root["kappa_factor"] || root["vhat_factor"];
+  std::vector<double> N1, kf, vf;
+  if (two_stage) {
+    N1 = read_list(root["N1"], "grid.N1");
+    kf = read_list(root["kappa_factor"], "grid.kappa_factor");
+    vf = read_list(root["vhat_factor"], "grid.vhat_factor");
+  }
+  if (!reference && !automatic && !two_stage) {
+    throw ConfigError("--grid", name,
+                      "at least one kind of cell: reference: true, auto: true, or the two-stage "
+                      "axes N1, kappa_factor, vhat_factor");
+  }
+  const double per_slope = (reference ? 1.0 : 0.0) + (automatic ? 1.0 : 0.0) +
+                           static_cast<double>(N1.size() * kf.size() * vf.size());
+  if (per_slope * static_cast<double>(slopes.size()) > kMaxCells) {
+    throw ConfigError("--grid",
+                      name + " (" + num(per_slope * static_cast<double>(slopes.size())) + " cells)",
+                      "at most " + std::to_string(kMaxCells) + " cells (slopes x kinds of cell)");
+  }
+  for (std::size_t s = 0; s < slopes.size(); ++s) {
+    const std::string table = "slope" + std::to_string(s + 1);
+    if (reference) g.cells.push_back({table + "_single", table, slopes[s], false});
+    if (automatic) {
+      g.cells.push_back(
+          {table + "_auto", table, slopes[s], false, 0, 1, 1, true, table + "_single"});
+    }
+    for (double n1 : N1) {
+      if (!(n1 >= 2 && n1 <= ProblemConfig::kMaxIntervals) || n1 != std::floor(n1)) {
+        throw ConfigError("grid.N1", num(n1),
+                          "integers in [2, " + std::to_string(ProblemConfig::kMaxIntervals) + "]");
+      }
+      for (double k : kf) {
+        if (!(k > 0 && std::isfinite(k)))
+          throw ConfigError("grid.kappa_factor", num(k), "finite numbers > 0");
+        for (double v : vf) {
+          if (!(v > 0 && std::isfinite(v)))
+            throw ConfigError("grid.vhat_factor", num(v), "finite numbers > 0");
+          g.cells.push_back({table + "_N" + num(n1) + "_k" + num(k) + "_v" + num(v), table,
+                             slopes[s], true, static_cast<int>(n1), k, v});
+        }
+      }
+    }
+  }
+  return g;
+}
+
+/// Every cell's own solve, checked now rather than failing in its process hours later.
+void check_cells(const Grid& g) {
+  const RunConfig base = load_run_config("", g.base_sets);
+  for (const Cell& c : g.cells) {
+    try {
+      (void)load_run_config("", cell_sets(c, g, base));
+    } catch (const ConfigError& e) {
+      throw ConfigError("grid cell " + c.id + ": " + e.key(), e.value(), e.allowed());
+    }
+  }
+}
+
+Grid paper_grid(const std::vector<std::string>& sets) {
+  Grid g;
+  g.base_sets = sets;
+  const double pi = std::numbers::pi;
+  g.paper = true;
+  g.cells.push_back({"reference", "reference", pi / 30, false});
+  const char* tables[] = {"T2", "T3", "T4"};
+  const double kf[] = {1.0, 0.5, 0.25};
+  for (int t = 0; t < 3; ++t) {
+    for (int n1 : {75, 100, 125}) {
+      for (double vf : {1.0, 2.0, 4.0}) {
+        g.cells.push_back({std::string(tables[t]) + "_N" + std::to_string(n1) + "_k" + num(kf[t]) +
+                               "_v" + num(vf),
+                           tables[t], pi / 30, true, n1, kf[t], vf});
+      }
+    }
+  }
+  for (const auto& [table, slope] : {std::pair{"T5", pi / 60}, std::pair{"T6", pi / 15}}) {
+    g.cells.push_back({std::string(table) + "_single", table, slope, false});
+    g.cells.push_back({std::string(table) + "_two_stage", table, slope, true, 100, 0.5, 2.0});
+  }
+  for (const auto& [id, slope, against] : {std::tuple{"auto_pi30", pi / 30, "reference"},
+                                           std::tuple{"auto_pi60", pi / 60, "T5_single"},
+                                           std::tuple{"auto_pi15", pi / 15, "T6_single"}}) {
+    g.cells.push_back({id, "auto", slope, false, 0, 1, 1, true, against});
+  }
+  return g;
+}
+
+}  // namespace
+
+std::vector<std::string> cell_sets(const Cell& c, const Grid& g, const RunConfig& base) {
+  std::vector<std::string> a = g.base_sets;
+  a.push_back("problem.slope=" + num(c.slope, 17));
+  if (c.two_stage) {
+    a.insert(
+        a.end(),
+        {"strategy.type=two-stage", "strategy.stage1.N=" + std::to_string(c.N1),
+         "strategy.stage1.contact.kappa=" + num(base.problem.contact.kappa * c.kappa_factor, 17),
+         "strategy.stage1.contact.vhat=" + num(base.problem.contact.vhat * c.vhat_factor, 17)});
+  } else {
+    a.push_back(std::string("strategy.type=") + (c.automatic ? "auto" : "single"));
+  }
+  return a;
+}
+
+std::string num(double v, int precision) {
+  std::ostringstream os;
+  os << std::setprecision(precision) << v;
+  return os.str();
+}
+
+Grid parse_grid(const std::string& text, const std::string& name,
+                const std::vector<std::string>& sets) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError("--grid", name + ":" + std::to_string(e.mark.line + 1),
+                      "well-formed YAML (" + e.msg + ")");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("--grid", name, std::string("well-formed YAML (") + e.what() + ")");
+  }
+  try {
+    Grid g = grid_from_yaml(root, name, sets);
+    check_cells(g);
+    return g;
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("--grid", name, std::string("a grid of known shape (") + e.what() + ")");
+  }
+}
+
+Grid make_grid(const std::string& grid, const std::vector<std::string>& sets) {
+  if (grid == "paper") {
+    Grid g = paper_grid(sets);
+    check_cells(g);
+    return g;
+  }
+  std::ifstream in(grid, std::ios::binary);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(grid, ec)) {
+    throw ConfigError("--grid", grid, "paper, or a readable YAML grid file");
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_grid(text, grid, sets);
+}
+
+std::vector<Cell> shard_cells(const std::vector<Cell>& all, const std::string& shard) {
+  if (shard.empty()) return all;
+  int i = 0, n = 0;
+  char slash = 0;
+  std::istringstream is(shard);
+  if (!(is >> i >> slash >> n) || slash != '/' || n < 1 || i < 1 || i > n || !is.eof()) {
+    throw ConfigError("--shard", shard, "i/n with 1 <= i <= n, e.g. 2/4");
+  }
+  std::vector<Cell> out;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (static_cast<int>(k % static_cast<std::size_t>(n)) == i - 1) out.push_back(all[k]);
+  }
+  return out;
+}
+
+}  // namespace stride::apps

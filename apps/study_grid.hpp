@@ -1,0 +1,55 @@
+#pragma once
+// The cells of a `stride study`: the paper's grid (Tables 2-6 and the auto cells) or one read
+// from a YAML grid file, checked strictly (unknown keys, wrong types, empty axes are errors
+// naming the key), and their deterministic shards.
+//
+// A grid file: base (problem overrides for every cell), slopes (a list; default the base's),
+// reference (a single-stage cell per slope, default true), auto (an `--strategy auto` cell per
+// slope, default false), and the two-stage axes N1, kappa_factor, vhat_factor (all three or
+// none): a two-stage cell for every combination.
+
+#include <string>
+#include <vector>
+
+#include "run_config.hpp"
+
+namespace stride::apps {
+
+struct Cell {
+  std::string id, table;
+  double slope = 0;
+  bool two_stage = false;
+  int N1 = 0;
+  double kappa_factor = 1, vhat_factor = 1;
+  /// `--strategy auto` instead of single/two-stage; `against`: the id of the single-stage cell
+  /// of the same slope it is measured against.
+  bool automatic = false;
+  std::string against{};
+};
+
+struct Grid {
+  bool paper = false;
+  std::vector<std::string> base_sets;  // --set overrides of every cell's problem
+  std::vector<Cell> cells;
+};
+
+/// The paper's grid when `grid` is "paper", else the grid file `grid` read. `sets`: overrides of
+/// the base problem given on the command line (the file's base comes first, so they win).
+/// Throws ConfigError, and nothing else, for any file.
+Grid make_grid(const std::string& grid, const std::vector<std::string>& sets);
+/// The same from the YAML text of a grid file; `name` stands for it in messages.
+Grid parse_grid(const std::string& text, const std::string& name,
+                const std::vector<std::string>& sets);
+
+/// The cells of shard i of n ("i/n", 1-based), by index modulo n: deterministic, balanced. Empty
+/// `shard`: all. Throws ConfigError for anything but i/n with 1 <= i <= n.
+std::vector<Cell> shard_cells(const std::vector<Cell>& all, const std::string& shard);
+
+/// The `--set` overrides that make a cell's `stride solve`, strategy.type among them; `base` is
+/// the grid's base problem (load_run_config of g.base_sets).
+std::vector<std::string> cell_sets(const Cell& c, const Grid& g, const RunConfig& base);
+
+/// `v` with up to `precision` significant digits.
+std::string num(double v, int precision = 6);
+
+}  // namespace stride::apps

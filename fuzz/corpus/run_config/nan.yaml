@@ -1,0 +1,1 @@
+problem: {N: .nan, T: -.inf}

@@ -1,0 +1,4 @@
+slopes: [.nan, 2]
+N1: [1e9]
+kappa_factor: [-1]
+vhat_factor: [0]

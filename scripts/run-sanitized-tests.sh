@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Builds everything with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/) and runs
+# the whole CTest suite there: ad, problem, backends, strategies, apps (whose tests drive the
+# sanitized `stride` binary) and the fuzz corpora. Any report fails the run. Leaks are checked
+# too, with the third-party libraries' own at-exit allocations suppressed (.ci/lsan.supp).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+build_dir=${ASAN_BUILD_DIR:-build-asan}
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTRIDE_SANITIZE=ON \
+  -DSTRIDE_BUILD_BENCH=OFF > /dev/null
+cmake --build "$build_dir" -j "$(nproc)"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export LSAN_OPTIONS=suppressions=$PWD/.ci/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# The allocation-counting test replaces operator new, which the sanitizer runtime owns.
+ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" -E '^Allocation'

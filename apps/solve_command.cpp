@@ -40,7 +40,7 @@ nlohmann::json timing_json(const backends::EvalTiming& t) {
 
 nlohmann::json option_json(const backends::OptionMap& m) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [k, v] : m) std::visit([&](const auto& x) { j[k] = x; }, v);
+  for (const auto& kv : m) std::visit([&](const auto& x) { j[kv.first] = x; }, kv.second);
   return j;
 }
 

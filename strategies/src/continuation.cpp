@@ -329,6 +329,11 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     smooth.push_back(std::move(s));
   }
   StrategyResult out = run_continuation(smooth, solver, mode, nullptr, on_stage_start);
+  const auto interrupted = [](const StrategyResult& r) {
+    return !r.stages.empty() &&
+           r.stages.back().result.status == backends::SolveStatus::kInterrupted;
+  };
+  if (interrupted(out)) return out;  // the user's stop: no fallback
   const StageResult smooth_end = out.stages.back();
   if (smooth_end.result.converged() &&
       smooth_end.config.contact.kappa == fine[0].config.contact.kappa) {
@@ -341,7 +346,7 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     const StrategyResult tried = continue_from(&smooth_end, guarded, solver, mode, on_stage_start);
     append(out, tried);
     // A chain that stopped early ends on the stage that failed.
-    if (tried.converged()) return out;
+    if (tried.converged() || interrupted(tried)) return out;
   }
   // Fallback: the schedule as it is, from its direct coarse start.
   append(out, run_continuation(schedule, solver, mode, nullptr, on_stage_start));

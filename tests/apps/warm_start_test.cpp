@@ -24,7 +24,10 @@ using stride::testing::TempDir;
 std::string coarse_trajectory(const TempDir& t) {
   const fs::path dir = t / "coarse";
   std::string out;
-  EXPECT_EQ(run_stride("solve --quiet --set problem.N=20 --out " + quote(dir.string()), &out), 0)
+  EXPECT_EQ(
+      run_stride("solve --quiet --no-pictures --set problem.N=20 --out " + quote(dir.string()),
+                 &out),
+      0)
       << out;
   return (dir / "trajectory.csv").string();
 }
@@ -42,7 +45,7 @@ TEST(WarmStart, AnotherGridUnderEveryStrategyIsMovedOntoEachStage) {
   for (const std::string strategy : {"two-stage", "auto", "single"}) {
     const fs::path dir = t / ("out_" + strategy);
     std::string out;
-    const int code = run_stride("solve --quiet --strategy " + strategy +
+    const int code = run_stride("solve --quiet --no-pictures --strategy " + strategy +
                                     " --set problem.N=40 --set warm_start=" + quote(csv) +
                                     " --out " + quote(dir.string()),
                                 &out);
@@ -54,10 +57,10 @@ TEST(WarmStart, AnotherGridUnderEveryStrategyIsMovedOntoEachStage) {
   std::ofstream(cfg) << "problem: {N: 40}\nstrategy:\n  type: continuation\n  stages:\n"
                         "    - {N: 10}\n";
   std::string out;
-  const int code =
-      run_stride("solve --quiet " + quote(cfg.string()) + " --set warm_start=" + quote(csv) +
-                     " --out " + quote((t / "out_cont").string()),
-                 &out);
+  const int code = run_stride("solve --quiet --no-pictures " + quote(cfg.string()) +
+                                  " --set warm_start=" + quote(csv) + " --out " +
+                                  quote((t / "out_cont").string()),
+                              &out);
   EXPECT_TRUE(code == 0 || code == 1) << out;
 }
 

@@ -1,0 +1,238 @@
+// Every kind of bad input, across `stride solve`, `study`, `compare` and `check-derivatives`,
+// through the real binary. The contract for any input: exit 2 with a message naming what was
+// wrong (the key, the file, the directory), and nothing written — no output directory, no
+// temporary one beside it; or a solve. And Ctrl-C during every strategy: exit 130 with the last
+// iterate written whole.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "run_command.hpp"
+#include "temp_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using stride::testing::quote;
+using stride::testing::run_shell;
+using stride::testing::run_stride;
+using stride::testing::TempDir;
+
+struct BadInput {
+  std::string name;        // the test's name
+  std::string command;     // {dir} stands for the test's own directory
+  std::string expect;      // a fragment the message must hold
+  bool writes_out = true;  // the command takes --out {dir}/out
+};
+
+std::string expand(std::string s, const std::string& dir) {
+  for (std::size_t p; (p = s.find("{dir}")) != std::string::npos;) s.replace(p, 5, dir);
+  return s;
+}
+
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+const std::string kHeader = "t,q1,q2,q3,qd1,qd2,qd3,u2,u3,ft,fn\n";
+
+/// The inputs the table refers to, in the test's own directory.
+void make_inputs(const fs::path& d) {
+  write(d / "nan.csv", kHeader +
+                           "0,0,0,0,0,0,0,0,0,0,0\n0.1,nan,0,0,0,0,0,0,0,0,0\n"
+                           "0.2,0,0,0,0,0,0,0,0,0,0\n");
+  write(d / "pendulum.csv",
+        "t,x,q2,q3,x_dot,qd2,qd3,u_x,ft,fn\n0,0,0,0,0,0,0,0,0,0\n0.1,0,0,0,0,0,0,0,0,0\n");
+  write(d / "two_rows.csv", kHeader + "0,0,0,0,0,0,0,0,0,0,0\n6,3,0,0,0,0,0,0,0,0,0\n");
+  write(d / "no_value.opt", "tol 1e-7\nmax_iter\n");
+  write(d / "open_quote.opt", "mu_strategy \"adaptive\n");
+  write(d / "mine/thesis.tex", "my work");
+  write(d / "afile", "x");
+  write(d / "toplist.yaml", "[1, 2, 3]\n");
+  write(d / "mapkey.yaml", "{problem: 1}: 2\n");
+  write(d / "deep.yaml", std::string(20000, '[') + std::string(20000, ']') + "\n");
+  write(d / "tabs.yaml", "problem:\n\tN: 3\n");
+  write(d / "grid_nan.yaml", "slopes: [.nan]\n");
+  write(d / "grid_steep.yaml", "slopes: [0.1, 1.7]\n");
+  std::string many = "slopes: [";
+  for (int i = 0; i < 20001; ++i) many += (i ? ", " : "") + std::to_string(0.01 + 1e-6 * i);
+  write(d / "grid_many.yaml", many + "]\n");
+  write(d / "grid_n1.yaml", "N1: [100000000]\nkappa_factor: [1]\nvhat_factor: [1]\n");
+  write(d / "grid_base.yaml", "base: {N: 0}\n");
+  write(d / "grid_list.yaml", "- 1\n- 2\n");
+  write(d / "grid_stage.yaml", "N1: [8]\nkappa_factor: [1e308]\nvhat_factor: [1]\n");
+  write(d / "not_a_study/readme.txt", "x");
+  write(d / "broken_study/grid.json", "{\"paper\": tru");
+  write(d / "typed_study/grid.json", "{\"paper\": 1, \"grid\": [], \"base_sets\": 5}");
+}
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, Exits2NamesTheProblemAndWritesNothing) {
+  TempDir t("badinput");
+  make_inputs(t.path());
+  const BadInput& c = GetParam();
+  std::string command = expand(c.command, quote(t.str()));
+  if (c.writes_out) command += " --out " + quote(t.str("out"));
+  std::string out;
+  const int code = run_stride(command, &out);
+  EXPECT_EQ(code, 2) << command << "\n" << out;
+  EXPECT_NE(out.find(expand(c.expect, t.str())), std::string::npos) << command << "\n" << out;
+  EXPECT_EQ(out.find("internal error"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(t / "out")) << command;
+  for (const auto& e : fs::directory_iterator(t.path())) {
+    EXPECT_EQ(e.path().filename().string().rfind("out.", 0), std::string::npos)
+        << "left behind: " << e.path();
+  }
+  EXPECT_TRUE(fs::exists(t / "mine/thesis.tex"));
+}
+
+const BadInput kCases[] = {
+    // solve: values out of range, wrong types, NaN/Inf/huge
+    {"SolveNTooLargeForAnyIndex", "solve --set problem.N=100000000", "problem.N"},
+    {"SolveNTooLargeForThisMemory", "solve --set problem.N=900000", "intervals on this machine"},
+    {"SolveNNotAnInteger", "solve --set problem.N=1e3", "problem.N"},
+    {"SolveSlopeNan", "solve --set problem.slope=.nan", "problem.slope"},
+    {"SolveHorizonInf", "solve --set problem.T=.inf", "problem.T"},
+    {"SolveGravityHuge", "solve --set problem.gravity=1e400", "problem.gravity"},
+    {"SolveFrictionNegative", "solve --set problem.contact.mu=-0.1", "problem.contact.mu"},
+    {"SolveWeightText", "solve --set problem.weights.control=abc", "problem.weights.control"},
+    {"SolveUnknownModel", "solve --set problem.model=hexapod", "problem.model"},
+    {"SolveEmptyChain", "solve --set 'problem.model={joints: [], links: []}'",
+     "problem.model.joints"},
+    {"SolveChainNanMass", "solve --set 'problem.model={joints: [{}], links: [{mass: .nan}]}'",
+     "problem.model.links[0].mass"},
+    {"SolveBoundsOfTheWrongSize", "solve --set problem.u_max=[50]", "problem.u_max"},
+    {"SolveStageTooCoarse", "solve --strategy continuation --set 'strategy.stages=[{N: 1}]'",
+     "strategy.stages[0].N"},
+    {"SolveIpoptOptionAList", "solve --set solver.ipopt.max_iter=[1,2]", "solver.ipopt.max_iter"},
+    {"SolveSlsqpOptionText", "solve --set solver.backend=slsqp --set solver.slsqp.max_eval=abc",
+     "max_eval"},
+    {"SolveSetWithoutEquals", "solve --set noequals", "--set"},
+    {"SolveSetWithoutKey", "solve --set =5", "--set"},
+    {"SolveAutoOnATooCoarseGrid", "solve --strategy auto --set problem.N=1", "problem.N"},
+    // solve: warm starts of the wrong shape, model or content; unreadable files
+    {"WarmStartNan", "solve --set warm_start={dir}/nan.csv", "finite numbers"},
+    {"WarmStartOfAnotherModel", "solve --set warm_start={dir}/pendulum.csv", "header column 2"},
+    {"WarmStartTooShort", "solve --set warm_start={dir}/two_rows.csv", "at least 3 rows"},
+    {"WarmStartADirectory", "solve --set warm_start={dir}", "warm_start"},
+    {"WarmStartMissing", "solve --set warm_start={dir}/none.csv", "{dir}/none.csv"},
+    // solve: option files missing or malformed
+    {"OptionFileMissing", "solve --set solver.option_file={dir}/none.opt", "{dir}/none.opt"},
+    {"OptionFileADirectory", "solve --set solver.option_file={dir}", "solver.option_file"},
+    {"OptionFileNameWithoutValue", "solve --set solver.option_file={dir}/no_value.opt",
+     "no_value.opt:2"},
+    {"OptionFileOpenQuote", "solve --set solver.option_file={dir}/open_quote.opt",
+     "open_quote.opt:1"},
+    // solve: config files that are not configurations
+    {"ConfigMissing", "solve {dir}/none.yaml", "none.yaml"},
+    {"ConfigADirectory", "solve {dir}/mine", "mine"},
+    {"ConfigAList", "solve {dir}/toplist.yaml", "config"},
+    {"ConfigAMapAsKey", "solve {dir}/mapkey.yaml", "config"},
+    {"ConfigNestedTooDeep", "solve {dir}/deep.yaml", "config"},
+    {"ConfigWithTabs", "solve {dir}/tabs.yaml", "tabs.yaml"},
+    // solve: output directories that are not stride's
+    {"OutAFolderOfTheUsers", "solve --quiet --out {dir}/mine", "{dir}/mine", false},
+    {"OutAFile", "solve --quiet --out {dir}/afile", "it is a file", false},
+    // study
+    {"StudySlopeNan", "study --grid {dir}/grid_nan.yaml", "grid.slopes[0]"},
+    {"StudySlopeTooSteep", "study --grid {dir}/grid_steep.yaml", "grid.slopes[1]"},
+    {"StudyTooManyCells", "study --grid {dir}/grid_many.yaml", "cells"},
+    {"StudyStageTooFine", "study --grid {dir}/grid_n1.yaml", "grid.N1"},
+    {"StudyBaseInvalid", "study --grid {dir}/grid_base.yaml", "problem.N"},
+    {"StudyGridAList", "study --grid {dir}/grid_list.yaml", "--grid"},
+    {"StudyGridADirectory", "study --grid {dir}/mine", "--grid"},
+    {"StudyCellInvalid", "study --grid {dir}/grid_stage.yaml", "strategy.stage1.contact.kappa"},
+    {"StudyRepeatZero", "study --repeat 0", "--repeat"},
+    {"StudyOutAFolderOfTheUsers", "study --out {dir}/mine", "{dir}/mine", false},
+    {"StudyMergeNotAStudy", "study merge {dir}/not_a_study", "not_a_study"},
+    {"StudyMergeBrokenGridJson", "study merge {dir}/broken_study", "broken_study"},
+    {"StudyMergeGridJsonOfOtherTypes", "study merge {dir}/typed_study", "typed_study"},
+    // compare
+    {"CompareSizeTooSmall", "compare --sizes 1", "--sizes"},
+    {"CompareZeroTimeLimit", "compare --time-limit 0", "--time-limit"},
+    {"CompareUnknownBackend", "compare --backends ipopt,gurobi", "--backends"},
+    {"CompareSlopeTooSteep", "compare --set problem.slope=2", "problem.slope"},
+    {"CompareOutAFolderOfTheUsers", "compare --quiet --sizes 10 --out {dir}/mine", "{dir}/mine",
+     false},
+    // check-derivatives
+    {"CheckDerivativesNText", "check-derivatives --set problem.N=abc", "problem.N", false},
+    {"CheckDerivativesOptionFileMissing",
+     "check-derivatives --set solver.option_file={dir}/none.opt", "none.opt", false},
+    {"CheckDerivativesConfigMissing", "check-derivatives {dir}/none.yaml", "none.yaml", false},
+};
+
+INSTANTIATE_TEST_SUITE_P(Table, BadInputTest, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(BadInput, OutAsTheCurrentDirectoryIsRefusedAndItIsLeftAlone) {
+  TempDir t("badinput");
+  write(t / "keep.txt", "keep");
+  std::string out;
+  EXPECT_EQ(run_shell("cd " + quote(t.str()) + " && " + std::string(STRIDE_EXE) +
+                          " solve --quiet --set problem.N=10 --out .",
+                      &out),
+            2)
+      << out;
+  EXPECT_NE(out.find("current directory"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(t / "keep.txt"));
+}
+
+// Ctrl-C during each strategy: the solve stops at its next iteration, the stages run so far
+// and the last iterate are written whole, and the exit code is 130.
+class CtrlC : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CtrlC, StopsCleanlyAndWritesTheLastIterateWhole) {
+  TempDir t("ctrlc");
+  const fs::path out = t / "out";
+  std::string args = "solve --quiet --no-pictures --out " + quote(out.string());
+  if (GetParam() == "continuation") {
+    write(t / "cont.yaml", "strategy:\n  type: continuation\n  stages:\n    - {N: 100}\n");
+    args += " " + quote(t.str("cont.yaml"));
+  } else {
+    args += " --strategy " + GetParam();
+  }
+  // The reference problem takes seconds under every strategy; interrupt it well before.
+  std::string text;
+  run_shell(std::string(STRIDE_EXE) + " " + args +
+                " & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo exit=$?",
+            &text);
+  EXPECT_NE(text.find("exit=130"), std::string::npos) << text;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  EXPECT_EQ(s["status"].get<std::string>(), "interrupted") << s.dump(1);
+  for (const auto& e : fs::directory_iterator(t.path())) {
+    EXPECT_EQ(e.path().filename().string().rfind("out.", 0), std::string::npos) << e.path();
+  }
+  EXPECT_TRUE(fs::exists(out / ".stride-output"));
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryStrategy, CtrlC,
+                         ::testing::Values("single", "two-stage", "continuation", "auto"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& ch : n) ch = ch == '-' ? '_' : ch;
+                           return n;
+                         });
+
+TEST(CtrlC, AStudyStopsItsSolvesAndWritesNothing) {
+  TempDir t("ctrlc");
+  write(t / "grid.yaml", "slopes: [0.1, 0.11, 0.12]\n");
+  std::string text;
+  run_shell(std::string(STRIDE_EXE) + " study --jobs 1 --grid " + quote(t.str("grid.yaml")) +
+                " --out " + quote(t.str("out")) +
+                " & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo exit=$?",
+            &text);
+  EXPECT_NE(text.find("exit=130"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(t / "out"));
+  for (const auto& e : fs::directory_iterator(t.path())) {
+    EXPECT_EQ(e.path().filename().string().rfind("out.", 0), std::string::npos) << e.path();
+  }
+}
+
+}  // namespace

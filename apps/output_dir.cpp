@@ -3,9 +3,11 @@
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -77,6 +79,19 @@ std::string refusal(const fs::path& target) {
   return {};
 }
 
+/// Removes an earlier output: only the entries its manifest lists (children before their
+/// directories), then the directory if that left it empty. Whatever else appeared in it since
+/// it was checked stays, and is reported.
+void remove_earlier_output(const fs::path& dir) {
+  const std::set<std::string> listed = manifest_of(dir);
+  std::error_code ec;
+  for (auto it = listed.rbegin(); it != listed.rend(); ++it) fs::remove(dir / *it, ec);
+  fs::remove(dir / OutputDir::kManifest, ec);
+  if (!fs::remove(dir, ec)) {
+    std::fprintf(stderr, "stride: kept %s: it holds files stride did not write\n", dir.c_str());
+  }
+}
+
 }  // namespace
 
 void OutputDir::check(const fs::path& target) {
@@ -99,6 +114,10 @@ OutputDir::OutputDir(fs::path target) : target_(normalised(target)) {
                       "a directory stride can create (" + std::string(std::strerror(errno)) + ")");
   }
   temp_ = pattern;
+  // mkdtemp's directory is private (0700); an output is as readable as any file the user makes.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  fs::permissions(temp_, static_cast<fs::perms>(0777 & ~mask), fs::perm_options::replace);
 }
 
 OutputDir::~OutputDir() {
@@ -117,6 +136,7 @@ void OutputDir::commit() {
   }
   const std::string why = refusal(target_);
   if (!why.empty()) {
+    committed_ = true;  // keep the results where the message says they are
     throw ConfigError("--out", target_.string() + " (" + why + ", since the run began)",
                       kAllowed + "; the results are in " + temp_.string());
   }
@@ -125,15 +145,16 @@ void OutputDir::commit() {
     fs::rename(temp_, target_);
   } else if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) ==
              0) {
-    // The earlier output now sits at the temporary name: ours, checked above.
-    fs::remove_all(temp_);
+    // The earlier output now sits at the temporary name.
+    remove_earlier_output(temp_);
   } else {
     // A file system without atomic exchange: move the old output aside, then ours in.
     std::string aside = target_.string() + ".old-XXXXXX";
     if (!mkdtemp(aside.data())) throw std::system_error(errno, std::generic_category(), aside);
     fs::rename(target_, fs::path(aside) / "old");
     fs::rename(temp_, target_);
-    fs::remove_all(aside);
+    remove_earlier_output(fs::path(aside) / "old");
+    fs::remove(aside, ec);
   }
   committed_ = true;
 }

@@ -376,6 +376,7 @@ RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& over
   only(root, "", {"problem", "solver", "warm_start", "strategy"});
   RunConfig r;
   if (root["problem"]) {
+    if (!root["problem"].IsMap()) bad("problem", root["problem"], "a map of problem keys");
     if (root["problem"]["model"] && root["problem"]["model"].IsScalar()) {
       r.model_name = root["problem"]["model"].Scalar();
     } else if (root["problem"]["model"]) {

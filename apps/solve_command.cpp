@@ -216,7 +216,28 @@ void print_iteration(const backends::IterationInfo& i) {
 
 }  // namespace
 
+/// Ctrl-C sets g_stop for as long as one exists: from the start (a stop during set-up ends the
+/// solve at its first iteration) until the output is committed (a stop while writing must not
+/// kill the process and leave a temporary directory behind).
+class StopOnSigint {
+ public:
+  StopOnSigint() {
+    g_stop = false;
+    struct sigaction sa {};
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &previous_);
+  }
+  ~StopOnSigint() { sigaction(SIGINT, &previous_, nullptr); }
+  StopOnSigint(const StopOnSigint&) = delete;
+  StopOnSigint& operator=(const StopOnSigint&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
 int run_solve(const SolveCommandOptions& o) {
+  const StopOnSigint stop_on_sigint;
   RunConfig rc;
   std::unique_ptr<problem::CollocationNlp> nlp;
   std::optional<strategies::StartPoint> warm;
@@ -239,8 +260,6 @@ int run_solve(const SolveCommandOptions& o) {
   so.solver_log = rc.solver_log;
   so.stop = &g_stop;
   if (!o.quiet) so.on_iteration = print_iteration;
-  g_stop = false;
-  auto previous = std::signal(SIGINT, on_sigint);
   auto solver = backends::make_solver(rc.backend);
 
   // The stages: the preliminary ones of the strategy, then the problem itself.
@@ -272,7 +291,6 @@ int run_solve(const SolveCommandOptions& o) {
   const strategies::StrategyResult sr =
       rc.strategy == "auto" ? strategies::run_auto(pc, *solver, mode, so, announce, start)
                             : strategies::run_continuation(stages, *solver, mode, start, announce);
-  std::signal(SIGINT, previous);
 
   const backends::SolveResult& r = sr.stages.back().result;
   if (r.status == backends::SolveStatus::kInvalidOption ||

@@ -179,7 +179,8 @@ json repeated_cell_result(const Cell& c, const fs::path& cells, int repeat) {
 
 std::string cell_text(const json& r) {
   if (r.value("stage1_failed", false)) return "FAILED";
-  if (r["status"] == "missing") return "(missing)";
+  if (r["status"] == "missing" || r["status"] == "unreadable" || !r.contains("cpu_s"))
+    return "(" + r["status"].get<std::string>() + ")";
   std::ostringstream os;
   os << std::fixed << std::setprecision(1);
   if (r["two_stage"].get<bool>()) {
@@ -468,9 +469,41 @@ namespace {
 std::atomic<bool> g_study_stop{false};
 extern "C" void on_study_sigint(int) { g_study_stop = true; }
 
+/// Ctrl-C sets g_study_stop while one exists, until the output is committed. No SA_RESTART:
+/// waitpid returns EINTR, so the study passes the stop on to its solves at once.
+class StudyStopOnSigint {
+ public:
+  StudyStopOnSigint() {
+    g_study_stop = false;
+    struct sigaction sa {};
+    sa.sa_handler = on_study_sigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &previous_);
+  }
+  ~StudyStopOnSigint() { sigaction(SIGINT, &previous_, nullptr); }
+  StudyStopOnSigint(const StudyStopOnSigint&) = delete;
+  StudyStopOnSigint& operator=(const StudyStopOnSigint&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
+/// Stops the solves still running and waits for each, so none writes into a directory that is
+/// about to be removed.
+void stop_and_reap(std::map<pid_t, std::size_t>& running) {
+  for (const auto& kv : running) kill(kv.first, SIGINT);
+  for (const auto& kv : running) {
+    int status = 0;
+    while (waitpid(kv.first, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  running.clear();
+}
+
 }  // namespace
 
 int run_study(const StudyOptions& o) {
+  const StudyStopOnSigint stop_on_sigint;
   Grid grid;
   std::vector<Cell> cells;
   RunConfig base;
@@ -513,8 +546,6 @@ int run_study(const StudyOptions& o) {
               repeat > 1 ? (", each cell " + std::to_string(repeat) + " times").c_str() : "", jobs,
               o.out.c_str());
   std::fflush(stdout);
-  g_study_stop = false;
-  auto previous = std::signal(SIGINT, on_study_sigint);
   const fs::path cells_dir = out / "cells";
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
@@ -527,14 +558,14 @@ int run_study(const StudyOptions& o) {
       const pid_t pid = spawn(exe, cell_args(c, grid, base, dir, o.cell_pictures), log);
       if (pid < 0) {
         std::fprintf(stderr, "stride study: could not start a solve for %s\n", c.id.c_str());
-        std::signal(SIGINT, previous);
+        stop_and_reap(running);
         return 1;
       }
       running[pid] = next++;
     }
     if (g_study_stop && !forwarded) {
       // Each solve stops at its next iteration and writes its last iterate; wait for them all.
-      for (const auto& [pid, job] : running) kill(pid, SIGINT);
+      for (const auto& kv : running) kill(kv.first, SIGINT);
       forwarded = true;
     }
     if (running.empty()) continue;
@@ -561,7 +592,6 @@ int run_study(const StudyOptions& o) {
                 r["status"].get<std::string>().c_str());
     std::fflush(stdout);
   }
-  std::signal(SIGINT, previous);
   if (g_study_stop) {
     std::fprintf(stderr, "stride study: interrupted after %zu of %zu solves; %s not written\n",
                  done, total, o.out.c_str());
@@ -571,6 +601,11 @@ int run_study(const StudyOptions& o) {
   for (const auto& c : cells) results.push_back(repeated_cell_result(c, cells_dir, repeat));
   write_report(out, results, grid.paper && o.shard.empty());
   const std::string skipped = run_plot_script(kStudyPlotScript, out);
+  if (g_study_stop) {
+    std::fprintf(stderr, "stride study: interrupted while writing its report; %s not written\n",
+                 o.out.c_str());
+    return 130;
+  }
   try {
     output.commit();
   } catch (const ConfigError& e) {
@@ -610,6 +645,16 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
     }
     grid = make_grid(grid_name, sets);
     OutputDir::check(out);
+    // The report replaces --out whole: it must not take a shard's cells with it.
+    const fs::path target = fs::weakly_canonical(out);
+    for (const auto& d : dirs) {
+      const fs::path input = fs::weakly_canonical(d);
+      const auto [a, b] = std::mismatch(target.begin(), target.end(), input.begin(), input.end());
+      const auto [c, e] = std::mismatch(input.begin(), input.end(), target.begin(), target.end());
+      if (a == target.end() || c == input.end()) {
+        throw ConfigError("--out", out, "a directory apart from the studies merged (" + d + ")");
+      }
+    }
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride study merge: %s\n", e.what());
     return 2;

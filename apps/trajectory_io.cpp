@@ -1,7 +1,9 @@
 #include "trajectory_io.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -141,15 +143,16 @@ strategies::StartPoint parse_trajectory(std::istream& in, const std::string& nam
     }
     std::vector<double> row;
     for (const std::string& cell : split(line)) {
-      try {
-        std::size_t used = 0;
-        row.push_back(std::stod(cell, &used));
-        if (used != cell.size()) throw std::invalid_argument(cell);
-      } catch (const std::exception&) {
+      // strtod, not stod: stod refuses a subnormal (ERANGE), which stride itself may write.
+      char* end = nullptr;
+      const double v = cell.empty() ? 0.0 : std::strtod(cell.c_str(), &end);
+      if (cell.empty() || end != cell.c_str() + cell.size() ||
+          std::isspace(static_cast<unsigned char>(cell[0]))) {
         throw ConfigError("warm_start",
                           name + ":" + std::to_string(lineno) + " '" + escaped(cell) + "'",
                           "numbers only");
       }
+      row.push_back(v);
       if (!std::isfinite(row.back())) {
         throw ConfigError("warm_start", name + ":" + std::to_string(lineno) + " '" + cell + "'",
                           "finite numbers");

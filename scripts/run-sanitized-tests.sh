@@ -13,5 +13,4 @@ cmake --build "$build_dir" -j "$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/.ci/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# The allocation-counting test replaces operator new, which the sanitizer runtime owns.
-ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" -E '^Allocation'
+ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"

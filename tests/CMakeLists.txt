@@ -15,8 +15,11 @@ stride_add_test(stride_ad_tests
   ad/sparsity_test.cpp
 )
 
-# Replaces operator new to count allocations: kept out of the sanitizer pass.
-stride_add_test(stride_ad_alloc_tests ad/allocation_test.cpp)
+# Replaces operator new to count allocations: kept out of the sanitizer build, whose runtime owns
+# operator new.
+if(NOT STRIDE_SANITIZE)
+  stride_add_test(stride_ad_alloc_tests ad/allocation_test.cpp)
+endif()
 
 stride_add_test(stride_problem_tests
   problem/config_test.cpp

@@ -166,13 +166,13 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
       }
       if (solver.name() == "ipopt") {
         for (const auto& [key, value] : st.ipopt_warm_options)
-          options.options.try_emplace(key, value);
+          options.defaults.try_emplace(key, value);
       }
       if (mode == WarmStartMode::kIpopt && solver.name() == "ipopt") {
-        options.options.try_emplace("warm_start_bound_push", 1e-9);
-        options.options.try_emplace("warm_start_slack_bound_push", 1e-9);
-        options.options.try_emplace("warm_start_mult_bound_push", 1e-9);
-        options.options.try_emplace("mu_init", 1e-4);
+        options.defaults.try_emplace("warm_start_bound_push", 1e-9);
+        options.defaults.try_emplace("warm_start_slack_bound_push", 1e-9);
+        options.defaults.try_emplace("warm_start_mult_bound_push", 1e-9);
+        options.defaults.try_emplace("mu_init", 1e-4);
       }
       options.warm_start = &start;
     } else if (first_start) {
@@ -202,11 +202,15 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
       backends::SolveOptions leash = options;
       leash.warm_start = &guess;
       if (solver.name() == "ipopt") {
-        const auto cap = leash.options.find("max_iter");
+        // The smaller of the leash and the stage's own max_iter; where the stage set one
+        // explicitly the leash goes there too, or the explicit one would win over it.
         std::int64_t limit = st.predict_max_iterations;
-        if (cap != leash.options.end() && std::holds_alternative<std::int64_t>(cap->second))
-          limit = std::min(limit, std::get<std::int64_t>(cap->second));
-        leash.options["max_iter"] = limit;
+        for (const backends::OptionMap* m : {&leash.defaults, &leash.options}) {
+          const auto cap = m->find("max_iter");
+          if (cap != m->end() && std::holds_alternative<std::int64_t>(cap->second))
+            limit = std::min(limit, std::get<std::int64_t>(cap->second));
+        }
+        (leash.options.count("max_iter") ? leash.options : leash.defaults)["max_iter"] = limit;
       }
       r.result = solver.solve(nlp, leash);
       if (!r.result.converged()) r.label += "-predicted";
@@ -320,7 +324,7 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
       // Guard: from the naive guess the smooth coarse problem takes 94-130 iterations where
       // its solution leads somewhere (pi/60, pi/30); at pi/15 it needs 244 to reach a branch
       // the tightening cannot follow.
-      if (solver.name() == "ipopt") s.options.options.try_emplace("max_iter", std::int64_t{180});
+      if (solver.name() == "ipopt") s.options.defaults.try_emplace("max_iter", std::int64_t{180});
     } else {
       // Guard: a sqrt(2) step on the coarse grid takes 9-17 iterations on a good path; at pi/15
       // the path that later goes astray already needs 65 here.

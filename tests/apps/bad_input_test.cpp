@@ -5,6 +5,7 @@
 // iterate written whole.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -95,7 +96,6 @@ TEST_P(BadInputTest, Exits2NamesTheProblemAndWritesNothing) {
 const BadInput kCases[] = {
     // solve: values out of range, wrong types, NaN/Inf/huge
     {"SolveNTooLargeForAnyIndex", "solve --set problem.N=100000000", "problem.N"},
-    {"SolveNTooLargeForThisMemory", "solve --set problem.N=900000", "intervals on this machine"},
     {"SolveNNotAnInteger", "solve --set problem.N=1e3", "problem.N"},
     {"SolveSlopeNan", "solve --set problem.slope=.nan", "problem.slope"},
     {"SolveHorizonInf", "solve --set problem.T=.inf", "problem.T"},
@@ -169,6 +169,21 @@ const BadInput kCases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Table, BadInputTest, ::testing::ValuesIn(kCases),
                          [](const auto& info) { return info.param.name; });
+
+TEST(BadInput, AProblemTooLargeForThisMachinesMemoryIsRefusedBeforeAllocating) {
+  const double bytes = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+  const double N = 2 * bytes / 40e3;  // twice what the memory holds at ~40 KB an interval
+  if (N > 1e6) GTEST_SKIP() << "this machine holds the largest N the indices allow";
+  TempDir t("badinput");
+  std::string out;
+  EXPECT_EQ(run_stride("solve --set problem.N=" + std::to_string(static_cast<long>(N)) + " --out " +
+                           quote(t.str("out")),
+                       &out),
+            2)
+      << out;
+  EXPECT_NE(out.find("intervals on this machine"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(t / "out"));
+}
 
 TEST(BadInput, OutAsTheCurrentDirectoryIsRefusedAndItIsLeftAlone) {
   TempDir t("badinput");

@@ -123,11 +123,20 @@ TEST(OutputDir, TheCurrentDirectoryAFileAndASymlinkAreRefused) {
   fs::create_directory(t / "real");
   fs::create_directory_symlink(t / "real", t / "link");
   EXPECT_THROW(OutputDir{t / "link"}, stride::problem::ConfigError);
+  // An empty current directory: refused for being the current directory, not for what it holds.
+  fs::create_directories(t / "empty/inner");
   const fs::path cwd = fs::current_path();
-  fs::current_path(t.path());
-  EXPECT_THROW(OutputDir{"."}, stride::problem::ConfigError);
-  EXPECT_THROW(OutputDir{".."}, stride::problem::ConfigError);
+  fs::current_path(t / "empty/inner");
+  for (const char* here : {".", "..", "./"}) {
+    try {
+      OutputDir out{here};
+      ADD_FAILURE() << here << " was accepted";
+    } catch (const stride::problem::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("current directory"), std::string::npos) << e.what();
+    }
+  }
   fs::current_path(cwd);
+  EXPECT_TRUE(fs::exists(t / "empty/inner"));
   EXPECT_EQ(read(t / "file.txt"), "x");
   EXPECT_TRUE(fs::is_symlink(t / "link"));
 }
@@ -202,7 +211,9 @@ TEST(OutputDirCommand, SolveReplacesItsOwnEarlierOutputInAPathWithSpaces) {
   std::string out;
   ASSERT_EQ(run_stride("solve --quiet --set problem.N=10 --out " + quote(dir.string()), &out), 0)
       << out;
-  EXPECT_EQ(out.find("skipped"), std::string::npos) << out;  // the pictures were drawn too
+  if (out.find("python3 with matplotlib not found") == std::string::npos) {
+    EXPECT_EQ(out.find("skipped"), std::string::npos) << out;  // the pictures were drawn too
+  }
   ASSERT_EQ(run_stride("solve --quiet --set problem.N=12 --out " + quote(dir.string()), &out), 0)
       << out;
   EXPECT_NE(read(dir / "summary.json").find("\"N\": 12"), std::string::npos);

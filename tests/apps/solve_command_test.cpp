@@ -270,3 +270,27 @@ TEST(Command, CheckDerivativesPassesOnASmallProblem) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Regression: summary.json said "prr-benchmark" for any model, and the progress line named
+/// Ipopt whatever the backend.
+TEST(SolveCommand, TheSummaryNamesTheModelAndTheProgressLineTheBackend) {
+  const fs::path out = scratch("named");
+  const CommandRun r =
+      run("solve --no-pictures --set problem.model=cart_double_pendulum "
+          "--set problem.N=10 --set solver.backend=ceres "
+          "--set solver.ceres.max_outer=2 --out " +
+          out.string());
+  EXPECT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  EXPECT_EQ(s["problem"].get<std::string>(), "cart_double_pendulum");
+  EXPECT_NE(r.output.find("Ceres"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Ipopt"), std::string::npos) << r.output;
+  // Ceres books each kind of evaluation under its own name, not all of them under f.
+  EXPECT_GT(s["eval"]["g"]["calls"].get<int>(), 0);
+  EXPECT_GT(s["eval"]["jac_g"]["calls"].get<int>(), 0);
+}
+
+}  // namespace

@@ -32,6 +32,9 @@ TEST_P(Backend, SolvesHockSchittkowski71AndRespectsItsBounds) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.x[i], expected[i], gauss_newton ? 2e-2 : 1e-4) << i;
   EXPECT_LE(r.constraint_violation, 1e-6);
   EXPECT_LE(r.bound_violation, 0.0);  // x1 sits on its bound, never below it
+  // Each kind of evaluation is booked under its own name (not all under f).
+  for (const EvalTiming* t : {&r.timings.f, &r.timings.grad, &r.timings.g, &r.timings.jac})
+    EXPECT_GT(t->calls, 0);
   std::printf("%s HS71: %d iterations, f = %.8f\n", GetParam().c_str(), r.iterations, r.objective);
 }
 

@@ -39,7 +39,8 @@ class ScriptedSolver : public backends::Solver {
     const auto initial = nlp.initial_point();
     call.start =
         o.warm_start ? o.warm_start->x : std::vector<double>(initial.begin(), initial.end());
-    call.options = o.options;
+    call.options = o.defaults;  // what the backend applies: the defaults, then the options
+    for (const auto& [key, value] : o.options) call.options[key] = value;
     calls.push_back(call);
     Answer a;
     if (!script.empty()) {

@@ -201,7 +201,9 @@ class CeresSolver final : public Solver {
     const auto wall0 = Clock::now();
     const double cpu0 = thread_cpu_seconds();
     check_warm_start(nlp, options.warm_start, name());
-    OptionReader read("ceres", options.options);
+    OptionMap merged = options.defaults;  // then the user's, which win
+    for (const auto& [key, value] : options.options) merged[key] = value;
+    OptionReader read("ceres", merged);
     const double tol = read.number("constraint_tol", 1e-8);
     const std::int64_t max_outer = read.integer("max_outer", 30);
     const double rho_init = read.number("rho_init", 10);

@@ -303,7 +303,8 @@ class IpoptSolver final : public Solver {
     check_warm_start(nlp, options.warm_start, name());
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     Ipopt::OptionsList& opts = *app->Options();
-    // The spec's settings, then the option file's, then `options`: each later one wins.
+    // The spec's settings, stride's defaults, the option file's, then `options`: each later
+    // one wins.
     opts.SetStringValue("hessian_approximation", "exact");
     opts.SetStringValue("linear_solver", "mumps");
     opts.SetNumericValue("tol", 1e-8);
@@ -313,6 +314,13 @@ class IpoptSolver final : public Solver {
     const WarmStart* w = options.warm_start;
     if (w && !w->lambda.empty() && !w->z_lower.empty() && !w->z_upper.empty()) {
       opts.SetStringValue("warm_start_init_point", "yes");
+    }
+    for (const auto& [key, value] : options.defaults) {
+      if (!set_option(opts, key, value)) {
+        result.status = SolveStatus::kInvalidOption;
+        result.message = "Ipopt rejected stride's own option " + key + " = " + option_text(value);
+        return result;
+      }
     }
     if (!options.option_file.empty()) {
       std::vector<FileOption> from_file;

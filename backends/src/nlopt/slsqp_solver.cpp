@@ -143,7 +143,9 @@ class SlsqpSolver final : public Solver {
     const auto wall0 = Clock::now();
     const double cpu0 = thread_cpu_seconds();
     check_warm_start(nlp, options.warm_start, name());
-    OptionReader read("slsqp", options.options);
+    OptionMap merged = options.defaults;  // then the user's, which win
+    for (const auto& [key, value] : options.options) merged[key] = value;
+    OptionReader read("slsqp", merged);
     const double constraint_tol = read.number("constraint_tol", 1e-8);
     const double ftol_rel = read.number("ftol_rel", 1e-12);
     const double xtol_rel = read.number("xtol_rel", 1e-10);

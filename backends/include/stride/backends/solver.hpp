@@ -61,6 +61,10 @@ struct IterationInfo {
 };
 
 struct SolveOptions {
+  /// Options in the order they are applied, each later one winning: the backend's own defaults
+  /// (the spec's settings), `defaults` (stride's settings for this solve: a strategy's iteration
+  /// guards and warm-start pushes), the option file (Ipopt), then `options` (the user's).
+  OptionMap defaults;
   OptionMap options;  // passed through to the backend
   /// Ipopt's option file (ipopt.opt format), read before `options`, which win over it; empty:
   /// none (Ipopt's own ./ipopt.opt is never read silently). Other backends reject one.

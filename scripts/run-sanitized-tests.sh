@@ -13,4 +13,11 @@ cmake --build "$build_dir" -j "$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/.ci/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"
+# Under the sanitizers our code runs ~9x slower. Left out here, to keep CI well under 30 minutes:
+# the few tests that repeat full solves at sizes no memory check needs (the N = 200 reference at
+# three slopes, bit-identical repeats, whole studies, every backend x size x start, SLSQP's dense
+# workspace); every code path they take is also taken, at smaller sizes, by tests that run here.
+heavy='^(Ipopt\.TheReferenceProblem|Ipopt\.TwoSolves|Study\.(ResultsDoNot|Repeated|ASlopeSweep)|'
+heavy+='Compare\.EveryStart|Continuation\.EveryWarmStartModeRuns|PrrN40\.Slsqp|'
+heavy+='WarmStart\.AnotherGrid|SolveCommand\.AContinuationWithPredicted)'
+ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 900 -E "$heavy"

@@ -134,7 +134,13 @@ int run_compare(const CompareOptions& o) {
         relaxed.contact.kappa /= 8;
         relaxed.contact.vhat *= 8;
         problem::CollocationNlp relaxed_nlp(relaxed);
-        const backends::SolveResult made = backends::make_ipopt_solver()->solve(relaxed_nlp, {});
+        // The start is made with the user's own Ipopt settings (and the time limit), so a
+        // setting that keeps Ipopt from converging shows in the rows that start from it.
+        backends::SolveOptions relaxed_options;
+        relaxed_options.options = rc.backend_options("ipopt");
+        relaxed_options.options.try_emplace(backends::time_limit_option("ipopt"), o.time_limit);
+        const backends::SolveResult made =
+            backends::make_ipopt_solver()->solve(relaxed_nlp, relaxed_options);
         warm.x = made.x;
         // A start that did not converge is still a start, but not the one the table promises:
         // every row from it says so.

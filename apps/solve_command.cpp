@@ -18,6 +18,7 @@
 #include <random>
 
 #include "fd_check.hpp"
+#include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "plot_script.hpp"
 #include "run_config.hpp"
@@ -30,9 +31,6 @@ namespace stride::apps {
 namespace {
 
 namespace fs = std::filesystem;
-std::atomic<bool> g_stop{false};
-
-extern "C" void on_sigint(int) { g_stop = true; }
 
 nlohmann::json timing_json(const backends::EvalTiming& t) {
   return {{"wall_s", t.wall_s}, {"calls", t.calls}};
@@ -216,26 +214,6 @@ void print_iteration(const backends::IterationInfo& i) {
 
 }  // namespace
 
-/// Ctrl-C sets g_stop for as long as one exists: from the start (a stop during set-up ends the
-/// solve at its first iteration) until the output is committed (a stop while writing must not
-/// kill the process and leave a temporary directory behind).
-class StopOnSigint {
- public:
-  StopOnSigint() {
-    g_stop = false;
-    struct sigaction sa {};
-    sa.sa_handler = on_sigint;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &previous_);
-  }
-  ~StopOnSigint() { sigaction(SIGINT, &previous_, nullptr); }
-  StopOnSigint(const StopOnSigint&) = delete;
-  StopOnSigint& operator=(const StopOnSigint&) = delete;
-
- private:
-  struct sigaction previous_ {};
-};
-
 int run_solve(const SolveCommandOptions& o) {
   const StopOnSigint stop_on_sigint;
   RunConfig rc;
@@ -258,7 +236,7 @@ int run_solve(const SolveCommandOptions& o) {
   so.options = rc.backend_options();
   so.option_file = rc.option_file;
   so.solver_log = rc.solver_log;
-  so.stop = &g_stop;
+  so.stop = &StopOnSigint::flag();
   if (!o.quiet) so.on_iteration = print_iteration;
   auto solver = backends::make_solver(rc.backend);
 

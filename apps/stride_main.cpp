@@ -5,12 +5,11 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <exception>
 
 #include "ad_demo.hpp"
 #include "compare.hpp"
+#include "exit_codes.hpp"
 #include "solve_command.hpp"
-#include "stride/problem/config_error.hpp"
 #include "study.hpp"
 
 int main(int argc, char** argv) {
@@ -123,27 +122,13 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   solve.pictures = !no_pictures;
-  // Exit codes: 0 done (converged), 1 a solver did not converge (results written), 2 bad input,
-  // 3 an internal error, 130 interrupted.
-  try {
+  return stride::apps::run_guarded([&] {
     if (*ad_demo) return stride::apps::run_ad_demo(demo);
     if (*solve_cmd) return stride::apps::run_solve(solve);
     if (*check_cmd) return stride::apps::run_check_derivatives(check);
     if (*compare_cmd) return stride::apps::run_compare(compare);
     if (*merge_cmd) return stride::apps::run_study_merge(merge_dirs, merge_out);
     if (*study_cmd) return stride::apps::run_study(study);
-  } catch (const stride::problem::ConfigError& e) {
-    std::fprintf(stderr, "stride: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr,
-                 "stride: internal error: %s\nThis is a bug in stride, not in your input: please "
-                 "report it with the command line that led here.\n",
-                 e.what());
-    return 3;
-  } catch (...) {
-    std::fprintf(stderr, "stride: internal error (an unknown exception): a bug in stride\n");
-    return 3;
-  }
-  return 0;
+    return 0;
+  });
 }

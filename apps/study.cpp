@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "plot_script.hpp"
 #include "run_config.hpp"
@@ -466,28 +467,6 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
 
 namespace {
 
-std::atomic<bool> g_study_stop{false};
-extern "C" void on_study_sigint(int) { g_study_stop = true; }
-
-/// Ctrl-C sets g_study_stop while one exists, until the output is committed. No SA_RESTART:
-/// waitpid returns EINTR, so the study passes the stop on to its solves at once.
-class StudyStopOnSigint {
- public:
-  StudyStopOnSigint() {
-    g_study_stop = false;
-    struct sigaction sa {};
-    sa.sa_handler = on_study_sigint;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &previous_);
-  }
-  ~StudyStopOnSigint() { sigaction(SIGINT, &previous_, nullptr); }
-  StudyStopOnSigint(const StudyStopOnSigint&) = delete;
-  StudyStopOnSigint& operator=(const StudyStopOnSigint&) = delete;
-
- private:
-  struct sigaction previous_ {};
-};
-
 /// Stops the solves still running and waits for each, so none writes into a directory that is
 /// about to be removed.
 void stop_and_reap(std::map<pid_t, std::size_t>& running) {
@@ -503,7 +482,7 @@ void stop_and_reap(std::map<pid_t, std::size_t>& running) {
 }  // namespace
 
 int run_study(const StudyOptions& o) {
-  const StudyStopOnSigint stop_on_sigint;
+  const StopOnSigint stop_on_sigint;
   Grid grid;
   std::vector<Cell> cells;
   RunConfig base;
@@ -550,8 +529,8 @@ int run_study(const StudyOptions& o) {
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
   bool forwarded = false;
-  while (done < total && !(g_study_stop && running.empty())) {
-    while (!g_study_stop && next < total && static_cast<int>(running.size()) < jobs) {
+  while (done < total && !(StopOnSigint::requested() && running.empty())) {
+    while (!StopOnSigint::requested() && next < total && static_cast<int>(running.size()) < jobs) {
       const Cell& c = job_cell(next);
       const fs::path dir = run_dir(cells_dir, c, job_run(next));
       const fs::path log = dir.string() + ".log";
@@ -563,7 +542,7 @@ int run_study(const StudyOptions& o) {
       }
       running[pid] = next++;
     }
-    if (g_study_stop && !forwarded) {
+    if (StopOnSigint::requested() && !forwarded) {
       // Each solve stops at its next iteration and writes its last iterate; wait for them all.
       for (const auto& kv : running) kill(kv.first, SIGINT);
       forwarded = true;
@@ -582,7 +561,7 @@ int run_study(const StudyOptions& o) {
     const fs::path dir = run_dir(cells_dir, c, job_run(job));
     running.erase(it);
     ++done;
-    if (g_study_stop) continue;
+    if (StopOnSigint::requested()) continue;
     const json r = cell_result(c, dir);
     const int width = 30, filled = static_cast<int>(width * done / total);
     std::printf("[%s%s] %3zu/%zu %-24s %s %s\n", std::string(filled, '#').c_str(),
@@ -592,7 +571,7 @@ int run_study(const StudyOptions& o) {
                 r["status"].get<std::string>().c_str());
     std::fflush(stdout);
   }
-  if (g_study_stop) {
+  if (StopOnSigint::requested()) {
     std::fprintf(stderr, "stride study: interrupted after %zu of %zu solves; %s not written\n",
                  done, total, o.out.c_str());
     return 130;
@@ -601,7 +580,7 @@ int run_study(const StudyOptions& o) {
   for (const auto& c : cells) results.push_back(repeated_cell_result(c, cells_dir, repeat));
   write_report(out, results, grid.paper && o.shard.empty());
   const std::string skipped = run_plot_script(kStudyPlotScript, out);
-  if (g_study_stop) {
+  if (StopOnSigint::requested()) {
     std::fprintf(stderr, "stride study: interrupted while writing its report; %s not written\n",
                  o.out.c_str());
     return 130;

@@ -81,3 +81,28 @@ TEST(Compare, BadInputIsAClearErrorAndWritesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Compare, RowsFromARelaxedStartThatDidNotConvergeSaySo) {
+  // The relaxed start is Ipopt's solve with the user's Ipopt settings: two iterations cannot
+  // converge it, and every row that starts from it must say so.
+  const fs::path out = fresh("unconverged_start");
+  std::string log;
+  const int code = run_stride(
+      "compare --sizes 6 --backends ceres --starts relaxed --set solver.ipopt.max_iter=2 "
+      "--time-limit 20 --quiet --out " +
+          out.string(),
+      &log);
+  ASSERT_EQ(code, 0) << log;
+  nlohmann::json j;
+  std::ifstream(out / "compare.json") >> j;
+  ASSERT_EQ(j["runs"].size(), 1u);
+  EXPECT_EQ(j["runs"][0]["start_status"], "max_iterations") << j.dump(2);
+  const std::string md = read(out / "compare.md");
+  EXPECT_NE(md.find("start not converged (Ipopt's relaxed solve: max_iterations)"),
+            std::string::npos)
+      << md;
+}
+
+}  // namespace

@@ -1,0 +1,25 @@
+#include "interrupt.hpp"
+
+namespace stride::apps {
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+
+extern "C" void on_sigint(int) { g_stop_requested = true; }
+
+}  // namespace
+
+std::atomic<bool>& StopOnSigint::flag() { return g_stop_requested; }
+
+StopOnSigint::StopOnSigint() {
+  g_stop_requested = false;
+  struct sigaction sa {};
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &previous_);
+}
+
+StopOnSigint::~StopOnSigint() { sigaction(SIGINT, &previous_, nullptr); }
+
+}  // namespace stride::apps

@@ -75,6 +75,7 @@ function(stride_library name)
 endfunction()
 
 add_subdirectory(ad)
+add_subdirectory(linalg)
 add_subdirectory(problem)
 add_subdirectory(backends)
 add_subdirectory(strategies)

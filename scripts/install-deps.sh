@@ -4,7 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git clang-format
-  libeigen3-dev libtbb-dev
+  libeigen3-dev libtbb-dev libsuitesparse-dev  # SuiteSparse: AMD orders linalg's factorization
   coinor-libipopt-dev libnlopt-cxx-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev

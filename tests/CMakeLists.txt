@@ -21,6 +21,9 @@ if(NOT STRIDE_SANITIZE)
   stride_add_test(stride_ad_alloc_tests ad/allocation_test.cpp)
 endif()
 
+stride_add_test(stride_linalg_tests linalg/sparse_ldlt_test.cpp)
+target_link_libraries(stride_linalg_tests PRIVATE stride::linalg Eigen3::Eigen)
+
 stride_add_test(stride_problem_tests
   problem/config_test.cpp
   problem/contact_test.cpp

@@ -1,0 +1,109 @@
+// A sparse symmetric indefinite factorization, P A Pᵀ = L D Lᵀ, for any symmetric pattern.
+//
+// Two phases, as in MA57 and MUMPS:
+// - analyse(pattern): once per pattern. A fill-reducing ordering (SuiteSparse AMD), the
+//   elimination tree, fundamental supernodes merged into an assembly tree (small fronts are
+//   amalgamated: a front of a handful of columns costs more in bookkeeping than in flops).
+// - factorize(values): per call. A multifrontal LDLᵀ: each front is dense, its pivots are
+//   1x1 or 2x2 (Bunch-Kaufman style), accepted only if they pass a threshold test against the
+//   whole column (|pivot| >= u * max|column|); a column that passes no test is delayed to the
+//   parent front, where it has more partners. This is MA57's way; it was chosen over static
+//   pivoting (Pardiso's) because an interior-point method needs the *exact* inertia of the KKT
+//   matrix, and a perturbed pivot changes it.
+//
+// Results: the inertia (positive, negative and zero pivots) and a singular flag; solve() with
+// any number of right-hand sides. After the first factorize() of a pattern, later calls with
+// no more delayed pivots than before allocate nothing.
+//
+// Input layout: the matrix is given as triplets (row, column) of either triangle or both,
+// 0-based; an entry (i, j) and (j, i) are the same entry, and repeated entries are summed.
+// Values are passed to factorize() in the order of the triplets given to analyse().
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+namespace stride::linalg {
+
+struct LdltOptions {
+  /// Threshold u of the pivot test, in [0, 0.5]: a larger u pivots for stability, a smaller
+  /// one for sparsity (fewer delays). Ipopt's MA57 default is 1e-8.
+  double pivot_tolerance = 1e-8;
+  /// A column whose entries are all at most this times the largest entry of its original
+  /// column is a zero pivot: it is left out (the solve sets its component to zero) and the
+  /// matrix is reported singular.
+  double zero_pivot_tolerance = 1e-13;
+  /// Merge a node of the assembly tree into its parent while both eliminate fewer than this
+  /// many columns (MA57's ICNTL(12)).
+  int amalgamation = 16;
+};
+
+struct Inertia {
+  int positive = 0;
+  int negative = 0;
+  int zero = 0;
+};
+
+enum class LdltStatus {
+  kOk,           // factorized, nonsingular
+  kSingular,     // factorized with zero pivots (inertia().zero > 0); solve() gives a solution
+                 // of the consistent part
+  kNotFinite,    // a value is NaN or infinite: nothing was factorized
+  kBadPattern,   // analyse(): an index out of range, or n < 0
+  kNotAnalysed,  // factorize() before analyse(), or values of the wrong length
+};
+
+std::string_view ldlt_status_name(LdltStatus status);
+
+/// What the last analyse() and factorize() found; the numbers a benchmark reports.
+struct LdltStats {
+  int n = 0;
+  std::int64_t nnz_a = 0;            // distinct entries of one triangle, diagonal included
+  std::int64_t nnz_l_predicted = 0;  // entries of L below the diagonal if nothing is delayed
+  int fronts = 0;                    // nodes of the assembly tree
+  int largest_front = 0;
+  std::int64_t nnz_l = 0;  // entries of L actually stored by the last factorize()
+  int delayed_pivots = 0;  // columns passed up to a parent front, summed over fronts
+  int two_by_two_pivots = 0;
+  double flops = 0;  // of the last factorize()
+};
+
+class SparseLdlt {
+ public:
+  explicit SparseLdlt(LdltOptions options = {});
+  ~SparseLdlt();
+  SparseLdlt(SparseLdlt&&) noexcept;
+  SparseLdlt& operator=(SparseLdlt&&) noexcept;
+
+  /// The symbolic phase for an n x n matrix with the given triplets (0-based).
+  LdltStatus analyse(int n, std::span<const int> rows, std::span<const int> cols);
+
+  /// The numeric phase: values[k] belongs to triplet k of analyse().
+  LdltStatus factorize(std::span<const double> values);
+
+  /// Solves A X = B in place: B is n x nrhs, column-major with leading dimension ldb >= n.
+  /// Only after a factorize() that returned kOk or kSingular.
+  void solve(double* b, int nrhs, int ldb) const;
+
+  /// Solves A x = b in place, then refines with the stored A until the relative residual
+  /// ||A x - b||_inf / (||A||_inf ||x||_inf + ||b||_inf) is below tolerance or max_steps are
+  /// done; returns that relative residual.
+  double solve_refined(double* b, int max_steps = 3, double tolerance = 1e-14) const;
+
+  /// y = A x with the values of the last factorize().
+  void multiply(const double* x, double* y) const;
+
+  const Inertia& inertia() const;
+  const LdltStats& stats() const;
+  const LdltOptions& options() const { return options_; }
+  void set_pivot_tolerance(double u) { options_.pivot_tolerance = u; }
+
+ private:
+  struct Impl;
+  LdltOptions options_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace stride::linalg

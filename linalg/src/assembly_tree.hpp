@@ -1,0 +1,48 @@
+// The symbolic phase's result: an elimination order and the assembly tree of fronts over it.
+// Private to linalg/.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace stride::linalg::detail {
+
+/// Column indices below are in the elimination order ("new" numbering): new index k is the
+/// original row/column perm[k]. Fronts are numbered in a postorder of the assembly tree, and
+/// each front's own (fully summed) columns are the contiguous range [begin[f], begin[f + 1]).
+struct AssemblyTree {
+  int n = 0;
+  std::vector<int> perm;      // new -> original
+  std::vector<int> inv_perm;  // original -> new
+
+  std::vector<int> begin;     // size fronts + 1
+  std::vector<int> parent;    // parent front, -1 for a root
+  std::vector<int> children;  // number of child fronts
+  std::vector<int> rows_ptr;  // rows of front f: rows[rows_ptr[f] .. rows_ptr[f + 1]), sorted:
+  std::vector<int> rows;      // the non-fully-summed rows (new numbering), all > its columns
+
+  // The distinct entries of the lower triangle (new numbering), grouped by front: front f owns
+  // entries [entry_ptr[f], entry_ptr[f + 1]), those whose column is one of its own. For each:
+  // its position in the front before any delayed column is inserted (own columns first, then
+  // `rows`), and the original indices, for the column norms.
+  std::vector<int> entry_ptr;
+  std::vector<int> entry_local_row;
+  std::vector<int> entry_local_col;
+  std::vector<int> entry_new_row;
+  std::vector<int> entry_new_col;
+  std::vector<int> entry_of_triplet;  // triplet k of the input -> its entry
+
+  int fronts() const { return static_cast<int>(parent.size()); }
+  int columns(int f) const { return begin[f + 1] - begin[f]; }
+  int row_count(int f) const { return rows_ptr[f + 1] - rows_ptr[f]; }
+  std::int64_t nnz_l_predicted = 0;
+};
+
+/// Builds the tree for an n x n pattern given as 0-based triplets of either triangle (indices
+/// already checked to lie in [0, n)). Fronts with fewer than `amalgamation` columns are merged
+/// into a parent with fewer than `amalgamation` columns.
+AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<const int> cols,
+                                 int amalgamation);
+
+}  // namespace stride::linalg::detail

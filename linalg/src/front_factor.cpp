@@ -1,0 +1,216 @@
+#include "front_factor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace stride::linalg::detail {
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+// Bunch-Kaufman's constant: it bounds the growth of a forced pivot's entries.
+const double kBunchKaufmanAlpha = (1.0 + std::sqrt(17.0)) / 8.0;
+
+class Front {
+ public:
+  explicit Front(FrontView v) : v_(v) {}
+
+  double& at(int i, int j) {
+    return i >= j ? v_.a[i + static_cast<std::size_t>(j) * v_.ld]
+                  : v_.a[j + static_cast<std::size_t>(i) * v_.ld];
+  }
+  double* column(int j) { return v_.a + static_cast<std::size_t>(j) * v_.ld; }
+  int m() const { return v_.m; }
+
+  /// Exchanges rows and columns x and y (both fully summed) in the lower triangle, as LAPACK's
+  /// dsytf2 does, together with their indices; the eliminated columns' rows move too.
+  void swap(int x, int y) {
+    if (x == y) return;
+    if (x > y) std::swap(x, y);
+    std::swap(at(x, x), at(y, y));
+    for (int i = 0; i < x; ++i) std::swap(at(x, i), at(y, i));
+    for (int i = x + 1; i < y; ++i) std::swap(at(i, x), at(y, i));
+    for (int i = y + 1; i < v_.m; ++i) std::swap(at(i, x), at(i, y));
+    std::swap(v_.index[x], v_.index[y]);
+    std::swap(v_.zero_threshold[x], v_.zero_threshold[y]);
+  }
+
+  /// Largest |a(i, j)| over rows i in [k, m) other than j and `skip`; with `partner`, also the
+  /// row of the largest among the fully summed ones, i in [k, fully_summed).
+  double column_max(int k, int j, int skip, int* partner = nullptr, double* partner_abs = nullptr) {
+    double best = 0, best_fs = 0;
+    int arg_fs = -1;
+    for (int i = k; i < v_.m; ++i) {
+      if (i == j || i == skip) continue;
+      const double x = std::fabs(at(i, j));
+      best = std::max(best, x);
+      if (i < v_.fully_summed && x > best_fs) {
+        best_fs = x;
+        arg_fs = i;
+      }
+    }
+    if (partner) *partner = arg_fs;
+    if (partner_abs) *partner_abs = best_fs;
+    return best;
+  }
+
+  double zero_threshold(int j) const { return v_.zero_threshold[j]; }
+
+ private:
+  FrontView v_;
+};
+
+void count_sign(double d, FrontCounts& c) { (d > 0 ? c.positive : c.negative) += 1; }
+
+void eliminate_zero(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c) {
+  double* ck = f.column(k);
+  for (int i = k + 1; i < f.m(); ++i) ck[i] = 0;
+  pivots.push_back({Pivot::kZero, 0, 0, 0});
+  ++c.zero;
+}
+
+void eliminate_one(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c) {
+  const int m = f.m();
+  double* ck = f.column(k);
+  const double inv = 1.0 / ck[k];
+  for (int j = k + 1; j < m; ++j) {
+    const double s = ck[j] * inv;
+    if (s == 0) continue;  // amalgamated fronts hold many explicit zeros
+    double* cj = f.column(j);
+    for (int i = j; i < m; ++i) cj[i] -= s * ck[i];
+  }
+  for (int i = k + 1; i < m; ++i) ck[i] *= inv;
+  pivots.push_back({Pivot::kOne, inv, 0, 0});
+  count_sign(ck[k], c);
+  c.flops += static_cast<double>(m - k - 1) * (m - k) + (m - k - 1);
+}
+
+void eliminate_two(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, double* work) {
+  const int m = f.m();
+  double* c0 = f.column(k);
+  double* c1 = f.column(k + 1);
+  const double a11 = c0[k], a21 = c0[k + 1], a22 = c1[k + 1];
+  const double det = a11 * a22 - a21 * a21;
+  const double i11 = a22 / det, i21 = -a21 / det, i22 = a11 / det;
+  double* l0 = work;
+  double* l1 = work + m;
+  for (int i = k + 2; i < m; ++i) {
+    l0[i] = i11 * c0[i] + i21 * c1[i];
+    l1[i] = i21 * c0[i] + i22 * c1[i];
+  }
+  for (int j = k + 2; j < m; ++j) {
+    const double w0 = c0[j], w1 = c1[j];
+    if (w0 == 0 && w1 == 0) continue;
+    double* cj = f.column(j);
+    for (int i = j; i < m; ++i) cj[i] -= l0[i] * w0 + l1[i] * w1;
+  }
+  for (int i = k + 2; i < m; ++i) {
+    c0[i] = l0[i];
+    c1[i] = l1[i];
+  }
+  c0[k + 1] = 0;  // L is the identity within a 2x2 block; D holds the coupling
+  pivots.push_back({Pivot::kFirstOfTwo, i11, i21, i22});
+  pivots.push_back({Pivot::kSecondOfTwo, 0, 0, 0});
+  if (det < 0) {
+    ++c.positive;
+    ++c.negative;
+  } else {
+    (a11 + a22 > 0 ? c.positive : c.negative) += 2;
+  }
+  ++c.two_by_two;
+  c.flops += 2.0 * (m - k - 2) * (m - k - 1) + 6.0 * (m - k - 2);
+}
+
+/// Whether the 2x2 block of columns j and r is an acceptable pivot: not nearly singular, and
+/// its L entries bounded by 1/u (Duff and Reid's test).
+bool two_by_two_passes(Front& f, int k, int j, int r, double u) {
+  const double a11 = f.at(j, j), a21 = f.at(r, j), a22 = f.at(r, r);
+  const double det = a11 * a22 - a21 * a21;
+  const double scale = std::max(std::fabs(a11 * a22), a21 * a21);
+  if (!(std::fabs(det) > 4 * kEps * scale)) return false;
+  const double gj = f.column_max(k, j, r), gr = f.column_max(k, r, j);
+  const double ad = std::fabs(det);
+  return u * (std::fabs(a22) * gj + std::fabs(a21) * gr) <= ad &&
+         u * (std::fabs(a21) * gj + std::fabs(a11) * gr) <= ad;
+}
+
+/// Moves columns j and r to k and k + 1.
+void move_pair(Front& f, int k, int j, int r) {
+  f.swap(k, j);
+  if (r == k) r = j;
+  f.swap(k + 1, r);
+}
+
+/// Bunch-Kaufman's choice at column k, for a front with nowhere to delay to. Returns the size
+/// of the pivot taken (1 or 2).
+int forced_pivot(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, double* work) {
+  int r = -1;
+  double r_abs = 0;
+  const double lambda = f.column_max(k, k, -1, &r, &r_abs);
+  const double akk = std::fabs(f.at(k, k));
+  if (r < 0 || akk >= kBunchKaufmanAlpha * lambda) {
+    eliminate_one(f, k, pivots, c);
+    return 1;
+  }
+  const double sigma = f.column_max(k, r, -1);
+  if (akk * sigma >= kBunchKaufmanAlpha * lambda * lambda) {
+    eliminate_one(f, k, pivots, c);
+    return 1;
+  }
+  if (std::fabs(f.at(r, r)) >= kBunchKaufmanAlpha * sigma) {
+    f.swap(k, r);
+    eliminate_one(f, k, pivots, c);
+    return 1;
+  }
+  const double det = f.at(k, k) * f.at(r, r) - f.at(r, k) * f.at(r, k);
+  if (det == 0) {  // cannot happen in exact arithmetic after the tests above; be safe
+    eliminate_zero(f, k, pivots, c);
+    return 1;
+  }
+  f.swap(k + 1, r);
+  eliminate_two(f, k, pivots, c, work);
+  return 2;
+}
+
+}  // namespace
+
+FrontCounts factor_front(FrontView view, double u, bool must_finish, std::vector<Pivot>& pivots,
+                         double* work) {
+  Front f(view);
+  FrontCounts c;
+  const int p = view.fully_summed;
+  int k = 0;
+  while (k < p) {
+    int taken = 0;
+    for (int j = k; j < p && taken == 0; ++j) {
+      int r = -1;
+      double r_abs = 0;
+      const double amax = f.column_max(k, j, -1, &r, &r_abs);
+      const double ad = std::fabs(f.at(j, j));
+      if (std::max(ad, amax) <= f.zero_threshold(j)) {
+        f.swap(k, j);
+        eliminate_zero(f, k, pivots, c);
+        taken = 1;
+      } else if (ad > 0 && ad >= u * amax) {
+        f.swap(k, j);
+        eliminate_one(f, k, pivots, c);
+        taken = 1;
+      } else if (r >= 0 && r_abs > 0 && two_by_two_passes(f, k, j, r, u)) {
+        move_pair(f, k, j, r);
+        eliminate_two(f, k, pivots, c, work);
+        taken = 2;
+      }
+    }
+    if (taken == 0) {
+      if (!must_finish) break;  // the rest is delayed to the parent
+      taken = forced_pivot(f, k, pivots, c, work);
+    }
+    k += taken;
+  }
+  c.eliminated = k;
+  return c;
+}
+
+}  // namespace stride::linalg::detail

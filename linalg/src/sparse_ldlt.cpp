@@ -1,0 +1,357 @@
+#include "stride/linalg/sparse_ldlt.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "assembly_tree.hpp"
+#include "front_factor.hpp"
+
+namespace stride::linalg {
+
+std::string_view ldlt_status_name(LdltStatus status) {
+  switch (status) {
+    case LdltStatus::kOk:
+      return "ok";
+    case LdltStatus::kSingular:
+      return "singular";
+    case LdltStatus::kNotFinite:
+      return "not finite";
+    case LdltStatus::kBadPattern:
+      return "bad pattern";
+    case LdltStatus::kNotAnalysed:
+      return "not analysed";
+  }
+  return "unknown";
+}
+
+/// The multifrontal numeric phase. Fronts are visited in the tree's postorder, so the
+/// contribution blocks of a front's children are the top entries of a stack when it is
+/// assembled. Everything here is sized on the first factorize() and reused after.
+struct SparseLdlt::Impl {
+  detail::AssemblyTree tree;
+  std::size_t triplets = 0;
+  bool analysed = false;
+  bool factorized = false;
+
+  // The assembled lower triangle (tree.entry_* order) and each new column's largest entry.
+  std::vector<double> values;
+  std::vector<double> column_norm;
+
+  // Factors, front by front: the front's indices in pivot order (eliminated first), the L panel
+  // (all m rows of each eliminated column), and one Pivot per eliminated column.
+  std::vector<int> factor_index_ptr, factor_index;
+  std::vector<std::size_t> panel_ptr;
+  std::vector<double> panel;
+  std::vector<int> eliminated;  // per front
+  std::vector<detail::Pivot> pivots;
+
+  // Contribution blocks waiting for their parent: values (dense m x m) and indices; the first
+  // `delayed` indices are columns that must still be eliminated.
+  struct Block {
+    std::size_t value_offset;
+    std::size_t index_offset;
+    int m;
+    int delayed;
+  };
+  std::vector<Block> stack;
+  std::vector<double> stack_values;
+  std::vector<int> stack_indices;
+
+  std::vector<double> front;  // the front being factorized
+  std::vector<int> front_index;
+  std::vector<double> front_threshold;
+  std::vector<int> local;  // global -> position in the current front, -1 elsewhere
+  std::vector<double> work;
+  mutable std::vector<double> solve_work;  // solve() is const but not reentrant
+
+  Inertia inertia;
+  LdltStats stats;
+};
+
+SparseLdlt::SparseLdlt(LdltOptions options) : options_(options), impl_(std::make_unique<Impl>()) {}
+SparseLdlt::~SparseLdlt() = default;
+SparseLdlt::SparseLdlt(SparseLdlt&&) noexcept = default;
+SparseLdlt& SparseLdlt::operator=(SparseLdlt&&) noexcept = default;
+
+LdltStatus SparseLdlt::analyse(int n, std::span<const int> rows, std::span<const int> cols) {
+  Impl& s = *impl_;
+  s = Impl{};
+  if (n < 0 || rows.size() != cols.size()) return LdltStatus::kBadPattern;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k] < 0 || rows[k] >= n || cols[k] < 0 || cols[k] >= n) return LdltStatus::kBadPattern;
+  }
+  s.tree = detail::build_assembly_tree(n, rows, cols, std::max(1, options_.amalgamation));
+  s.triplets = rows.size();
+  s.analysed = true;
+  s.values.assign(s.tree.entry_new_row.size(), 0.0);
+  s.column_norm.assign(n, 0.0);
+  s.local.assign(n, -1);
+  s.stats.n = n;
+  s.stats.nnz_a = static_cast<std::int64_t>(s.values.size());
+  s.stats.nnz_l_predicted = s.tree.nnz_l_predicted;
+  s.stats.fronts = s.tree.fronts();
+  for (int f = 0; f < s.tree.fronts(); ++f) {
+    s.stats.largest_front =
+        std::max(s.stats.largest_front, s.tree.columns(f) + s.tree.row_count(f));
+  }
+  return LdltStatus::kOk;
+}
+
+LdltStatus SparseLdlt::factorize(std::span<const double> values) {
+  Impl& s = *impl_;
+  s.factorized = false;
+  if (!s.analysed || values.size() != s.triplets) return LdltStatus::kNotAnalysed;
+  const detail::AssemblyTree& t = s.tree;
+
+  std::fill(s.values.begin(), s.values.end(), 0.0);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (!std::isfinite(values[k])) return LdltStatus::kNotFinite;
+    s.values[t.entry_of_triplet[k]] += values[k];
+  }
+  std::fill(s.column_norm.begin(), s.column_norm.end(), 0.0);
+  for (std::size_t e = 0; e < s.values.size(); ++e) {
+    const double a = std::fabs(s.values[e]);
+    double& r = s.column_norm[t.entry_new_row[e]];
+    double& c = s.column_norm[t.entry_new_col[e]];
+    r = std::max(r, a);
+    c = std::max(c, a);
+  }
+
+  const int fronts = t.fronts();
+  s.factor_index_ptr.assign(fronts + 1, 0);
+  s.factor_index.clear();
+  s.panel_ptr.assign(fronts + 1, 0);
+  s.panel.clear();
+  s.eliminated.assign(fronts, 0);
+  s.pivots.clear();
+  s.stack.clear();
+  s.stack_values.clear();
+  s.stack_indices.clear();
+  s.inertia = {};
+  s.stats.nnz_l = 0;
+  s.stats.delayed_pivots = 0;
+  s.stats.two_by_two_pivots = 0;
+  s.stats.flops = 0;
+
+  for (int f = 0; f < fronts; ++f) {
+    const int own = t.columns(f), nrows = t.row_count(f);
+    const int n_children = t.children[f];
+    const std::size_t first_child = s.stack.size() - n_children;
+    int delayed_in = 0;
+    for (std::size_t c = first_child; c < s.stack.size(); ++c) delayed_in += s.stack[c].delayed;
+    const int fully_summed = own + delayed_in;
+    const int m = fully_summed + nrows;
+
+    // Indices: own columns, then the children's delayed columns, then the rows.
+    s.front_index.resize(m);
+    for (int i = 0; i < own; ++i) s.front_index[i] = t.begin[f] + i;
+    {
+      int at = own;
+      for (std::size_t c = first_child; c < s.stack.size(); ++c) {
+        const Impl::Block& b = s.stack[c];
+        for (int i = 0; i < b.delayed; ++i)
+          s.front_index[at++] = s.stack_indices[b.index_offset + i];
+      }
+    }
+    for (int i = 0; i < nrows; ++i) s.front_index[fully_summed + i] = t.rows[t.rows_ptr[f] + i];
+    for (int i = 0; i < m; ++i) s.local[s.front_index[i]] = i;
+
+    // Assemble: the original entries, then each child's contribution block (extend-add).
+    const std::size_t ld = static_cast<std::size_t>(m);
+    if (s.front.size() < ld * ld) s.front.resize(ld * ld);
+    double* a = s.front.data();
+    for (int j = 0; j < m; ++j) std::fill(a + j * ld + j, a + (j + 1) * ld, 0.0);
+    for (int e = t.entry_ptr[f]; e < t.entry_ptr[f + 1]; ++e) {
+      int r = t.entry_local_row[e];
+      if (r >= own) r += delayed_in;
+      a[r + t.entry_local_col[e] * ld] += s.values[e];
+    }
+    for (std::size_t c = first_child; c < s.stack.size(); ++c) {
+      const Impl::Block& b = s.stack[c];
+      const double* cb = s.stack_values.data() + b.value_offset;
+      const int* ci = s.stack_indices.data() + b.index_offset;
+      for (int jj = 0; jj < b.m; ++jj) {
+        const int lj = s.local[ci[jj]];
+        for (int ii = jj; ii < b.m; ++ii) {
+          const int li = s.local[ci[ii]];
+          const double v = cb[ii + static_cast<std::size_t>(jj) * b.m];
+          if (li >= lj) {
+            a[li + lj * ld] += v;
+          } else {
+            a[lj + li * ld] += v;
+          }
+        }
+      }
+    }
+    for (int i = 0; i < m; ++i) s.local[s.front_index[i]] = -1;
+    if (n_children > 0) {
+      s.stack_values.resize(s.stack[first_child].value_offset);
+      s.stack_indices.resize(s.stack[first_child].index_offset);
+      s.stack.resize(first_child);
+    }
+
+    s.front_threshold.resize(fully_summed);
+    for (int i = 0; i < fully_summed; ++i) {
+      s.front_threshold[i] = options_.zero_pivot_tolerance * s.column_norm[s.front_index[i]];
+    }
+    if (s.work.size() < 2 * ld) s.work.resize(2 * ld);
+    const bool root = t.parent[f] == -1;
+    const detail::FrontCounts counts = detail::factor_front(
+        {a, m, m, fully_summed, s.front_index.data(), s.front_threshold.data()},
+        options_.pivot_tolerance, root, s.pivots, s.work.data());
+    const int np = counts.eliminated;
+    s.inertia.positive += counts.positive;
+    s.inertia.negative += counts.negative;
+    s.inertia.zero += counts.zero;
+    s.stats.two_by_two_pivots += counts.two_by_two;
+    s.stats.flops += counts.flops;
+    s.stats.delayed_pivots += fully_summed - np;
+
+    // Keep the factors: indices in pivot order and the L panel.
+    s.eliminated[f] = np;
+    s.factor_index.insert(s.factor_index.end(), s.front_index.begin(), s.front_index.end());
+    s.factor_index_ptr[f + 1] = static_cast<int>(s.factor_index.size());
+    const std::size_t panel_at = s.panel.size();
+    s.panel.resize(panel_at + static_cast<std::size_t>(m) * np);
+    for (int j = 0; j < np; ++j) {
+      std::copy(a + j * ld, a + (j + 1) * ld, s.panel.begin() + panel_at + j * ld);
+    }
+    s.panel_ptr[f + 1] = s.panel.size();
+    for (int j = 0; j < np; ++j) s.stats.nnz_l += m - j - 1;
+
+    // Pass the rest up: the contribution block and the delayed columns.
+    if (!root) {
+      const int mc = m - np;
+      Impl::Block b{s.stack_values.size(), s.stack_indices.size(), mc, fully_summed - np};
+      s.stack_values.resize(b.value_offset + static_cast<std::size_t>(mc) * mc);
+      double* cb = s.stack_values.data() + b.value_offset;
+      for (int j = 0; j < mc; ++j) {
+        std::copy(a + (np + j) + (np + j) * ld, a + (np + j + 1) * ld,
+                  cb + j + static_cast<std::size_t>(j) * mc);
+      }
+      s.stack_indices.insert(s.stack_indices.end(), s.front_index.begin() + np,
+                             s.front_index.end());
+      s.stack.push_back(b);
+    }
+  }
+  s.factorized = true;
+  return s.inertia.zero > 0 ? LdltStatus::kSingular : LdltStatus::kOk;
+}
+
+void SparseLdlt::solve(double* b, int nrhs, int ldb) const {
+  const Impl& s = *impl_;
+  if (!s.factorized) return;
+  const detail::AssemblyTree& t = s.tree;
+  const int n = t.n;
+  std::vector<double>& w = s.solve_work;
+  w.resize(n);
+  for (int r = 0; r < nrhs; ++r) {
+    double* x = b + static_cast<std::size_t>(r) * ldb;
+    for (int k = 0; k < n; ++k) w[k] = x[t.perm[k]];
+    // L y = b
+    for (int f = 0; f < t.fronts(); ++f) {
+      const int* idx = s.factor_index.data() + s.factor_index_ptr[f];
+      const int m = s.factor_index_ptr[f + 1] - s.factor_index_ptr[f];
+      const double* l = s.panel.data() + s.panel_ptr[f];
+      for (int j = 0; j < s.eliminated[f]; ++j) {
+        const double yj = w[idx[j]];
+        if (yj == 0) continue;
+        const double* lj = l + static_cast<std::size_t>(j) * m;
+        for (int i = j + 1; i < m; ++i) w[idx[i]] -= lj[i] * yj;
+      }
+    }
+    // D z = y, pivot by pivot in elimination order.
+    {
+      std::size_t q = 0;
+      for (int f = 0; f < t.fronts(); ++f) {
+        const int* idx = s.factor_index.data() + s.factor_index_ptr[f];
+        for (int j = 0; j < s.eliminated[f]; ++j, ++q) {
+          const detail::Pivot& p = s.pivots[q];
+          switch (p.kind) {
+            case detail::Pivot::kOne:
+              w[idx[j]] *= p.inv11;
+              break;
+            case detail::Pivot::kZero:
+              w[idx[j]] = 0;
+              break;
+            case detail::Pivot::kFirstOfTwo: {
+              const double y0 = w[idx[j]], y1 = w[idx[j + 1]];
+              w[idx[j]] = p.inv11 * y0 + p.inv21 * y1;
+              w[idx[j + 1]] = p.inv21 * y0 + p.inv22 * y1;
+              break;
+            }
+            case detail::Pivot::kSecondOfTwo:
+              break;
+          }
+        }
+      }
+    }
+    // Lᵀ x = z
+    for (int f = t.fronts() - 1; f >= 0; --f) {
+      const int* idx = s.factor_index.data() + s.factor_index_ptr[f];
+      const int m = s.factor_index_ptr[f + 1] - s.factor_index_ptr[f];
+      const double* l = s.panel.data() + s.panel_ptr[f];
+      for (int j = s.eliminated[f] - 1; j >= 0; --j) {
+        const double* lj = l + static_cast<std::size_t>(j) * m;
+        double sum = w[idx[j]];
+        for (int i = j + 1; i < m; ++i) sum -= lj[i] * w[idx[i]];
+        w[idx[j]] = sum;
+      }
+    }
+    for (int k = 0; k < n; ++k) x[t.perm[k]] = w[k];
+  }
+}
+
+void SparseLdlt::multiply(const double* x, double* y) const {
+  const Impl& s = *impl_;
+  const detail::AssemblyTree& t = s.tree;
+  std::fill(y, y + t.n, 0.0);
+  for (std::size_t e = 0; e < s.values.size(); ++e) {
+    const int r = t.perm[t.entry_new_row[e]], c = t.perm[t.entry_new_col[e]];
+    y[r] += s.values[e] * x[c];
+    if (r != c) y[c] += s.values[e] * x[r];
+  }
+}
+
+double SparseLdlt::solve_refined(double* b, int max_steps, double tolerance) const {
+  const Impl& s = *impl_;
+  const int n = s.tree.n;
+  if (!s.factorized || n == 0) return 0;
+  double a_norm = 0;
+  {
+    std::vector<double> row_sum(n, 0.0);
+    for (std::size_t e = 0; e < s.values.size(); ++e) {
+      const int r = s.tree.entry_new_row[e], c = s.tree.entry_new_col[e];
+      row_sum[r] += std::fabs(s.values[e]);
+      if (r != c) row_sum[c] += std::fabs(s.values[e]);
+    }
+    for (const double v : row_sum) a_norm = std::max(a_norm, v);
+  }
+  const std::vector<double> rhs(b, b + n);
+  std::vector<double> ax(n), r(n);
+  solve(b, 1, n);
+  auto inf_norm = [](const std::vector<double>& v) {
+    double m = 0;
+    for (const double x : v) m = std::max(m, std::fabs(x));
+    return m;
+  };
+  const double b_norm = inf_norm(rhs);
+  double residual = 0;
+  for (int step = 0;; ++step) {
+    multiply(b, ax.data());
+    for (int i = 0; i < n; ++i) r[i] = rhs[i] - ax[i];
+    double x_norm = 0;
+    for (int i = 0; i < n; ++i) x_norm = std::max(x_norm, std::fabs(b[i]));
+    const double denominator = a_norm * x_norm + b_norm;
+    residual = denominator > 0 ? inf_norm(r) / denominator : 0;
+    if (residual <= tolerance || step >= max_steps) break;
+    solve(r.data(), 1, n);
+    for (int i = 0; i < n; ++i) b[i] += r[i];
+  }
+  return residual;
+}
+
+const Inertia& SparseLdlt::inertia() const { return impl_->inertia; }
+const LdltStats& SparseLdlt::stats() const { return impl_->stats; }
+
+}  // namespace stride::linalg

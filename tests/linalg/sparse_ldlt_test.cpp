@@ -1,0 +1,353 @@
+// SparseLdlt against a dense eigen-decomposition: inertia and residuals on seeded random sparse
+// symmetric indefinite matrices, KKT matrices with a zero (2,2) block, matrices that need 2x2
+// pivots, singular ones, extreme scaling, duplicates, both triangles, refactorization, bad input.
+
+#include "stride/linalg/sparse_ldlt.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace {
+
+using stride::linalg::Inertia;
+using stride::linalg::LdltStatus;
+using stride::linalg::SparseLdlt;
+
+/// A symmetric matrix as triplets of its lower triangle, and its dense twin.
+struct Sym {
+  int n = 0;
+  std::vector<int> rows, cols;
+  std::vector<double> values;
+
+  void add(int i, int j, double v) {
+    rows.push_back(std::max(i, j));
+    cols.push_back(std::min(i, j));
+    values.push_back(v);
+  }
+  Eigen::MatrixXd dense() const {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      a(rows[k], cols[k]) += values[k];
+      if (rows[k] != cols[k]) a(cols[k], rows[k]) += values[k];
+    }
+    return a;
+  }
+};
+
+/// The inertia of a dense symmetric matrix; eigenvalues within tol * ||A|| count as zero.
+Inertia dense_inertia(const Eigen::MatrixXd& a, double tol = 1e-10) {
+  Inertia in;
+  if (a.rows() == 0) return in;
+  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
+  const double scale = std::max(ev.cwiseAbs().maxCoeff(), 1e-300);
+  for (int i = 0; i < ev.size(); ++i) {
+    if (std::fabs(ev[i]) <= tol * scale) {
+      ++in.zero;
+    } else {
+      (ev[i] > 0 ? in.positive : in.negative) += 1;
+    }
+  }
+  return in;
+}
+
+/// The smallest |eigenvalue| over the largest: how far from singular.
+double separation(const Eigen::MatrixXd& a) {
+  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
+  return ev.cwiseAbs().minCoeff() / ev.cwiseAbs().maxCoeff();
+}
+
+/// A random sparse symmetric indefinite matrix: a random pattern with ~density entries per row,
+/// values in [-1, 1], a diagonal of mixed signs (some exactly zero).
+Sym random_symmetric(int n, double per_row, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> pick(0, std::max(0, n - 1));
+  Sym s;
+  s.n = n;
+  for (int i = 0; i < n; ++i) {
+    const double d = u(rng);
+    if (std::fabs(d) > 0.2) s.add(i, i, 2 * d);  // about one in five diagonals stays zero
+  }
+  const int off = static_cast<int>(per_row * n / 2);
+  for (int k = 0; k < off; ++k) {
+    const int i = pick(rng), j = pick(rng);
+    if (i != j) s.add(i, j, u(rng));
+  }
+  return s;
+}
+
+/// A KKT matrix [H Jᵀ; J 0] with H sparse, positive definite and banded, J m x nx random sparse
+/// with a full-rank diagonal part: inertia (nx, m, 0).
+Sym random_kkt(int nx, int m, std::mt19937& rng, double h_scale = 1.0) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> pick(0, nx - 1);
+  Sym s;
+  s.n = nx + m;
+  for (int i = 0; i < nx; ++i) {
+    s.add(i, i, h_scale * (4 + u(rng)));
+    if (i + 1 < nx) s.add(i + 1, i, h_scale * u(rng));
+  }
+  for (int r = 0; r < m; ++r) {
+    s.add(nx + r, (r * nx) / m, 1.5 + u(rng) * 0.5);  // keeps J of full row rank
+    for (int k = 0; k < 3; ++k) s.add(nx + r, pick(rng), u(rng));
+  }
+  return s;
+}
+
+double relative_residual(const Eigen::MatrixXd& a, const Eigen::VectorXd& x,
+                         const Eigen::VectorXd& b) {
+  const double denom =
+      a.cwiseAbs().rowwise().sum().maxCoeff() * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff();
+  return (a * x - b).cwiseAbs().maxCoeff() / denom;
+}
+
+void expect_same_inertia(const Inertia& got, const Inertia& want, const std::string& what) {
+  EXPECT_EQ(got.positive, want.positive) << what;
+  EXPECT_EQ(got.negative, want.negative) << what;
+  EXPECT_EQ(got.zero, want.zero) << what;
+}
+
+/// Factorizes s, checks inertia against the dense eigenvalues and the refined residual.
+void check_matrix(const Sym& s, const std::string& what, double residual_tol = 1e-10) {
+  SparseLdlt ldlt;
+  ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk) << what;
+  const LdltStatus st = ldlt.factorize(s.values);
+  const Eigen::MatrixXd a = s.dense();
+  const Inertia want = dense_inertia(a);
+  expect_same_inertia(ldlt.inertia(), want, what);
+  EXPECT_EQ(st, want.zero > 0 ? LdltStatus::kSingular : LdltStatus::kOk) << what;
+  if (want.zero > 0) return;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd b(s.n);
+  for (int i = 0; i < s.n; ++i) b[i] = u(rng);
+  Eigen::VectorXd x = b;
+  ldlt.solve_refined(x.data(), 5);
+  EXPECT_LE(relative_residual(a, x, b), residual_tol) << what;
+}
+
+TEST(SparseLdlt, RandomSymmetricIndefiniteMatricesOfSize1To500HaveTheDenseInertia) {
+  std::mt19937 rng(20261215);
+  int checked = 0;
+  for (const int n : {1, 2, 3, 5, 8, 13, 30, 64, 100, 200, 350, 500}) {
+    int accepted = 0;
+    for (int attempt = 0; attempt < 30 && accepted < 3; ++attempt) {
+      Sym s = random_symmetric(n, 4.0, rng);
+      // Keep only matrices whose inertia is unambiguous in double precision.
+      if (s.rows.empty() || separation(s.dense()) < 1e-9) continue;
+      check_matrix(s, "n = " + std::to_string(n) + " attempt " + std::to_string(attempt));
+      ++accepted;
+    }
+    checked += accepted;
+  }
+  EXPECT_EQ(checked, 36);
+}
+
+TEST(SparseLdlt, KktMatricesWithAZeroBlockHaveInertiaNxPlusMMinus) {
+  std::mt19937 rng(3);
+  for (const auto& [nx, m] :
+       std::vector<std::pair<int, int>>{{2, 1}, {10, 4}, {60, 30}, {300, 150}}) {
+    const Sym s = random_kkt(nx, m, rng);
+    SparseLdlt ldlt;
+    ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk);
+    expect_same_inertia(ldlt.inertia(), {nx, m, 0}, std::to_string(nx) + "x" + std::to_string(m));
+    check_matrix(s, "kkt " + std::to_string(nx));
+  }
+}
+
+TEST(SparseLdlt, ZeroDiagonalsNeedTwoByTwoPivots) {
+  // [[0, 1], [1, 0]] blocks, spread over the matrix and coupled weakly: no 1x1 pivot exists.
+  Sym s;
+  s.n = 40;
+  for (int k = 0; k < 20; ++k) s.add(k, 39 - k, 1.0 + k);
+  for (int k = 0; k + 1 < 20; ++k) s.add(k, k + 1, 1e-3);
+  SparseLdlt ldlt;
+  ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk);
+  expect_same_inertia(ldlt.inertia(), {20, 20, 0}, "swap blocks");
+  EXPECT_GE(ldlt.stats().two_by_two_pivots, 1);
+  check_matrix(s, "swap blocks");
+}
+
+TEST(SparseLdlt, ARankDeficientJacobianIsReportedSingular) {
+  std::mt19937 rng(11);
+  Sym s = random_kkt(30, 10, rng);
+  // Row 9 of J becomes a copy of row 8: the KKT matrix loses one negative eigenvalue to zero.
+  Sym t;
+  t.n = s.n;
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.rows[k] == 30 + 9) continue;
+    t.add(s.rows[k], s.cols[k], s.values[k]);
+    if (s.rows[k] == 30 + 8) t.add(30 + 9, s.cols[k], s.values[k]);
+  }
+  SparseLdlt ldlt;
+  ASSERT_EQ(ldlt.analyse(t.n, t.rows, t.cols), LdltStatus::kOk);
+  EXPECT_EQ(ldlt.factorize(t.values), LdltStatus::kSingular);
+  expect_same_inertia(ldlt.inertia(), {30, 9, 1}, "duplicate row");
+  // The system is consistent for a right-hand side in the range: the solve still works.
+  const Eigen::MatrixXd a = t.dense();
+  Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(t.n, -1, 1);
+  const Eigen::VectorXd b = a * x0;
+  Eigen::VectorXd x = b;
+  ldlt.solve(x.data(), 1, t.n);
+  EXPECT_LE(relative_residual(a, x, b), 1e-10);
+}
+
+TEST(SparseLdlt, EntriesScaledFrom1eMinus12To1e12KeepTheirInertia) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> e(-6, 6);
+  for (int rep = 0; rep < 4; ++rep) {
+    Sym s = random_kkt(40, 15, rng);
+    std::vector<double> d(s.n);
+    for (double& di : d) di = std::pow(10.0, e(rng));  // D A D: entries from 1e-12 to 1e12
+    for (std::size_t k = 0; k < s.rows.size(); ++k) s.values[k] *= d[s.rows[k]] * d[s.cols[k]];
+    SparseLdlt ldlt;
+    ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk) << rep;
+    expect_same_inertia(ldlt.inertia(), {40, 15, 0}, "scaled " + std::to_string(rep));
+    // The residual of the scaled system, relative to its own scale.
+    const Eigen::MatrixXd a = s.dense();
+    Eigen::VectorXd b = a * Eigen::VectorXd::Ones(s.n);
+    Eigen::VectorXd x = b;
+    ldlt.solve_refined(x.data(), 5);
+    EXPECT_LE(relative_residual(a, x, b), 1e-10) << rep;
+  }
+}
+
+TEST(SparseLdlt, DuplicatesAreSummedAndBothTrianglesAreOneEntry) {
+  std::mt19937 rng(9);
+  const Sym s = random_kkt(20, 8, rng);
+  // The same matrix, each entry split into two halves, one given in the upper triangle.
+  Sym split;
+  split.n = s.n;
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    split.rows.push_back(s.rows[k]);
+    split.cols.push_back(s.cols[k]);
+    split.values.push_back(0.5 * s.values[k]);
+    split.rows.push_back(s.cols[k]);
+    split.cols.push_back(s.rows[k]);
+    split.values.push_back(0.5 * s.values[k]);
+  }
+  SparseLdlt a, b;
+  ASSERT_EQ(a.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  ASSERT_EQ(b.analyse(split.n, split.rows, split.cols), LdltStatus::kOk);
+  ASSERT_EQ(a.factorize(s.values), LdltStatus::kOk);
+  ASSERT_EQ(b.factorize(split.values), LdltStatus::kOk);
+  EXPECT_EQ(a.stats().nnz_a, b.stats().nnz_a);
+  Eigen::VectorXd xa = Eigen::VectorXd::Ones(s.n), xb = xa;
+  a.solve(xa.data(), 1, s.n);
+  b.solve(xb.data(), 1, s.n);
+  EXPECT_LE((xa - xb).cwiseAbs().maxCoeff(), 1e-12 * xa.cwiseAbs().maxCoeff());
+}
+
+TEST(SparseLdlt, RefactorizingTheSamePatternWithNewValues) {
+  std::mt19937 rng(13);
+  Sym s = random_kkt(50, 20, rng);
+  SparseLdlt ldlt;
+  ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  std::uniform_real_distribution<double> u(0.5, 2);
+  for (int rep = 0; rep < 5; ++rep) {
+    for (double& v : s.values) v *= u(rng);
+    ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk);
+    const Eigen::MatrixXd a = s.dense();
+    expect_same_inertia(ldlt.inertia(), dense_inertia(a), "rep " + std::to_string(rep));
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(s.n, 1, 2);
+    Eigen::VectorXd x = b;
+    ldlt.solve_refined(x.data(), 5);
+    EXPECT_LE(relative_residual(a, x, b), 1e-10);
+  }
+}
+
+TEST(SparseLdlt, SeveralRightHandSidesAtOnce) {
+  std::mt19937 rng(17);
+  const Sym s = random_kkt(30, 12, rng);
+  SparseLdlt ldlt;
+  ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk);
+  const int ld = s.n + 3;
+  Eigen::MatrixXd b = Eigen::MatrixXd::Random(ld, 4);
+  Eigen::MatrixXd x = b;
+  ldlt.solve(x.data(), 4, ld);
+  const Eigen::MatrixXd a = s.dense();
+  for (int r = 0; r < 4; ++r) {
+    EXPECT_LE(relative_residual(a, x.col(r).head(s.n), b.col(r).head(s.n)), 1e-9) << r;
+    EXPECT_EQ(x.col(r).tail(3), b.col(r).tail(3)) << "rows past n are not touched";
+  }
+}
+
+TEST(SparseLdlt, NonFiniteValuesAreAnErrorNotACrash) {
+  Sym s;
+  s.n = 3;
+  s.add(0, 0, 1);
+  s.add(1, 1, 2);
+  s.add(2, 1, 1);
+  s.add(2, 2, 3);
+  SparseLdlt ldlt;
+  ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    std::vector<double> v = s.values;
+    v[2] = bad;
+    EXPECT_EQ(ldlt.factorize(v), LdltStatus::kNotFinite);
+  }
+  EXPECT_EQ(ldlt.factorize(s.values), LdltStatus::kOk);
+}
+
+TEST(SparseLdlt, BadPatternsAndCallsOutOfOrderAreRefused) {
+  SparseLdlt ldlt;
+  const std::vector<double> one{1.0};
+  EXPECT_EQ(ldlt.factorize(one), LdltStatus::kNotAnalysed);
+  const std::vector<int> r{0, 3}, c{0, 0};
+  EXPECT_EQ(ldlt.analyse(3, r, c), LdltStatus::kBadPattern);
+  const std::vector<int> neg{-1};
+  EXPECT_EQ(ldlt.analyse(3, neg, neg), LdltStatus::kBadPattern);
+  EXPECT_EQ(ldlt.analyse(-1, {}, {}), LdltStatus::kBadPattern);
+  const std::vector<int> z{0};
+  ASSERT_EQ(ldlt.analyse(1, z, z), LdltStatus::kOk);
+  EXPECT_EQ(ldlt.factorize(std::vector<double>{1.0, 2.0}), LdltStatus::kNotAnalysed);
+}
+
+TEST(SparseLdlt, SizesZeroAndOne) {
+  SparseLdlt ldlt;
+  ASSERT_EQ(ldlt.analyse(0, {}, {}), LdltStatus::kOk);
+  ASSERT_EQ(ldlt.factorize({}), LdltStatus::kOk);
+  expect_same_inertia(ldlt.inertia(), {0, 0, 0}, "n = 0");
+
+  const std::vector<int> z{0};
+  ASSERT_EQ(ldlt.analyse(1, z, z), LdltStatus::kOk);
+  for (const double v : {-3.0, 0.5}) {
+    ASSERT_EQ(ldlt.factorize(std::vector<double>{v}), LdltStatus::kOk);
+    expect_same_inertia(ldlt.inertia(), {v > 0 ? 1 : 0, v < 0 ? 1 : 0, 0}, "n = 1");
+    double x = 6;
+    ldlt.solve(&x, 1, 1);
+    EXPECT_DOUBLE_EQ(x, 6 / v);
+  }
+  EXPECT_EQ(ldlt.factorize(std::vector<double>{0.0}), LdltStatus::kSingular);
+  expect_same_inertia(ldlt.inertia(), {0, 0, 1}, "n = 1, zero");
+  // A structurally empty diagonal: n = 2 with no entries at all.
+  ASSERT_EQ(ldlt.analyse(2, {}, {}), LdltStatus::kOk);
+  EXPECT_EQ(ldlt.factorize({}), LdltStatus::kSingular);
+  expect_same_inertia(ldlt.inertia(), {0, 0, 2}, "n = 2, empty");
+}
+
+TEST(SparseLdlt, AmalgamationDoesNotChangeTheInertiaAndBoundsTheFronts) {
+  std::mt19937 rng(21);
+  const Sym s = random_kkt(120, 50, rng);
+  for (const int nemin : {1, 4, 16, 64}) {
+    SparseLdlt ldlt({.amalgamation = nemin});
+    ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk);
+    expect_same_inertia(ldlt.inertia(), {120, 50, 0}, "nemin " + std::to_string(nemin));
+    if (nemin > 1) {
+      EXPECT_LT(ldlt.stats().fronts, s.n);
+    }
+  }
+}
+
+}  // namespace

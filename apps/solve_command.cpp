@@ -155,6 +155,18 @@ nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& n
                {"g", timing_json(r.timings.g)},
                {"jac_g", timing_json(r.timings.jac)},
                {"hess", timing_json(r.timings.hess)}};
+  if (!r.linear_solver.name.empty()) {
+    const backends::LinearSolverReport& ls = r.linear_solver;
+    // -1: not counted by that solver (MUMPS runs inside Ipopt, out of our sight).
+    s["linear_solver"] = {{"name", ls.name},
+                          {"factorization_wall_s", ls.factorization_wall_s},
+                          {"backsolve_wall_s", ls.backsolve_wall_s},
+                          {"factorizations", ls.factorizations},
+                          {"solves", ls.solves},
+                          {"singular_factorizations", ls.singular},
+                          {"delayed_pivots", ls.delayed_pivots},
+                          {"inertia_corrections", ls.inertia_corrections}};
+  }
   s["failed_evaluations"] = r.failed_evaluations;
   s["last_failure"] = r.last_failure;
   s["setup_s"] = nlp.setup_seconds();

@@ -3,6 +3,7 @@ stride_library(backends
   src/ceres/ceres_solver.cpp
   src/ipopt/ipopt_solver.cpp
   src/ipopt/option_file.cpp
+  src/ipopt/stride_linear_solver.cpp
   src/nlopt/slsqp_solver.cpp
   src/solver.cpp
 )
@@ -22,5 +23,5 @@ else()
 endif()
 # Solver libraries stay private: only backends/src/<solver>/ includes their headers.
 target_link_libraries(stride_backends PUBLIC stride::problem
-                                      PRIVATE PkgConfig::IPOPT ${STRIDE_BLAS_FIRST} Ceres::ceres
+                                      PRIVATE stride::linalg PkgConfig::IPOPT ${STRIDE_BLAS_FIRST} Ceres::ceres
                                               NLopt::nlopt)

@@ -32,7 +32,8 @@ stride_add_test(stride_problem_tests
 )
 target_link_libraries(stride_problem_tests PRIVATE stride::problem Eigen3::Eigen)
 
-stride_add_test(stride_backends_tests backends/ipopt_test.cpp backends/backend_suite_test.cpp)
+stride_add_test(stride_backends_tests backends/ipopt_test.cpp backends/backend_suite_test.cpp
+  backends/stride_linear_solver_test.cpp)
 target_link_libraries(stride_backends_tests PRIVATE stride::backends Eigen3::Eigen)
 
 stride_add_test(stride_apps_tests apps/run_config_test.cpp apps/solve_command_test.cpp

@@ -3,6 +3,8 @@
 #include <amd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -139,15 +141,109 @@ std::vector<int> inverse(const std::vector<int>& p) {
   return inv;
 }
 
+/// AMD on the graph in which each paired couple is one node; a couple comes out as its
+/// nonzero-diagonal column first, then its zero-diagonal partner, which then has a pivot.
+std::vector<int> paired_amd_ordering(int n, const Graph& g, std::span<const int> partner,
+                                     const std::vector<char>& zero_diagonal) {
+  std::vector<int> node_of(n), first_of;
+  for (int j = 0; j < n; ++j) {
+    if (partner[j] >= 0 && partner[j] < j) {
+      node_of[j] = node_of[partner[j]];
+    } else {
+      node_of[j] = static_cast<int>(first_of.size());
+      first_of.push_back(j);
+    }
+  }
+  const int nodes = static_cast<int>(first_of.size());
+  std::vector<int> rows, cols;
+  for (int j = 0; j < n; ++j) {
+    for (int p = g.ptr[j]; p < g.ptr[j + 1]; ++p) {
+      if (node_of[g.adj[p]] != node_of[j]) {
+        rows.push_back(node_of[g.adj[p]]);
+        cols.push_back(node_of[j]);
+      }
+    }
+  }
+  const std::vector<int> node_order = amd_ordering(nodes, symmetric_graph(nodes, rows, cols));
+  std::vector<int> order;
+  order.reserve(n);
+  for (const int node : node_order) {
+    const int j = first_of[node];
+    if (partner[j] < 0) {
+      order.push_back(j);
+    } else {
+      const int zero = zero_diagonal[j] ? j : partner[j];
+      order.push_back(partner[zero]);
+      order.push_back(zero);
+    }
+  }
+  return order;
+}
+
 }  // namespace
 
+Pairing pair_zero_diagonals(int n, std::span<const int> rows, std::span<const int> cols,
+                            std::span<const double> values) {
+  std::vector<double> diagonal(n, 0.0), largest(n, 0.0);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k] == cols[k]) diagonal[rows[k]] += values[k];
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const double a = std::fabs(values[k]);
+    largest[rows[k]] = std::max(largest[rows[k]], a);
+    largest[cols[k]] = std::max(largest[cols[k]], a);
+  }
+  std::vector<char> zero(n);
+  for (int j = 0; j < n; ++j) {
+    zero[j] = std::fabs(diagonal[j]) <= std::numeric_limits<double>::epsilon() * largest[j];
+  }
+  // Off-diagonal values by (column, row), repeats summed: the candidates of each column.
+  std::vector<std::pair<std::int64_t, double>> offdiagonal;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k] == cols[k]) continue;
+    const std::int64_t a = rows[k], b = cols[k];
+    offdiagonal.push_back({a * n + b, values[k]});
+    offdiagonal.push_back({b * n + a, values[k]});
+  }
+  std::sort(offdiagonal.begin(), offdiagonal.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<int> partner(n, -1);
+  for (std::size_t q = 0; q < offdiagonal.size();) {
+    const std::int64_t j = offdiagonal[q].first / n;
+    int best = -1;
+    double best_abs = 0;
+    while (q < offdiagonal.size() && offdiagonal[q].first / n == j) {
+      const std::int64_t key = offdiagonal[q].first;
+      double v = 0;
+      for (; q < offdiagonal.size() && offdiagonal[q].first == key; ++q) v += offdiagonal[q].second;
+      const int i = static_cast<int>(key % n);
+      if (zero[j] && partner[j] < 0 && partner[i] < 0 && !zero[i] && std::fabs(v) > best_abs) {
+        best = i;
+        best_abs = std::fabs(v);
+      }
+    }
+    if (best >= 0) {
+      partner[j] = best;
+      partner[best] = static_cast<int>(j);
+    }
+  }
+  return {std::move(partner), std::move(zero)};
+}
+
 AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<const int> cols,
-                                 int amalgamation) {
+                                 const Pairing& pairing, int amalgamation) {
   const Graph g = symmetric_graph(n, rows, cols);
+  const bool paired = !pairing.partner.empty();
+  const std::vector<int>& partner = pairing.partner;
 
   // Elimination order: AMD, then a postorder of its elimination tree (the same fill, and
   // every supernode becomes a contiguous range of columns).
-  std::vector<int> order = amd_ordering(n, g);
+  std::vector<int> order;
+  if (paired) {
+    order = paired_amd_ordering(n, g, partner, pairing.zero_diagonal);
+  } else {
+    order = amd_ordering(n, g);
+  }
   Graph upper = earlier_neighbours(n, g, inverse(order));
   {
     const std::vector<int> post = postorder(elimination_tree(n, upper));
@@ -197,8 +293,11 @@ AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<con
   std::vector<int> sn_first;  // first column of each supernode
   std::vector<int> sn_of(n);
   for (int j = 0; j < n; ++j) {
-    const bool joins =
-        j > 0 && parent[j - 1] == j && n_children[j] == 1 && count[j - 1] == count[j] + 1;
+    // A couple (see pair_zero_diagonals) stays together even where the structures do not nest:
+    // its first column's parent is its second, so the front just holds a few explicit zeros.
+    const bool couple = j > 0 && paired && partner[order[j - 1]] == order[j] && parent[j - 1] == j;
+    const bool joins = couple || (j > 0 && parent[j - 1] == j && n_children[j] == 1 &&
+                                  count[j - 1] == count[j] + 1);
     if (!joins) sn_first.push_back(j);
     sn_of[j] = static_cast<int>(sn_first.size()) - 1;
   }

@@ -39,10 +39,21 @@ struct AssemblyTree {
   std::int64_t nnz_l_predicted = 0;
 };
 
+/// Each column with a zero diagonal (a KKT constraint row) paired with a neighbour that has a
+/// nonzero one, largest |a_ij| first. A couple is ordered as one node and kept in one front, so
+/// the 2x2 pivot a zero diagonal needs is always at hand: without it, such a column can come
+/// before all its partners and be delayed, front after front.
+struct Pairing {
+  std::vector<int> partner;         // -1: unpaired
+  std::vector<char> zero_diagonal;  // which of a couple has the zero diagonal
+};
+Pairing pair_zero_diagonals(int n, std::span<const int> rows, std::span<const int> cols,
+                            std::span<const double> values);
+
 /// Builds the tree for an n x n pattern given as 0-based triplets of either triangle (indices
 /// already checked to lie in [0, n)). Fronts with fewer than `amalgamation` columns are merged
-/// into a parent with fewer than `amalgamation` columns.
+/// into a parent with fewer than `amalgamation` columns. An empty pairing: none.
 AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<const int> cols,
-                                 int amalgamation);
+                                 const Pairing& pairing, int amalgamation);
 
 }  // namespace stride::linalg::detail

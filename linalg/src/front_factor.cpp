@@ -37,23 +37,43 @@ class Front {
     std::swap(v_.zero_threshold[x], v_.zero_threshold[y]);
   }
 
-  /// Largest |a(i, j)| over rows i in [k, m) other than j and `skip`; with `partner`, also the
-  /// row of the largest among the fully summed ones, i in [k, fully_summed).
+  /// Largest |a(i, j)| over rows i in [k, m) other than j and `skip` (a fully summed row or
+  /// -1); with `partner`, also the row of the largest among the fully summed ones, i in
+  /// [k, fully_summed). Row j's part left of the diagonal is strided, the rest is column j's.
   double column_max(int k, int j, int skip, int* partner = nullptr, double* partner_abs = nullptr) {
-    double best = 0, best_fs = 0;
+    const std::size_t ld = static_cast<std::size_t>(v_.ld);
+    const int p = v_.fully_summed, m = v_.m;
+    double best_fs = 0;
     int arg_fs = -1;
-    for (int i = k; i < v_.m; ++i) {
-      if (i == j || i == skip) continue;
-      const double x = std::fabs(at(i, j));
-      best = std::max(best, x);
-      if (i < v_.fully_summed && x > best_fs) {
+    for (int i = k; i < j; ++i) {
+      const double x = std::fabs(v_.a[j + i * ld]);
+      if (i != skip && x > best_fs) {
         best_fs = x;
         arg_fs = i;
       }
     }
+    const double* c = v_.a + j * ld;
+    for (int i = j + 1; i < p; ++i) {
+      const double x = std::fabs(c[i]);
+      if (i != skip && x > best_fs) {
+        best_fs = x;
+        arg_fs = i;
+      }
+    }
+    // The contribution-block rows: usually the most, and never `skip`; four running maxima
+    // keep the loop free of a serial dependence.
+    double b0 = 0, b1 = 0, b2 = 0, b3 = 0;
+    int i = std::max(j + 1, p);
+    for (; i + 3 < m; i += 4) {
+      b0 = std::max(b0, std::fabs(c[i]));
+      b1 = std::max(b1, std::fabs(c[i + 1]));
+      b2 = std::max(b2, std::fabs(c[i + 2]));
+      b3 = std::max(b3, std::fabs(c[i + 3]));
+    }
+    for (; i < m; ++i) b0 = std::max(b0, std::fabs(c[i]));
     if (partner) *partner = arg_fs;
     if (partner_abs) *partner_abs = best_fs;
-    return best;
+    return std::max(std::max(best_fs, b0), std::max(std::max(b1, b2), b3));
   }
 
   double zero_threshold(int j) const { return v_.zero_threshold[j]; }

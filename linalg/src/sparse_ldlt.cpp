@@ -28,9 +28,11 @@ std::string_view ldlt_status_name(LdltStatus status) {
 /// contribution blocks of a front's children are the top entries of a stack when it is
 /// assembled. Everything here is sized on the first factorize() and reused after.
 struct SparseLdlt::Impl {
+  std::vector<int> pattern_rows, pattern_cols;  // until the tree is built
   detail::AssemblyTree tree;
   std::size_t triplets = 0;
   bool analysed = false;
+  bool tree_built = false;
   bool factorized = false;
 
   // The assembled lower triangle (tree.entry_* order) and each new column's largest entry.
@@ -66,6 +68,8 @@ struct SparseLdlt::Impl {
 
   Inertia inertia;
   LdltStats stats;
+
+  void build_tree(const LdltOptions& options, std::span<const double> values);
 };
 
 SparseLdlt::SparseLdlt(LdltOptions options) : options_(options), impl_(std::make_unique<Impl>()) {}
@@ -80,13 +84,32 @@ LdltStatus SparseLdlt::analyse(int n, std::span<const int> rows, std::span<const
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (rows[k] < 0 || rows[k] >= n || cols[k] < 0 || cols[k] >= n) return LdltStatus::kBadPattern;
   }
-  s.tree = detail::build_assembly_tree(n, rows, cols, std::max(1, options_.amalgamation));
+  s.pattern_rows.assign(rows.begin(), rows.end());
+  s.pattern_cols.assign(cols.begin(), cols.end());
+  s.tree.n = n;
   s.triplets = rows.size();
   s.analysed = true;
+  s.stats.n = n;
+  return LdltStatus::kOk;
+}
+
+/// The rest of the symbolic phase, at the first factorize(): the values tell which diagonals
+/// are zero.
+void SparseLdlt::Impl::build_tree(const LdltOptions& options, std::span<const double> values) {
+  Impl& s = *this;
+  const int n = s.tree.n;
+  detail::Pairing pairing;
+  if (options.pair_zero_diagonals) {
+    pairing = detail::pair_zero_diagonals(n, s.pattern_rows, s.pattern_cols, values);
+  }
+  s.tree = detail::build_assembly_tree(n, s.pattern_rows, s.pattern_cols, pairing,
+                                       std::max(1, options.amalgamation));
+  s.pattern_rows = {};
+  s.pattern_cols = {};
+  s.tree_built = true;
   s.values.assign(s.tree.entry_new_row.size(), 0.0);
   s.column_norm.assign(n, 0.0);
   s.local.assign(n, -1);
-  s.stats.n = n;
   s.stats.nnz_a = static_cast<std::int64_t>(s.values.size());
   s.stats.nnz_l_predicted = s.tree.nnz_l_predicted;
   s.stats.fronts = s.tree.fronts();
@@ -94,20 +117,20 @@ LdltStatus SparseLdlt::analyse(int n, std::span<const int> rows, std::span<const
     s.stats.largest_front =
         std::max(s.stats.largest_front, s.tree.columns(f) + s.tree.row_count(f));
   }
-  return LdltStatus::kOk;
 }
 
 LdltStatus SparseLdlt::factorize(std::span<const double> values) {
   Impl& s = *impl_;
   s.factorized = false;
   if (!s.analysed || values.size() != s.triplets) return LdltStatus::kNotAnalysed;
+  for (const double v : values) {
+    if (!std::isfinite(v)) return LdltStatus::kNotFinite;
+  }
+  if (!s.tree_built) s.build_tree(options_, values);
   const detail::AssemblyTree& t = s.tree;
 
   std::fill(s.values.begin(), s.values.end(), 0.0);
-  for (std::size_t k = 0; k < values.size(); ++k) {
-    if (!std::isfinite(values[k])) return LdltStatus::kNotFinite;
-    s.values[t.entry_of_triplet[k]] += values[k];
-  }
+  for (std::size_t k = 0; k < values.size(); ++k) s.values[t.entry_of_triplet[k]] += values[k];
   std::fill(s.column_norm.begin(), s.column_norm.end(), 0.0);
   for (std::size_t e = 0; e < s.values.size(); ++e) {
     const double a = std::fabs(s.values[e]);

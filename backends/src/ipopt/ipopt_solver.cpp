@@ -1,5 +1,6 @@
-// The Ipopt adapter: translates a problem::Nlp into Ipopt's TNLP and nothing more. The only file
-// of stride that includes Ipopt's headers.
+// The Ipopt adapter: translates a problem::Nlp into Ipopt's TNLP and nothing more. With
+// stride_linear_solver.cpp (Ipopt's linear-solver hook), the only files of stride that include
+// Ipopt's headers.
 
 #include <time.h>
 
@@ -10,11 +11,13 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <sstream>
 
 #include "../backend_support.hpp"
 #include "option_file.hpp"
 #include "stride/backends/solver.hpp"
+#include "stride_linear_solver.hpp"
 
 namespace stride::backends {
 namespace {
@@ -22,6 +25,9 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 using Clock = std::chrono::steady_clock;
+
+/// Ipopt's linear solver unless the options say otherwise.
+constexpr const char* kDefaultLinearSolver = "mumps";
 
 /// Ipopt reads |bound| >= 1e19 as infinite.
 double ipopt_bound(double b) {
@@ -147,6 +153,7 @@ class NlpAdapter final : public Ipopt::TNLP {
                              Number alpha_pr, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     last_iteration_ = iter;
+    if (reg > 0) ++result_.linear_solver.inertia_corrections;
     if (options_.on_iteration && !options_.solver_log) {
       IterationInfo info;
       info.iteration = iter;
@@ -214,8 +221,19 @@ std::string option_text(const OptionValue& v) {
   return os.str();
 }
 
-/// Sets one option; an integer may stand for a real, and text for either.
-bool set_option(Ipopt::OptionsList& list, const std::string& key, const OptionValue& v) {
+/// Sets one option; an integer may stand for a real, and text for either. linear_solver is
+/// ours to read: "stride" reaches Ipopt as "ma57" (the hook's name, see stride_linear_solver.hpp);
+/// "ma57" itself is refused, since it could only mean stride's solver under another name.
+bool set_option(Ipopt::OptionsList& list, const std::string& key, const OptionValue& v,
+                std::string& linear_solver) {
+  if (key == "linear_solver") {
+    const auto* text = std::get_if<std::string>(&v);
+    // The only two this Ipopt has (Debian's has no HSL or Pardiso): refused here, before
+    // Ipopt prints its whole option table.
+    if (!text || (*text != "stride" && *text != "mumps")) return false;
+    linear_solver = *text;
+    return list.SetStringValue(key, *text == "stride" ? "ma57" : *text);
+  }
   if (const auto* i = std::get_if<std::int64_t>(&v)) {
     return list.SetIntegerValue(key, static_cast<Index>(*i)) ||
            list.SetNumericValue(key, static_cast<double>(*i));
@@ -306,7 +324,8 @@ class IpoptSolver final : public Solver {
     // The spec's settings, stride's defaults, the option file's, then `options`: each later
     // one wins.
     opts.SetStringValue("hessian_approximation", "exact");
-    opts.SetStringValue("linear_solver", "mumps");
+    std::string linear_solver = kDefaultLinearSolver;
+    opts.SetStringValue("linear_solver", linear_solver == "stride" ? "ma57" : linear_solver);
     opts.SetNumericValue("tol", 1e-8);
     opts.SetIntegerValue("max_iter", 5000);
     opts.SetStringValue("sb", "yes");
@@ -316,7 +335,7 @@ class IpoptSolver final : public Solver {
       opts.SetStringValue("warm_start_init_point", "yes");
     }
     for (const auto& [key, value] : options.defaults) {
-      if (!set_option(opts, key, value)) {
+      if (!set_option(opts, key, value, linear_solver)) {
         result.status = SolveStatus::kInvalidOption;
         result.message = "Ipopt rejected stride's own option " + key + " = " + option_text(value);
         return result;
@@ -331,7 +350,7 @@ class IpoptSolver final : public Solver {
         return result;
       }
       for (const FileOption& o : from_file) {
-        if (!set_option(opts, o.name, o.value)) {
+        if (!set_option(opts, o.name, o.value, linear_solver)) {
           result.status = SolveStatus::kInvalidOption;
           result.message = "solver.option_file = " + options.option_file + ":" +
                            std::to_string(o.line) + ": Ipopt rejected option " + o.name + " = " +
@@ -341,10 +360,12 @@ class IpoptSolver final : public Solver {
       }
     }
     for (const auto& [key, value] : options.options) {
-      if (!set_option(opts, key, value)) {
+      if (!set_option(opts, key, value, linear_solver)) {
         result.status = SolveStatus::kInvalidOption;
         result.message = "solver.ipopt." + key + " = " + option_text(value) +
-                         ": Ipopt rejected it (unknown name, wrong type or out of range)";
+                         (key == "linear_solver"
+                              ? ": allowed: stride (stride's own sparse LDLᵀ), mumps"
+                              : ": Ipopt rejected it (unknown name, wrong type or out of range)");
         return result;
       }
     }
@@ -357,8 +378,30 @@ class IpoptSolver final : public Solver {
       return result;
     }
 
+    std::optional<ipopt_linear_solver::Session> session;
+    if (linear_solver == "stride") {
+      ipopt_linear_solver::register_with_ipopt();
+      session.emplace(linalg::LdltOptions{}, options.on_kkt_matrix);
+    }
     Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, options, result);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
+    if (session) {
+      const int corrections = result.linear_solver.inertia_corrections;
+      result.linear_solver = session->report();
+      result.linear_solver.inertia_corrections = corrections;
+    } else {
+      result.linear_solver.name = linear_solver;
+      result.linear_solver.factorizations = -1;
+      result.linear_solver.solves = -1;
+      result.linear_solver.delayed_pivots = -1;
+      result.linear_solver.singular = -1;
+    }
+    if (const Ipopt::SmartPtr<Ipopt::IpoptData> data = app->IpoptDataObject(); IsValid(data)) {
+      result.linear_solver.factorization_wall_s =
+          data->TimingStats().LinearSystemFactorization().TotalWallclockTime();
+      result.linear_solver.backsolve_wall_s =
+          data->TimingStats().LinearSystemBackSolve().TotalWallclockTime();
+    }
 
     result.status = map_status(status);
     result.message = ipopt_status_text(status);

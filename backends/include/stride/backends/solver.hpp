@@ -60,6 +60,14 @@ struct IterationInfo {
   bool restoration = false;
 };
 
+/// A KKT matrix as the linear solver received it: n x n, 0-based triplets of one triangle
+/// (repeated entries are summed), values in the triplets' order.
+struct KktMatrix {
+  int n = 0;
+  std::vector<int> rows, cols;
+  std::vector<double> values;
+};
+
 struct SolveOptions {
   /// Options in the order they are applied, each later one winning: the backend's own defaults
   /// (the spec's settings), `defaults` (stride's settings for this solve: a strategy's iteration
@@ -73,6 +81,9 @@ struct SolveOptions {
   std::function<void(const IterationInfo&)> on_iteration;  // progress, one call per iteration
   const WarmStart* warm_start = nullptr;                   // default: the NLP's initial point
   const std::atomic<bool>* stop = nullptr;  // becomes true: stop after this iteration
+  /// Ipopt with linear_solver = stride: called with every matrix factorized (benchmarks capture
+  /// real KKT matrices with it). Not called for MUMPS.
+  std::function<void(const KktMatrix&)> on_kkt_matrix;
 };
 
 /// Wall time of one kind of evaluation, and how often it ran.
@@ -90,6 +101,18 @@ struct Timings {
   double solver_wall_s() const { return wall_s - eval_wall_s(); }  // the solver's own work
 };
 
+/// What the linear solver inside the NLP solver did (Ipopt; empty for other backends).
+struct LinearSolverReport {
+  std::string name;                 // "stride" or "mumps"; empty: none
+  double factorization_wall_s = 0;  // Ipopt's own timers, whichever solver
+  double backsolve_wall_s = 0;
+  std::int64_t factorizations = 0;  // counted by stride's solver only (-1: not known)
+  std::int64_t solves = 0;          // right-hand sides, stride's solver only
+  std::int64_t singular = 0;        // factorizations that found zero pivots
+  std::int64_t delayed_pivots = 0;  // summed over factorizations, stride's solver only
+  int inertia_corrections = 0;      // iterations with a Hessian perturbation (delta_w > 0)
+};
+
 struct SolveResult {
   std::string backend;
   SolveStatus status = SolveStatus::kFailed;
@@ -102,6 +125,7 @@ struct SolveResult {
   /// bounds (the solver may relax bounds internally).
   double constraint_violation = 0, bound_violation = 0;
   Timings timings;
+  LinearSolverReport linear_solver;
   std::int64_t failed_evaluations = 0;
   std::string last_failure;  // where the last failed evaluation happened
   bool converged() const { return backends::converged(status); }
@@ -114,7 +138,8 @@ class Solver {
   virtual SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) = 0;
 };
 
-/// Ipopt (interior point), exact Hessian, MUMPS. Defaults: tol 1e-8, max_iter 5000.
+/// Ipopt (interior point), exact Hessian. Defaults: tol 1e-8, max_iter 5000. Its linear solver
+/// (option linear_solver): "stride", stride's own sparse LDLᵀ (linalg/), or "mumps", Ipopt's.
 std::unique_ptr<Solver> make_ipopt_solver();
 
 /// NLopt's SLSQP (sequential quadratic programming, dense). Options (SolveOptions::options):

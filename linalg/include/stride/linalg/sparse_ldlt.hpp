@@ -1,9 +1,11 @@
 // A sparse symmetric indefinite factorization, P A Pᵀ = L D Lᵀ, for any symmetric pattern.
 //
 // Two phases, as in MA57 and MUMPS:
-// - analyse(pattern): once per pattern. A fill-reducing ordering (SuiteSparse AMD), the
-//   elimination tree, fundamental supernodes merged into an assembly tree (small fronts are
-//   amalgamated: a front of a handful of columns costs more in bookkeeping than in flops).
+// - analyse(pattern), completed by the first factorize(values): once per pattern. Columns with
+//   a zero diagonal are paired with a neighbour, a fill-reducing ordering (SuiteSparse AMD) of
+//   the graph with each couple as one node, the elimination tree, fundamental supernodes merged
+//   into an assembly tree (small fronts are amalgamated: a front of a handful of columns costs
+//   more in bookkeeping than in flops).
 // - factorize(values): per call. A multifrontal LDLᵀ: each front is dense, its pivots are
 //   1x1 or 2x2 (Bunch-Kaufman style), accepted only if they pass a threshold test against the
 //   whole column (|pivot| >= u * max|column|); a column that passes no test is delayed to the
@@ -38,6 +40,10 @@ struct LdltOptions {
   /// Merge a node of the assembly tree into its parent while both eliminate fewer than this
   /// many columns (MA57's ICNTL(12)).
   int amalgamation = 16;
+  /// Order each zero-diagonal column (a KKT constraint row) next to a partner with a nonzero
+  /// diagonal, in the same front, so a 2x2 pivot is always at hand. The zero diagonals are those
+  /// of the first factorize(): the ordering is completed there, once per pattern.
+  bool pair_zero_diagonals = true;
 };
 
 struct Inertia {

@@ -1,0 +1,48 @@
+// stride's SparseLdlt behind Ipopt 3.11's `linear_solver = ma57`, through the linear-solver
+// loader's hook (LSL_setMA57, HSLLoader.h): Ipopt calls our functions with MA57's signatures and
+// believes it talks to MA57. No HSL code is involved.
+//
+// MA57's contract as Ipopt 3.11.9 uses it (IpMa57TSolverInterface.cpp):
+// - MA57AD (analyse) gets the pattern, once: 1-based triplets of one triangle, repeats allowed.
+//   Ipopt then allocates FACT and IFACT from INFO(9) and INFO(10).
+// - MA57BD (factorize) gets the values and KEEP, but not the pattern; INFO(24) is the number of
+//   negative eigenvalues, INFO(1) = 4 means singular (Ipopt then perturbs), CNTL(1) is the pivot
+//   tolerance Ipopt raises when it wants more accuracy.
+// - MA57CD (solve) gets FACT and IFACT but not KEEP.
+// - There is no call that ends a factorization's life.
+// So the factorization objects live in a Session owned by the Ipopt backend for the length of
+// one solve; KEEP and IFACT carry a handle to them (session serial + slot), checked on every
+// call. Several objects live at once (the restoration phase has its own linear solver).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+#include "stride/backends/solver.hpp"
+#include "stride/linalg/sparse_ldlt.hpp"
+
+namespace stride::backends::ipopt_linear_solver {
+
+/// Registers stride's functions as MA57 with Ipopt's loader; once per process, idempotent.
+void register_with_ipopt();
+
+/// While a Session exists on a thread, Ipopt's MA57 calls from that thread are served by it.
+class Session {
+ public:
+  Session(linalg::LdltOptions options, std::function<void(const KktMatrix&)> on_matrix);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  /// Counts so far (factorizations, solves, singular, delayed pivots); the name and Ipopt's
+  /// timers are filled in by the backend.
+  const LinearSolverReport& report() const;
+
+  struct State;
+
+ private:
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace stride::backends::ipopt_linear_solver

@@ -1,0 +1,279 @@
+// stride_bench_kkt: the real KKT matrices of the reference problem, factorized and solved by
+// stride's SparseLdlt and by MUMPS (its C API with Ipopt 3.11's settings) side by side.
+//
+// The matrices are captured at start-up from Ipopt solves of the PRR benchmark (slope pi/30,
+// naive guess) with linear_solver = stride: the matrix of the last factorization after a few
+// iterations (early: restoration or close to it), after 150, and at the end of a converged solve;
+// N = 50, 200 and 2000 (N = 2000 without the converged one: a solve there takes minutes). Each
+// benchmark reports the inertia found, delayed pivots and the relative residual of one solve
+// (before any refinement), and the run ends with a table of stride / MUMPS time ratios.
+
+#include <benchmark/benchmark.h>
+#include <dmumps_c.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "stride/backends/solver.hpp"
+#include "stride/linalg/sparse_ldlt.hpp"
+#include "stride/problem/collocation_nlp.hpp"
+
+namespace {
+
+using stride::backends::KktMatrix;
+
+struct Captured {
+  std::string name;
+  KktMatrix matrix;
+  int ipopt_iterations = 0;
+};
+
+/// The matrix of the last factorization of an Ipopt solve stopped after max_iter iterations.
+Captured capture(int N, int max_iter) {
+  stride::problem::ProblemConfig config;
+  config.N = N;
+  stride::problem::CollocationNlp nlp(config);
+  stride::backends::SolveOptions o;
+  o.options["linear_solver"] = std::string("stride");
+  o.options["max_iter"] = std::int64_t{max_iter};
+  Captured c;
+  o.on_kkt_matrix = [&](const KktMatrix& m) { c.matrix = m; };
+  const stride::backends::SolveResult r = stride::backends::make_ipopt_solver()->solve(nlp, o);
+  c.ipopt_iterations = r.iterations;
+  c.name = "N" + std::to_string(N) + "_it" +
+           (max_iter >= 5000 ? std::string("last") : std::to_string(max_iter));
+  return c;
+}
+
+std::vector<double> right_hand_side(int n) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> b(n);
+  for (double& x : b) x = u(rng);
+  return b;
+}
+
+/// ||A x - b||_inf / (||A||_inf ||x||_inf + ||b||_inf) for a matrix given as triplets of one
+/// triangle.
+double relative_residual(const KktMatrix& a, const std::vector<double>& x,
+                         const std::vector<double>& b) {
+  std::vector<double> r(b), row_sum(a.n, 0.0);
+  for (std::size_t k = 0; k < a.rows.size(); ++k) {
+    const int i = a.rows[k], j = a.cols[k];
+    const double v = a.values[k];
+    r[i] -= v * x[j];
+    row_sum[i] += std::fabs(v);
+    if (i != j) {
+      r[j] -= v * x[i];
+      row_sum[j] += std::fabs(v);
+    }
+  }
+  auto norm = [](const std::vector<double>& v) {
+    double m = 0;
+    for (const double y : v) m = std::max(m, std::fabs(y));
+    return m;
+  };
+  return norm(r) / (norm(row_sum) * norm(x) + norm(b));
+}
+
+/// MUMPS as Ipopt 3.11 drives it (IpMumpsSolverInterface.cpp).
+class Mumps {
+ public:
+  explicit Mumps(const KktMatrix& a) : a_(a) {
+    id_.job = -1;
+    id_.par = 1;
+    id_.sym = 2;
+    id_.comm_fortran = -987654;
+    dmumps_c(&id_);
+    id_.icntl[0] = id_.icntl[1] = id_.icntl[2] = -1;
+    id_.icntl[3] = 0;
+    id_.icntl[5] = 7;   // ICNTL(6): permuting/scaling
+    id_.icntl[6] = 7;   // ICNTL(7): ordering chosen by MUMPS
+    id_.icntl[7] = 77;  // ICNTL(8): scaling chosen by MUMPS
+    id_.icntl[9] = 0;   // ICNTL(10): no refinement
+    id_.icntl[12] = 1;  // ICNTL(13): proper inertia
+    id_.icntl[13] = 1000;
+    id_.cntl[0] = 1e-6;  // Ipopt's mumps_pivtol
+    rows_.resize(a.rows.size());
+    cols_.resize(a.rows.size());
+    for (std::size_t k = 0; k < a.rows.size(); ++k) {
+      rows_[k] = a.rows[k] + 1;
+      cols_[k] = a.cols[k] + 1;
+    }
+    values_ = a.values;
+    id_.n = a.n;
+    id_.nnz = static_cast<MUMPS_INT8>(a.rows.size());
+    id_.irn = rows_.data();
+    id_.jcn = cols_.data();
+    id_.a = values_.data();
+    id_.job = 1;
+    dmumps_c(&id_);
+  }
+  ~Mumps() {
+    id_.job = -2;
+    dmumps_c(&id_);
+  }
+  Mumps(const Mumps&) = delete;
+  Mumps& operator=(const Mumps&) = delete;
+
+  int factorize() {
+    std::copy(a_.values.begin(), a_.values.end(), values_.begin());
+    id_.job = 2;
+    dmumps_c(&id_);
+    return id_.infog[0];
+  }
+  void solve(std::vector<double>& b) {
+    id_.rhs = b.data();
+    id_.nrhs = 1;
+    id_.lrhs = a_.n;
+    id_.job = 3;
+    dmumps_c(&id_);
+  }
+  int negative() const { return id_.infog[11]; }
+  int delayed() const { return id_.infog[12]; }
+
+ private:
+  const KktMatrix& a_;
+  DMUMPS_STRUC_C id_{};
+  std::vector<MUMPS_INT> rows_, cols_;
+  std::vector<double> values_;
+};
+
+void BM_KktFactorizeStride(benchmark::State& state, const Captured* c) {
+  const KktMatrix& a = c->matrix;
+  stride::linalg::SparseLdlt ldlt;
+  ldlt.analyse(a.n, a.rows, a.cols);
+  ldlt.factorize(a.values);
+  for (auto _ : state) benchmark::DoNotOptimize(ldlt.factorize(a.values));
+  const std::vector<double> b = right_hand_side(a.n);
+  std::vector<double> x = b;
+  ldlt.solve(x.data(), 1, a.n);
+  state.counters["n"] = a.n;
+  state.counters["negative"] = ldlt.inertia().negative;
+  state.counters["zero"] = ldlt.inertia().zero;
+  state.counters["delayed"] = ldlt.stats().delayed_pivots;
+  state.counters["two_by_two"] = ldlt.stats().two_by_two_pivots;
+  state.counters["nnz_l"] = static_cast<double>(ldlt.stats().nnz_l);
+  state.counters["mflop"] = ldlt.stats().flops * 1e-6;
+  state.counters["residual"] = relative_residual(a, x, b);
+  x = b;
+  state.counters["residual_refined"] = ldlt.solve_refined(x.data(), 3);
+}
+
+void BM_KktFactorizeMumps(benchmark::State& state, const Captured* c) {
+  Mumps mumps(c->matrix);
+  mumps.factorize();
+  for (auto _ : state) benchmark::DoNotOptimize(mumps.factorize());
+  const std::vector<double> b = right_hand_side(c->matrix.n);
+  std::vector<double> x = b;
+  mumps.solve(x);
+  state.counters["n"] = c->matrix.n;
+  state.counters["negative"] = mumps.negative();
+  state.counters["delayed"] = mumps.delayed();
+  state.counters["residual"] = relative_residual(c->matrix, x, b);
+}
+
+void BM_KktSolveStride(benchmark::State& state, const Captured* c) {
+  const KktMatrix& a = c->matrix;
+  stride::linalg::SparseLdlt ldlt;
+  ldlt.analyse(a.n, a.rows, a.cols);
+  ldlt.factorize(a.values);
+  const std::vector<double> b = right_hand_side(a.n);
+  std::vector<double> x;
+  for (auto _ : state) {
+    x = b;
+    ldlt.solve(x.data(), 1, a.n);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+
+void BM_KktSolveMumps(benchmark::State& state, const Captured* c) {
+  Mumps mumps(c->matrix);
+  mumps.factorize();
+  const std::vector<double> b = right_hand_side(c->matrix.n);
+  std::vector<double> x;
+  for (auto _ : state) {
+    x = b;
+    mumps.solve(x);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+
+/// Prints as usual and keeps each benchmark's time, for the ratio table at the end.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.run_type == Run::RT_Iteration) times[r.benchmark_name()] = r.GetAdjustedRealTime();
+    }
+  }
+  std::map<std::string, double> times;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // --kkt_sizes=50,200 captures only those sizes (the default: 50, 200, 2000).
+  std::vector<int> sizes{50, 200, 2000};
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--kkt_sizes=", 0) != 0) continue;
+    sizes.clear();
+    for (std::size_t at = 12; at < arg.size();) {
+      const std::size_t comma = std::min(arg.find(',', at), arg.size());
+      sizes.push_back(std::stoi(arg.substr(at, comma - at)));
+      at = comma + 1;
+    }
+    std::rotate(argv + i, argv + i + 1, argv + argc);
+    --argc;
+    --i;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  std::vector<Captured> matrices;
+  for (const int N : sizes) {
+    const std::vector<int> its =
+        N >= 1000 ? std::vector<int>{10, 100} : std::vector<int>{10, 150, 5000};
+    for (const int it : its) {
+      matrices.push_back(capture(N, it));
+      std::fprintf(stderr, "captured %s: n = %d, %zu entries (Ipopt stopped after %d)\n",
+                   matrices.back().name.c_str(), matrices.back().matrix.n,
+                   matrices.back().matrix.rows.size(), matrices.back().ipopt_iterations);
+    }
+  }
+  for (const Captured& c : matrices) {
+    benchmark::RegisterBenchmark(("BM_KktFactorize/stride/" + c.name).c_str(),
+                                 BM_KktFactorizeStride, &c)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_KktFactorize/mumps/" + c.name).c_str(), BM_KktFactorizeMumps,
+                                 &c)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_KktSolve/stride/" + c.name).c_str(), BM_KktSolveStride, &c)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_KktSolve/mumps/" + c.name).c_str(), BM_KktSolveMumps, &c)
+        ->Unit(benchmark::kMillisecond);
+  }
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\n| matrix | factorize stride / mumps | solve stride / mumps |\n|---|---|---|\n");
+  for (const Captured& c : matrices) {
+    auto ratio = [&](const std::string& what) {
+      const auto s = reporter.times.find("BM_" + what + "/stride/" + c.name);
+      const auto m = reporter.times.find("BM_" + what + "/mumps/" + c.name);
+      if (s == reporter.times.end() || m == reporter.times.end()) return std::string("-");
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.3f", s->second / m->second);
+      return std::string(buf);
+    };
+    std::printf("| %s | %s | %s |\n", c.name.c_str(), ratio("KktFactorize").c_str(),
+                ratio("KktSolve").c_str());
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,93 @@
+// Ipopt with linear_solver = stride: stride's SparseLdlt reaches Ipopt through its MA57 hook.
+// The same NLPs as with MUMPS converge to the same solutions, the hook-registered solver is what
+// ran (it counts its factorizations), and the choice is reported and validated.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dense_nlp.hpp"
+#include "stride/backends/solver.hpp"
+#include "stride/problem/collocation_nlp.hpp"
+
+namespace stride::backends {
+namespace {
+
+SolveResult solve_with(problem::Nlp& nlp, const std::string& linear_solver) {
+  SolveOptions o;
+  o.options["linear_solver"] = linear_solver;
+  return make_ipopt_solver()->solve(nlp, o);
+}
+
+TEST(StrideLinearSolver, Hs71ConvergesToItsKnownSolutionAndTheFactorizationsAreOurs) {
+  testing::DenseNlp nlp = testing::hs71();
+  const SolveResult r = solve_with(nlp, "stride");
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_NEAR(r.objective, 17.0140173, 1e-6);
+  EXPECT_EQ(r.linear_solver.name, "stride");
+  EXPECT_GT(r.linear_solver.factorizations, 0);
+  EXPECT_GE(r.linear_solver.solves, r.linear_solver.factorizations);
+}
+
+TEST(StrideLinearSolver, TheEqualityQpConvergesLikeWithMumps) {
+  testing::DenseNlp a = testing::equality_qp();
+  testing::DenseNlp b = testing::equality_qp();
+  const SolveResult ours = solve_with(a, "stride");
+  const SolveResult theirs = solve_with(b, "mumps");
+  ASSERT_TRUE(ours.converged()) << ours.message;
+  ASSERT_TRUE(theirs.converged()) << theirs.message;
+  ASSERT_EQ(ours.x.size(), theirs.x.size());
+  for (std::size_t i = 0; i < ours.x.size(); ++i) EXPECT_NEAR(ours.x[i], theirs.x[i], 1e-7) << i;
+  EXPECT_GT(ours.linear_solver.factorizations, 0);
+  EXPECT_EQ(theirs.linear_solver.name, "mumps");
+  EXPECT_EQ(theirs.linear_solver.factorizations, -1);  // MUMPS is not counted by us
+}
+
+TEST(StrideLinearSolver, ThePrrAtN40ConvergesFromTheNaiveGuess) {
+  problem::ProblemConfig c;
+  c.N = 40;
+  problem::CollocationNlp nlp(c);
+  const SolveResult r = solve_with(nlp, "stride");
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_LE(r.constraint_violation, 1e-6);
+  EXPECT_GT(r.linear_solver.factorizations, r.iterations);  // at least one per iteration
+  EXPECT_GT(r.linear_solver.factorization_wall_s, 0);
+}
+
+TEST(StrideLinearSolver, SeveralSolvesInARowEachUseTheirOwnFactorizations) {
+  // Each solve has its own session: a second solve must not find the first one's solvers.
+  for (int rep = 0; rep < 3; ++rep) {
+    testing::DenseNlp nlp = testing::hs71();
+    const SolveResult r = solve_with(nlp, "stride");
+    ASSERT_TRUE(r.converged()) << rep << ": " << r.message;
+  }
+}
+
+TEST(StrideLinearSolver, Ma57ByNameAndUnknownSolversAreRefusedWithTheAllowedValues) {
+  for (const std::string name : {"ma57", "pardiso_of_my_own"}) {
+    testing::DenseNlp nlp = testing::hs71();
+    const SolveResult r = solve_with(nlp, name);
+    EXPECT_EQ(r.status, SolveStatus::kInvalidOption) << name;
+    EXPECT_NE(r.message.find("linear_solver"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("stride"), std::string::npos) << r.message;
+  }
+}
+
+TEST(StrideLinearSolver, TheKktMatricesCanBeWatched) {
+  testing::DenseNlp nlp = testing::hs71();
+  SolveOptions o;
+  o.options["linear_solver"] = std::string("stride");
+  int seen = 0, n = 0;
+  o.on_kkt_matrix = [&](const KktMatrix& m) {
+    ++seen;
+    n = m.n;
+    EXPECT_EQ(m.rows.size(), m.values.size());
+  };
+  const SolveResult r = make_ipopt_solver()->solve(nlp, o);
+  ASSERT_TRUE(r.converged());
+  EXPECT_EQ(seen, r.linear_solver.factorizations);
+  EXPECT_GE(n, 4 + 2);  // 4 variables and 2 constraints, at least
+}
+
+}  // namespace
+}  // namespace stride::backends

@@ -217,7 +217,9 @@ Pairing pair_zero_diagonals(int n, std::span<const int> rows, std::span<const in
       double v = 0;
       for (; q < offdiagonal.size() && offdiagonal[q].first == key; ++q) v += offdiagonal[q].second;
       const int i = static_cast<int>(key % n);
-      if (zero[j] && partner[j] < 0 && partner[i] < 0 && !zero[i] && std::fabs(v) > best_abs) {
+      // Any neighbour will do, even one with a zero diagonal too ([[0, b], [b, 0]] is the
+      // best 2x2 pivot there is): at an NLP's first iterate many primal diagonals are zero.
+      if (zero[j] && partner[j] < 0 && partner[i] < 0 && std::fabs(v) > best_abs) {
         best = i;
         best_abs = std::fabs(v);
       }

@@ -65,35 +65,32 @@ json cell_result_from(const Cell& c, const fs::path& dir);
 
 /// One cell's outcome read from its summary.json; a summary that cannot be read (a cell that
 /// crashed mid-write, a file of another shape) is "unreadable", never the end of the study.
+/// What a cell is, the same in every result row, readable or not.
+json cell_fields(const Cell& c) {
+  return {{"id", c.id},
+          {"table", c.table},
+          {"slope", c.slope},
+          {"two_stage", c.two_stage},
+          {"N1", c.N1},
+          {"kappa_factor", c.kappa_factor},
+          {"vhat_factor", c.vhat_factor},
+          {"automatic", c.automatic},
+          {"against", c.against}};
+}
+
 json cell_result(const Cell& c, const fs::path& dir) {
   try {
     return cell_result_from(c, dir);
   } catch (const json::exception&) {
-    json r = {{"id", c.id},
-              {"table", c.table},
-              {"slope", c.slope},
-              {"two_stage", c.two_stage},
-              {"N1", c.N1},
-              {"kappa_factor", c.kappa_factor},
-              {"vhat_factor", c.vhat_factor},
-              {"automatic", c.automatic},
-              {"against", c.against},
-              {"status", "unreadable"},
-              {"stage1_failed", c.two_stage}};
+    json r = cell_fields(c);
+    r["status"] = "unreadable";
+    r["stage1_failed"] = c.two_stage;
     return r;
   }
 }
 
 json cell_result_from(const Cell& c, const fs::path& dir) {
-  json r = {{"id", c.id},
-            {"table", c.table},
-            {"slope", c.slope},
-            {"two_stage", c.two_stage},
-            {"N1", c.N1},
-            {"kappa_factor", c.kappa_factor},
-            {"vhat_factor", c.vhat_factor},
-            {"automatic", c.automatic},
-            {"against", c.against}};
+  json r = cell_fields(c);
   std::ifstream in((dir / "summary.json").string());
   if (!in) {
     r["status"] = "missing";

@@ -38,6 +38,13 @@ struct SparseLdlt::Impl {
   // The assembled lower triangle (tree.entry_* order) and each new column's largest entry.
   std::vector<double> values;
   std::vector<double> column_norm;
+  // Symmetric equilibration D (by new index): the fronts hold D A D, whose rows all have an
+  // infinity norm near 1. Empty when LdltOptions::equilibrate is off.
+  std::vector<double> scale;
+  std::vector<double> scaled_values;
+  std::vector<double> row_norm, sweep_factor;  // equilibrate()'s work
+
+  void equilibrate(int max_sweeps, double tolerance);
 
   // Factors, front by front: the front's indices in pivot order (eliminated first), the L panel
   // (all m rows of each eliminated column), and one Pivot per eliminated column.
@@ -119,6 +126,51 @@ void SparseLdlt::Impl::build_tree(const LdltOptions& options, std::span<const do
   }
 }
 
+/// Ruiz's iteration: D <- D / sqrt(row norms of D A D), until every row norm is within a factor
+/// 2 of 1 or max_sweeps are done. It starts from the previous factorization's D: an interior
+/// point method's matrices change little from one call to the next, so one or two sweeps are
+/// usually enough. Rows that are entirely zero keep their factor.
+void SparseLdlt::Impl::equilibrate(int max_sweeps, double tolerance) {
+  const detail::AssemblyTree& t = tree;
+  const int n = t.n;
+  if (static_cast<int>(scale.size()) != n) scale.assign(n, 1.0);
+  scaled_values.resize(values.size());
+  row_norm.assign(n, 0.0);
+  // The current D A D and its row norms, in one pass; then each sweep rescales in one pass.
+  auto rescale = [&](const double* factor, const double* from) {
+    std::fill(row_norm.begin(), row_norm.end(), 0.0);
+    for (std::size_t e = 0; e < values.size(); ++e) {
+      const int r = t.entry_new_row[e], c = t.entry_new_col[e];
+      const double v = from[e] * factor[r] * factor[c];
+      scaled_values[e] = v;
+      const double a = std::fabs(v);
+      row_norm[r] = std::max(row_norm[r], a);
+      row_norm[c] = std::max(row_norm[c], a);
+    }
+  };
+  rescale(scale.data(), values.data());
+  sweep_factor.resize(n);
+  for (int sweep = 0; sweep < max_sweeps; ++sweep) {
+    bool balanced = true;
+    for (int i = 0; i < n; ++i) {
+      const double norm = row_norm[i];
+      if (norm == 0) {
+        sweep_factor[i] = 1;
+        continue;
+      }
+      if (norm * tolerance < 1 || norm > tolerance) balanced = false;
+      sweep_factor[i] = 1 / std::sqrt(norm);
+      scale[i] *= sweep_factor[i];
+    }
+    if (balanced) {
+      // This sweep's factors were not applied to scaled_values: take them back out of D.
+      for (int i = 0; i < n; ++i) scale[i] /= sweep_factor[i];
+      break;
+    }
+    rescale(sweep_factor.data(), scaled_values.data());
+  }
+}
+
 LdltStatus SparseLdlt::factorize(std::span<const double> values) {
   Impl& s = *impl_;
   s.factorized = false;
@@ -131,9 +183,14 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
 
   std::fill(s.values.begin(), s.values.end(), 0.0);
   for (std::size_t k = 0; k < values.size(); ++k) s.values[t.entry_of_triplet[k]] += values[k];
+  const std::vector<double>* assembled = &s.values;
+  if (options_.equilibrate) {
+    s.equilibrate(options_.equilibration_sweeps, options_.equilibration_tolerance);
+    assembled = &s.scaled_values;
+  }
   std::fill(s.column_norm.begin(), s.column_norm.end(), 0.0);
   for (std::size_t e = 0; e < s.values.size(); ++e) {
-    const double a = std::fabs(s.values[e]);
+    const double a = std::fabs((*assembled)[e]);
     double& r = s.column_norm[t.entry_new_row[e]];
     double& c = s.column_norm[t.entry_new_col[e]];
     r = std::max(r, a);
@@ -187,7 +244,7 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
     for (int e = t.entry_ptr[f]; e < t.entry_ptr[f + 1]; ++e) {
       int r = t.entry_local_row[e];
       if (r >= own) r += delayed_in;
-      a[r + t.entry_local_col[e] * ld] += s.values[e];
+      a[r + t.entry_local_col[e] * ld] += (*assembled)[e];
     }
     for (std::size_t c = first_child; c < s.stack.size(); ++c) {
       const Impl::Block& b = s.stack[c];
@@ -270,7 +327,11 @@ void SparseLdlt::solve(double* b, int nrhs, int ldb) const {
   w.resize(n);
   for (int r = 0; r < nrhs; ++r) {
     double* x = b + static_cast<std::size_t>(r) * ldb;
-    for (int k = 0; k < n; ++k) w[k] = x[t.perm[k]];
+    if (s.scale.empty()) {
+      for (int k = 0; k < n; ++k) w[k] = x[t.perm[k]];
+    } else {
+      for (int k = 0; k < n; ++k) w[k] = x[t.perm[k]] * s.scale[k];
+    }
     // L y = b
     for (int f = 0; f < t.fronts(); ++f) {
       const int* idx = s.factor_index.data() + s.factor_index_ptr[f];
@@ -321,7 +382,11 @@ void SparseLdlt::solve(double* b, int nrhs, int ldb) const {
         w[idx[j]] = sum;
       }
     }
-    for (int k = 0; k < n; ++k) x[t.perm[k]] = w[k];
+    if (s.scale.empty()) {
+      for (int k = 0; k < n; ++k) x[t.perm[k]] = w[k];
+    } else {
+      for (int k = 0; k < n; ++k) x[t.perm[k]] = w[k] * s.scale[k];
+    }
   }
 }
 

@@ -212,7 +212,10 @@ TEST_P(CtrlC, StopsCleanlyAndWritesTheLastIterateWhole) {
   } else {
     args += " --strategy " + GetParam();
   }
-  // The reference problem takes seconds under every strategy; interrupt it well before.
+  // The reference problem takes seconds under every strategy; interrupt it well before. MUMPS
+  // is pinned: its paths here are known to run for seconds, where stride's faster solver can
+  // end a stage (converged or not) within the half second.
+  args += " --set solver.ipopt.linear_solver=mumps";
   std::string text;
   run_shell(std::string(STRIDE_EXE) + " " + args +
                 " & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo exit=$?",

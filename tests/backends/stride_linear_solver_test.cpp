@@ -40,7 +40,9 @@ TEST(StrideLinearSolver, TheEqualityQpConvergesLikeWithMumps) {
   for (std::size_t i = 0; i < ours.x.size(); ++i) EXPECT_NEAR(ours.x[i], theirs.x[i], 1e-7) << i;
   EXPECT_GT(ours.linear_solver.factorizations, 0);
   EXPECT_EQ(theirs.linear_solver.name, "mumps");
-  EXPECT_EQ(theirs.linear_solver.factorizations, -1);  // MUMPS is not counted by us
+  EXPECT_EQ(theirs.linear_solver.factorizations, -1);        // MUMPS is not counted by us
+  EXPECT_EQ(theirs.linear_solver.factorization_wall_s, -1);  // nor timed by Ipopt
+  EXPECT_GT(theirs.linear_solver.backsolve_wall_s, 0);
 }
 
 TEST(StrideLinearSolver, ThePrrAtN40ConvergesFromTheNaiveGuess) {

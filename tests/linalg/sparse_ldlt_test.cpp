@@ -350,4 +350,71 @@ TEST(SparseLdlt, AmalgamationDoesNotChangeTheInertiaAndBoundsTheFronts) {
   }
 }
 
+TEST(SparseLdlt, EquilibrationOnAndOffGiveTheSameInertiaAndSolution) {
+  std::mt19937 rng(23);
+  for (int rep = 0; rep < 4; ++rep) {
+    const Sym s = random_kkt(60, 25, rng);
+    SparseLdlt on({.equilibrate = true}), off({.equilibrate = false});
+    ASSERT_EQ(on.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(off.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(on.factorize(s.values), LdltStatus::kOk);
+    ASSERT_EQ(off.factorize(s.values), LdltStatus::kOk);
+    expect_same_inertia(on.inertia(), off.inertia(), "rep " + std::to_string(rep));
+    Eigen::VectorXd x_on = Eigen::VectorXd::LinSpaced(s.n, -1, 1), x_off = x_on;
+    on.solve(x_on.data(), 1, s.n);
+    off.solve(x_off.data(), 1, s.n);
+    EXPECT_LE((x_on - x_off).cwiseAbs().maxCoeff(), 1e-9 * x_off.cwiseAbs().maxCoeff()) << rep;
+  }
+}
+
+TEST(SparseLdlt, BarrierSizedDiagonalsAreBalancedByEquilibrationNotDelayed) {
+  // An interior-point KKT matrix late in a solve: variables at their bounds carry barrier
+  // terms of 1e10 on H's diagonal. Unscaled, the constraint columns next to them fail the
+  // threshold test and are delayed; equilibrated, they pivot where they are.
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int rep = 0; rep < 3; ++rep) {
+    Sym s = random_kkt(150, 60, rng);
+    std::vector<bool> at_bound(150);
+    for (int i = 0; i < 150; ++i) at_bound[i] = u(rng) < 0.4;
+    for (std::size_t k = 0; k < s.rows.size(); ++k) {
+      if (s.rows[k] == s.cols[k] && s.rows[k] < 150 && at_bound[s.rows[k]]) s.values[k] += 1e10;
+    }
+    SparseLdlt on({.equilibrate = true}), off({.equilibrate = false});
+    ASSERT_EQ(on.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(off.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(on.factorize(s.values), LdltStatus::kOk);
+    ASSERT_EQ(off.factorize(s.values), LdltStatus::kOk);
+    const std::string what = "rep " + std::to_string(rep);
+    expect_same_inertia(on.inertia(), {150, 60, 0}, what);
+    expect_same_inertia(off.inertia(), {150, 60, 0}, what);
+    EXPECT_LE(on.stats().delayed_pivots, off.stats().delayed_pivots) << what;
+    const Eigen::MatrixXd a = s.dense();
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(s.n, 1, 2);
+    Eigen::VectorXd x = b;
+    on.solve_refined(x.data(), 5);
+    EXPECT_LE(relative_residual(a, x, b), 1e-10) << what;
+  }
+}
+
+TEST(SparseLdlt, EquilibrationWarmStartedFromTheLastCallGivesTheSameSolution) {
+  // equilibrate() starts from the previous factorization's scaling: the answer to the same
+  // matrix may differ in rounding only, whatever was factorized before.
+  std::mt19937 rng(31);
+  const Sym first = random_kkt(80, 30, rng);
+  Sym second = first;
+  for (std::size_t k = 0; k < second.values.size(); ++k) second.values[k] *= 1 + 1e3 * (k % 7);
+  SparseLdlt fresh, warm;
+  ASSERT_EQ(fresh.analyse(first.n, first.rows, first.cols), LdltStatus::kOk);
+  ASSERT_EQ(warm.analyse(first.n, first.rows, first.cols), LdltStatus::kOk);
+  ASSERT_EQ(warm.factorize(second.values), LdltStatus::kOk);
+  ASSERT_EQ(warm.factorize(first.values), LdltStatus::kOk);
+  ASSERT_EQ(fresh.factorize(first.values), LdltStatus::kOk);
+  expect_same_inertia(warm.inertia(), fresh.inertia(), "warm");
+  Eigen::VectorXd x_warm = Eigen::VectorXd::LinSpaced(first.n, 1, 3), x_fresh = x_warm;
+  warm.solve(x_warm.data(), 1, first.n);
+  fresh.solve(x_fresh.data(), 1, first.n);
+  EXPECT_LE((x_warm - x_fresh).cwiseAbs().maxCoeff(), 1e-9 * x_fresh.cwiseAbs().maxCoeff());
+}
+
 }  // namespace

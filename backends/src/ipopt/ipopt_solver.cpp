@@ -26,8 +26,19 @@ using Ipopt::Index;
 using Ipopt::Number;
 using Clock = std::chrono::steady_clock;
 
-/// Ipopt's linear solver unless the options say otherwise.
-constexpr const char* kDefaultLinearSolver = "mumps";
+/// Ipopt's linear solver unless the options say otherwise: stride's own, chosen by measurement
+/// (bench/results/cpp_stride_bench_solve_summary.json: 48 of 48 reference solves converge, a
+/// third of MUMPS's time per iteration). "mumps" keeps Ipopt's own default.
+constexpr const char* kDefaultLinearSolver = "stride";
+/// stride's pivot tolerance under Ipopt (its option ma57_pivtol; Ipopt's MA57 default is 1e-8).
+/// Measured over 8-instance ensembles at pi/30 and pi/15: two-stage converged 16 of 16 with
+/// 1e-6 and 15 of 16 with 1e-8, auto 14 and 13 of 16, in comparable time.
+constexpr double kStridePivotTolerance = 1e-6;
+/// Only a pivot this small against its (equilibrated) column is zero, making the matrix
+/// "singular" to Ipopt, which then perturbs the constraint block. The library's 1e-13 made
+/// Ipopt perturb on nearly every rank-deficient step: over the reference problem at 18 grids
+/// (N = 10..80) 2 solves failed with 1e-13, none with 1e-20 (MUMPS: 1).
+constexpr double kStrideZeroPivotTolerance = 1e-20;
 
 /// Ipopt reads |bound| >= 1e19 as infinite.
 double ipopt_bound(double b) {
@@ -328,6 +339,7 @@ class IpoptSolver final : public Solver {
     opts.SetStringValue("linear_solver", linear_solver == "stride" ? "ma57" : linear_solver);
     opts.SetNumericValue("tol", 1e-8);
     opts.SetIntegerValue("max_iter", 5000);
+    opts.SetNumericValue("ma57_pivtol", kStridePivotTolerance);  // read only by stride's solver
     opts.SetStringValue("sb", "yes");
     opts.SetIntegerValue("print_level", options.solver_log ? 5 : 0);
     const WarmStart* w = options.warm_start;
@@ -381,7 +393,9 @@ class IpoptSolver final : public Solver {
     std::optional<ipopt_linear_solver::Session> session;
     if (linear_solver == "stride") {
       ipopt_linear_solver::register_with_ipopt();
-      session.emplace(linalg::LdltOptions{}, options.on_kkt_matrix);
+      linalg::LdltOptions ldlt;
+      ldlt.zero_pivot_tolerance = kStrideZeroPivotTolerance;
+      session.emplace(ldlt, options.on_kkt_matrix);
     }
     Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, options, result);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
@@ -397,8 +411,9 @@ class IpoptSolver final : public Solver {
       result.linear_solver.singular = -1;
     }
     if (const Ipopt::SmartPtr<Ipopt::IpoptData> data = app->IpoptDataObject(); IsValid(data)) {
+      // Ipopt 3.11's MUMPS interface times only the symbolic phase and the solves.
       result.linear_solver.factorization_wall_s =
-          data->TimingStats().LinearSystemFactorization().TotalWallclockTime();
+          session ? data->TimingStats().LinearSystemFactorization().TotalWallclockTime() : -1;
       result.linear_solver.backsolve_wall_s =
           data->TimingStats().LinearSystemBackSolve().TotalWallclockTime();
     }

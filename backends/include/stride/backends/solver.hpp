@@ -104,8 +104,8 @@ struct Timings {
 /// What the linear solver inside the NLP solver did (Ipopt; empty for other backends).
 struct LinearSolverReport {
   std::string name;                 // "stride" or "mumps"; empty: none
-  double factorization_wall_s = 0;  // Ipopt's own timers, whichever solver
-  double backsolve_wall_s = 0;
+  double factorization_wall_s = 0;  // Ipopt's timer; -1 for MUMPS (Ipopt does not time it)
+  double backsolve_wall_s = 0;      // Ipopt's timer, whichever solver
   std::int64_t factorizations = 0;  // counted by stride's solver only (-1: not known)
   std::int64_t solves = 0;          // right-hand sides, stride's solver only
   std::int64_t singular = 0;        // factorizations that found zero pivots
@@ -139,7 +139,8 @@ class Solver {
 };
 
 /// Ipopt (interior point), exact Hessian. Defaults: tol 1e-8, max_iter 5000. Its linear solver
-/// (option linear_solver): "stride", stride's own sparse LDLᵀ (linalg/), or "mumps", Ipopt's.
+/// (option linear_solver): "stride" (the default), stride's own sparse LDLᵀ (linalg/), or
+/// "mumps", Ipopt's own default.
 std::unique_ptr<Solver> make_ipopt_solver();
 
 /// NLopt's SLSQP (sequential quadratic programming, dense). Options (SolveOptions::options):

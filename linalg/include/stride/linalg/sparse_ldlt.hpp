@@ -44,6 +44,13 @@ struct LdltOptions {
   /// diagonal, in the same front, so a 2x2 pivot is always at hand. The zero diagonals are those
   /// of the first factorize(): the ordering is completed there, once per pattern.
   bool pair_zero_diagonals = true;
+  /// Factorize D A D with a symmetric equilibration D (Ruiz's iteration, every row's largest
+  /// entry brought near 1), so the pivot and zero tests compare like with like. The inertia is
+  /// that of A (a congruence keeps it); solve() undoes the scaling.
+  bool equilibrate = true;
+  int equilibration_sweeps = 10;
+  /// Sweeps stop once every row norm of D A D is within this factor of 1.
+  double equilibration_tolerance = 2;
 };
 
 struct Inertia {

@@ -4,7 +4,8 @@
 // The matrices are captured at start-up from Ipopt solves of the PRR benchmark (slope pi/30,
 // naive guess) with linear_solver = stride: the matrix of the last factorization after a few
 // iterations (early: restoration or close to it), after 150, and at the end of a converged solve;
-// N = 50, 200 and 2000 (N = 2000 without the converged one: a solve there takes minutes). Each
+// N = 50, 200 and 2000 (N = 2000 without the converged one: a solve there takes minutes), and
+// the cart double pendulum at N = 200 (after 10 and 150 iterations). Each
 // benchmark reports the inertia found, delayed pivots and the relative residual of one solve
 // (before any refinement), and the run ends with a table of stride / MUMPS time ratios.
 
@@ -34,9 +35,19 @@ struct Captured {
 };
 
 /// The matrix of the last factorization of an Ipopt solve stopped after max_iter iterations.
-Captured capture(int N, int max_iter) {
+Captured capture(int N, int max_iter, bool cart_pendulum = false) {
   stride::problem::ProblemConfig config;
   config.N = N;
+  if (cart_pendulum) {  // the settings of the derivative tests' cart case, on a longer grid
+    using stride::problem::ProblemConfig;
+    config.model = stride::problem::cart_double_pendulum();
+    config.T = 2.0;
+    config.q_initial = {0.0, 0.3, -0.2};
+    config.q_lower = {-ProblemConfig::kInf, -ProblemConfig::kInf, -ProblemConfig::kInf};
+    config.q_upper = {ProblemConfig::kInf, ProblemConfig::kInf, ProblemConfig::kInf};
+    config.u_max = {100.0};
+    config.slope = 0.0;
+  }
   stride::problem::CollocationNlp nlp(config);
   stride::backends::SolveOptions o;
   o.options["linear_solver"] = std::string("stride");
@@ -45,7 +56,7 @@ Captured capture(int N, int max_iter) {
   o.on_kkt_matrix = [&](const KktMatrix& m) { c.matrix = m; };
   const stride::backends::SolveResult r = stride::backends::make_ipopt_solver()->solve(nlp, o);
   c.ipopt_iterations = r.iterations;
-  c.name = "N" + std::to_string(N) + "_it" +
+  c.name = std::string(cart_pendulum ? "cart_pendulum_" : "") + "N" + std::to_string(N) + "_it" +
            (max_iter >= 5000 ? std::string("last") : std::to_string(max_iter));
   return c;
 }
@@ -240,12 +251,16 @@ int main(int argc, char** argv) {
   for (const int N : sizes) {
     const std::vector<int> its =
         N >= 1000 ? std::vector<int>{10, 100} : std::vector<int>{10, 150, 5000};
-    for (const int it : its) {
-      matrices.push_back(capture(N, it));
-      std::fprintf(stderr, "captured %s: n = %d, %zu entries (Ipopt stopped after %d)\n",
-                   matrices.back().name.c_str(), matrices.back().matrix.n,
-                   matrices.back().matrix.rows.size(), matrices.back().ipopt_iterations);
-    }
+    for (const int it : its) matrices.push_back(capture(N, it));
+  }
+  // The same transcription of another robot (the cart carrying a double pendulum, with its
+  // contact): the solver is not tuned to the PRR's pattern.
+  if (std::find(sizes.begin(), sizes.end(), 200) != sizes.end()) {
+    for (const int it : {10, 150}) matrices.push_back(capture(200, it, true));
+  }
+  for (const Captured& c : matrices) {
+    std::fprintf(stderr, "captured %s: n = %d, %zu entries (Ipopt stopped after %d)\n",
+                 c.name.c_str(), c.matrix.n, c.matrix.rows.size(), c.ipopt_iterations);
   }
   for (const Captured& c : matrices) {
     benchmark::RegisterBenchmark(("BM_KktFactorize/stride/" + c.name).c_str(),

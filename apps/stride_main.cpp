@@ -72,7 +72,10 @@ int main(int argc, char** argv) {
       "study", "The paper's computational study (Tables 2-6) or a grid of one's own");
   study_cmd->add_option("--grid", study.grid, "paper, or a YAML grid file")->capture_default_str();
   study_cmd->add_option("--out", study.out, "output directory")->capture_default_str();
-  study_cmd->add_option("--jobs", study.jobs, "solves at a time (default: the number of cores)")
+  study_cmd
+      ->add_option("--jobs", study.jobs,
+                   "solves at a time (default: the number of cores); concurrent solves slow "
+                   "each other by up to a third, so use 1 when the timings are the point")
       ->check(CLI::Range(0, 1024));
   study_cmd->add_option("--shard", study.shard, "run the i-th of n deterministic slices, i/n");
   study_cmd

@@ -185,16 +185,20 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
   for (std::size_t k = 0; k < values.size(); ++k) s.values[t.entry_of_triplet[k]] += values[k];
   const std::vector<double>* assembled = &s.values;
   if (options_.equilibrate) {
+    // equilibrate() leaves the row norms of the matrix it scaled in row_norm: those are the
+    // column norms the zero-pivot test needs.
     s.equilibrate(options_.equilibration_sweeps, options_.equilibration_tolerance);
     assembled = &s.scaled_values;
-  }
-  std::fill(s.column_norm.begin(), s.column_norm.end(), 0.0);
-  for (std::size_t e = 0; e < s.values.size(); ++e) {
-    const double a = std::fabs((*assembled)[e]);
-    double& r = s.column_norm[t.entry_new_row[e]];
-    double& c = s.column_norm[t.entry_new_col[e]];
-    r = std::max(r, a);
-    c = std::max(c, a);
+    s.column_norm.swap(s.row_norm);
+  } else {
+    std::fill(s.column_norm.begin(), s.column_norm.end(), 0.0);
+    for (std::size_t e = 0; e < s.values.size(); ++e) {
+      const double a = std::fabs(s.values[e]);
+      double& r = s.column_norm[t.entry_new_row[e]];
+      double& c = s.column_norm[t.entry_new_col[e]];
+      r = std::max(r, a);
+      c = std::max(c, a);
+    }
   }
 
   const int fronts = t.fronts();

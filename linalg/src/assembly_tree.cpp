@@ -433,6 +433,9 @@ AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<con
     t.entry_of_triplet[k] = static_cast<int>(t.entry_new_row.size()) - 1;
   }
   std::partial_sum(t.entry_ptr.begin(), t.entry_ptr.end(), t.entry_ptr.begin());
+  t.entry_col_ptr.assign(n + 1, 0);
+  for (const int c : t.entry_new_col) ++t.entry_col_ptr[c + 1];
+  std::partial_sum(t.entry_col_ptr.begin(), t.entry_col_ptr.end(), t.entry_col_ptr.begin());
   return t;
 }
 

@@ -32,6 +32,9 @@ struct AssemblyTree {
   std::vector<int> entry_new_row;
   std::vector<int> entry_new_col;
   std::vector<int> entry_of_triplet;  // triplet k of the input -> its entry
+  // Entries are sorted by column, then row: new column c's are [entry_col_ptr[c],
+  // entry_col_ptr[c + 1]), its diagonal first when present.
+  std::vector<int> entry_col_ptr;
 
   int fronts() const { return static_cast<int>(parent.size()); }
   int columns(int f) const { return begin[f + 1] - begin[f]; }

@@ -5,6 +5,18 @@
 #include <limits>
 #include <utility>
 
+// The kernel is compiled twice, for AVX2 and for any x86-64, and the loader picks one for the
+// CPU at hand: 4-wide vectors are ~10 % faster on the PRR matrices, yet the binary stays
+// portable. No FMA: without contraction both versions round identically, so a solve's iterates
+// do not depend on the machine's vector width.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define STRIDE_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#define STRIDE_INLINE_KERNEL __attribute__((always_inline)) inline
+#else
+#define STRIDE_VECTOR_CLONES
+#define STRIDE_INLINE_KERNEL inline
+#endif
+
 namespace stride::linalg::detail {
 
 namespace {
@@ -23,6 +35,11 @@ class Front {
   }
   double* column(int j) { return v_.a + static_cast<std::size_t>(j) * v_.ld; }
   int m() const { return v_.m; }
+  int fully_summed() const { return v_.fully_summed; }
+  /// Pivot k's column of W = L D, rows [fully_summed, m) only (entry 0 is row fully_summed):
+  /// what the deferred update of the contribution block needs (update_contribution_block).
+  double* w_column(int k) { return w_ + static_cast<std::size_t>(k) * (v_.m - v_.fully_summed); }
+  void set_w(double* w) { w_ = w; }
 
   /// Exchanges rows and columns x and y (both fully summed) in the lower triangle, as LAPACK's
   /// dsytf2 does, together with their indices; the eliminated columns' rows move too.
@@ -80,34 +97,38 @@ class Front {
 
  private:
   FrontView v_;
+  double* w_ = nullptr;
 };
 
-void count_sign(double d, FrontCounts& c) { (d > 0 ? c.positive : c.negative) += 1; }
+STRIDE_INLINE_KERNEL void count_sign(double d, FrontCounts& c) { (d > 0 ? c.positive : c.negative) += 1; }
 
-void eliminate_zero(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c) {
+STRIDE_INLINE_KERNEL void eliminate_zero(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c) {
   double* ck = f.column(k);
   for (int i = k + 1; i < f.m(); ++i) ck[i] = 0;
+  std::fill(f.w_column(k), f.w_column(k) + (f.m() - f.fully_summed()), 0.0);
   pivots.push_back({Pivot::kZero, 0, 0, 0});
   ++c.zero;
 }
 
-void eliminate_one(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c) {
-  const int m = f.m();
+STRIDE_INLINE_KERNEL void eliminate_one(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c) {
+  const int m = f.m(), p = f.fully_summed();
   double* ck = f.column(k);
   const double inv = 1.0 / ck[k];
-  for (int j = k + 1; j < m; ++j) {
+  // The fully summed columns now; the contribution block's in update_contribution_block().
+  for (int j = k + 1; j < p; ++j) {
     const double s = ck[j] * inv;
     if (s == 0) continue;  // amalgamated fronts hold many explicit zeros
     double* cj = f.column(j);
     for (int i = j; i < m; ++i) cj[i] -= s * ck[i];
   }
+  std::copy(ck + p, ck + m, f.w_column(k));
   for (int i = k + 1; i < m; ++i) ck[i] *= inv;
   pivots.push_back({Pivot::kOne, inv, 0, 0});
   count_sign(ck[k], c);
   c.flops += static_cast<double>(m - k - 1) * (m - k) + (m - k - 1);
 }
 
-void eliminate_two(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, double* work) {
+STRIDE_INLINE_KERNEL void eliminate_two(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, double* work) {
   const int m = f.m();
   double* c0 = f.column(k);
   double* c1 = f.column(k + 1);
@@ -120,12 +141,15 @@ void eliminate_two(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, 
     l0[i] = i11 * c0[i] + i21 * c1[i];
     l1[i] = i21 * c0[i] + i22 * c1[i];
   }
-  for (int j = k + 2; j < m; ++j) {
+  const int p = f.fully_summed();
+  for (int j = k + 2; j < p; ++j) {
     const double w0 = c0[j], w1 = c1[j];
     if (w0 == 0 && w1 == 0) continue;
     double* cj = f.column(j);
     for (int i = j; i < m; ++i) cj[i] -= l0[i] * w0 + l1[i] * w1;
   }
+  std::copy(c0 + p, c0 + m, f.w_column(k));  // k + 2 <= p: both columns are fully summed
+  std::copy(c1 + p, c1 + m, f.w_column(k + 1));
   for (int i = k + 2; i < m; ++i) {
     c0[i] = l0[i];
     c1[i] = l1[i];
@@ -145,7 +169,7 @@ void eliminate_two(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, 
 
 /// Whether the 2x2 block of columns j and r is an acceptable pivot: not nearly singular, and
 /// its L entries bounded by 1/u (Duff and Reid's test).
-bool two_by_two_passes(Front& f, int k, int j, int r, double u) {
+STRIDE_INLINE_KERNEL bool two_by_two_passes(Front& f, int k, int j, int r, double u) {
   const double a11 = f.at(j, j), a21 = f.at(r, j), a22 = f.at(r, r);
   const double det = a11 * a22 - a21 * a21;
   const double scale = std::max(std::fabs(a11 * a22), a21 * a21);
@@ -157,7 +181,7 @@ bool two_by_two_passes(Front& f, int k, int j, int r, double u) {
 }
 
 /// Moves columns j and r to k and k + 1.
-void move_pair(Front& f, int k, int j, int r) {
+STRIDE_INLINE_KERNEL void move_pair(Front& f, int k, int j, int r) {
   f.swap(k, j);
   if (r == k) r = j;
   f.swap(k + 1, r);
@@ -165,7 +189,7 @@ void move_pair(Front& f, int k, int j, int r) {
 
 /// Bunch-Kaufman's choice at column k, for a front with nowhere to delay to. Returns the size
 /// of the pivot taken (1 or 2).
-int forced_pivot(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, double* work) {
+STRIDE_INLINE_KERNEL int forced_pivot(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, double* work) {
   int r = -1;
   double r_abs = 0;
   const double lambda = f.column_max(k, k, -1, &r, &r_abs);
@@ -194,11 +218,38 @@ int forced_pivot(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, do
   return 2;
 }
 
+/// C -= L W^T over the contribution block C (rows and columns [p, m)) for the np pivots
+/// eliminated, W = L D. Deferred to one pass, four pivots at a time, so each entry of C is
+/// loaded and stored once per four pivots instead of once per pivot: C is most of a front's
+/// updates, and memory traffic, not arithmetic, bounds them.
+STRIDE_INLINE_KERNEL void update_contribution_block(Front& f, int np) {
+  const int m = f.m(), p = f.fully_summed();
+  for (int j = p; j < m; ++j) {
+    double* cj = f.column(j);
+    int k = 0;
+    for (; k + 3 < np; k += 4) {
+      const double w0 = f.w_column(k)[j - p], w1 = f.w_column(k + 1)[j - p];
+      const double w2 = f.w_column(k + 2)[j - p], w3 = f.w_column(k + 3)[j - p];
+      if (w0 == 0 && w1 == 0 && w2 == 0 && w3 == 0) continue;
+      const double *l0 = f.column(k), *l1 = f.column(k + 1);
+      const double *l2 = f.column(k + 2), *l3 = f.column(k + 3);
+      for (int i = j; i < m; ++i) cj[i] -= (l0[i] * w0 + l1[i] * w1) + (l2[i] * w2 + l3[i] * w3);
+    }
+    for (; k < np; ++k) {
+      const double w0 = f.w_column(k)[j - p];
+      if (w0 == 0) continue;
+      const double* l0 = f.column(k);
+      for (int i = j; i < m; ++i) cj[i] -= l0[i] * w0;
+    }
+  }
+}
+
 }  // namespace
 
-FrontCounts factor_front(FrontView view, double u, bool must_finish, std::vector<Pivot>& pivots,
+STRIDE_VECTOR_CLONES FrontCounts factor_front(FrontView view, double u, bool must_finish, std::vector<Pivot>& pivots,
                          double* work) {
   Front f(view);
+  f.set_w(work + 2 * static_cast<std::size_t>(view.m));
   FrontCounts c;
   const int p = view.fully_summed;
   int k = 0;
@@ -229,6 +280,7 @@ FrontCounts factor_front(FrontView view, double u, bool must_finish, std::vector
     }
     k += taken;
   }
+  update_contribution_block(f, k);
   c.eliminated = k;
   return c;
 }

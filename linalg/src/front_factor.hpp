@@ -38,7 +38,8 @@ struct FrontView {
 /// (`must_finish`, no parent to delay to) eliminates all: when no pivot passes the test, it takes
 /// the Bunch-Kaufman choice. On return the first `eliminated` columns of the front hold L
 /// (unit diagonal implied; within a 2x2 block the sub-diagonal entry is zero), and `pivots`
-/// has one record per eliminated column appended. `work` is scratch of at least 2 m doubles.
+/// has one record per eliminated column appended. `work` is scratch of at least
+/// 2 m + fully_summed (m - fully_summed) doubles.
 FrontCounts factor_front(FrontView front, double u, bool must_finish, std::vector<Pivot>& pivots,
                          double* work);
 

@@ -47,7 +47,10 @@ struct SparseLdlt::Impl {
   void equilibrate(int max_sweeps, double tolerance);
 
   // Factors, front by front: the front's indices in pivot order (eliminated first), the L panel
-  // (all m rows of each eliminated column), and one Pivot per eliminated column.
+  // (all m rows of each eliminated column), and one Pivot per eliminated column. Each front is
+  // assembled and factorized in place at the panel's end, so its L columns need no copy; the
+  // panel only grows (its size is a capacity: panel_ptr marks what is in use), because growing
+  // a vector value-initializes, and zeroing memory that is overwritten at once cost ~5 %.
   std::vector<int> factor_index_ptr, factor_index;
   std::vector<std::size_t> panel_ptr;
   std::vector<double> panel;
@@ -66,7 +69,6 @@ struct SparseLdlt::Impl {
   std::vector<double> stack_values;
   std::vector<int> stack_indices;
 
-  std::vector<double> front;  // the front being factorized
   std::vector<int> front_index;
   std::vector<double> front_threshold;
   std::vector<int> local;  // global -> position in the current front, -1 elsewhere
@@ -126,6 +128,38 @@ void SparseLdlt::Impl::build_tree(const LdltOptions& options, std::span<const do
   }
 }
 
+namespace {
+
+/// to[e] = from[e] * factor[row] * factor[col] (no factor: a copy; no `to`: nothing stored),
+/// and each row's largest |to| in row_norm. Column by column, with the column's own maximum in
+/// a register: updating it in memory entry after entry is a chain of store-to-load latencies,
+/// which made this pass cost as much as a tenth of a factorization.
+void scale_and_measure(const detail::AssemblyTree& t, const double* factor, const double* from,
+                       double* to, std::vector<double>& row_norm) {
+  std::fill(row_norm.begin(), row_norm.end(), 0.0);
+  for (int c = 0; c < t.n; ++c) {
+    const double fc = factor ? factor[c] : 1.0;
+    double column_max = row_norm[c];
+    for (int e = t.entry_col_ptr[c]; e < t.entry_col_ptr[c + 1]; ++e) {
+      const int r = t.entry_new_row[e];
+      const double v = factor ? from[e] * factor[r] * fc : from[e];
+      if (to) to[e] = v;
+      const double a = std::fabs(v);
+      column_max = std::max(column_max, a);
+      if (r != c) row_norm[r] = std::max(row_norm[r], a);
+    }
+    row_norm[c] = column_max;
+  }
+}
+
+/// Makes v at least `size` long; it never shrinks, so after the first factorizations this does
+/// nothing.
+void grow(std::vector<double>& v, std::size_t size) {
+  if (v.size() < size) v.resize(size + size / 4);
+}
+
+}  // namespace
+
 /// Ruiz's iteration: D <- D / sqrt(row norms of D A D), until every row norm is within a factor
 /// 2 of 1 or max_sweeps are done. It starts from the previous factorization's D: an interior
 /// point method's matrices change little from one call to the next, so one or two sweeps are
@@ -138,15 +172,7 @@ void SparseLdlt::Impl::equilibrate(int max_sweeps, double tolerance) {
   row_norm.assign(n, 0.0);
   // The current D A D and its row norms, in one pass; then each sweep rescales in one pass.
   auto rescale = [&](const double* factor, const double* from) {
-    std::fill(row_norm.begin(), row_norm.end(), 0.0);
-    for (std::size_t e = 0; e < values.size(); ++e) {
-      const int r = t.entry_new_row[e], c = t.entry_new_col[e];
-      const double v = from[e] * factor[r] * factor[c];
-      scaled_values[e] = v;
-      const double a = std::fabs(v);
-      row_norm[r] = std::max(row_norm[r], a);
-      row_norm[c] = std::max(row_norm[c], a);
-    }
+    scale_and_measure(t, factor, from, scaled_values.data(), row_norm);
   };
   rescale(scale.data(), values.data());
   sweep_factor.resize(n);
@@ -191,25 +217,17 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
     assembled = &s.scaled_values;
     s.column_norm.swap(s.row_norm);
   } else {
-    std::fill(s.column_norm.begin(), s.column_norm.end(), 0.0);
-    for (std::size_t e = 0; e < s.values.size(); ++e) {
-      const double a = std::fabs(s.values[e]);
-      double& r = s.column_norm[t.entry_new_row[e]];
-      double& c = s.column_norm[t.entry_new_col[e]];
-      r = std::max(r, a);
-      c = std::max(c, a);
-    }
+    scale_and_measure(t, nullptr, s.values.data(), nullptr, s.column_norm);
   }
 
   const int fronts = t.fronts();
   s.factor_index_ptr.assign(fronts + 1, 0);
   s.factor_index.clear();
   s.panel_ptr.assign(fronts + 1, 0);
-  s.panel.clear();
   s.eliminated.assign(fronts, 0);
   s.pivots.clear();
   s.stack.clear();
-  s.stack_values.clear();
+  std::size_t stack_top = 0;  // stack_values in use; like the panel, its size is a capacity
   s.stack_indices.clear();
   s.inertia = {};
   s.stats.nnz_l = 0;
@@ -242,8 +260,9 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
 
     // Assemble: the original entries, then each child's contribution block (extend-add).
     const std::size_t ld = static_cast<std::size_t>(m);
-    if (s.front.size() < ld * ld) s.front.resize(ld * ld);
-    double* a = s.front.data();
+    const std::size_t panel_at = s.panel_ptr[f];
+    grow(s.panel, panel_at + ld * ld);
+    double* a = s.panel.data() + panel_at;
     for (int j = 0; j < m; ++j) std::fill(a + j * ld + j, a + (j + 1) * ld, 0.0);
     for (int e = t.entry_ptr[f]; e < t.entry_ptr[f + 1]; ++e) {
       int r = t.entry_local_row[e];
@@ -269,7 +288,7 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
     }
     for (int i = 0; i < m; ++i) s.local[s.front_index[i]] = -1;
     if (n_children > 0) {
-      s.stack_values.resize(s.stack[first_child].value_offset);
+      stack_top = s.stack[first_child].value_offset;
       s.stack_indices.resize(s.stack[first_child].index_offset);
       s.stack.resize(first_child);
     }
@@ -278,7 +297,8 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
     for (int i = 0; i < fully_summed; ++i) {
       s.front_threshold[i] = options_.zero_pivot_tolerance * s.column_norm[s.front_index[i]];
     }
-    if (s.work.size() < 2 * ld) s.work.resize(2 * ld);
+    const std::size_t work_size = 2 * ld + static_cast<std::size_t>(fully_summed) * (m - fully_summed);
+    if (s.work.size() < work_size) s.work.resize(work_size);
     const bool root = t.parent[f] == -1;
     const detail::FrontCounts counts = detail::factor_front(
         {a, m, m, fully_summed, s.front_index.data(), s.front_threshold.data()},
@@ -295,19 +315,15 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
     s.eliminated[f] = np;
     s.factor_index.insert(s.factor_index.end(), s.front_index.begin(), s.front_index.end());
     s.factor_index_ptr[f + 1] = static_cast<int>(s.factor_index.size());
-    const std::size_t panel_at = s.panel.size();
-    s.panel.resize(panel_at + static_cast<std::size_t>(m) * np);
-    for (int j = 0; j < np; ++j) {
-      std::copy(a + j * ld, a + (j + 1) * ld, s.panel.begin() + panel_at + j * ld);
-    }
-    s.panel_ptr[f + 1] = s.panel.size();
+    s.panel_ptr[f + 1] = panel_at + static_cast<std::size_t>(m) * np;
     for (int j = 0; j < np; ++j) s.stats.nnz_l += m - j - 1;
 
     // Pass the rest up: the contribution block and the delayed columns.
     if (!root) {
       const int mc = m - np;
-      Impl::Block b{s.stack_values.size(), s.stack_indices.size(), mc, fully_summed - np};
-      s.stack_values.resize(b.value_offset + static_cast<std::size_t>(mc) * mc);
+      Impl::Block b{stack_top, s.stack_indices.size(), mc, fully_summed - np};
+      stack_top += static_cast<std::size_t>(mc) * mc;
+      grow(s.stack_values, stack_top);
       double* cb = s.stack_values.data() + b.value_offset;
       for (int j = 0; j < mc; ++j) {
         std::copy(a + (np + j) + (np + j) * ld, a + (np + j + 1) * ld,

@@ -100,9 +100,12 @@ class Front {
   double* w_ = nullptr;
 };
 
-STRIDE_INLINE_KERNEL void count_sign(double d, FrontCounts& c) { (d > 0 ? c.positive : c.negative) += 1; }
+STRIDE_INLINE_KERNEL void count_sign(double d, FrontCounts& c) {
+  (d > 0 ? c.positive : c.negative) += 1;
+}
 
-STRIDE_INLINE_KERNEL void eliminate_zero(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c) {
+STRIDE_INLINE_KERNEL void eliminate_zero(Front& f, int k, std::vector<Pivot>& pivots,
+                                         FrontCounts& c) {
   double* ck = f.column(k);
   for (int i = k + 1; i < f.m(); ++i) ck[i] = 0;
   std::fill(f.w_column(k), f.w_column(k) + (f.m() - f.fully_summed()), 0.0);
@@ -110,7 +113,8 @@ STRIDE_INLINE_KERNEL void eliminate_zero(Front& f, int k, std::vector<Pivot>& pi
   ++c.zero;
 }
 
-STRIDE_INLINE_KERNEL void eliminate_one(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c) {
+STRIDE_INLINE_KERNEL void eliminate_one(Front& f, int k, std::vector<Pivot>& pivots,
+                                        FrontCounts& c) {
   const int m = f.m(), p = f.fully_summed();
   double* ck = f.column(k);
   const double inv = 1.0 / ck[k];
@@ -128,7 +132,8 @@ STRIDE_INLINE_KERNEL void eliminate_one(Front& f, int k, std::vector<Pivot>& piv
   c.flops += static_cast<double>(m - k - 1) * (m - k) + (m - k - 1);
 }
 
-STRIDE_INLINE_KERNEL void eliminate_two(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, double* work) {
+STRIDE_INLINE_KERNEL void eliminate_two(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c,
+                                        double* work) {
   const int m = f.m();
   double* c0 = f.column(k);
   double* c1 = f.column(k + 1);
@@ -189,7 +194,8 @@ STRIDE_INLINE_KERNEL void move_pair(Front& f, int k, int j, int r) {
 
 /// Bunch-Kaufman's choice at column k, for a front with nowhere to delay to. Returns the size
 /// of the pivot taken (1 or 2).
-STRIDE_INLINE_KERNEL int forced_pivot(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c, double* work) {
+STRIDE_INLINE_KERNEL int forced_pivot(Front& f, int k, std::vector<Pivot>& pivots, FrontCounts& c,
+                                      double* work) {
   int r = -1;
   double r_abs = 0;
   const double lambda = f.column_max(k, k, -1, &r, &r_abs);
@@ -246,8 +252,8 @@ STRIDE_INLINE_KERNEL void update_contribution_block(Front& f, int np) {
 
 }  // namespace
 
-STRIDE_VECTOR_CLONES FrontCounts factor_front(FrontView view, double u, bool must_finish, std::vector<Pivot>& pivots,
-                         double* work) {
+STRIDE_VECTOR_CLONES FrontCounts factor_front(FrontView view, double u, bool must_finish,
+                                              std::vector<Pivot>& pivots, double* work) {
   Front f(view);
   f.set_w(work + 2 * static_cast<std::size_t>(view.m));
   FrontCounts c;

@@ -297,7 +297,8 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
     for (int i = 0; i < fully_summed; ++i) {
       s.front_threshold[i] = options_.zero_pivot_tolerance * s.column_norm[s.front_index[i]];
     }
-    const std::size_t work_size = 2 * ld + static_cast<std::size_t>(fully_summed) * (m - fully_summed);
+    const std::size_t work_size =
+        2 * ld + static_cast<std::size_t>(fully_summed) * (m - fully_summed);
     if (s.work.size() < work_size) s.work.resize(work_size);
     const bool root = t.parent[f] == -1;
     const detail::FrontCounts counts = detail::factor_front(

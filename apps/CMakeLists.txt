@@ -13,6 +13,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py 
 add_library(stride_app STATIC
   ad_demo.cpp
   compare.cpp
+  config_reference.cpp
+  config_yaml.cpp
   exit_codes.cpp
   interrupt.cpp
   fd_check.cpp

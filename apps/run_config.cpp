@@ -444,22 +444,4 @@ RunConfig parse_run_config_text(const std::string& text, const std::string& name
   }
 }
 
-std::string to_yaml(const RunConfig& r) {
-  const ProblemConfig& c = r.problem;
-  YAML::Emitter e;
-  e << YAML::BeginMap << YAML::Key << "problem" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "N" << YAML::Value << c.N << YAML::Key << "T" << YAML::Value << c.T;
-  e << YAML::Key << "slope" << YAML::Value << c.slope << YAML::Key << "gravity" << YAML::Value
-    << c.gravity << YAML::Key << "distance" << YAML::Value << c.distance;
-  e << YAML::Key << "contact" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "f0"
-    << YAML::Value << c.contact.f0 << YAML::Key << "kappa" << YAML::Value << c.contact.kappa
-    << YAML::Key << "mu" << YAML::Value << c.contact.mu << YAML::Key << "vhat" << YAML::Value
-    << c.contact.vhat << YAML::EndMap;
-  e << YAML::EndMap;
-  e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap << YAML::Key << "backend"
-    << YAML::Value << r.backend << YAML::EndMap;
-  e << YAML::EndMap;
-  return e.c_str();
-}
-
 }  // namespace stride::apps

@@ -235,6 +235,10 @@ int run_solve(const SolveCommandOptions& o) {
     std::vector<std::string> sets = o.sets;
     if (!o.strategy.empty()) sets.push_back("strategy.type=" + o.strategy);
     rc = load_run_config(o.config, sets);
+    if (o.print_config) {
+      std::fputs(to_yaml(rc).c_str(), stdout);
+      return 0;
+    }
     OutputDir::check(o.out);  // before any solving: a refusal comes at once
     if (!rc.warm_start.empty()) warm = read_trajectory(rc.warm_start, rc.problem.model);
     nlp = std::make_unique<problem::CollocationNlp>(rc.problem);
@@ -298,6 +302,8 @@ int run_solve(const SolveCommandOptions& o) {
   }
   OutputDir& out = *made;
   const fs::path root = out.file("");
+  // What this run used, in full: `stride solve <dir>/config.yaml` runs it again.
+  std::ofstream((root / "config.yaml").string()) << to_yaml(rc);
   if (stages.size() == 1 && sr.stages.size() == 1) {
     write_solve(root, *nlp, rc, pc, r, rc.warm_start, o.pictures);
   } else {

@@ -11,9 +11,10 @@ struct SolveCommandOptions {
   std::string config;             // YAML file, empty: the spec's reference problem
   std::vector<std::string> sets;  // key=value overrides
   std::string out = "out/solve";
-  bool quiet = false;    // no per-iteration lines
-  std::string strategy;  // --strategy: overrides strategy.type
-  bool pictures = true;  // trajectory.png and frames.png (--no-pictures: without)
+  bool quiet = false;         // no per-iteration lines
+  std::string strategy;       // --strategy: overrides strategy.type
+  bool pictures = true;       // trajectory.png and frames.png (--no-pictures: without)
+  bool print_config = false;  // --print-config: print the effective configuration, solve nothing
 };
 
 /// Exit codes: 0 converged, 1 solver did not converge (results written), 2 bad input,

@@ -8,6 +8,7 @@
 
 #include "ad_demo.hpp"
 #include "compare.hpp"
+#include "config_reference.hpp"
 #include "exit_codes.hpp"
 #include "solve_command.hpp"
 #include "study.hpp"
@@ -52,6 +53,9 @@ int main(int argc, char** argv) {
   bool no_pictures = false;
   solve_cmd->add_flag("--no-pictures", no_pictures,
                       "skip trajectory.png and frames.png (the CSVs and animation.html stay)");
+  solve_cmd->add_flag("--print-config", solve.print_config,
+                      "print the effective configuration (the file and every --set applied) as "
+                      "YAML and exit; every key is in docs/config.md");
   solve_cmd
       ->add_option("--strategy", solve.strategy,
                    "single, two-stage (default stage 1: N/2, kappa/2, 2 vhat), "
@@ -118,6 +122,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   compare_cmd->add_flag("--quiet", compare.quiet, "no line per finished solve");
 
+  CLI::App* reference_cmd =
+      app.add_subcommand("config-reference",
+                         "Print every configuration key with its type, default and meaning "
+                         "(docs/config.md is this output)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -127,6 +136,10 @@ int main(int argc, char** argv) {
   solve.pictures = !no_pictures;
   return stride::apps::run_guarded([&] {
     if (*ad_demo) return stride::apps::run_ad_demo(demo);
+    if (*reference_cmd) {
+      std::fputs(stride::apps::config_reference_markdown().c_str(), stdout);
+      return 0;
+    }
     if (*solve_cmd) return stride::apps::run_solve(solve);
     if (*check_cmd) return stride::apps::run_check_derivatives(check);
     if (*compare_cmd) return stride::apps::run_compare(compare);

@@ -1,0 +1,134 @@
+// The configuration written out (to_yaml: --print-config, config.yaml) reads back as the same
+// configuration, and the key table behind docs/config.md names exactly the keys the reader
+// takes: neither can drift from the code.
+
+#include "config_reference.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <set>
+
+#include "run_config.hpp"
+#include "temp_dir.hpp"
+
+namespace stride::apps {
+namespace {
+
+const char* kChain = R"(
+problem:
+  model:
+    base: {x: 0.5, y: 1.0, angle: 0.1}
+    joints:
+      - {coordinate: x, type: prismatic, axis: [1, 0], actuated: false}
+      - {type: revolute, offset: [0, 0], angle_offset: -1.5707963267948966}
+    links:
+      - {name: body, mass: 5, length: 0.2}
+      - {name: leg, mass: 1, length: 0.7, com: [0.35, 0], inertia: 0.04}
+    contacts:
+      - {name: foot, link: 1, point: [0.7, 0]}
+  q_initial: [0, 0.3]
+  q_lower: [-.inf, -1]
+  q_upper: [.inf, 1]
+  u_max: [30]
+)";
+
+/// Configurations that between them set every key the reader takes.
+std::vector<RunConfig> samples() {
+  const std::string option_file = (stride::testing::process_dir() / "stride_cfg.opt").string();
+  std::ofstream(option_file) << "# an Ipopt option file\nmax_iter 100\n";
+  std::vector<RunConfig> out;
+  out.push_back(parse_run_config_text("", "defaults", {}));
+  out.push_back(parse_run_config_text(
+      "", "many keys",
+      {"problem.N=37", "problem.slope=0.1234567890123", "problem.q_final=[3, 0.7, -1.5]",
+       "problem.weights.sliding=0.5", "problem.fn_min=0.25", "solver.ipopt.tol=1e-9",
+       "solver.ipopt.max_iter=77", "solver.ipopt.mu_strategy=adaptive",
+       "solver.ipopt.bound_push=1.0", "solver.slsqp.max_iter=5", "solver.ceres.penalty=10",
+       "solver.log=solver", "solver.option_file=" + option_file,
+       "warm_start=earlier/trajectory.csv", "strategy.type=two-stage",
+       "strategy.warm_start_mode=primal-dual", "strategy.physical_transfer=true",
+       "strategy.predict=true", "strategy.stage1.N=12"}));
+  out.push_back(parse_run_config_text(
+      "strategy: {type: continuation, stages: [{N: 20, contact: {kappa: 1000}}, {N: 40}]}",
+      "continuation", {"problem.model=cart_double_pendulum", "problem.distance=1"}));
+  out.push_back(parse_run_config_text(kChain, "chain", {}));
+  return out;
+}
+
+void expect_same(const RunConfig& a, const RunConfig& b) {
+  EXPECT_EQ(a.problem, b.problem);
+  EXPECT_EQ(a.preliminary, b.preliminary);
+  EXPECT_EQ(a.strategy, b.strategy);
+  EXPECT_EQ(a.warm_start_mode, b.warm_start_mode);
+  EXPECT_EQ(a.physical_transfer, b.physical_transfer);
+  EXPECT_EQ(a.predict, b.predict);
+  EXPECT_EQ(a.backend, b.backend);
+  EXPECT_EQ(a.ipopt, b.ipopt);
+  EXPECT_EQ(a.slsqp, b.slsqp);
+  EXPECT_EQ(a.ceres, b.ceres);
+  EXPECT_EQ(a.option_file, b.option_file);
+  EXPECT_EQ(a.solver_log, b.solver_log);
+  EXPECT_EQ(a.warm_start, b.warm_start);
+  EXPECT_EQ(a.model_name, b.model_name);
+}
+
+TEST(ConfigYaml, ReadsBackAsTheSameConfiguration) {
+  for (const RunConfig& r : samples()) {
+    const std::string text = to_yaml(r);
+    SCOPED_TRACE(text);
+    const RunConfig back = parse_run_config_text(text, "written", {});
+    expect_same(r, back);
+    EXPECT_EQ(to_yaml(back), text);
+  }
+}
+
+TEST(ConfigYaml, OptionTypesSurvive) {
+  const RunConfig r = samples()[1];
+  const RunConfig back = parse_run_config_text(to_yaml(r), "written", {});
+  // 1.0 stays a real number and 77 an integer: Ipopt tells the two apart.
+  EXPECT_TRUE(std::holds_alternative<double>(back.ipopt.at("bound_push")));
+  EXPECT_TRUE(std::holds_alternative<std::int64_t>(back.ipopt.at("max_iter")));
+  EXPECT_TRUE(std::holds_alternative<std::string>(back.ipopt.at("mu_strategy")));
+}
+
+TEST(ConfigReference, TableNamesExactlyTheKeysTheReaderTakes) {
+  std::set<std::string> written;
+  for (const RunConfig& r : samples()) {
+    for (const std::string& k : leaf_keys(to_yaml(r))) written.insert(k);
+  }
+  std::set<std::string> table;
+  for (const ConfigKey& k : config_keys()) {
+    EXPECT_TRUE(table.insert(k.key).second) << "listed twice: " << k.key;
+    EXPECT_FALSE(k.type.empty()) << k.key;
+    EXPECT_FALSE(k.meaning.empty()) << k.key;
+  }
+  // problem.model is a name in most samples and a map in one: both spellings are the key.
+  written.erase("problem.model");
+  table.erase("problem.model");
+  for (const auto& k : written) EXPECT_TRUE(table.count(k)) << "not in the table: " << k;
+  for (const auto& k : table) EXPECT_TRUE(written.count(k)) << "the reader never writes: " << k;
+}
+
+TEST(ConfigReference, DocsConfigIsTheGeneratedReference) {
+  std::ifstream in(std::string(STRIDE_SOURCE_DIR) + "/docs/config.md");
+  ASSERT_TRUE(in) << "docs/config.md is missing: stride config-reference > docs/config.md";
+  const std::string committed((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+  EXPECT_EQ(committed, config_reference_markdown())
+      << "docs/config.md is stale: regenerate it with stride config-reference > docs/config.md";
+}
+
+TEST(ConfigReference, EveryKeyHasADefaultOrSaysWhy) {
+  const std::string md = config_reference_markdown();
+  EXPECT_EQ(md.find("| `(none)` | (none)"), std::string::npos);
+  for (const ConfigKey& k : config_keys()) {
+    EXPECT_NE(md.find("| `" + k.key + "` |"), std::string::npos) << k.key;
+  }
+  EXPECT_NE(md.find("| `problem.N` | integer | `200` |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `problem.model.links[].mass` | number | `1.0` |"), std::string::npos) << md;
+}
+
+}  // namespace
+}  // namespace stride::apps

@@ -1,0 +1,115 @@
+// The files in examples/ are what users copy: each must read, and the robot defined only in
+// YAML must solve end to end through the real binary, with both of its contact points used.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_command.hpp"
+#include "run_config.hpp"
+#include "study_grid.hpp"
+#include "temp_dir.hpp"
+
+namespace stride::apps {
+namespace {
+
+namespace fs = std::filesystem;
+using stride::testing::quote;
+using stride::testing::run_stride;
+
+const fs::path kExamples = fs::path(STRIDE_SOURCE_DIR) / "examples";
+
+TEST(Examples, EveryConfigurationReads) {
+  int configs = 0;
+  for (const auto& entry : fs::directory_iterator(kExamples)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    if (entry.path().stem() == "slope-sweep") {
+      EXPECT_NO_THROW(make_grid(entry.path().string(), {}));
+    } else {
+      EXPECT_NO_THROW(load_run_config(entry.path().string(), {}));
+      ++configs;
+    }
+  }
+  EXPECT_GE(configs, 4);
+}
+
+TEST(Examples, ReferenceIsTheDefaultProblem) {
+  const RunConfig r = load_run_config((kExamples / "reference.yaml").string(), {});
+  EXPECT_EQ(r.problem, RunConfig{}.problem);
+  EXPECT_EQ(r.strategy, "single");
+}
+
+TEST(Examples, TheHeelToeWalkerDefinedInYamlSolvesWithBothContacts) {
+  const fs::path out = stride::testing::process_dir() / "stride_test_walker";
+  fs::remove_all(out);
+  std::string output;
+  // N = 40 keeps the test short; the example's own N = 100 converges too (667 iterations here).
+  const int code =
+      run_stride("solve " + quote((kExamples / "heel-toe-walker.yaml").string()) +
+                     " --quiet --no-pictures --set problem.N=40 --out " + quote(out.string()),
+                 &output);
+  ASSERT_EQ(code, 0) << output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  EXPECT_TRUE(s["converged"].get<bool>());
+  EXPECT_EQ(s["problem"], "custom");
+  EXPECT_EQ(s["model"]["dof"], 4);
+  EXPECT_EQ(s["model"]["actuated"], 3);
+  EXPECT_EQ(s["model"]["contacts"], 2);
+  EXPECT_LE(s["constraint_violation"].get<double>(), 1e-6);
+
+  // The trajectory has a force pair per contact, and each contact both presses on the ground
+  // (beyond f0, the force at zero gap) and lifts off at some time: the walker uses heel and
+  // toe, not one point. (The carriage's track carries most of the weight, as in the PRR.)
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "t,x,hip,knee,ankle,x_dot,hip_dot,knee_dot,ankle_dot,u_hip,u_knee,u_ankle,ft_heel,"
+            "fn_heel,ft_toe,fn_toe");
+  double max_fn_heel = 0, max_fn_toe = 0;
+  int heel_off = 0, toe_off = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string field; std::getline(ss, field, ',');) v.push_back(std::stod(field));
+    ASSERT_EQ(v.size(), 16u);
+    max_fn_heel = std::max(max_fn_heel, v[13]);
+    max_fn_toe = std::max(max_fn_toe, v[15]);
+    heel_off += v[13] < 1.0;
+    toe_off += v[15] < 1.0;
+  }
+  const double f0 = 20.0;
+  EXPECT_GT(max_fn_heel, f0);
+  EXPECT_GT(max_fn_toe, f0);
+  EXPECT_GT(heel_off, 0);
+  EXPECT_GT(toe_off, 0);
+
+  // The output directory holds the configuration that ran, and it reads back to the same one.
+  const RunConfig used = load_run_config((out / "config.yaml").string(), {});
+  const RunConfig asked =
+      load_run_config((kExamples / "heel-toe-walker.yaml").string(), {"problem.N=40"});
+  EXPECT_EQ(used.problem, asked.problem);
+}
+
+TEST(Examples, PrintConfigShowsTheEffectiveConfigurationAndSolvesNothing) {
+  std::string output;
+  const int code =
+      run_stride("solve " + quote((kExamples / "steep-slope-two-stage.yaml").string()) +
+                     " --set problem.N=60 --print-config",
+                 &output);
+  ASSERT_EQ(code, 0) << output;
+  const RunConfig printed = parse_run_config_text(output, "printed", {});
+  EXPECT_EQ(printed.problem.N, 60);
+  EXPECT_EQ(printed.strategy, "two-stage");
+  ASSERT_EQ(printed.preliminary.size(), 1u);
+  EXPECT_EQ(printed.preliminary[0].N, 30);                  // the default first stage, N/2
+  EXPECT_EQ(output.find("results in"), std::string::npos);  // nothing was solved
+}
+
+}  // namespace
+}  // namespace stride::apps

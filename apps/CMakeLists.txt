@@ -23,6 +23,9 @@ add_library(stride_app STATIC
   solve_command.cpp
   study.cpp
   study_grid.cpp
+  study_report.cpp
+  study_results.cpp
+  study_runner.cpp
   trajectory_io.cpp
 )
 target_include_directories(stride_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

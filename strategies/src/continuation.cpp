@@ -146,7 +146,8 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
       start.x = problem::interpolate(*source_layout, last.x, layout);
       const bool physical = regrid && st.physical_transfer;
       if (physical) problem::project_contact_forces(st.config, start.x);
-      if (mode != WarmStartMode::kPrimal) {
+      // Multipliers are moved only for a backend that starts from them.
+      if (mode != WarmStartMode::kPrimal && solver.capabilities().multiplier_warm_start) {
         const std::size_t n = source_layout->num_variables(), m = source_layout->num_constraints();
         const auto vars = [&](const std::vector<double>& v) {
           return problem::interpolate(*source_layout, v, layout);
@@ -164,16 +165,10 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
       if (st.predict && predicting && !regrid && source && previous_source) {
         predicted = predict_start(out.stages[*previous_source], out.stages[*source], st, nlp);
       }
-      if (solver.name() == "ipopt") {
-        for (const auto& [key, value] : st.ipopt_warm_options)
-          options.defaults.try_emplace(key, value);
-      }
-      if (mode == WarmStartMode::kIpopt && solver.name() == "ipopt") {
-        options.defaults.try_emplace("warm_start_bound_push", 1e-9);
-        options.defaults.try_emplace("warm_start_slack_bound_push", 1e-9);
-        options.defaults.try_emplace("warm_start_mult_bound_push", 1e-9);
-        options.defaults.try_emplace("mu_init", 1e-4);
-      }
+      if (st.warm_iteration_limit && !options.iteration_limit)
+        options.iteration_limit = st.warm_iteration_limit;
+      options.adaptive_barrier = options.adaptive_barrier || st.warm_adaptive_barrier;
+      if (mode == WarmStartMode::kIpopt) options.warm_start_near_solution = true;
       options.warm_start = &start;
     } else if (first_start) {
       check_start(*first_start, layout);
@@ -201,17 +196,7 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
       guess.x = std::move(*predicted);
       backends::SolveOptions leash = options;
       leash.warm_start = &guess;
-      if (solver.name() == "ipopt") {
-        // The smaller of the leash and the stage's own max_iter; where the stage set one
-        // explicitly the leash goes there too, or the explicit one would win over it.
-        std::int64_t limit = st.predict_max_iterations;
-        for (const backends::OptionMap* m : {&leash.defaults, &leash.options}) {
-          const auto cap = m->find("max_iter");
-          if (cap != m->end() && std::holds_alternative<std::int64_t>(cap->second))
-            limit = std::min(limit, std::get<std::int64_t>(cap->second));
-        }
-        (leash.options.count("max_iter") ? leash.options : leash.defaults)["max_iter"] = limit;
-      }
+      leash.iteration_cap = st.predict_max_iterations;  // the smaller of it and any other wins
       r.result = solver.solve(nlp, leash);
       if (!r.result.converged()) r.label += "-predicted";
       if (!r.result.converged() && worth_a_plain_retry(r.result.status)) {
@@ -278,7 +263,7 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
     s.may_fail = true;
     // A stage that needs this many iterations has left the path; the next one starts from the
     // last converged stage instead (the target keeps the spec's 5000).
-    s.ipopt_warm_options["max_iter"] = std::int64_t{500};
+    s.warm_iteration_limit = 500;
     stages.push_back(std::move(s));
   };
   constexpr int kSteps = 9;  // relax = 8 / 2^(k/3), k = 0..9: 8, 6.35, 5.04, 4, ..., 1.26, 1
@@ -286,15 +271,15 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
   if (coarse < target.N) add(coarse, 8);
   for (int k = 0; k < kSteps; ++k) {
     add(target.N, std::pow(2.0, 3.0 - static_cast<double>(k) / 3.0));
-    if (k > 0) stages.back().ipopt_warm_options["mu_strategy"] = std::string("adaptive");
+    if (k > 0) stages.back().warm_adaptive_barrier = true;
     // The first step's two predecessors are on different grids: nothing to extrapolate.
     if (k > 1) stages.back().predict = true;
   }
   add(target.N, 1);
   stages.back().predict = true;
   stages.back().may_fail = false;
-  stages.back().ipopt_warm_options.erase("max_iter");
-  stages.back().ipopt_warm_options["mu_strategy"] = std::string("adaptive");
+  stages.back().warm_iteration_limit.reset();
+  stages.back().warm_adaptive_barrier = true;
   return stages;
 }
 
@@ -324,11 +309,11 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
       // Guard: from the naive guess the smooth coarse problem takes 94-130 iterations where
       // its solution leads somewhere (pi/60, pi/30); at pi/15 it needs 244 to reach a branch
       // the tightening cannot follow.
-      if (solver.name() == "ipopt") s.options.defaults.try_emplace("max_iter", std::int64_t{180});
+      if (!s.options.iteration_limit) s.options.iteration_limit = 180;
     } else {
       // Guard: a sqrt(2) step on the coarse grid takes 9-17 iterations on a good path; at pi/15
       // the path that later goes astray already needs 65 here.
-      s.ipopt_warm_options["max_iter"] = std::int64_t{30};
+      s.warm_iteration_limit = 30;
     }
     smooth.push_back(std::move(s));
   }
@@ -345,7 +330,7 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     for (std::size_t i = 0; i < guarded.size(); ++i) {
       guarded[i].label = "try-" + guarded[i].label;
       guarded[i].may_fail = false;
-      guarded[i].ipopt_warm_options["max_iter"] = std::int64_t{i == 0 ? 100 : 60};
+      guarded[i].warm_iteration_limit = i == 0 ? 100 : 60;
     }
     const StrategyResult tried = continue_from(&smooth_end, guarded, solver, mode, on_stage_start);
     append(out, tried);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -109,6 +110,37 @@ TEST(Examples, PrintConfigShowsTheEffectiveConfigurationAndSolvesNothing) {
   ASSERT_EQ(printed.preliminary.size(), 1u);
   EXPECT_EQ(printed.preliminary[0].N, 30);                  // the default first stage, N/2
   EXPECT_EQ(output.find("results in"), std::string::npos);  // nothing was solved
+}
+
+}  // namespace
+}  // namespace stride::apps
+
+namespace stride::apps {
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The README's C++ example is tests/consumer/main.cpp between its two `// [readme]` markers,
+// dedented by the function body's two spaces; the consumer is built and run by the test command.
+TEST(Readme, ShowsTheConsumerProgramVerbatim) {
+  const std::string program = read_text(fs::path(STRIDE_SOURCE_DIR) / "tests/consumer/main.cpp");
+  const std::string marker = "  // [readme]\n";
+  const auto first = program.find(marker);
+  ASSERT_NE(first, std::string::npos);
+  const auto second = program.find(marker, first + marker.size());
+  ASSERT_NE(second, std::string::npos);
+  std::stringstream body(program.substr(first + marker.size(), second - first - marker.size()));
+  std::string expected;
+  for (std::string line; std::getline(body, line);) {
+    expected += (line.rfind("  ", 0) == 0 ? line.substr(2) : line) + "\n";
+  }
+  const std::string readme = read_text(fs::path(STRIDE_SOURCE_DIR) / "README.md");
+  EXPECT_NE(readme.find("```cpp\n" + expected + "```\n"), std::string::npos)
+      << "README.md's C++ block differs from tests/consumer/main.cpp; it should read:\n"
+      << expected;
 }
 
 }  // namespace

@@ -186,3 +186,40 @@ TEST(Ipopt, AStopRequestEndsTheSolveWithTheLastIterate) {
 
 }  // namespace
 }  // namespace stride::backends
+
+namespace stride::backends {
+namespace {
+
+// The solver-neutral requests strategies make (SolveOptions::iteration_limit, iteration_cap),
+// as Ipopt applies them: the limit is a default the user's options override; the cap is the
+// smaller of itself and any other limit.
+TEST(Ipopt, IterationLimitIsADefaultAndTheCapTheSmallerOfAll) {
+  const auto iterations = [](const SolveOptions& o) {
+    problem::CollocationNlp nlp(small_prr());
+    return make_ipopt_solver()->solve(nlp, o).iterations;
+  };
+  SolveOptions limit;
+  limit.iteration_limit = 4;
+  EXPECT_EQ(iterations(limit), 4);
+  limit.options["max_iter"] = std::int64_t{6};  // the user's option wins over the guard
+  EXPECT_EQ(iterations(limit), 6);
+  SolveOptions cap;
+  cap.iteration_cap = 3;
+  cap.options["max_iter"] = std::int64_t{100};  // the cap wins over a larger explicit limit
+  EXPECT_EQ(iterations(cap), 3);
+  cap.options["max_iter"] = std::int64_t{2};  // and gives way to a smaller one
+  EXPECT_EQ(iterations(cap), 2);
+  const SolverCapabilities c = make_ipopt_solver()->capabilities();
+  EXPECT_TRUE(c.multiplier_warm_start && c.barrier && c.iteration_limits);
+}
+
+TEST(Capabilities, OnlyWhatEachBackendDoes) {
+  const SolverCapabilities slsqp = make_slsqp_solver()->capabilities();
+  EXPECT_FALSE(slsqp.multiplier_warm_start || slsqp.barrier || slsqp.iteration_limits);
+  const SolverCapabilities ceres = make_ceres_solver()->capabilities();
+  EXPECT_TRUE(ceres.multiplier_warm_start);
+  EXPECT_FALSE(ceres.barrier || ceres.iteration_limits);
+}
+
+}  // namespace
+}  // namespace stride::backends

@@ -228,7 +228,7 @@ TEST(Continuation, TheAutoScheduleGoesFromCoarseAndSmoothToTheTarget) {
   for (std::size_t i = 0; i < stages.size(); ++i) {
     EXPECT_TRUE(stages[i].physical_transfer);
     EXPECT_EQ(stages[i].may_fail, i + 1 < stages.size());
-    EXPECT_EQ(stages[i].ipopt_warm_options.count("max_iter"), i + 1 < stages.size() ? 1u : 0u);
+    EXPECT_EQ(stages[i].warm_iteration_limit.has_value(), i + 1 < stages.size());
     // Predicted: the tightening steps from the second on (the first one's two predecessors,
     // the coarse stage and the regrid, are on different grids).
     EXPECT_EQ(stages[i].predict, i >= 3) << i;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <deque>
 #include <numbers>
+#include <optional>
 
 #include "stride/problem/transcription.hpp"
 #include "stride/strategies/continuation.hpp"
@@ -21,6 +22,9 @@ class ScriptedSolver : public backends::Solver {
  public:
   explicit ScriptedSolver(std::string name) : name_(std::move(name)) {}
   std::string name() const override { return name_; }
+  backends::SolverCapabilities capabilities() const override {
+    return {.multiplier_warm_start = true, .barrier = true, .iteration_limits = true};
+  }
 
   struct Answer {
     backends::SolveStatus status = backends::SolveStatus::kConverged;
@@ -31,6 +35,7 @@ class ScriptedSolver : public backends::Solver {
   struct Call {
     std::vector<double> start;
     backends::OptionMap options;
+    std::optional<std::int64_t> iteration_cap;  // the leash, a solver-neutral request
   };
   std::vector<Call> calls;
 
@@ -41,6 +46,7 @@ class ScriptedSolver : public backends::Solver {
         o.warm_start ? o.warm_start->x : std::vector<double>(initial.begin(), initial.end());
     call.options = o.defaults;  // what the backend applies: the defaults, then the options
     for (const auto& [key, value] : o.options) call.options[key] = value;
+    call.iteration_cap = o.iteration_cap;
     calls.push_back(call);
     Answer a;
     if (!script.empty()) {
@@ -117,19 +123,23 @@ TEST(Predictor, StartsFromTheSecantClippedToTheBoundsWithTheForcesFromTheModel) 
   problem::project_contact_forces(stages[2].config, projected);
   EXPECT_EQ(projected, start);
   EXPECT_NE(start[lay.fn(0, 0)], x2[lay.fn(0, 0)]);
-  // A backend other than Ipopt gets no leash: it would reject the option.
+  // The leash is a solver-neutral request: the strategy names no backend option.
+  EXPECT_EQ(solver.calls[2].iteration_cap, 8);
   EXPECT_EQ(solver.calls[2].options.count("max_iter"), 0u);
 }
 
-TEST(Predictor, OnIpoptThePredictedSolveIsOnALeashAndAStageMaxIterWins) {
+// The backend applies the smaller of the leash and a stage's own limit (tested on Ipopt in
+// tests/backends/ipopt_test.cpp); here: the strategy passes both on.
+TEST(Predictor, ThePredictedSolveIsOnALeashBesideTheStagesOwnLimit) {
   const problem::ProblemConfig t = small();
   std::vector<Stage> stages = tightening(t, 3);
   stages[3].options.options["max_iter"] = std::int64_t{3};
   ScriptedSolver solver("ipopt");
   run_continuation(stages, solver, WarmStartMode::kPrimal);
   ASSERT_EQ(solver.calls.size(), 4u);
-  EXPECT_EQ(solver.calls[1].options.count("max_iter"), 0u);  // not predicted
-  EXPECT_EQ(std::get<std::int64_t>(solver.calls[2].options.at("max_iter")), 8);
+  EXPECT_FALSE(solver.calls[1].iteration_cap);  // not predicted
+  EXPECT_EQ(solver.calls[2].iteration_cap, 8);
+  EXPECT_EQ(solver.calls[3].iteration_cap, 8);
   EXPECT_EQ(std::get<std::int64_t>(solver.calls[3].options.at("max_iter")), 3);
 }
 
@@ -146,8 +156,8 @@ TEST(Predictor, AFailedPredictionIsRetriedPlainAndEndsPredictingForTheChain) {
   EXPECT_TRUE(r.stages[2].predicted);
   EXPECT_EQ(r.stages[3].label, "k1");
   EXPECT_FALSE(r.stages[3].predicted);
-  EXPECT_FALSE(r.stages[4].predicted);  // k0 would have a secant, but the path bent at k1
-  EXPECT_EQ(solver.calls[3].options.count("max_iter"), 0u);  // the retry runs unleashed
+  EXPECT_FALSE(r.stages[4].predicted);          // k0 would have a secant, but the path bent at k1
+  EXPECT_FALSE(solver.calls[3].iteration_cap);  // the retry runs unleashed
   EXPECT_EQ(announced, (std::vector<std::string>{"k3", "k2", "k1-predicted", "k1", "k0"}));
   EXPECT_TRUE(r.converged());
 }
@@ -175,7 +185,7 @@ TEST(Predictor, NoPredictionWhenTheStagesDifferInMoreThanTheRelaxation) {
   const StrategyResult r = run_continuation(stages, solver, WarmStartMode::kPrimal);
   ASSERT_EQ(r.stages.size(), 3u);
   EXPECT_FALSE(r.stages[2].predicted);
-  EXPECT_EQ(solver.calls[2].options.count("max_iter"), 0u);
+  EXPECT_FALSE(solver.calls[2].iteration_cap);
   // Nor when the relaxation does not change.
   stages = tightening(t, 2);
   stages[2].config.contact = stages[1].config.contact;

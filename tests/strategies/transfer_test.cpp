@@ -17,6 +17,9 @@ namespace {
 class LambdaOnlySolver : public backends::Solver {
  public:
   std::string name() const override { return "lambda-only"; }
+  backends::SolverCapabilities capabilities() const override {
+    return {.multiplier_warm_start = true};
+  }
   std::vector<backends::WarmStart> starts;
   std::vector<std::size_t> sizes;
   backends::SolveResult solve(problem::Nlp& nlp, const backends::SolveOptions& o) override {

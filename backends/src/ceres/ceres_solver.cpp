@@ -191,8 +191,241 @@ class Progress final : public ceres::IterationCallback {
   int& count_;
 };
 
+/// The options this backend reads (solver.ceres.*), with their defaults.
+struct AlOptions {
+  double tol = 1e-8;
+  std::int64_t max_outer = 30;
+  double rho_init = 10, rho_factor = 10, rho_max = 1e12;
+  std::int64_t max_inner = 500;
+  double max_time = 0;
+  double offset = 0;
+  std::string linear = "sparse_normal_cholesky";
+  std::int64_t threads = 1;
+};
+
+/// The options, or the message naming the first bad one.
+std::string read_options(const SolveOptions& options, AlOptions& o) {
+  OptionMap merged = options.defaults;  // then the user's, which win
+  for (const auto& [key, value] : options.options) merged[key] = value;
+  OptionReader read("ceres", merged);
+  o.tol = read.number("constraint_tol", o.tol);
+  o.max_outer = read.integer("max_outer", o.max_outer);
+  o.rho_init = read.number("rho_init", o.rho_init);
+  o.rho_factor = read.number("rho_factor", o.rho_factor);
+  o.rho_max = read.number("rho_max", o.rho_max);
+  o.max_inner = read.integer("max_inner_iterations", o.max_inner);
+  o.max_time = read.number("max_time", o.max_time);
+  o.offset = read.number("objective_offset", o.offset);
+  o.linear = read.text("linear_solver", o.linear, {"sparse_normal_cholesky", "dense_qr"});
+  o.threads = read.integer("threads", o.threads);
+  return read.error(options.option_file);
+}
+
+/// The start (the warm start's x clamped into the bounds), each constraint side as a piece,
+/// their multipliers (the warm start's for equalities), and the evaluation buffers.
+void prepare(problem::Nlp& nlp, const WarmStart* w, Shared& s) {
+  const std::size_t n = nlp.num_variables(), m = nlp.num_constraints();
+  const auto x0 = w && !w->x.empty() ? std::span<const double>(w->x) : nlp.initial_point();
+  s.x.assign(x0.begin(), x0.end());
+  const auto lo = nlp.variable_lower(), up = nlp.variable_upper();
+  for (std::size_t i = 0; i < n; ++i) s.x[i] = std::clamp(s.x[i], lo[i], up[i]);
+  for (std::size_t j = 0; j < m; ++j) {
+    const double gl = nlp.constraint_lower()[j], gu = nlp.constraint_upper()[j];
+    if (gl == gu) {
+      s.pieces.push_back({j, 1, gl, true});
+      continue;
+    }
+    if (std::isfinite(gu)) s.pieces.push_back({j, 1, gu, false});
+    if (std::isfinite(gl)) s.pieces.push_back({j, -1, gl, false});
+  }
+  s.lambda.assign(s.pieces.size(), 0.0);
+  if (w && !w->lambda.empty()) {  // Ipopt's sign convention is ours: L = f + lambda^T g
+    for (std::size_t p = 0; p < s.pieces.size(); ++p) {
+      s.lambda[p] = s.pieces[p].equality ? w->lambda[s.pieces[p].row] : 0.0;
+    }
+  }
+  s.g.resize(m);
+  s.gjac.resize(nlp.jacobian_pattern().nnz());
+  if (s.ls) {
+    s.r.resize(s.ls->num_residuals());
+    s.rjac.resize(s.ls->residual_jacobian_pattern().nnz());
+  } else {
+    s.grad.resize(n);
+  }
+}
+
+/// Every variable a parameter block with its bounds, every residual a block over the variables
+/// of its Jacobian row: Ceres sees the NLP's sparsity.
+void build_problem(problem::Nlp& nlp, Shared& s, ceres::Problem& problem) {
+  const std::size_t n = nlp.num_variables();
+  std::vector<double*> all;
+  for (std::size_t i = 0; i < n; ++i) {
+    problem.AddParameterBlock(&s.x[i], 1);
+    all.push_back(&s.x[i]);
+  }
+  auto blocks_of = [&](const ad::SparsityPattern& p, std::size_t row) {
+    std::vector<double*> b;
+    for (auto k = p.row_begin[row]; k < p.row_begin[row + 1]; ++k) b.push_back(&s.x[p.col[k]]);
+    return b;
+  };
+  if (s.ls) {
+    const ad::SparsityPattern& p = s.ls->residual_jacobian_pattern();
+    for (std::size_t r = 0; r < p.rows; ++r) {
+      if (p.row_begin[r] == p.row_begin[r + 1]) continue;  // a constant: no say in the minimum
+      const auto b = blocks_of(p, r);
+      problem.AddResidualBlock(new ObjectiveResidual(s, r, b.size()), nullptr, b);
+    }
+  } else {
+    problem.AddResidualBlock(new ObjectiveRoot(s, n), nullptr, all);
+  }
+  for (std::size_t q = 0; q < s.pieces.size(); ++q) {
+    if (nlp.jacobian_pattern().row_begin[s.pieces[q].row] ==
+        nlp.jacobian_pattern().row_begin[s.pieces[q].row + 1]) {
+      continue;
+    }
+    const auto b = blocks_of(nlp.jacobian_pattern(), s.pieces[q].row);
+    problem.AddResidualBlock(new ConstraintResidual(s, q, b.size()), nullptr, b);
+  }
+  const auto lo = nlp.variable_lower(), up = nlp.variable_upper();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!problem.HasParameterBlock(&s.x[i])) continue;
+    if (lo[i] == up[i]) {
+      problem.SetParameterBlockConstant(&s.x[i]);
+      continue;
+    }
+    if (std::isfinite(lo[i])) problem.SetParameterLowerBound(&s.x[i], 0, lo[i]);
+    if (std::isfinite(up[i])) problem.SetParameterUpperBound(&s.x[i], 0, up[i]);
+  }
+}
+
+/// Levenberg-Marquardt for each inner solve, with tolerances tight enough that the outer loop
+/// decides when to stop.
+ceres::Solver::Options inner_solver_options(const AlOptions& o, bool log) {
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  if (o.linear == "dense_qr") {
+    so.linear_solver_type = ceres::DENSE_QR;
+  } else {
+    so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    so.sparse_linear_algebra_library_type =
+        ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE) ? ceres::SUITE_SPARSE
+                                                                              : ceres::EIGEN_SPARSE;
+  }
+  so.max_num_iterations = static_cast<int>(o.max_inner);
+  so.function_tolerance = 1e-14;
+  so.gradient_tolerance = 1e-14;
+  so.parameter_tolerance = 1e-14;
+  so.num_threads = static_cast<int>(o.threads);
+  so.logging_type = log ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  so.minimizer_progress_to_stdout = log;
+  return so;
+}
+
+/// How the outer loop ended.
+struct OuterLoop {
+  int outer = 0;
+  std::string last_message;  // the last inner solve's
+  bool done = false, stopped = false, timed_out = false, stalled = false;
+};
+
+/// Inner solve, then lambda += rho c, and rho *= rho_factor when the violation fell less than
+/// 4x; until the violation is at most tol, the outer limit, the time limit, a stop, or rho at
+/// its limit.
+OuterLoop run_outer_loop(problem::Nlp& nlp, const AlOptions& o, Shared& s,
+                         ceres::Solver::Options& so, ceres::Problem& problem,
+                         Clock::time_point wall0) {
+  OuterLoop l;
+  double violation = INFINITY, previous = INFINITY;
+  for (; l.outer < o.max_outer && !l.done; ++l.outer) {
+    if (o.max_time > 0) {
+      const double left = o.max_time - std::chrono::duration<double>(Clock::now() - wall0).count();
+      if (left <= 0) {
+        l.timed_out = true;
+        break;
+      }
+      so.max_solver_time_in_seconds = left;
+    }
+    if (!s.ls) {
+      // sqrt(2 (f + offset)) needs f + offset > 0; the offset does not move the minimum but a
+      // large one flattens the Gauss-Newton model, so add one only when f + offset < 1, then
+      // with a margin of 1 + 2|f| (a step below it fails and is retried shorter).
+      s.PrepareForEvaluation(false, true);
+      if (std::isfinite(s.f_value) && s.f_value + s.objective_offset < 1) {
+        s.objective_offset = std::max(o.offset, 1 + 2 * std::abs(s.f_value) - s.f_value);
+      }
+    }
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    l.last_message = summary.message;
+    if (summary.termination_type == ceres::USER_FAILURE) {
+      l.stopped = true;
+      ++l.outer;
+      break;
+    }
+    s.PrepareForEvaluation(false, true);
+    if (!s.ok) break;
+    violation = bound_violation(s.g, nlp.constraint_lower(), nlp.constraint_upper());
+    if (violation <= o.tol) {
+      l.done = true;
+      ++l.outer;
+      break;
+    }
+    for (std::size_t q = 0; q < s.pieces.size(); ++q) {
+      const Piece& p = s.pieces[q];
+      const double c = p.sign * (s.g[p.row] - p.bound);
+      s.lambda[q] = p.equality ? s.lambda[q] + s.rho * c : std::max(0.0, s.lambda[q] + s.rho * c);
+    }
+    if (violation > 0.25 * previous) {
+      if (s.rho * o.rho_factor > o.rho_max) {
+        l.stalled = true;
+        ++l.outer;
+        break;
+      }
+      s.rho *= o.rho_factor;
+    }
+    previous = violation;
+    if (summary.termination_type == ceres::NO_CONVERGENCE && o.max_time > 0 &&
+        std::chrono::duration<double>(Clock::now() - wall0).count() >= o.max_time) {
+      l.timed_out = true;
+      ++l.outer;
+      break;
+    }
+  }
+  return l;
+}
+
+/// The status and message of a finished loop.
+void report(const OuterLoop& l, const Shared& s, const AlOptions& o, SolveResult& result) {
+  std::ostringstream msg;
+  msg << "augmented Lagrangian: " << l.outer << " outer iterations, rho = " << s.rho
+      << ", max violation " << result.constraint_violation
+      << "; last inner solve: " << l.last_message;
+  result.message = msg.str();
+  if (!s.ok) {
+    result.status = SolveStatus::kEvaluationError;
+    result.last_failure = s.failure;
+    result.message += "; " + s.failure;
+  } else if (l.done) {
+    result.status = SolveStatus::kConverged;
+  } else if (l.stopped) {
+    result.status = SolveStatus::kInterrupted;
+  } else if (l.timed_out) {
+    result.status = SolveStatus::kTimeLimit;
+  } else if (l.stalled) {
+    result.status = SolveStatus::kStalled;
+    result.message += " (the violation stopped falling with rho at its limit " +
+                      std::to_string(o.rho_max) + ": stalled, which shows no infeasibility)";
+  } else {
+    result.status = SolveStatus::kMaxIterations;
+  }
+}
+
 class CeresSolver final : public Solver {
  public:
+  // The augmented Lagrangian starts from WarmStart::lambda; it has no barrier, and its
+  // iterations are inner Levenberg-Marquardt steps, not the ones a strategy's guard counts.
+  SolverCapabilities capabilities() const override { return {.multiplier_warm_start = true}; }
   std::string name() const override { return "ceres"; }
 
   SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) override {
@@ -201,214 +434,39 @@ class CeresSolver final : public Solver {
     const auto wall0 = Clock::now();
     const double cpu0 = thread_cpu_seconds();
     check_warm_start(nlp, options.warm_start, name());
-    OptionMap merged = options.defaults;  // then the user's, which win
-    for (const auto& [key, value] : options.options) merged[key] = value;
-    OptionReader read("ceres", merged);
-    const double tol = read.number("constraint_tol", 1e-8);
-    const std::int64_t max_outer = read.integer("max_outer", 30);
-    const double rho_init = read.number("rho_init", 10);
-    const double rho_factor = read.number("rho_factor", 10);
-    const double rho_max = read.number("rho_max", 1e12);
-    const std::int64_t max_inner = read.integer("max_inner_iterations", 500);
-    const double max_time = read.number("max_time", 0);
-    const double offset = read.number("objective_offset", 0);
-    const std::string linear = read.text("linear_solver", "sparse_normal_cholesky",
-                                         {"sparse_normal_cholesky", "dense_qr"});
-    const std::int64_t threads = read.integer("threads", 1);
-    if (const std::string e = read.error(options.option_file); !e.empty()) {
+    AlOptions o;
+    if (const std::string e = read_options(options, o); !e.empty()) {
       result.status = SolveStatus::kInvalidOption;
       result.message = e;
       return result;
     }
 
-    const std::size_t n = nlp.num_variables(), m = nlp.num_constraints();
     Shared s;
     s.nlp = &nlp;
     s.ls = nlp.least_squares();
-    s.objective_offset = offset;
-    s.rho = rho_init;
-    const WarmStart* w = options.warm_start;
-    const auto x0 = w && !w->x.empty() ? std::span<const double>(w->x) : nlp.initial_point();
-    s.x.assign(x0.begin(), x0.end());
-    const auto lo = nlp.variable_lower(), up = nlp.variable_upper();
-    for (std::size_t i = 0; i < n; ++i) s.x[i] = std::clamp(s.x[i], lo[i], up[i]);
-    for (std::size_t j = 0; j < m; ++j) {
-      const double gl = nlp.constraint_lower()[j], gu = nlp.constraint_upper()[j];
-      if (gl == gu) {
-        s.pieces.push_back({j, 1, gl, true});
-        continue;
-      }
-      if (std::isfinite(gu)) s.pieces.push_back({j, 1, gu, false});
-      if (std::isfinite(gl)) s.pieces.push_back({j, -1, gl, false});
-    }
-    s.lambda.assign(s.pieces.size(), 0.0);
-    if (w && !w->lambda.empty()) {  // Ipopt's sign convention is ours: L = f + lambda^T g
-      for (std::size_t p = 0; p < s.pieces.size(); ++p) {
-        s.lambda[p] = s.pieces[p].equality ? w->lambda[s.pieces[p].row] : 0.0;
-      }
-    }
-    s.g.resize(m);
-    s.gjac.resize(nlp.jacobian_pattern().nnz());
-    if (s.ls) {
-      s.r.resize(s.ls->num_residuals());
-      s.rjac.resize(s.ls->residual_jacobian_pattern().nnz());
-    } else {
-      s.grad.resize(n);
-    }
-
+    s.objective_offset = o.offset;
+    s.rho = o.rho_init;
+    prepare(nlp, options.warm_start, s);
     ceres::Problem::Options po;
     po.evaluation_callback = &s;
     ceres::Problem problem(po);
-    std::vector<double*> all;
-    for (std::size_t i = 0; i < n; ++i) {
-      problem.AddParameterBlock(&s.x[i], 1);
-      all.push_back(&s.x[i]);
-    }
-    auto blocks_of = [&](const ad::SparsityPattern& p, std::size_t row) {
-      std::vector<double*> b;
-      for (auto k = p.row_begin[row]; k < p.row_begin[row + 1]; ++k) b.push_back(&s.x[p.col[k]]);
-      return b;
-    };
-    if (s.ls) {
-      const ad::SparsityPattern& p = s.ls->residual_jacobian_pattern();
-      for (std::size_t r = 0; r < p.rows; ++r) {
-        if (p.row_begin[r] == p.row_begin[r + 1]) continue;  // a constant: no say in the minimum
-        const auto b = blocks_of(p, r);
-        problem.AddResidualBlock(new ObjectiveResidual(s, r, b.size()), nullptr, b);
-      }
-    } else {
-      problem.AddResidualBlock(new ObjectiveRoot(s, n), nullptr, all);
-    }
-    for (std::size_t q = 0; q < s.pieces.size(); ++q) {
-      if (nlp.jacobian_pattern().row_begin[s.pieces[q].row] ==
-          nlp.jacobian_pattern().row_begin[s.pieces[q].row + 1]) {
-        continue;
-      }
-      const auto b = blocks_of(nlp.jacobian_pattern(), s.pieces[q].row);
-      problem.AddResidualBlock(new ConstraintResidual(s, q, b.size()), nullptr, b);
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!problem.HasParameterBlock(&s.x[i])) continue;
-      if (lo[i] == up[i]) {
-        problem.SetParameterBlockConstant(&s.x[i]);
-        continue;
-      }
-      if (std::isfinite(lo[i])) problem.SetParameterLowerBound(&s.x[i], 0, lo[i]);
-      if (std::isfinite(up[i])) problem.SetParameterUpperBound(&s.x[i], 0, up[i]);
-    }
-
-    ceres::Solver::Options so;
-    so.minimizer_type = ceres::TRUST_REGION;
-    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    if (linear == "dense_qr") {
-      so.linear_solver_type = ceres::DENSE_QR;
-    } else {
-      so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-      so.sparse_linear_algebra_library_type =
-          ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
-              ? ceres::SUITE_SPARSE
-              : ceres::EIGEN_SPARSE;
-    }
-    so.max_num_iterations = static_cast<int>(max_inner);
-    so.function_tolerance = 1e-14;
-    so.gradient_tolerance = 1e-14;
-    so.parameter_tolerance = 1e-14;
-    so.num_threads = static_cast<int>(threads);
-    so.logging_type = options.solver_log ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
-    so.minimizer_progress_to_stdout = options.solver_log;
+    build_problem(nlp, s, problem);
+    ceres::Solver::Options so = inner_solver_options(o, options.solver_log);
     int inner_count = 0;
     Progress progress(options, inner_count);
     so.callbacks.push_back(&progress);
 
-    double violation = INFINITY, previous = INFINITY;
-    std::string why;
-    bool done = false, stopped = false, timed_out = false, stalled = false;
-    int outer = 0;
-    for (; outer < max_outer && !done; ++outer) {
-      if (max_time > 0) {
-        const double left = max_time - std::chrono::duration<double>(Clock::now() - wall0).count();
-        if (left <= 0) {
-          timed_out = true;
-          break;
-        }
-        so.max_solver_time_in_seconds = left;
-      }
-      if (!s.ls) {
-        // sqrt(2 (f + offset)) needs f + offset > 0; the offset does not move the minimum but a
-        // large one flattens the Gauss-Newton model, so add one only when f + offset < 1, then
-        // with a margin of 1 + 2|f| (a step below it fails and is retried shorter).
-        s.PrepareForEvaluation(false, true);
-        if (std::isfinite(s.f_value) && s.f_value + s.objective_offset < 1) {
-          s.objective_offset = std::max(offset, 1 + 2 * std::abs(s.f_value) - s.f_value);
-        }
-      }
-      ceres::Solver::Summary summary;
-      ceres::Solve(so, &problem, &summary);
-      why = summary.message;
-      if (summary.termination_type == ceres::USER_FAILURE) {
-        stopped = true;
-        ++outer;
-        break;
-      }
-      s.PrepareForEvaluation(false, true);
-      if (!s.ok) break;
-      violation = bound_violation(s.g, nlp.constraint_lower(), nlp.constraint_upper());
-      if (violation <= tol) {
-        done = true;
-        ++outer;
-        break;
-      }
-      for (std::size_t q = 0; q < s.pieces.size(); ++q) {
-        const Piece& p = s.pieces[q];
-        const double c = p.sign * (s.g[p.row] - p.bound);
-        s.lambda[q] = p.equality ? s.lambda[q] + s.rho * c : std::max(0.0, s.lambda[q] + s.rho * c);
-      }
-      if (violation > 0.25 * previous) {
-        if (s.rho * rho_factor > rho_max) {
-          stalled = true;
-          ++outer;
-          break;
-        }
-        s.rho *= rho_factor;
-      }
-      previous = violation;
-      if (summary.termination_type == ceres::NO_CONVERGENCE && max_time > 0 &&
-          std::chrono::duration<double>(Clock::now() - wall0).count() >= max_time) {
-        timed_out = true;
-        ++outer;
-        break;
-      }
-    }
+    const OuterLoop l = run_outer_loop(nlp, o, s, so, problem, wall0);
 
     result.x = s.x;
-    result.lambda.assign(m, 0.0);
+    result.lambda.assign(nlp.num_constraints(), 0.0);
     for (std::size_t q = 0; q < s.pieces.size(); ++q) {
       result.lambda[s.pieces[q].row] += s.pieces[q].sign * s.lambda[q];
     }
     result.iterations = inner_count;
-    result.outer_iterations = outer;
+    result.outer_iterations = l.outer;
     finish_result(nlp, result);
-    std::ostringstream msg;
-    msg << "augmented Lagrangian: " << outer << " outer iterations, rho = " << s.rho
-        << ", max violation " << result.constraint_violation << "; last inner solve: " << why;
-    result.message = msg.str();
-    if (!s.ok) {
-      result.status = SolveStatus::kEvaluationError;
-      result.last_failure = s.failure;
-      result.message += "; " + s.failure;
-    } else if (done) {
-      result.status = SolveStatus::kConverged;
-    } else if (stopped) {
-      result.status = SolveStatus::kInterrupted;
-    } else if (timed_out) {
-      result.status = SolveStatus::kTimeLimit;
-    } else if (stalled) {
-      result.status = SolveStatus::kStalled;
-      result.message += " (the violation stopped falling with rho at its limit " +
-                        std::to_string(rho_max) + ": stalled, which shows no infeasibility)";
-    } else {
-      result.status = SolveStatus::kMaxIterations;
-    }
+    report(l, s, o, result);
     result.failed_evaluations = s.failures;
     result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
     result.timings.cpu_s = thread_cpu_seconds() - cpu0;

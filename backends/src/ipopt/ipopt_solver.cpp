@@ -323,6 +323,10 @@ class IpoptSolver final : public Solver {
  public:
   std::string name() const override { return "ipopt"; }
 
+  SolverCapabilities capabilities() const override {
+    return {.multiplier_warm_start = true, .barrier = true, .iteration_limits = true};
+  }
+
   SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) override {
     SolveResult result;
     result.backend = name();
@@ -345,6 +349,15 @@ class IpoptSolver final : public Solver {
     const WarmStart* w = options.warm_start;
     if (w && !w->lambda.empty() && !w->z_lower.empty() && !w->z_upper.empty()) {
       opts.SetStringValue("warm_start_init_point", "yes");
+    }
+    // The solver-neutral requests, as Ipopt options; `defaults` and later win over them.
+    if (options.iteration_limit) opts.SetIntegerValue("max_iter", *options.iteration_limit);
+    if (options.adaptive_barrier) opts.SetStringValue("mu_strategy", "adaptive");
+    if (options.warm_start_near_solution) {
+      opts.SetNumericValue("warm_start_bound_push", 1e-9);
+      opts.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+      opts.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+      opts.SetNumericValue("mu_init", 1e-4);
     }
     for (const auto& [key, value] : options.defaults) {
       if (!set_option(opts, key, value, linear_solver)) {
@@ -380,6 +393,12 @@ class IpoptSolver final : public Solver {
                               : ": Ipopt rejected it (unknown name, wrong type or out of range)");
         return result;
       }
+    }
+    if (options.iteration_cap) {
+      Ipopt::Index limit = 0;
+      opts.GetIntegerValue("max_iter", limit, "");
+      opts.SetIntegerValue("max_iter", static_cast<Ipopt::Index>(
+                                           std::min<std::int64_t>(limit, *options.iteration_cap)));
     }
     // No file here: Ipopt would otherwise read ./ipopt.opt silently. Initialize after the
     // options are set: it configures the console log from them.

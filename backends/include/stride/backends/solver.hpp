@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -70,9 +71,22 @@ struct KktMatrix {
 
 struct SolveOptions {
   /// Options in the order they are applied, each later one winning: the backend's own defaults
-  /// (the spec's settings), `defaults` (stride's settings for this solve: a strategy's iteration
-  /// guards and warm-start pushes), the option file (Ipopt), then `options` (the user's).
+  /// (the spec's settings), the requests below, `defaults` (stride's settings for this solve),
+  /// the option file (Ipopt), then `options` (the user's).
   OptionMap defaults;
+
+  /// Requests in solver-neutral terms, which strategies make without naming a backend. A
+  /// backend maps each one it supports (Solver::capabilities) to its own options and ignores the
+  /// others.
+  std::optional<std::int64_t> iteration_limit;  // a guard, applied like a default
+  /// The smaller of this and whatever limit the options give: a short leash that even an
+  /// explicit max_iter does not lift.
+  std::optional<std::int64_t> iteration_cap;
+  bool adaptive_barrier = false;  // barrier methods: update the barrier parameter adaptively
+  /// Barrier methods: the warm start is close to the solution, so keep it close. Use tiny
+  /// pushes away from the bounds and a small initial barrier parameter.
+  bool warm_start_near_solution = false;
+
   OptionMap options;  // passed through to the backend
   /// Ipopt's option file (ipopt.opt format), read before `options`, which win over it; empty:
   /// none (Ipopt's own ./ipopt.opt is never read silently). Other backends reject one.
@@ -131,10 +145,19 @@ struct SolveResult {
   bool converged() const { return backends::converged(status); }
 };
 
+/// What a backend does with SolveOptions' solver-neutral requests and with a warm start.
+struct SolverCapabilities {
+  bool multiplier_warm_start = false;  // starts from WarmStart's multipliers, not only from x
+  bool barrier = false;                // adaptive_barrier and warm_start_near_solution apply
+  bool iteration_limits = false;       // iteration_limit and iteration_cap apply
+};
+
 class Solver {
  public:
   virtual ~Solver() = default;
   virtual std::string name() const = 0;
+  /// Strategies ask this instead of the backend's name. Default: none of the requests.
+  virtual SolverCapabilities capabilities() const { return {}; }
   virtual SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) = 0;
 };
 

@@ -18,6 +18,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,17 +54,20 @@ struct Stage {
   /// over steps of 2^(1/3); started on the predicted point a stage of the reference problem
   /// needs 4-7 iterations instead of 5-14. The path is not always that straight
   /// (at pi/15 a prediction can cost 60 iterations where the plain start takes 6), so a
-  /// predicted solve gets at most `predict_max_iterations` (Ipopt) and the stage is solved again
+  /// predicted solve gets at most `predict_max_iterations` and the stage is solved again
   /// from the plain start when it does not converge within them; the rest of the chain then
   /// starts plain.
   bool predict = false;
-  /// The leash of a predicted solve (Ipopt's max_iter; a smaller max_iter of the stage wins).
+  /// The leash of a predicted solve (SolveOptions::iteration_cap: a smaller limit of the stage
+  /// wins).
   /// Successful predictions on the reference problem take 4-7. Like every iteration guard here
   /// it is an option of the solve, so an Ipopt option file that sets max_iter overrides it.
   std::int64_t predict_max_iterations = 8;
-  /// Ipopt options for this stage when it is warm-started and the solver is Ipopt (they go
-  /// nowhere else: other backends would reject them). Explicit `options` win.
-  backends::OptionMap ipopt_warm_options{};
+  /// When this stage is warm-started: a guard on its iterations and an adaptive barrier
+  /// (SolveOptions::iteration_limit, adaptive_barrier), for the backends that support them
+  /// (Solver::capabilities). Explicit `options` win.
+  std::optional<std::int64_t> warm_iteration_limit{};
+  bool warm_adaptive_barrier = false;
 };
 
 struct StageResult {

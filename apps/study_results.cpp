@@ -1,0 +1,127 @@
+#include "study_results.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace stride::apps {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+/// What a cell is, the same in every result row, readable or not.
+json cell_fields(const Cell& c) {
+  return {{"id", c.id},
+          {"table", c.table},
+          {"slope", c.slope},
+          {"two_stage", c.two_stage},
+          {"N1", c.N1},
+          {"kappa_factor", c.kappa_factor},
+          {"vhat_factor", c.vhat_factor},
+          {"automatic", c.automatic},
+          {"against", c.against}};
+}
+
+/// The row of a readable summary (json::exception when its shape is not a summary's).
+json cell_result_from(const Cell& c, const fs::path& dir) {
+  json r = cell_fields(c);
+  std::ifstream in((dir / "summary.json").string());
+  if (!in) {
+    r["status"] = "missing";
+    r["stage1_failed"] = c.two_stage;
+    return r;
+  }
+  json s;
+  try {
+    in >> s;
+    (void)s.at("status");
+  } catch (const json::exception&) {
+    r["status"] = "unreadable";  // a cell that crashed mid-write must not end the study
+    r["stage1_failed"] = c.two_stage;
+    return r;
+  }
+  auto ok = [](const std::string& st) { return st == "converged" || st == "acceptable"; };
+  if (c.automatic) {
+    r["status"] = s["status"];
+    r["converged"] = s["converged"];
+    r["stages"] = s["stages"].size();
+    r["cpu_s"] = s["total_cpu_s"];
+    r["wall_s"] = s["total_wall_s"];
+    r["iterations"] = s["total_iterations"];
+    r["objective"] = s["objective"];
+    return r;
+  }
+  if (!c.two_stage) {
+    r["status"] = s["status"];
+    r["converged"] = s["converged"];
+    r["cpu_s"] = s["cpu_s"];
+    r["wall_s"] = s["wall_s"];
+    r["iterations"] = s["iterations"];
+    r["objective"] = s["objective"];
+    return r;
+  }
+  const json& st = s["stages"];
+  r["status"] = s["status"];
+  r["converged"] = s["converged"];
+  r["stage1_failed"] = !ok(st[0]["status"].get<std::string>());
+  r["stage1"] = st[0];
+  if (st.size() > 1) r["stage2"] = st[1];
+  r["cpu_s"] = s["total_cpu_s"];
+  r["wall_s"] = s["total_wall_s"];
+  r["iterations"] = s["total_iterations"];
+  r["objective"] = s["objective"];
+  return r;
+}
+
+}  // namespace
+
+json cell_result(const Cell& c, const fs::path& dir) {
+  try {
+    return cell_result_from(c, dir);
+  } catch (const json::exception&) {
+    json r = cell_fields(c);
+    r["status"] = "unreadable";
+    r["stage1_failed"] = c.two_stage;
+    return r;
+  }
+}
+
+fs::path run_dir(const fs::path& cells, const Cell& c, int k) {
+  return cells / (k == 0 ? c.id : c.id + ".run" + std::to_string(k + 1));
+}
+
+/// A cell solved `repeat` times: the run with the median CPU time (the lower median for an even
+/// count) stands for it — all its fields from that one run, so stage times still add up — with
+/// every run's CPU time beside. Why: timings on a shared machine swing by a third from run to
+/// run while the iterates do not. Runs without a result are left out and counted.
+json repeated_cell_result(const Cell& c, const fs::path& cells, int repeat) {
+  std::vector<json> runs, timed;
+  for (int k = 0; k < repeat; ++k) runs.push_back(cell_result(c, run_dir(cells, c, k)));
+  if (repeat == 1) return runs.front();
+  json cpu = json::array();
+  for (const auto& r : runs) {
+    if (!r.contains("cpu_s")) continue;
+    timed.push_back(r);
+    cpu.push_back(r["cpu_s"]);
+  }
+  if (timed.empty()) return runs.front();  // no run has a result: the cell reports why
+  std::sort(timed.begin(), timed.end(), [](const json& a, const json& b) {
+    return a["cpu_s"].get<double>() < b["cpu_s"].get<double>();
+  });
+  json r = timed[(timed.size() - 1) / 2];
+  r["cpu_s_runs"] = cpu;
+  if (timed.size() < runs.size()) r["runs_missing"] = runs.size() - timed.size();
+  // Every run solves the same problem from the same start: anything but the times differing
+  // is a determinism bug, and the report says so.
+  for (const auto& t : timed) {
+    if (t["iterations"] != timed[0]["iterations"] || t["objective"] != timed[0]["objective"] ||
+        t["status"] != timed[0]["status"])
+      r["runs_differ"] = true;
+  }
+  return r;
+}
+
+}  // namespace stride::apps

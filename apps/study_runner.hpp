@@ -1,0 +1,26 @@
+#pragma once
+// The process pool of a study: every run of every cell as its own `stride solve` process,
+// `jobs` at a time, so solves never share solver state and the results are the same whatever
+// `jobs` is. Ctrl-C is forwarded: each solve stops at its next iteration.
+
+#include <cstddef>
+#include <filesystem>
+#include <vector>
+
+#include "run_config.hpp"
+#include "study_grid.hpp"
+
+namespace stride::apps {
+
+struct PoolResult {
+  enum Outcome { kDone, kInterrupted, kSpawnFailed } outcome = kDone;
+  std::size_t done = 0, total = 0;  // solves finished, solves in all
+};
+
+/// Runs the `repeat` solves of each cell into `cells_dir` (study_results.hpp's run_dir), with
+/// `exe` as the `stride` binary, printing a progress line per finished solve.
+PoolResult run_cells(const std::string& exe, const std::vector<Cell>& cells, const Grid& grid,
+                     const RunConfig& base, int repeat, int jobs,
+                     const std::filesystem::path& cells_dir, bool pictures);
+
+}  // namespace stride::apps

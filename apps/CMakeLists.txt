@@ -17,7 +17,6 @@ add_library(stride_app STATIC
   config_yaml.cpp
   exit_codes.cpp
   interrupt.cpp
-  fd_check.cpp
   output_dir.cpp
   run_config.cpp
   solve_command.cpp

@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
-#include "fd_check.hpp"
 #include "output_dir.hpp"
 #include "stride/problem/collocation_nlp.hpp"
+#include "stride/problem/fd_check.hpp"
 
 namespace stride::apps {
 namespace {
@@ -73,7 +73,8 @@ int run_ad_demo(const AdDemoOptions& o) {
   }
 
   // Fourth-order central differences on every 7th column.
-  const FdReport fd = check_with_finite_differences(nlp, x, sigma, lambda, 7);
+  const problem::FdReport fd =
+      problem::check_with_finite_differences(nlp, x, sigma, lambda, {.column_stride = 7});
   const double jac_err = fd.jacobian.error, grad_err = fd.gradient.error,
                hess_err = fd.hessian.error;
 

@@ -17,11 +17,11 @@
 #include <optional>
 #include <random>
 
-#include "fd_check.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "plot_script.hpp"
 #include "run_config.hpp"
+#include "stride/problem/fd_check.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "trajectory_io.hpp"
 
@@ -380,13 +380,19 @@ int run_check_derivatives(const SolveCommandOptions& o) {
     if (which == 1) {
       for (auto& v : x) v += 0.05 * d(rng);
     }
-    const FdReport r = check_with_finite_differences(*nlp, x, 1.0, lambda);
+    const problem::FdReport r = problem::check_with_finite_differences(*nlp, x, 1.0, lambda);
     std::printf("at the %s point:\n", which == 0 ? "initial" : "random");
     for (const auto& [what, w] :
          {std::pair{"Jacobian", &r.jacobian}, std::pair{"gradient", &r.gradient},
           std::pair{"Hessian", &r.hessian}}) {
       std::printf("  %-9s worst relative error %.2e at %s (AD %.10g, FD %.10g)\n", what, w->error,
                   w->where.c_str(), w->ad, w->fd);
+    }
+    for (const auto& [what, w] :
+         {std::pair{"Jacobian", &r.jacobian_outside}, std::pair{"Hessian", &r.hessian_outside}}) {
+      if (w->where.empty()) continue;  // no difference outside the pattern at all
+      std::printf("  %-9s largest difference outside the pattern %.2e at %s\n", what, w->error,
+                  w->where.c_str());
     }
     if (!r.failed_evaluation.empty())
       std::printf("  an evaluation failed: %s\n", r.failed_evaluation.c_str());

@@ -14,13 +14,14 @@
 #include "study.hpp"
 
 int main(int argc, char** argv) {
-  // MUMPS allocates and frees its factorization workspace on every factorization, several
-  // times per Ipopt iteration; glibc serves blocks above 128 KiB with mmap, so each one
-  // comes back as fresh zeroed pages (page faults were ~10 % of an N = 50 solve). Keeping
-  // them in the heap made N = 50 solves ~25 % faster; nothing numerical changes.
+  // MUMPS allocates and frees its workspace on every factorization; served by mmap, each block
+  // came back as fresh zeroed pages. Kept in the heap (docs/experiments.md: MUMPS).
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
-  CLI::App app{"stride: trajectory optimisation of multibody systems through contact"};
+  CLI::App app{
+      "stride: trajectory optimisation of multibody systems through contact.\n"
+      "Configuration: YAML files and --set key=value; every key with its default in docs/config.md "
+      "(stride config-reference prints it; stride solve --print-config shows a run's)."};
   app.set_version_flag("--version", std::string("stride ") + STRIDE_VERSION);
   app.require_subcommand(1);
 
@@ -46,7 +47,9 @@ int main(int argc, char** argv) {
       "solve", "Solve the problem (default: the spec's reference problem) and write its results");
   solve_cmd->add_option("config", solve.config, "YAML configuration file")
       ->check(CLI::ExistingFile);
-  solve_cmd->add_option("--set", solve.sets, "override a key, e.g. --set problem.N=100")
+  solve_cmd
+      ->add_option("--set", solve.sets,
+                   "override a key, e.g. --set problem.N=100 (keys: stride config-reference)")
       ->type_name("KEY=VALUE");
   solve_cmd->add_option("--out", solve.out, "output directory")->capture_default_str();
   solve_cmd->add_flag("--quiet", solve.quiet, "no per-iteration progress lines");
@@ -69,7 +72,8 @@ int main(int argc, char** argv) {
       "Compare the NLP's derivatives with finite differences at the initial and a random point");
   check_cmd->add_option("config", check.config, "YAML configuration file")
       ->check(CLI::ExistingFile);
-  check_cmd->add_option("--set", check.sets, "override a key")->type_name("KEY=VALUE");
+  check_cmd->add_option("--set", check.sets, "override a key (keys: stride config-reference)")
+      ->type_name("KEY=VALUE");
 
   stride::apps::StudyOptions study;
   CLI::App* study_cmd = app.add_subcommand(
@@ -86,7 +90,9 @@ int main(int argc, char** argv) {
       ->add_option("--repeat", study.repeat,
                    "solve each cell this many times and report its median-CPU run")
       ->capture_default_str();
-  study_cmd->add_option("--set", study.sets, "override a key of the base problem")
+  study_cmd
+      ->add_option("--set", study.sets,
+                   "override a key of the base problem (keys: stride config-reference)")
       ->type_name("KEY=VALUE");
   study_cmd->add_flag("--cell-pictures", study.cell_pictures,
                       "draw trajectory.png and frames.png of every cell (off: a plotting process "
@@ -102,7 +108,9 @@ int main(int argc, char** argv) {
       "compare", "The same NLP at several grid sizes through every backend (Ipopt, SLSQP, Ceres)");
   compare_cmd->add_option("config", compare.config, "YAML configuration file")
       ->check(CLI::ExistingFile);
-  compare_cmd->add_option("--set", compare.sets, "override a key (problem or solver options)")
+  compare_cmd
+      ->add_option("--set", compare.sets,
+                   "override a key, problem or solver options (keys: stride config-reference)")
       ->type_name("KEY=VALUE");
   compare_cmd->add_option("--out", compare.out, "output directory")->capture_default_str();
   compare_cmd->add_option("--sizes", compare.sizes, "grid sizes N")

@@ -9,17 +9,15 @@
 #include <iomanip>
 #include <sstream>
 
+#include "stride/problem/names.hpp"
+
 namespace stride::apps {
 namespace {
 
 using problem::ConfigError;
 
-std::string rate_name(const std::string& q) {
-  return q.size() > 1 && q[0] == 'q' ? "qd" + q.substr(1) : q + "_dot";
-}
-std::string control_name(const std::string& q) {
-  return q.size() > 1 && q[0] == 'q' ? "u" + q.substr(1) : "u_" + q;
-}
+using problem::control_name;
+using problem::rate_name;
 
 /// Stick-figure points of one configuration: link origins, the last link's tip, contacts.
 std::vector<problem::Vec2<double>> skeleton(const problem::PlanarChain& chain,
@@ -79,10 +77,9 @@ std::vector<std::string> trajectory_columns(const problem::PlanarChain& chain) {
   for (const auto& j : chain.joints) cols.push_back(j.coordinate);
   for (const auto& j : chain.joints) cols.push_back(rate_name(j.coordinate));
   for (auto a : chain.actuated_joints()) cols.push_back(control_name(chain.joints[a].coordinate));
-  for (const auto& c : chain.contacts) {
-    const std::string s = chain.contacts.size() == 1 ? "" : "_" + c.name;
-    cols.push_back("ft" + s);
-    cols.push_back("fn" + s);
+  for (std::size_t c = 0; c < chain.contacts.size(); ++c) {
+    cols.push_back("ft" + problem::contact_suffix(chain, c));
+    cols.push_back("fn" + problem::contact_suffix(chain, c));
   }
   return cols;
 }

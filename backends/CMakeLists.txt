@@ -7,12 +7,9 @@ stride_library(backends
   src/nlopt/slsqp_solver.cpp
   src/solver.cpp
 )
-# Which BLAS serves MUMPS decides Ipopt's path (round-off): Debian's Ceres brings ATLAS's
-# libf77blas onto the link line, and whichever library comes first among the executable's NEEDED
-# entries provides dgemm_. Linking OpenBLAS (serial: deterministic; scripts/install-deps.sh
-# installs it) ahead of Ceres keeps the reference solve on the measured path (544 iterations with
-# OpenBLAS, 1468 with ATLAS). --no-as-needed: nothing of ours calls BLAS directly, so the linker
-# would otherwise drop it.
+# Which BLAS serves MUMPS decides Ipopt's path (round-off), and Debian's Ceres brings ATLAS's
+# onto the link line: OpenBLAS (serial, so deterministic) goes first, --no-as-needed because
+# nothing of ours calls BLAS directly (docs/experiments.md: MUMPS, BLAS and options).
 find_library(STRIDE_OPENBLAS_LIBRARY NAMES openblas libopenblas.so.0)
 if(STRIDE_OPENBLAS_LIBRARY)
   set(STRIDE_BLAS_FIRST "-Wl,--push-state,--no-as-needed" ${STRIDE_OPENBLAS_LIBRARY}

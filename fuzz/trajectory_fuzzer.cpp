@@ -10,6 +10,7 @@
 #include <string>
 
 #include "stride/problem/transcription.hpp"
+#include "stride/strategies/grid_transfer.hpp"
 #include "trajectory_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -22,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (s.x.size() != s.layout.num_variables()) throw std::logic_error("start of the wrong size");
     // Moved onto a grid of its own, as a strategy would.
     const stride::problem::Layout to(model.dof(), model.num_actuated(), model.contacts.size(), 7);
-    if (stride::problem::interpolate(s.layout, s.x, to).size() != to.num_variables())
+    if (stride::strategies::interpolate(s.layout, s.x, to).size() != to.num_variables())
       throw std::logic_error("interpolated start of the wrong size");
   } catch (const stride::problem::ConfigError&) {
     // the expected answer to a bad input

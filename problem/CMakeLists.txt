@@ -1,8 +1,8 @@
 stride_library(problem
   src/collocation_nlp.cpp
   src/config.cpp
-  src/contact_projection.cpp
   src/least_squares_objective.cpp
+  src/fd_check.cpp
   src/multibody.cpp
   src/transcription.cpp
 )

@@ -7,15 +7,22 @@
 #include <vector>
 
 namespace stride::backends {
-namespace {
-
-std::string show(const OptionValue& v) {
+std::string option_text(const OptionValue& v) {
   std::ostringstream os;
   std::visit([&](const auto& x) { os << x; }, v);
   return os.str();
 }
 
-}  // namespace
+void record_timings(SolveResult& r, std::chrono::steady_clock::time_point wall0, double cpu0,
+                    const Timings& evaluations) {
+  r.timings.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.timings.cpu_s = thread_cpu_seconds() - cpu0;
+  r.timings.f = evaluations.f;
+  r.timings.grad = evaluations.grad;
+  r.timings.g = evaluations.g;
+  r.timings.jac = evaluations.jac;
+}
 
 double OptionReader::number(const std::string& key, double fallback) {
   known_.insert(key);
@@ -23,7 +30,8 @@ double OptionReader::number(const std::string& key, double fallback) {
   if (it == options_.end()) return fallback;
   if (const auto* d = std::get_if<double>(&it->second)) return *d;
   if (const auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
-  error_ += "solver." + backend_ + "." + key + " = " + show(it->second) + ": expected a number. ";
+  error_ +=
+      "solver." + backend_ + "." + key + " = " + option_text(it->second) + ": expected a number. ";
   return fallback;
 }
 
@@ -32,7 +40,8 @@ std::int64_t OptionReader::integer(const std::string& key, std::int64_t fallback
   const auto it = options_.find(key);
   if (it == options_.end()) return fallback;
   if (const auto* i = std::get_if<std::int64_t>(&it->second)) return *i;
-  error_ += "solver." + backend_ + "." + key + " = " + show(it->second) + ": expected an integer. ";
+  error_ += "solver." + backend_ + "." + key + " = " + option_text(it->second) +
+            ": expected an integer. ";
   return fallback;
 }
 
@@ -45,8 +54,8 @@ std::string OptionReader::text(const std::string& key, const std::string& fallba
   if (s && allowed.count(*s)) return *s;
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  error_ +=
-      "solver." + backend_ + "." + key + " = " + show(it->second) + ": allowed: " + list + ". ";
+  error_ += "solver." + backend_ + "." + key + " = " + option_text(it->second) +
+            ": allowed: " + list + ". ";
   return fallback;
 }
 
@@ -60,7 +69,7 @@ std::string OptionReader::error(const std::string& option_file) const {
     if (!known_.count(key)) {
       std::string list;
       for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
-      e += "solver." + backend_ + "." + key + " = " + show(value) +
+      e += "solver." + backend_ + "." + key + " = " + option_text(value) +
            ": unknown option (known: " + list + "). ";
     }
   }

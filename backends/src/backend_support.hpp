@@ -19,6 +19,14 @@ inline double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+/// An option's value as the user would write it (messages).
+std::string option_text(const OptionValue& v);
+
+/// Wall and CPU time since `wall0` and `cpu0`, and the evaluation timings of f, its gradient, g
+/// and its Jacobian (backends without a Hessian).
+void record_timings(SolveResult& r, std::chrono::steady_clock::time_point wall0, double cpu0,
+                    const Timings& evaluations);
+
 /// Reads a backend's options by name; `error()` lists what went wrong (unknown names, wrong
 /// types), naming the backend, the key, the value and what is allowed.
 class OptionReader {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "stride/ad/recorder.hpp"
+#include "stride/problem/names.hpp"
 
 namespace stride::problem {
 namespace {
@@ -22,12 +23,6 @@ void check_size(const char* what, std::size_t got, std::size_t want) {
     throw std::invalid_argument(std::string("stride::problem::CollocationNlp: ") + what + " has " +
                                 std::to_string(got) + " entries, expected " + std::to_string(want));
   }
-}
-
-/// "q2" -> "u2"; any other coordinate name c -> "u_c".
-std::string control_name(const std::string& coordinate) {
-  if (coordinate.size() > 1 && coordinate[0] == 'q') return "u" + coordinate.substr(1);
-  return "u_" + coordinate;
 }
 
 }  // namespace
@@ -124,15 +119,13 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
   const auto act = chain.actuated_joints();
   var_names_.resize(layout_.num_variables());
   con_names_.resize(layout_.num_constraints());
-  auto contact_suffix = [&](std::size_t a) {
-    return c == 1 ? std::string() : "_" + chain.contacts[a].name;
-  };
+  const auto suffix = [&](std::size_t a) { return contact_suffix(chain, a); };
   for (std::size_t k = 0; k <= N; ++k) {
     const std::string at = "[" + std::to_string(k) + "]";
     for (std::size_t i = 0; i < n; ++i) {
       const std::string& q = chain.joints[i].coordinate;
       var_names_[layout_.q(k, i)] = q + at;
-      var_names_[layout_.qd(k, i)] = (q[0] == 'q' ? "qd" + q.substr(1) : q + "_dot") + at;
+      var_names_[layout_.qd(k, i)] = rate_name(q) + at;
       if (k < N) {
         con_names_[layout_.kinematic_row(k, i)] = "kin_" + q + at;
         con_names_[layout_.dynamic_row(k, i)] = "dyn_" + q + at;
@@ -143,10 +136,10 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
       var_names_[layout_.u(k, j)] = control_name(chain.joints[act[j]].coordinate) + at;
     }
     for (std::size_t a = 0; a < c; ++a) {
-      var_names_[layout_.ft(k, a)] = "ft" + contact_suffix(a) + at;
-      var_names_[layout_.fn(k, a)] = "fn" + contact_suffix(a) + at;
-      con_names_[layout_.normal_contact_row(k, a)] = "contact_fn" + contact_suffix(a) + at;
-      con_names_[layout_.tangential_contact_row(k, a)] = "contact_ft" + contact_suffix(a) + at;
+      var_names_[layout_.ft(k, a)] = "ft" + suffix(a) + at;
+      var_names_[layout_.fn(k, a)] = "fn" + suffix(a) + at;
+      con_names_[layout_.normal_contact_row(k, a)] = "contact_fn" + suffix(a) + at;
+      con_names_[layout_.tangential_contact_row(k, a)] = "contact_ft" + suffix(a) + at;
     }
   }
 }

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "stride/problem/transcription.hpp"
+#include "stride/strategies/grid_transfer.hpp"
 
 namespace stride::strategies {
 
@@ -92,7 +93,7 @@ std::optional<std::vector<double>> predict_start(const StageResult& older, const
     x[v] = std::clamp(now + theta * (now - older.result.x[v]), lo[v], hi[v]);
   }
   // The extrapolated forces break the stiff contact laws the way interpolated ones do.
-  problem::project_contact_forces(st.config, x);
+  project_contact_forces(st.config, x);
   return x;
 }
 
@@ -143,23 +144,23 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
       const problem::ProblemConfig& last_config = from->config;
       const bool regrid =
           source_layout->intervals() != layout.intervals() || last_config.T != st.config.T;
-      start.x = problem::interpolate(*source_layout, last.x, layout);
+      start.x = interpolate(*source_layout, last.x, layout);
       const bool physical = regrid && st.physical_transfer;
-      if (physical) problem::project_contact_forces(st.config, start.x);
+      if (physical) project_contact_forces(st.config, start.x);
       // Multipliers are moved only for a backend that starts from them.
       if (mode != WarmStartMode::kPrimal && solver.capabilities().multiplier_warm_start) {
         const std::size_t n = source_layout->num_variables(), m = source_layout->num_constraints();
         const auto vars = [&](const std::vector<double>& v) {
-          return problem::interpolate(*source_layout, v, layout);
+          return interpolate(*source_layout, v, layout);
         };
         start.lambda = moved_if_present(last.lambda, m, [&](const std::vector<double>& v) {
-          return problem::interpolate_constraints(*source_layout, v, layout);
+          return interpolate_constraints(*source_layout, v, layout);
         });
         start.z_lower = moved_if_present(last.z_lower, n, vars);
         start.z_upper = moved_if_present(last.z_upper, n, vars);
         if (physical && !start.lambda.empty()) {
-          problem::rescale_multipliers(
-              layout, (st.config.T / st.config.N) / (last_config.T / last_config.N), start.lambda);
+          rescale_multipliers(layout, (st.config.T / st.config.N) / (last_config.T / last_config.N),
+                              start.lambda);
         }
       }
       if (st.predict && predicting && !regrid && source && previous_source) {
@@ -172,7 +173,7 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
       options.warm_start = &start;
     } else if (first_start) {
       check_start(*first_start, layout);
-      start.x = problem::interpolate(first_start->layout, first_start->x, layout);
+      start.x = interpolate(first_start->layout, first_start->x, layout);
       options.warm_start = &start;
     }
     if (on_stage_start) {
@@ -306,13 +307,11 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     s.config.contact.vhat = target.contact.vhat * relax;
     s.may_fail = false;
     if (smooth.empty()) {
-      // Guard: from the naive guess the smooth coarse problem takes 94-130 iterations where
-      // its solution leads somewhere (pi/60, pi/30); at pi/15 it needs 244 to reach a branch
-      // the tightening cannot follow.
+      // Guard: a smooth coarse solve that needs more has found a branch the tightening cannot
+      // follow (docs/experiments.md).
       if (!s.options.iteration_limit) s.options.iteration_limit = 180;
     } else {
-      // Guard: a sqrt(2) step on the coarse grid takes 9-17 iterations on a good path; at pi/15
-      // the path that later goes astray already needs 65 here.
+      // Guard: a coarse sqrt(2) step that needs more is on a path that later goes astray.
       s.warm_iteration_limit = 30;
     }
     smooth.push_back(std::move(s));

@@ -1,7 +1,7 @@
 // The finite-difference checker behind `stride check-derivatives` and `ad-demo`: a NaN in a
 // derivative, or an evaluation that reports failure, is a failed check — never "OK".
 
-#include "fd_check.hpp"
+#include "stride/problem/fd_check.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 
 namespace {
 
-using stride::apps::check_with_finite_differences;
+using stride::problem::check_with_finite_differences;
 using stride::testing::DenseNlp;
 
 /// HS71 with one derivative entry replaced: NaN (the evaluation still says ok, as a buggy model

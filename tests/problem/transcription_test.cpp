@@ -10,14 +10,10 @@
 
 #include "prr_closed_form.hpp"
 #include "stride/problem/collocation_nlp.hpp"
+#include "stride/problem/fd_check.hpp"
 
 namespace stride::problem {
 namespace {
-
-/// The larger error; NaN counts as infinite (std::max would drop it: NaN compares false).
-double worse(double worst, double error) {
-  return std::isnan(error) ? INFINITY : std::max(worst, error);
-}
 
 std::vector<double> random_point(const CollocationNlp& nlp, unsigned seed) {
   // Around the naive guess, inside the bounds, with some contact, sliding and torque.
@@ -189,188 +185,30 @@ TEST_P(Derivatives, JacobianAndLagrangianHessianMatchFiniteDifferences) {
     c.slope = 0.0;
   }
   CollocationNlp nlp{c};
-  const std::size_t n = nlp.num_variables(), m = nlp.num_constraints();
+  const std::size_t m = nlp.num_constraints();
   const auto x0 = random_point(nlp, 7);
-  std::vector<double> x = x0;
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> d(-1, 1);
   std::vector<double> lambda(m);
   for (auto& l : lambda) l = d(rng);
   const double sigma = 0.7;
   // The spec's contact is stiff (tanh(Vt / 5e-3)): third derivatives near 1e9. Fourth-order
-  // central differences, (8 (f(x+h) - f(x-h)) - (f(x+2h) - f(x-2h))) / 12h, keep both the
-  // truncation and the round-off error far below the tolerance.
-  const double fd_step = 1e-5;
-
-  const auto& jp = nlp.jacobian_pattern();
-  std::vector<double> jac(jp.nnz()), grad(n);
-  ASSERT_TRUE(nlp.jacobian(x, jac).ok);
-  ASSERT_TRUE(nlp.gradient(x, grad).ok);
-  // Jacobian and gradient, column by column.
-  std::vector<double> gp(m), gm(m);
-  double worst_j = 0, worst_g = 0;
-  std::vector<double> gp2(m), gm2(m);
-  for (std::size_t j = 0; j < n; ++j) {
-    const double step = fd_step * (1 + std::fabs(x0[j]));
-    double fp, fm, fp2, fm2;
-    auto eval_at = [&](double delta, std::vector<double>& gv, double& fv) {
-      x[j] = x0[j] + delta;
-      EXPECT_TRUE(nlp.constraints(x, gv).ok) << nlp.variable_name(j);
-      EXPECT_TRUE(nlp.objective(x, fv).ok) << nlp.variable_name(j);
-      x[j] = x0[j];
-    };
-    eval_at(step, gp, fp);
-    eval_at(-step, gm, fm);
-    eval_at(2 * step, gp2, fp2);
-    eval_at(-2 * step, gm2, fm2);
-    for (std::size_t i = 0; i < m; ++i) {
-      const double fd = (8 * (gp[i] - gm[i]) - (gp2[i] - gm2[i])) / (12 * step);
-      const auto e = jp.find(i, j);
-      if (e < 0) {
-        EXPECT_LT(std::fabs(fd), 1e-6) << "FD non-zero outside the pattern at "
-                                       << nlp.constraint_name(i) << " / " << nlp.variable_name(j);
-        continue;
-      }
-      const double v = jac[static_cast<std::size_t>(e)];
-      worst_j = worse(worst_j, std::fabs(fd - v) / (1e-4 + std::fabs(v)));
-    }
-    const double fdg = (8 * (fp - fm) - (fp2 - fm2)) / (12 * step);
-    worst_g = worse(worst_g, std::fabs(fdg - grad[j]) / (1e-4 + std::fabs(grad[j])));
-  }
-  EXPECT_LT(worst_j, 1e-5);
-  EXPECT_LT(worst_g, 1e-5);
-
-  // Lagrangian Hessian, column by column, from differences of the Lagrangian gradient.
-  const auto& hp = nlp.hessian_pattern();
-  std::vector<double> hv(hp.nnz());
-  ASSERT_TRUE(nlp.hessian(x, sigma, lambda, hv).ok);
-  auto lagrangian_gradient = [&](const std::vector<double>& at) {
-    std::vector<double> lg(n), jv(jp.nnz());
-    EXPECT_TRUE(nlp.gradient(at, lg).ok);
-    EXPECT_TRUE(nlp.jacobian(at, jv).ok);
-    for (auto& v : lg) v *= sigma;
-    for (std::size_t i = 0; i < m; ++i) {
-      for (auto k = jp.row_begin[i]; k < jp.row_begin[i + 1]; ++k)
-        lg[jp.col[k]] += lambda[i] * jv[k];
-    }
-    return lg;
-  };
-  double worst_h = 0;
-  for (std::size_t j = 0; j < n; ++j) {
-    const double step = fd_step * (1 + std::fabs(x0[j]));
-    x[j] = x0[j] + step;
-    const auto lp = lagrangian_gradient(x);
-    x[j] = x0[j] - step;
-    const auto lm = lagrangian_gradient(x);
-    x[j] = x0[j] + 2 * step;
-    const auto lp2 = lagrangian_gradient(x);
-    x[j] = x0[j] - 2 * step;
-    const auto lm2 = lagrangian_gradient(x);
-    x[j] = x0[j];
-    for (std::size_t i = 0; i < n; ++i) {
-      const double fd = (8 * (lp[i] - lm[i]) - (lp2[i] - lm2[i])) / (12 * step);
-      const auto e = i >= j ? hp.find(i, j) : hp.find(j, i);
-      if (e < 0) {
-        EXPECT_LT(std::fabs(fd), 1e-5)
-            << "FD non-zero outside the Hessian pattern at (" << nlp.variable_name(i) << ", "
-            << nlp.variable_name(j) << ")";
-        continue;
-      }
-      const double v = hv[static_cast<std::size_t>(e)];
-      worst_h = worse(worst_h, std::fabs(fd - v) / (1e-3 + std::fabs(v)));
-    }
-  }
-  EXPECT_LT(worst_h, 1e-4);
+  // central differences keep both the truncation and the round-off error far below the
+  // tolerance. Every column; relative errors with small floors, so entries near zero count too;
+  // nothing outside the patterns.
+  const FdReport r = check_with_finite_differences(
+      nlp, x0, sigma, lambda, {.first_order_floor = 1e-4, .second_order_floor = 1e-3});
+  EXPECT_TRUE(r.failed_evaluation.empty()) << r.failed_evaluation;
+  EXPECT_LT(r.jacobian.error, 1e-5) << r.jacobian.where;
+  EXPECT_LT(r.gradient.error, 1e-5) << r.gradient.where;
+  EXPECT_LT(r.hessian.error, 1e-4) << r.hessian.where;
+  EXPECT_LT(r.jacobian_outside.error, 1e-6) << r.jacobian_outside.where;
+  EXPECT_LT(r.hessian_outside.error, 1e-5) << r.hessian_outside.where;
 }
 
 INSTANTIATE_TEST_SUITE_P(Chains, Derivatives, ::testing::Values(0, 1), [](const auto& info) {
   return info.param == 0 ? "prr_N200" : "cart_pendulum";
 });
-
-TEST(Transcription, InterpolationIsExactOnATrajectoryLinearInTime) {
-  const Layout coarse(3, 2, 1, 7), fine(3, 2, 1, 20);
-  std::vector<double> x(coarse.num_variables());
-  auto state = [](std::size_t i, double s) { return 0.3 * static_cast<double>(i) + (1.5 - i) * s; };
-  for (std::size_t k = 0; k <= 7; ++k) {
-    for (std::size_t i = 0; i < 6; ++i) x[coarse.q(k, i)] = state(i, k / 7.0);
-    if (k < 7) {
-      for (std::size_t j = 0; j < 4; ++j) x[coarse.u(k, j)] = 10.0 * k + j;
-    }
-  }
-  const auto y = interpolate(coarse, x, fine);
-  ASSERT_EQ(y.size(), fine.num_variables());
-  for (std::size_t k = 0; k <= 20; ++k) {
-    for (std::size_t i = 0; i < 6; ++i) EXPECT_NEAR(y[fine.q(k, i)], state(i, k / 20.0), 1e-14);
-    if (k < 20) {
-      const std::size_t holder = static_cast<std::size_t>((k + 0.5) / 20.0 * 7.0);
-      for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(y[fine.u(k, j)], 10.0 * holder + j);
-    }
-  }
-  // Onto the same grid: the identity.
-  EXPECT_EQ(interpolate(coarse, x, coarse), x);
-}
-
-TEST(Transcription, ProjectedContactForcesSatisfyTheContactLawsAndTouchNothingElse) {
-  ProblemConfig config;
-  config.N = 30;
-  CollocationNlp nlp(config);
-  const Layout& L = nlp.layout();
-  // A random motion near the naive guess (feet near the ground, slipping and sticking).
-  std::mt19937 rng(20261213);
-  std::normal_distribution<double> noise(0.0, 1.0);
-  std::vector<double> x(nlp.initial_point().begin(), nlp.initial_point().end());
-  for (std::size_t k = 0; k <= L.intervals(); ++k) {
-    for (std::size_t i = 0; i < L.dof(); ++i) {
-      x[L.q(k, i)] += 0.01 * noise(rng);
-      x[L.qd(k, i)] += 0.05 * noise(rng);
-    }
-  }
-  std::vector<double> y = x;
-  project_contact_forces(config, y);
-  std::vector<double> g(nlp.num_constraints());
-  ASSERT_TRUE(nlp.constraints(y, g).ok);
-  double moved_forces = 0;
-  for (std::size_t k = 0; k < L.intervals(); ++k) {
-    EXPECT_NEAR(g[L.normal_contact_row(k, 0)], 0.0, 1e-12) << k;
-    EXPECT_NEAR(g[L.tangential_contact_row(k, 0)], 0.0, 1e-12) << k;
-    moved_forces += std::abs(y[L.fn(k, 0)] - x[L.fn(k, 0)]);
-  }
-  EXPECT_GT(moved_forces, 1.0);  // the guess's zero forces were not the model's
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    bool force = false;
-    for (std::size_t k = 0; k < L.intervals(); ++k) {
-      force = force || i == L.fn(k, 0) || i == L.ft(k, 0);
-    }
-    if (!force) {
-      EXPECT_EQ(y[i], x[i]) << nlp.variable_name(i);
-    }
-  }
-  std::vector<double> short_x(3);
-  EXPECT_THROW(project_contact_forces(config, short_x), std::invalid_argument);
-}
-
-TEST(Transcription, RescaledMultipliersKeepTheDefectRowsAndScaleTheContactRows) {
-  ProblemConfig config;
-  config.N = 12;
-  const Layout L(config);
-  std::vector<double> lambda(L.num_constraints());
-  for (std::size_t r = 0; r < lambda.size(); ++r) lambda[r] = 1.0 + static_cast<double>(r);
-  const std::vector<double> before = lambda;
-  rescale_multipliers(L, 0.25, lambda);
-  for (std::size_t k = 0; k < L.intervals(); ++k) {
-    for (std::size_t i = 0; i < L.dof(); ++i) {
-      EXPECT_EQ(lambda[L.kinematic_row(k, i)], before[L.kinematic_row(k, i)]);
-      EXPECT_EQ(lambda[L.dynamic_row(k, i)], before[L.dynamic_row(k, i)]);
-    }
-    for (std::size_t c = 0; c < L.contacts(); ++c) {
-      EXPECT_EQ(lambda[L.normal_contact_row(k, c)], 0.25 * before[L.normal_contact_row(k, c)]);
-      EXPECT_EQ(lambda[L.tangential_contact_row(k, c)],
-                0.25 * before[L.tangential_contact_row(k, c)]);
-    }
-  }
-  std::vector<double> short_lambda(5);
-  EXPECT_THROW(rescale_multipliers(L, 0.5, short_lambda), std::invalid_argument);
-}
 
 TEST(Transcription, AFailedEvaluationNamesTheConstraint) {
   ProblemConfig c;

@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "stride/problem/transcription.hpp"
+#include "stride/strategies/grid_transfer.hpp"
 
 namespace stride::strategies {
 namespace {
@@ -37,7 +38,7 @@ TEST(Continuation, TwoStageOnASmallInstanceConvergesAndItsWarmStartRespectsTheBo
   // The warm start stage 2 received: stage 1's solution on the fine grid, inside the bounds.
   problem::CollocationNlp fine(t);
   problem::CollocationNlp coarse(stages[0].config);
-  const auto x = problem::interpolate(coarse.layout(), r.stages[0].result.x, fine.layout());
+  const auto x = strategies::interpolate(coarse.layout(), r.stages[0].result.x, fine.layout());
   EXPECT_LE(backends::bound_violation(x, fine.variable_lower(), fine.variable_upper()), 0.0);
   std::printf("two-stage N' = 20 -> N = 40: %d + %d iterations, objective %.5f\n",
               r.stages[0].result.iterations, r.stages[1].result.iterations,
@@ -61,7 +62,7 @@ TEST(Continuation, RefinedMultipliersMatchTheFineGridsWhereTheTransferScalesThem
   ASSERT_TRUE(r.converged()) << r.stages[1].result.message;
   const problem::Layout from(coarse), to(fine);
   const std::vector<double> moved =
-      problem::interpolate_constraints(from, r.stages[0].result.lambda, to);
+      strategies::interpolate_constraints(from, r.stages[0].result.lambda, to);
   const std::vector<double>& truth = r.stages[1].result.lambda;
   // Root mean square of one kind of row (defects or contact laws) of a multiplier vector.
   auto rms = [&](const std::vector<double>& lambda, bool defects) {
@@ -281,12 +282,12 @@ TEST(Interpolation, ConstraintMultipliersMoveLikeControls) {
   const problem::Layout coarse(3, 2, 1, 5), fine(3, 2, 1, 10);
   std::vector<double> lambda(coarse.num_constraints());
   for (std::size_t i = 0; i < lambda.size(); ++i) lambda[i] = static_cast<double>(i);
-  const auto out = problem::interpolate_constraints(coarse, lambda, fine);
+  const auto out = strategies::interpolate_constraints(coarse, lambda, fine);
   ASSERT_EQ(out.size(), fine.num_constraints());
   for (std::size_t k = 0; k < 10; ++k) {
     for (std::size_t r = 0; r < 8; ++r) EXPECT_EQ(out[k * 8 + r], lambda[(k / 2) * 8 + r]);
   }
-  EXPECT_EQ(problem::interpolate_constraints(coarse, lambda, coarse), lambda);
+  EXPECT_EQ(strategies::interpolate_constraints(coarse, lambda, coarse), lambda);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "stride/problem/transcription.hpp"
 #include "stride/strategies/continuation.hpp"
+#include "stride/strategies/grid_transfer.hpp"
 
 namespace stride::strategies {
 namespace {
@@ -120,7 +121,7 @@ TEST(Predictor, StartsFromTheSecantClippedToTheBoundsWithTheForcesFromTheModel) 
   EXPECT_DOUBLE_EQ(q_of(lay, start, 3, 1), top);  // top + 0.01 clipped
   // The contact laws hold exactly at the predicted point.
   std::vector<double> projected = start;
-  problem::project_contact_forces(stages[2].config, projected);
+  strategies::project_contact_forces(stages[2].config, projected);
   EXPECT_EQ(projected, start);
   EXPECT_NE(start[lay.fn(0, 0)], x2[lay.fn(0, 0)]);
   // The leash is a solver-neutral request: the strategy names no backend option.

@@ -468,12 +468,7 @@ class CeresSolver final : public Solver {
     finish_result(nlp, result);
     report(l, s, o, result);
     result.failed_evaluations = s.failures;
-    result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-    result.timings.cpu_s = thread_cpu_seconds() - cpu0;
-    result.timings.f = s.timings.f;
-    result.timings.grad = s.timings.grad;
-    result.timings.g = s.timings.g;
-    result.timings.jac = s.timings.jac;
+    record_timings(result, wall0, cpu0, s.timings);
     return result;
   }
 };

@@ -226,12 +226,6 @@ class NlpAdapter final : public Ipopt::TNLP {
   bool aborted_ = false;
 };
 
-std::string option_text(const OptionValue& v) {
-  std::ostringstream os;
-  std::visit([&](const auto& x) { os << x; }, v);
-  return os.str();
-}
-
 /// Sets one option; an integer may stand for a real, and text for either. linear_solver is
 /// ours to read: "stride" reaches Ipopt as "ma57" (the hook's name, see stride_linear_solver.hpp);
 /// "ma57" itself is refused, since it could only mean stride's solver under another name.

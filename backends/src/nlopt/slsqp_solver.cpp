@@ -269,12 +269,7 @@ class SlsqpSolver final : public Solver {
          << " (SLSQP has no restoration phase: inconsistent linearised constraints end it)";
       result.message += os.str();
     }
-    result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-    result.timings.cpu_s = thread_cpu_seconds() - cpu0;
-    result.timings.f = c.timings.f;
-    result.timings.grad = c.timings.grad;
-    result.timings.g = c.timings.g;
-    result.timings.jac = c.timings.jac;
+    record_timings(result, wall0, cpu0, c.timings);
     return result;
   }
 };

@@ -187,34 +187,4 @@ T coupling_function(std::size_t actuated, std::size_t contacts, std::span<const 
 /// are equal).
 std::vector<double> naive_guess(const ProblemConfig& config);
 
-/// Moves a solution from one grid onto another over the same horizon: states linearly
-/// interpolated in time at the target nodes; controls and contact forces piecewise constant,
-/// each target interval taking the source interval that holds its midpoint.
-std::vector<double> interpolate(const Layout& from, std::span<const double> x, const Layout& to);
-
-/// Constraint multipliers moved the way the controls are: each target interval takes the rows
-/// of the source interval that holds its midpoint.
-std::vector<double> interpolate_constraints(const Layout& from, std::span<const double> lambda,
-                                            const Layout& to);
-
-/// Rescales constraint multipliers moved onto a grid whose interval is `ratio` times the
-/// source's (h'/h). The defect rows (5), (6) are not divided by h: their multipliers are the
-/// costates, O(1) and continuous in time, and stay as they are. The contact-law rows balance
-/// h-weighted terms (h Q in (6), the objective) against unit slopes: theirs scale with h'/h.
-/// Measured on the auto strategy's refinement (N = 50 -> 200 at kappa/8, pi/60 and pi/30, rms
-/// of the fine solution's multipliers over the moved ones): kinematic rows x0.84-0.98, dynamic
-/// x1.15-1.23, contact laws x0.28-0.29; N = 50 -> 100: contact laws x0.55-0.59. Bound
-/// multipliers did not shrink (x0.9-4), so they are left alone too.
-void rescale_multipliers(const Layout& layout, double ratio, std::span<double> lambda);
-
-/// Sets every interval's contact forces to what the contact model gives at that interval's
-/// midpoint state (qbar, qdbar), so the contact-law rows of x are exactly zero.
-///
-/// Why: with kappa = 1e4 N/m and vhat = 5 mm/s the contact laws are stiff, and a solution moved
-/// onto a finer grid evaluates them at new midpoints: 1 mm of gap is 10 N, 1 cm/s of slip flips
-/// the friction force. Copied forces then violate the laws by up to ~10 f0 and Ipopt spends
-/// hundreds of iterations (restorations included) undoing the interpolation; forces recomputed
-/// from the interpolated motion leave only the smooth dynamic defects to repair.
-void project_contact_forces(const ProblemConfig& config, std::span<double> x);
-
 }  // namespace stride::problem

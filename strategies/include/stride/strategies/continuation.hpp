@@ -3,17 +3,17 @@
 //
 // A continuation is an ordered list of stages, each a complete problem (any parameter may differ
 // from the last: grid, kappa, vhat, f0, weights, slope, ...) with its solver options; each stage
-// starts from the last converged one's solution moved onto its grid (problem::interpolate), or
+// starts from the last converged one's solution moved onto its grid (grid_transfer.hpp), or
 // from the secant through the last two when only the contact relaxation changes
 // (Stage::predict). The paper's two-stage strategy is a two-element continuation; a single solve
 // is a one-element one.
 //
 // How much of the last solution is carried over is a WarmStartMode:
-//   kPrimal      x only (Ipopt initialises the multipliers itself);
+//   kPrimal      x only (the solver initialises the multipliers itself);
 //   kPrimalDual  x, constraint multipliers (moved like the controls), bound multipliers (like
-//                the variables they belong to), with warm_start_init_point;
-//   kIpopt       kPrimalDual plus Ipopt's warm-start pushes (1e-9) and a small mu_init (1e-4),
-//                the setting Ipopt's documentation gives for a good warm start.
+//                the variables they belong to), for solvers that start from multipliers;
+//   kIpopt       kPrimalDual, and the start kept close (SolveOptions::warm_start_near_solution:
+//                for Ipopt, the warm-start pushes and small mu_init its documentation advises).
 
 #include <atomic>
 #include <cstdint>
@@ -38,8 +38,8 @@ struct Stage {
   problem::ProblemConfig config;
   backends::SolveOptions options;  // warm_start is set by the strategy
   /// Entering this stage from another grid: recompute the contact forces from the model at the
-  /// new midpoints (problem::project_contact_forces) instead of copying them, and scale the
-  /// contact-law multipliers by the ratio of the interval lengths (problem::rescale_multipliers;
+  /// new midpoints (strategies::project_contact_forces) instead of copying them, and scale the
+  /// contact-law multipliers by the ratio of the interval lengths (strategies::rescale_multipliers;
   /// the defect multipliers are costates and the bound multipliers do not shrink with h).
   /// Off for the paper's two-stage strategy, whose spec moves everything piecewise constant.
   bool physical_transfer = false;
@@ -48,20 +48,13 @@ struct Stage {
   bool may_fail = false;
   /// Start from a secant prediction instead of the last solution, when the last two converged
   /// stages differ from this one only in kappa and vhat (same grid, slope, gravity, f0, mu):
-  /// their solutions extrapolated linearly in the contact relaxation log(kappa / vhat) to this
-  /// stage's value, clipped to the bounds, the contact forces recomputed from the model. Why:
-  /// along a kappa-vhat path the solution moves smoothly and nearly linearly in that coordinate
-  /// over steps of 2^(1/3); started on the predicted point a stage of the reference problem
-  /// needs 4-7 iterations instead of 5-14. The path is not always that straight
-  /// (at pi/15 a prediction can cost 60 iterations where the plain start takes 6), so a
-  /// predicted solve gets at most `predict_max_iterations` and the stage is solved again
-  /// from the plain start when it does not converge within them; the rest of the chain then
-  /// starts plain.
+  /// their solutions extrapolated linearly in log(kappa / vhat), clipped to the bounds, the
+  /// contact forces recomputed. Why: along a kappa-vhat path the solution moves nearly linearly,
+  /// so a predicted stage needs fewer iterations. A bent path makes a prediction cost more, so a
+  /// predicted solve is on a leash; when it fails, the stage is solved again from the plain start
+  /// and the chain stops predicting (docs/experiments.md, the auto strategy).
   bool predict = false;
-  /// The leash of a predicted solve (SolveOptions::iteration_cap: a smaller limit of the stage
-  /// wins).
-  /// Successful predictions on the reference problem take 4-7. Like every iteration guard here
-  /// it is an option of the solve, so an Ipopt option file that sets max_iter overrides it.
+  /// The leash of a predicted solve (SolveOptions::iteration_cap; a smaller limit wins).
   std::int64_t predict_max_iterations = 8;
   /// When this stage is warm-started: a guard on its iterations and an adaptive barrier
   /// (SolveOptions::iteration_limit, adaptive_barrier), for the backends that support them
@@ -127,26 +120,23 @@ std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, doubl
 ///   3.-11. the contact tightened on that grid by factors of 2^(1/3): kappa/6.35, kappa/5.04,
 ///      kappa/4, ..., kappa/1.26 (vhat likewise), then the target itself; from the second of
 ///      these on, each starts from the secant prediction of the two before it (Stage::predict).
-/// Why this shape (measured on the reference problem, README): refining the grid while the
-/// contact is stiff costs hundreds of iterations (the interpolated forces violate the stiff
-/// contact laws at the new midpoints); tightening on a fixed grid costs few, and fewer the
-/// smaller the step — doubling kappa per stage took 41-104 iterations a stage, 2^(1/3) takes
-/// 5-19 and 4-7 when predicted, so nine small steps cost less than three large ones. The tightening
-/// stages after the regrid use Ipopt's adaptive barrier update (mu_strategy adaptive; it lost on
-/// the cold and the regridding stages). Intermediate stages may fail (and stop at 500 iterations):
-/// the chain then goes on from the last converged stage, so the target is always attempted.
+/// Why this shape: refining the grid while the contact is stiff costs hundreds of iterations;
+/// tightening on a fixed grid costs few, and fewer the smaller the step; the adaptive barrier
+/// helps the warm same-grid stages only. Intermediate stages may fail (a 500-iteration guard):
+/// the chain goes on from the last converged stage, so the target is always attempted. The
+/// measurements are in docs/experiments.md (the auto strategy).
 std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
                                  const backends::SolveOptions& options = {});
 
 /// `--strategy auto`. First a smoother coarse chain on N/4 (kappa/32 from the naive guess, at
 /// most 180 iterations, tightened by sqrt(2) to kappa/8), then auto_schedule's fine chain from
 /// it, under a guard: each coarse tightening may take 30 iterations, the regrid stage 100, every
-/// later one 60 — a stage needing more has left the path; if the guard trips, auto_schedule as it
-/// is (kappa/8 from the naive guess). Why: the smoother start is cheaper and finds lower minima
-/// where it works (pi/30, pi/60: 94-130 iterations), but at pi/15 it needs 244 to reach a branch
-/// the fine chain cannot follow (README). The iteration guards are Ipopt options (other backends
-/// run unguarded). Every solve is reported and counted. With a `first_start` (a user's warm
-/// start) there is no smooth chain to try: auto_schedule runs from it.
+/// later one 60 (a stage needing more has left the path); if the guard trips, auto_schedule as
+/// it is (kappa/8 from the naive guess). Why: the smoother start is cheaper and finds lower
+/// minima where it works, and leads the fine chain astray where it does not (docs/
+/// experiments.md). Backends without iteration limits (Solver::capabilities) run unguarded.
+/// Every solve is reported and counted. With a `first_start` (a user's warm start) there is no
+/// smooth chain to try: auto_schedule runs from it.
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
                         WarmStartMode mode, const backends::SolveOptions& options = {},
                         const std::function<void(const Stage&)>& on_stage_start = {},

@@ -443,14 +443,9 @@ class IpoptSolver final : public Solver {
       const auto x0 = nlp.initial_point();
       result.x.assign(x0.begin(), x0.end());
     }
-    // Violation at the returned point, recomputed: Ipopt relaxes bounds internally.
-    std::vector<double> g(nlp.num_constraints());
-    const problem::EvalStatus gs = nlp.constraints(result.x, g);
-    result.constraint_violation =
-        gs.ok ? bound_violation(g, nlp.constraint_lower(), nlp.constraint_upper()) : INFINITY;
-    result.bound_violation = bound_violation(result.x, nlp.variable_lower(), nlp.variable_upper());
-    double f = 0;
-    if (nlp.objective(result.x, f).ok) result.objective = f;
+    // Objective and violations at the returned point, recomputed: Ipopt relaxes bounds
+    // internally.
+    finish_result(nlp, result);
     result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
     result.timings.cpu_s = thread_cpu_seconds() - cpu0;
     return result;

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -142,7 +143,8 @@ nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& n
   s["solver_message"] = r.message;
   s["backend"] = r.backend;
   s["iterations"] = r.iterations;
-  s["outer_iterations"] = r.outer_iterations;  // penalty backends (Ceres): outer loops
+  s["outer_iterations"] = r.outer_iterations;              // penalty backends (Ceres): outer loops
+  s["restoration_iterations"] = r.restoration_iterations;  // Ipopt: where long solves go
   s["objective"] = r.objective;
   s["constraint_violation"] = r.constraint_violation;
   s["bound_violation"] = r.bound_violation;
@@ -224,6 +226,42 @@ void print_iteration(const backends::IterationInfo& i) {
   std::fflush(stdout);
 }
 
+/// With --quiet, says where a long solve is, every `every_s` seconds of a stage: which stage,
+/// which iteration, and whether the solver is in its restoration phase (and how many of the
+/// stage's iterations were spent there). Why: a solve can take 10x its median on a nearby
+/// instance, and a silent one looks hung.
+class LongRunReport {
+ public:
+  explicit LongRunReport(double every_s) : every_s_(every_s) {}
+  void start(const std::string& label) {
+    label_ = label;
+    t0_ = std::chrono::steady_clock::now();
+    next_s_ = every_s_;
+    restoration_ = 0;
+  }
+  void operator()(const backends::IterationInfo& i) {
+    restoration_ += i.restoration;
+    if (every_s_ <= 0) return;
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    if (t < next_s_) return;
+    while (next_s_ <= t) next_s_ += every_s_;
+    std::printf(
+        "stride solve [%s]: still running after %.1f s: iteration %d, %s (%d of this stage's "
+        "iterations in it), primal infeasibility %.2e, objective %.7g\n",
+        label_.c_str(), t, i.iteration,
+        i.restoration ? "in the restoration phase" : "not in the restoration phase", restoration_,
+        i.primal_infeasibility, i.objective);
+    std::fflush(stdout);
+  }
+
+ private:
+  double every_s_;
+  std::string label_ = "solve";
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+  double next_s_ = 0;
+  int restoration_ = 0;
+};
+
 }  // namespace
 
 int run_solve(const SolveCommandOptions& o) {
@@ -253,7 +291,12 @@ int run_solve(const SolveCommandOptions& o) {
   so.option_file = rc.option_file;
   so.solver_log = rc.solver_log;
   so.stop = &StopOnSigint::flag();
-  if (!o.quiet) so.on_iteration = print_iteration;
+  LongRunReport long_run(o.report_every_s);
+  if (o.quiet) {
+    so.on_iteration = [&long_run](const backends::IterationInfo& i) { long_run(i); };
+  } else {
+    so.on_iteration = print_iteration;
+  }
   auto solver = backends::make_solver(rc.backend);
 
   // The stages: the preliminary ones of the strategy, then the problem itself.
@@ -273,7 +316,10 @@ int run_solve(const SolveCommandOptions& o) {
   }
   const strategies::WarmStartMode mode = strategies::parse_mode(rc.warm_start_mode);
   const auto announce = [&](const strategies::Stage& st) {
-    if (o.quiet) return;
+    if (o.quiet) {
+      long_run.start(st.label);
+      return;
+    }
     const problem::Layout sizes_only(st.config);  // sizes without recording tapes
     std::printf(
         "stride solve [%s]: N = %d, T = %g s, slope = %.6g rad, kappa = %g, vhat = %g;"

@@ -11,7 +11,9 @@ struct SolveCommandOptions {
   std::string config;             // YAML file, empty: the spec's reference problem
   std::vector<std::string> sets;  // key=value overrides
   std::string out = "out/solve";
-  bool quiet = false;         // no per-iteration lines
+  bool quiet = false;  // no per-iteration lines
+  /// With `quiet`: a line saying where a long solve is, every this many seconds (0: never).
+  double report_every_s = 10;
   std::string strategy;       // --strategy: overrides strategy.type
   bool pictures = true;       // trajectory.png and frames.png (--no-pictures: without)
   bool print_config = false;  // --print-config: print the effective configuration, solve nothing

@@ -53,6 +53,12 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   solve_cmd->add_option("--out", solve.out, "output directory")->capture_default_str();
   solve_cmd->add_flag("--quiet", solve.quiet, "no per-iteration progress lines");
+  solve_cmd
+      ->add_option("--report-every", solve.report_every_s,
+                   "with --quiet: every this many seconds of a long solve, a line saying where "
+                   "it is (stage, iteration, restoration phase); 0: never")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   bool no_pictures = false;
   solve_cmd->add_flag("--no-pictures", no_pictures,
                       "skip trajectory.png and frames.png (the CSVs and animation.html stay)");

@@ -47,9 +47,10 @@ TEST(SolveCommand, WritesCompleteParseableOutputs) {
   ASSERT_EQ(r.code, 0) << r.output;
   nlohmann::json s;
   std::ifstream(out / "summary.json") >> s;
-  for (const char* key : {"status", "converged", "iterations", "objective", "constraint_violation",
-                          "wall_s", "cpu_s", "eval", "n_variables", "n_constraints", "jac_nnz",
-                          "hess_nnz", "parameters", "stride_version"}) {
+  for (const char* key :
+       {"status", "converged", "iterations", "restoration_iterations", "objective",
+        "constraint_violation", "wall_s", "cpu_s", "eval", "n_variables", "n_constraints",
+        "jac_nnz", "hess_nnz", "parameters", "stride_version"}) {
     EXPECT_TRUE(s.contains(key)) << key;
   }
   EXPECT_TRUE(s["converged"].get<bool>());
@@ -291,6 +292,37 @@ TEST(SolveCommand, TheSummaryNamesTheModelAndTheProgressLineTheBackend) {
   // Ceres books each kind of evaluation under its own name, not all of them under f.
   EXPECT_GT(s["eval"]["g"]["calls"].get<int>(), 0);
   EXPECT_GT(s["eval"]["jac_g"]["calls"].get<int>(), 0);
+}
+
+}  // namespace
+
+namespace {
+
+// --quiet keeps a long solve from looking hung: every --report-every seconds one line says which
+// stage and iteration it is at and whether Ipopt is in its restoration phase.
+TEST(SolveCommand, AQuietLongSolveSaysWhereItIs) {
+  const fs::path out = scratch("report_every");
+  const CommandRun r =
+      run("solve --quiet --no-pictures --strategy two-stage --report-every 0.001"
+          " --set problem.N=20 --out " +
+          out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* stage : {"[stage1]: still running after", "[stage2]: still running after"}) {
+    EXPECT_NE(r.output.find(stage), std::string::npos) << r.output;
+  }
+  EXPECT_NE(r.output.find("restoration phase ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("iteration "), std::string::npos) << r.output;
+
+  const fs::path quiet = scratch("report_default");
+  const CommandRun q =
+      run("solve --quiet --no-pictures --set problem.N=20 --out " + quiet.string());
+  ASSERT_EQ(q.code, 0) << q.output;
+  EXPECT_EQ(q.output.find("still running"), std::string::npos) << q.output;  // a short solve
+  const CommandRun never =
+      run("solve --quiet --no-pictures --report-every 0 --set problem.N=20 "
+          "--out " +
+          scratch("report_never").string());
+  EXPECT_EQ(never.output.find("still running"), std::string::npos) << never.output;
 }
 
 }  // namespace

@@ -165,6 +165,7 @@ class NlpAdapter final : public Ipopt::TNLP {
                              Ipopt::IpoptCalculatedQuantities*) override {
     last_iteration_ = iter;
     if (reg > 0) ++result_.linear_solver.inertia_corrections;
+    if (mode == Ipopt::RestorationPhaseMode) ++result_.restoration_iterations;
     if (options_.on_iteration && !options_.solver_log) {
       IterationInfo info;
       info.iteration = iter;

@@ -133,7 +133,8 @@ struct SolveResult {
   std::string message;  // the solver's own status text
   std::vector<double> x, lambda, z_lower, z_upper;
   int iterations = 0;
-  int outer_iterations = 0;  // penalty / augmented-Lagrangian backends: outer loops (else 0)
+  int outer_iterations = 0;        // penalty / augmented-Lagrangian backends: outer loops (else 0)
+  int restoration_iterations = 0;  // Ipopt: iterations in its restoration phase (else 0)
   double objective = 0;
   /// Recomputed at the returned x: max violation of the constraint bounds and of the variable
   /// bounds (the solver may relax bounds internally).

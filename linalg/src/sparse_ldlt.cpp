@@ -169,7 +169,7 @@ void SparseLdlt::Impl::equilibrate(int max_sweeps, double tolerance) {
   const int n = t.n;
   if (static_cast<int>(scale.size()) != n) scale.assign(n, 1.0);
   scaled_values.resize(values.size());
-  row_norm.assign(n, 0.0);
+  row_norm.resize(n);  // scale_and_measure() zeroes it
   // The current D A D and its row norms, in one pass; then each sweep rescales in one pass.
   auto rescale = [&](const double* factor, const double* from) {
     scale_and_measure(t, factor, from, scaled_values.data(), row_norm);

@@ -22,6 +22,7 @@ add_library(stride_app STATIC
   solve_command.cpp
   study.cpp
   study_grid.cpp
+  study_ensemble.cpp
   study_report.cpp
   study_results.cpp
   study_runner.cpp

@@ -1,5 +1,8 @@
 """study.png: total CPU time per cell of a stride study (a heat map per kappa' for the paper's grid,
-time and objective against the slope for a grid with auto cells, bars otherwise). Usage: python3 plot_study.py OUTDIR   (reads study.json)"""
+time and objective against the slope for a grid with auto cells, bars otherwise). With ensembles,
+the spread: every instance of a slope sweep as a point around the median line, and below the other
+layouts a box per cell over its instances (failed instances as red crosses).
+Usage: python3 plot_study.py OUTDIR   (reads study.json)"""
 import json
 import math
 import os
@@ -11,13 +14,64 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def instances(c):
+    """(cpu_s, objective, converged) of every instance of a cell with a result."""
+    runs = c.get("ensemble", {}).get("runs", [])
+    return [(r["cpu_s"], r.get("objective"), r["converged"]) for r in runs
+            if isinstance(r.get("cpu_s"), (int, float))]
+
+
+def cell_colour(c):
+    return "tab:green" if c.get("automatic") else "tab:blue" if c["two_stage"] else "tab:gray"
+
+
+def spread_boxes(ax, cells):
+    """A box per cell over its instances' CPU times; failed instances as red crosses."""
+    ids = [i for i, c in cells.items() if instances(c)]
+    data = [[t for t, _, _ in instances(cells[i])] for i in ids]
+    box = ax.boxplot(data, positions=range(len(ids)), widths=0.6, patch_artist=True,
+                     showfliers=False, whis=(0, 100))
+    for patch, i in zip(box["boxes"], ids):
+        patch.set_facecolor(cell_colour(cells[i]))
+        patch.set_alpha(0.5)
+    for x, i in enumerate(ids):
+        pts = instances(cells[i])
+        ax.scatter([x] * len(pts), [t for t, _, _ in pts], s=8, zorder=3,
+                   c=["k" if ok else "tab:red" for _, _, ok in pts],
+                   marker=".")
+        failed = [t for t, _, ok in pts if not ok]
+        if failed:
+            ax.scatter([x] * len(failed), failed, marker="x", color="tab:red", zorder=4)
+    ax.set_yscale("log")
+    ax.set_xticks(range(len(ids)), ids, rotation=60, ha="right", fontsize=7)
+    ax.set_ylabel("total CPU s (log)")
+    n = max(len(d) for d in data) if data else 0
+    ax.set_title(f"spread over {n} instances per cell: box quartiles, whiskers min-max\n"
+                 "gray single stage, blue two-stage, green auto; red x: not converged",
+                 fontsize=9)
+    ax.grid(alpha=0.3, axis="y")
+
+
 def main(out):
     with open(os.path.join(out, "study.json")) as f:
         study = json.load(f)
     cells = {c["id"]: c for c in study["cells"]}
     paper = any(c["table"] in ("T2", "T3", "T4") for c in cells.values())
+    ensemble = any(instances(c) for c in cells.values())
+    sweep = not paper and any(c.get("automatic") for c in cells.values())
+    box_axis = None
+    if ensemble and not sweep:
+        # The layout below on the top row, the spread of every cell on the bottom one.
+        width = 13 if paper else max(9, 0.6 * len(cells))
+        fig = plt.figure(figsize=(width, 8.6))
+        grid = fig.add_gridspec(2, 3 if paper else 1)
+        box_axis = fig.add_subplot(grid[1, :])
+        spread_boxes(box_axis, cells)
     if paper:
-        fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))
+        if box_axis is not None:
+            axes = [fig.add_subplot(grid[0, k]) for k in range(3)]
+        else:
+            fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))
         ref = cells.get("reference", {}).get("cpu_s")
         # One colour scale for the three tables, so that colours compare across them.
         times = [c["cpu_s"] for c in cells.values()
@@ -51,16 +105,32 @@ def main(out):
             ax.set_title(title)
             fig.colorbar(im, ax=ax, shrink=0.8, label="total CPU s")
         fig.suptitle("stride study: two-stage CPU time per cell" +
-                     (f" (single-stage reference: {ref:.1f} s)" if ref else ""))
-    elif any(c.get("automatic") for c in cells.values()):
-        # A sweep over slopes: time and objective against the slope, one line per strategy.
+                     (f" (single-stage reference: {ref:.1f} s)" if ref else "") +
+                     ("; heat maps: instance 0 of each ensemble" if ensemble else ""))
+    elif sweep:
+        # A sweep over slopes: time and objective against the slope, one line per strategy (the
+        # median over each ensemble, with every instance as a point).
         fig, (ax_t, ax_j) = plt.subplots(1, 2, figsize=(12, 4.2))
         kinds = [("single stage", lambda c: not c["two_stage"] and not c.get("automatic"), "tab:gray", "o"),
                  ("auto", lambda c: c.get("automatic"), "tab:green", "s"),
                  ("two-stage", lambda c: c["two_stage"], "tab:blue", "^")]
         for label, pick, colour, marker in kinds:
-            pts = sorted((c["slope"], c["cpu_s"], c["objective"]) for c in cells.values()
-                         if pick(c) and c.get("converged") and "cpu_s" in c)
+            if ensemble:
+                mine = [c for c in cells.values() if pick(c) and instances(c)]
+                for ok in (True, False):
+                    xs = [c["slope"] for c in mine for _, _, o in instances(c) if o == ok]
+                    ts = [t for c in mine for t, _, o in instances(c) if o == ok]
+                    js = [j for c in mine for _, j, o in instances(c) if o == ok]
+                    style = dict(s=10, alpha=0.45, color=colour) if ok else dict(
+                        s=30, marker="x", color="tab:red")
+                    ax_t.scatter(xs, ts, **style)
+                    ax_j.scatter(xs, js, **style)
+                pts = sorted((c["slope"], c["ensemble"]["cpu_s"]["median"],
+                              c["ensemble"]["objective"]["median"]) for c in mine)
+                label += " (median)"
+            else:
+                pts = sorted((c["slope"], c["cpu_s"], c["objective"]) for c in cells.values()
+                             if pick(c) and c.get("converged") and "cpu_s" in c)
             if not pts:
                 continue
             xs = [p[0] for p in pts]
@@ -82,20 +152,26 @@ def main(out):
         ax_t.set_ylabel("total CPU s (log)")
         ax_t.set_title("time per solve (converged)")
         ax_j.set_xlabel("slope (rad)")
-        ax_j.set_ylabel("objective J")
+        ax_j.set_ylabel("objective J" + (" (log)" if ensemble else ""))
+        if ensemble:
+            ax_j.set_yscale("log")  # a failed instance's J can be 100x a converged one's
         ax_j.set_title("objective reached")
         for ax in (ax_t, ax_j):
             ax.grid(alpha=0.3)
             ax.legend()
-        fig.suptitle("stride study: strategies across slopes")
+        fig.suptitle("stride study: strategies across slopes" +
+                     (" (points: every instance; red x: not converged)" if ensemble else ""))
     else:
-        fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(cells)), 4))
+        if box_axis is not None:
+            ax = fig.add_subplot(grid[0, 0])
+        else:
+            fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(cells)), 4))
         ids = list(cells)
         vals = [cells[i].get("cpu_s", 0) for i in ids]
-        ax.bar(range(len(ids)), vals, color=["tab:gray" if not cells[i]["two_stage"] else "tab:blue" for i in ids])
+        ax.bar(range(len(ids)), vals, color=[cell_colour(cells[i]) for i in ids])
         ax.set_xticks(range(len(ids)), ids, rotation=60, ha="right", fontsize=8)
         ax.set_ylabel("total CPU s")
-        ax.set_title("stride study: CPU time per cell (gray: single stage)")
+        ax.set_title("stride study: CPU time per cell (gray: single stage, blue: two-stage, green: auto)")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "study.png"), dpi=110)
 

@@ -100,6 +100,18 @@ int main(int argc, char** argv) {
       ->add_option("--set", study.sets,
                    "override a key of the base problem (keys: stride config-reference)")
       ->type_name("KEY=VALUE");
+  study_cmd
+      ->add_option("--ensemble", study.ensemble.instances,
+                   "solve each cell on this many instances, the parameter moved by k times the "
+                   "scale (relative), k = 0..K-1, and report their median, 90th percentile and "
+                   "worst (default: the grid file's, or 1)")
+      ->check(CLI::Range(1, stride::apps::Ensemble::kMaxInstances));
+  study_cmd
+      ->add_option("--ensemble-scale", study.ensemble.scale,
+                   "the ensemble's relative perturbation step (default 1e-12)")
+      ->check(CLI::PositiveNumber);
+  study_cmd->add_option("--ensemble-parameter", study.ensemble.parameter,
+                        "the key the ensemble perturbs (default problem.slope)");
   study_cmd->add_flag("--cell-pictures", study.cell_pictures,
                       "draw trajectory.png and frames.png of every cell (off: a plotting process "
                       "beside the solves would disturb their timings)");

@@ -29,7 +29,7 @@ int run_study(const StudyOptions& o) {
   std::vector<Cell> cells;
   RunConfig base;
   try {
-    grid = make_grid(o.grid, o.sets);
+    grid = make_grid(o.grid, o.sets, o.ensemble);
     base = load_run_config("", grid.base_sets);
     cells = shard_cells(grid.cells, o.shard);
     if (o.repeat < 1) {
@@ -49,19 +49,33 @@ int run_study(const StudyOptions& o) {
   OutputDir output(o.out);
   const fs::path out = output.root();
   fs::create_directories(out / "cells");
-  std::ofstream((out / "grid.json").string()) << json{{"grid", o.grid},
-                                                      {"paper", grid.paper},
-                                                      {"base_sets", o.sets},
-                                                      {"shard", o.shard},
-                                                      {"repeat", repeat}}
-                                                     .dump(2)
-                                              << "\n";
-  const std::size_t total = cells.size() * static_cast<std::size_t>(repeat);
-  std::printf("stride study: %zu solves (%s grid%s%s), %d at a time, into %s\n", total,
+  json grid_json = {{"grid", o.grid},
+                    {"paper", grid.paper},
+                    {"base_sets", o.sets},
+                    {"shard", o.shard},
+                    {"repeat", repeat}};
+  const Ensemble& ensemble = grid.ensemble;
+  if (ensemble.instances > 1) {
+    grid_json["ensemble"] = {{"instances", ensemble.instances},
+                             {"scale", ensemble.scale},
+                             {"parameter", ensemble.parameter}};
+  }
+  std::ofstream((out / "grid.json").string()) << grid_json.dump(2) << "\n";
+  const std::size_t total = cells.size() * static_cast<std::size_t>(ensemble.instances) *
+                            static_cast<std::size_t>(repeat);
+  const std::string instances =
+      ensemble.instances > 1 ? ", " + std::to_string(ensemble.instances) + " instances per cell (" +
+                                   ensemble.parameter + " x (1 + k " + num(ensemble.scale) + "))"
+                             : "";
+  std::printf("stride study: %zu solves (%s grid%s%s%s), %d at a time, into %s\n", total,
               grid.paper ? "the paper's" : o.grid.c_str(),
-              o.shard.empty() ? "" : (", shard " + o.shard).c_str(),
-              repeat > 1 ? (", each cell " + std::to_string(repeat) + " times").c_str() : "", jobs,
-              o.out.c_str());
+              o.shard.empty() ? "" : (", shard " + o.shard).c_str(), instances.c_str(),
+              repeat > 1
+                  ? (std::string(ensemble.instances > 1 ? ", each instance " : ", each cell ") +
+                     std::to_string(repeat) + " times")
+                        .c_str()
+                  : "",
+              jobs, o.out.c_str());
   std::fflush(stdout);
   const fs::path cells_dir = out / "cells";
   const PoolResult pool =
@@ -73,7 +87,9 @@ int run_study(const StudyOptions& o) {
     return 130;
   }
   std::vector<json> results;
-  for (const auto& c : cells) results.push_back(repeated_cell_result(c, cells_dir, repeat));
+  for (const auto& c : cells) {
+    results.push_back(ensemble_cell_result(c, cells_dir, repeat, ensemble));
+  }
   write_report(out, results, grid.paper && o.shard.empty());
   const std::string skipped = run_plot_script(kStudyPlotScript, out);
   if (StopOnSigint::requested()) {
@@ -99,7 +115,9 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
   bool paper = true;
   std::string grid_name;
   std::vector<std::string> sets;
-  std::map<std::string, int> repeats;  // study directory -> runs per cell
+  std::map<std::string, int> repeats;         // study directory -> runs per cell
+  std::map<std::string, Ensemble> ensembles;  // study directory -> its instances
+  EnsembleOverride ensemble;
   Grid grid;
   try {
     for (const auto& d : dirs) {
@@ -114,11 +132,25 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
         grid_name = gj.at("grid").get<std::string>();
         sets = gj.at("base_sets").get<std::vector<std::string>>();
         repeats[d] = gj.value("repeat", 1);
+        Ensemble& e = ensembles[d];
+        if (gj.contains("ensemble")) {
+          e.instances = gj["ensemble"].at("instances").get<int>();
+          e.scale = gj["ensemble"].at("scale").get<double>();
+          e.parameter = gj["ensemble"].at("parameter").get<std::string>();
+        }
+        ensemble = {e.instances, e.scale, e.parameter};
       } catch (const json::exception&) {
         throw not_a_study;
       }
     }
-    grid = make_grid(grid_name, sets);
+    for (const auto& [d, e] : ensembles) {
+      if (e.instances != ensemble.instances || e.scale != ensemble.scale ||
+          e.parameter != ensemble.parameter) {
+        throw ConfigError("study merge", d,
+                          "studies of the same ensemble (instances, scale and parameter)");
+      }
+    }
+    grid = make_grid(grid_name, sets, ensemble);
     OutputDir::check(out);
     // The report replaces --out whole: it must not take a shard's cells with it.
     const fs::path target = fs::weakly_canonical(out);
@@ -139,7 +171,8 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
     for (const auto& d : dirs) {
       const fs::path dir = fs::path(d) / "cells" / c.id;
       if (fs::exists(dir / "summary.json")) {
-        results.push_back(repeated_cell_result(c, fs::path(d) / "cells", repeats[d]));
+        results.push_back(
+            ensemble_cell_result(c, fs::path(d) / "cells", repeats[d], grid.ensemble));
         break;
       }
     }

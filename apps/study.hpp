@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "study_grid.hpp"
+
 namespace stride::apps {
 
 struct StudyOptions {
@@ -17,6 +19,9 @@ struct StudyOptions {
   int repeat = 1;                 // solves per cell; the cell reports its median-CPU run
   std::vector<std::string> sets;  // overrides of the base problem, key=value
   bool cell_pictures = false;     // each cell's trajectory.png and frames.png
+  /// Instances per cell, their relative perturbation and its parameter (study_grid.hpp's
+  /// Ensemble); 0 or empty: the grid file's, or one instance.
+  EnsembleOverride ensemble{};
 };
 
 int run_study(const StudyOptions& options);

@@ -2,12 +2,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iterator>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace stride::apps {
@@ -55,6 +57,104 @@ bool read_flag(const YAML::Node& root, const std::string& key, bool fallback) {
   }
 }
 
+/// The ensemble of a grid file: `ensemble: K`, or {instances: K, scale: s, parameter: key}.
+Ensemble read_ensemble(const YAML::Node& n) {
+  Ensemble e;
+  if (!n) return e;
+  const auto scalar_text = [](const YAML::Node& x) {
+    return x.IsScalar() ? x.as<std::string>() : std::string("(not a scalar)");
+  };
+  if (n.IsScalar()) {
+    try {
+      e.instances = n.as<int>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError("grid.ensemble", scalar_text(n),
+                        "a number of instances, or {instances, scale, parameter}");
+    }
+    return e;
+  }
+  if (!n.IsMap()) {
+    throw ConfigError("grid.ensemble", "(not a scalar or map)",
+                      "a number of instances, or {instances, scale, parameter}");
+  }
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    try {
+      if (k == "instances") {
+        e.instances = kv.second.as<int>();
+      } else if (k == "scale") {
+        e.scale = kv.second.as<double>();
+      } else if (k == "parameter") {
+        e.parameter = kv.second.as<std::string>();
+      } else {
+        throw ConfigError("grid.ensemble." + k, "(present)",
+                          "a known key: instances, scale, parameter");
+      }
+    } catch (const YAML::Exception&) {
+      throw ConfigError("grid.ensemble." + k, scalar_text(kv.second),
+                        k == "instances" ? "an integer"
+                        : k == "scale"   ? "a number"
+                                         : "a configuration key, e.g. problem.slope");
+    }
+  }
+  return e;
+}
+
+/// The single real number at dotted `key` of a configuration, if there is one.
+std::optional<double> number_at(const RunConfig& config, const std::string& key) {
+  YAML::Node node = YAML::Load(to_yaml(config));
+  std::istringstream parts(key);
+  std::string part;
+  while (std::getline(parts, part, '.')) {
+    const YAML::Node& map = node;
+    if (!map.IsMap() || !map[part]) return std::nullopt;
+    node.reset(map[part]);  // reset, not assignment: assigning a Node writes through it
+  }
+  if (!node.IsScalar()) return std::nullopt;
+  try {
+    const double v = node.as<double>();
+    return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+}
+
+/// Checks the ensemble (after the command line's say) and fills each cell's nominal value.
+void set_ensemble(Grid& g, Ensemble e, const EnsembleOverride& o) {
+  if (o.instances != 0) e.instances = o.instances;
+  if (o.scale != 0) e.scale = o.scale;
+  if (!o.parameter.empty()) e.parameter = o.parameter;
+  if (e.instances < 1 || e.instances > Ensemble::kMaxInstances) {
+    throw ConfigError("ensemble (instances)", std::to_string(e.instances),
+                      "an integer in [1, " + std::to_string(Ensemble::kMaxInstances) + "]");
+  }
+  if (!(e.scale > 0 && e.scale <= 0.1)) {
+    throw ConfigError("ensemble scale", num(e.scale),
+                      "a relative perturbation in (0, 0.1], e.g. 1e-12");
+  }
+  if (static_cast<double>(g.cells.size()) * e.instances > 10.0 * kMaxCells) {
+    throw ConfigError("ensemble (instances)", std::to_string(e.instances),
+                      "at most " + std::to_string(10 * kMaxCells) + " solves (cells x instances)");
+  }
+  g.ensemble = e;
+  const RunConfig base = load_run_config("", g.base_sets);
+  // One instance solves the cells as they are: checking the parameter on the first cell is
+  // enough to refuse a bad key, and spares a large grid a second load of every cell.
+  const std::size_t checked =
+      e.instances > 1 ? g.cells.size() : std::min<std::size_t>(1, g.cells.size());
+  for (std::size_t i = 0; i < checked; ++i) {
+    Cell& c = g.cells[i];
+    const std::optional<double> v =
+        number_at(load_run_config("", cell_sets(c, g, base)), e.parameter);
+    if (!v || *v == 0) {
+      throw ConfigError("ensemble parameter", e.parameter,
+                        "a configuration key with one real, non-zero value in every cell (cell " +
+                            c.id + (v ? " has 0" : " has none") + "), e.g. problem.slope");
+    }
+    c.nominal_value = *v;
+  }
+}
+
 /// A grid file's cells.
 Grid grid_from_yaml(YAML::Node root, const std::string& name,
                     const std::vector<std::string>& sets) {
@@ -64,10 +164,10 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (k != "base" && k != "reference" && k != "slopes" && k != "N1" && k != "kappa_factor" &&
-        k != "vhat_factor" && k != "auto") {
+        k != "vhat_factor" && k != "auto" && k != "ensemble") {
       throw ConfigError(
           "grid." + k, "(present)",
-          "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, auto");
+          "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, auto, ensemble");
     }
   }
   if (root["base"]) {
@@ -134,15 +234,19 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
       }
     }
   }
+  g.ensemble = read_ensemble(root["ensemble"]);
   return g;
 }
 
-/// Every cell's own solve, checked now rather than failing in its process hours later.
+/// Every cell's own solve, checked now rather than failing in its process hours later: the
+/// cell itself and its most perturbed instance.
 void check_cells(const Grid& g) {
   const RunConfig base = load_run_config("", g.base_sets);
   for (const Cell& c : g.cells) {
     try {
       (void)load_run_config("", cell_sets(c, g, base));
+      const int last = g.ensemble.instances - 1;
+      if (last > 0) (void)load_run_config("", instance_sets(c, g, base, last));
     } catch (const ConfigError& e) {
       throw ConfigError("grid cell " + c.id + ": " + e.key(), e.value(), e.allowed());
     }
@@ -195,6 +299,16 @@ std::vector<std::string> cell_sets(const Cell& c, const Grid& g, const RunConfig
   return a;
 }
 
+double instance_value(const Cell& c, const Ensemble& e, int k) {
+  return c.nominal_value * (1 + k * e.scale);
+}
+
+std::vector<std::string> instance_sets(const Cell& c, const Grid& g, const RunConfig& base, int k) {
+  std::vector<std::string> a = cell_sets(c, g, base);
+  if (k > 0) a.push_back(g.ensemble.parameter + "=" + num(instance_value(c, g.ensemble, k), 17));
+  return a;
+}
+
 std::string num(double v, int precision) {
   std::ostringstream os;
   os << std::setprecision(precision) << v;
@@ -202,7 +316,7 @@ std::string num(double v, int precision) {
 }
 
 Grid parse_grid(const std::string& text, const std::string& name,
-                const std::vector<std::string>& sets) {
+                const std::vector<std::string>& sets, const EnsembleOverride& ensemble) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -214,6 +328,7 @@ Grid parse_grid(const std::string& text, const std::string& name,
   }
   try {
     Grid g = grid_from_yaml(root, name, sets);
+    set_ensemble(g, g.ensemble, ensemble);
     check_cells(g);
     return g;
   } catch (const YAML::Exception& e) {
@@ -221,9 +336,11 @@ Grid parse_grid(const std::string& text, const std::string& name,
   }
 }
 
-Grid make_grid(const std::string& grid, const std::vector<std::string>& sets) {
+Grid make_grid(const std::string& grid, const std::vector<std::string>& sets,
+               const EnsembleOverride& ensemble) {
   if (grid == "paper") {
     Grid g = paper_grid(sets);
+    set_ensemble(g, Ensemble{}, ensemble);
     check_cells(g);
     return g;
   }
@@ -233,7 +350,7 @@ Grid make_grid(const std::string& grid, const std::vector<std::string>& sets) {
     throw ConfigError("--grid", grid, "paper, or a readable YAML grid file");
   }
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse_grid(text, grid, sets);
+  return parse_grid(text, grid, sets, ensemble);
 }
 
 std::vector<Cell> shard_cells(const std::vector<Cell>& all, const std::string& shard) {

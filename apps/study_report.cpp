@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "paper_figures.hpp"
+#include "study_ensemble.hpp"
 #include "study_grid.hpp"
 
 namespace stride::apps {
@@ -173,6 +174,15 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
                   {"mean_saving", saving_n ? saving_sum / saving_n : NAN},
                   {"cells_with_stage1_converged", saving_n}};
   if (best) summary["best"] = {{"id", (*best)["id"]}, {"saving", best_saving}};
+  const json* ensemble = nullptr;
+  for (const auto& r : results) {
+    if (r.contains("ensemble") && !ensemble) ensemble = &r["ensemble"];
+  }
+  if (ensemble) {
+    summary["ensemble"] = {{"instances", (*ensemble)["instances"]},
+                           {"scale", (*ensemble)["scale"]},
+                           {"parameter", (*ensemble)["parameter"]}};
+  }
   std::ofstream((out / "study.json").string()) << summary.dump(2) << "\n";
 
   std::ofstream csv((out / "study.csv").string());
@@ -209,7 +219,13 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
      << "), "
         "\"stage 1 + stage 2 = total\"; iterations and the final objective J below. FAILED: "
         "stage 1 did not converge. Savings are against the single-stage reference of the same "
-        "slope measured in this run.\n\n";
+        "slope measured in this run."
+     << (ensemble ? " Each cell was solved on an ensemble of " +
+                        std::to_string((*ensemble)["instances"].get<int>()) +
+                        " instances: the tables show instance 0, the cell itself; the last "
+                        "section all of them."
+                  : std::string())
+     << "\n\n";
   for (const auto& r : results) {
     if (r.value("runs_differ", false))
       md << "**Warning**: the runs of " << r["id"].get<std::string>()
@@ -292,6 +308,8 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
          << num(100 * best_saving, 3) << " %).\n";
     }
   }
+  write_ensemble_section(md, results, paper);
+  write_ensemble_csv(out, results);
 }
 
 }  // namespace stride::apps

@@ -89,17 +89,20 @@ json cell_result(const Cell& c, const fs::path& dir) {
   }
 }
 
-fs::path run_dir(const fs::path& cells, const Cell& c, int k) {
-  return cells / (k == 0 ? c.id : c.id + ".run" + std::to_string(k + 1));
+fs::path run_dir(const fs::path& cells, const Cell& c, int k, int instance) {
+  std::string name = c.id;
+  if (instance > 0) name += ".i" + std::to_string(instance);
+  if (k > 0) name += ".run" + std::to_string(k + 1);
+  return cells / name;
 }
 
 /// A cell solved `repeat` times: the run with the median CPU time (the lower median for an even
 /// count) stands for it — all its fields from that one run, so stage times still add up — with
 /// every run's CPU time beside. Why: timings on a shared machine swing by a third from run to
 /// run while the iterates do not. Runs without a result are left out and counted.
-json repeated_cell_result(const Cell& c, const fs::path& cells, int repeat) {
+json repeated_cell_result(const Cell& c, const fs::path& cells, int repeat, int instance) {
   std::vector<json> runs, timed;
-  for (int k = 0; k < repeat; ++k) runs.push_back(cell_result(c, run_dir(cells, c, k)));
+  for (int k = 0; k < repeat; ++k) runs.push_back(cell_result(c, run_dir(cells, c, k, instance)));
   if (repeat == 1) return runs.front();
   json cpu = json::array();
   for (const auto& r : runs) {
@@ -121,6 +124,55 @@ json repeated_cell_result(const Cell& c, const fs::path& cells, int repeat) {
         t["status"] != timed[0]["status"])
       r["runs_differ"] = true;
   }
+  return r;
+}
+
+json spread(std::vector<double> v) {
+  if (v.empty()) return {{"median", nullptr}, {"p90", nullptr}, {"worst", nullptr}};
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  // Nearest rank: ceil(0.9 n), 1-based; 9 n / 10 rounded up in integers, free of rounding.
+  const std::size_t rank = (9 * n + 9) / 10;
+  return {{"median", median}, {"p90", v[rank - 1]}, {"worst", v.back()}};
+}
+
+/// Why failures stay in the figures: a run that stops at its iteration limit is exactly the
+/// tail an ensemble is there to show; leaving it out would flatter the strategy that fails.
+json ensemble_cell_result(const Cell& c, const fs::path& cells, int repeat, const Ensemble& e) {
+  json r = repeated_cell_result(c, cells, repeat, 0);
+  if (e.instances <= 1) return r;
+  json instances = json::array();
+  std::vector<double> cpu, iterations, objective;
+  int converged = 0, missing = 0;
+  for (int k = 0; k < e.instances; ++k) {
+    const json run = k == 0 ? r : repeated_cell_result(c, cells, repeat, k);
+    json row = {{"instance", k}, {"value", instance_value(c, e, k)}, {"status", run["status"]}};
+    row["converged"] = run.value("converged", false);
+    for (const char* f : {"cpu_s", "wall_s", "iterations", "objective"}) {
+      if (run.contains(f)) row[f] = run[f];
+    }
+    if (run.value("runs_differ", false)) row["runs_differ"] = true;
+    converged += row["converged"].get<bool>();
+    const auto number = [&](const char* f) { return run.contains(f) && run[f].is_number(); };
+    if (number("cpu_s") && number("iterations") && number("objective")) {
+      cpu.push_back(run["cpu_s"].get<double>());
+      iterations.push_back(run["iterations"].get<double>());
+      objective.push_back(run["objective"].get<double>());
+    } else {
+      ++missing;
+    }
+    instances.push_back(row);
+  }
+  r["ensemble"] = {{"instances", e.instances},
+                   {"scale", e.scale},
+                   {"parameter", e.parameter},
+                   {"converged", converged},
+                   {"missing", missing},
+                   {"cpu_s", spread(cpu)},
+                   {"iterations", spread(iterations)},
+                   {"objective", spread(objective)},
+                   {"runs", instances}};
   return r;
 }
 

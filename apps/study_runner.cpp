@@ -23,12 +23,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-/// The `stride solve` command line of a cell, writing into `dir`.
-std::vector<std::string> cell_args(const Cell& c, const Grid& g, const RunConfig& base,
+/// The `stride solve` command line of instance k of a cell, writing into `dir`.
+std::vector<std::string> cell_args(const Cell& c, const Grid& g, const RunConfig& base, int k,
                                    const fs::path& dir, bool pictures) {
   std::vector<std::string> a{"solve", "--quiet", "--out", dir.string()};
   if (!pictures) a.push_back("--no-pictures");
-  for (const auto& s : cell_sets(c, g, base)) a.insert(a.end(), {"--set", s});
+  for (const auto& s : instance_sets(c, g, base, k)) a.insert(a.end(), {"--set", s});
   return a;
 }
 
@@ -65,20 +65,31 @@ void stop_and_reap(std::map<pid_t, std::size_t>& running) {
 PoolResult run_cells(const std::string& exe, const std::vector<Cell>& cells, const Grid& grid,
                      const RunConfig& base, int repeat, int jobs, const fs::path& cells_dir,
                      bool pictures) {
-  // One job per run of a cell, run-major: the R runs of a cell are spread over the whole study,
-  // so a spell of machine load cannot hit all of them (what the median is for).
-  const std::size_t total = cells.size() * static_cast<std::size_t>(repeat);
+  // One job per run of an instance of a cell, run-major, then instance-major: the R runs of a
+  // cell are spread over the whole study, so a spell of machine load cannot hit all of them
+  // (what the median is for), and so are the instances of a cell.
+  const std::size_t instances = static_cast<std::size_t>(grid.ensemble.instances);
+  const std::size_t total = cells.size() * instances * static_cast<std::size_t>(repeat);
   const auto job_cell = [&](std::size_t job) -> const Cell& { return cells[job % cells.size()]; };
-  const auto job_run = [&](std::size_t job) { return static_cast<int>(job / cells.size()); };
+  const auto job_instance = [&](std::size_t job) {
+    return static_cast<int>(job / cells.size() % instances);
+  };
+  const auto job_run = [&](std::size_t job) {
+    return static_cast<int>(job / (cells.size() * instances));
+  };
+  const auto job_dir = [&](std::size_t job) {
+    return run_dir(cells_dir, job_cell(job), job_run(job), job_instance(job));
+  };
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
   bool forwarded = false;
   while (done < total && !(StopOnSigint::requested() && running.empty())) {
     while (!StopOnSigint::requested() && next < total && static_cast<int>(running.size()) < jobs) {
       const Cell& c = job_cell(next);
-      const fs::path dir = run_dir(cells_dir, c, job_run(next));
+      const fs::path dir = job_dir(next);
       const fs::path log = dir.string() + ".log";
-      const pid_t pid = spawn(exe, cell_args(c, grid, base, dir, pictures), log);
+      const pid_t pid =
+          spawn(exe, cell_args(c, grid, base, job_instance(next), dir, pictures), log);
       if (pid < 0) {
         std::fprintf(stderr, "stride study: could not start a solve for %s\n", c.id.c_str());
         stop_and_reap(running);
@@ -102,7 +113,7 @@ PoolResult run_cells(const std::string& exe, const std::vector<Cell>& cells, con
     if (it == running.end()) continue;
     const std::size_t job = it->second;
     const Cell& c = job_cell(job);
-    const fs::path dir = run_dir(cells_dir, c, job_run(job));
+    const fs::path dir = job_dir(job);
     running.erase(it);
     ++done;
     if (StopOnSigint::requested()) continue;

@@ -17,8 +17,9 @@ struct PoolResult {
   std::size_t done = 0, total = 0;  // solves finished, solves in all
 };
 
-/// Runs the `repeat` solves of each cell into `cells_dir` (study_results.hpp's run_dir), with
-/// `exe` as the `stride` binary, printing a progress line per finished solve.
+/// Runs the `repeat` solves of each instance of each cell (grid.ensemble) into `cells_dir`
+/// (study_results.hpp's run_dir), with `exe` as the `stride` binary, printing a progress line per
+/// finished solve.
 PoolResult run_cells(const std::string& exe, const std::vector<Cell>& cells, const Grid& grid,
                      const RunConfig& base, int repeat, int jobs,
                      const std::filesystem::path& cells_dir, bool pictures);

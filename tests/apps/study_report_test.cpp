@@ -12,6 +12,8 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "run_command.hpp"
 #include "temp_dir.hpp"
@@ -44,7 +46,8 @@ fs::path fixture_copy(const std::string& name) {
   return copy;
 }
 
-void expect_report_unchanged(const std::string& name) {
+void expect_report_unchanged(const std::string& name, const std::vector<std::string>& files = {
+                                                          "study.md", "study.csv", "study.json"}) {
   const fs::path input = fixture_copy(name);
   const fs::path out = stride::testing::process_dir() / ("stride_test_report_" + name + "_out");
   fs::remove_all(out);
@@ -52,7 +55,7 @@ void expect_report_unchanged(const std::string& name) {
   const int code =
       run_stride("study merge " + quote(input.string()) + " --out " + quote(out.string()), &output);
   ASSERT_EQ(code, 0) << output;
-  for (const char* file : {"study.md", "study.csv", "study.json"}) {
+  for (const std::string& file : files) {
     EXPECT_EQ(read_text(out / file), read_text(kData / (name + "_expected") / file))
         << name << ": " << file << " differs from the committed one";
   }
@@ -64,6 +67,13 @@ TEST(StudyReport, ThePaperGridsReportIsByteForByteTheCommittedOne) {
 
 TEST(StudyReport, AGridOfOnesOwnWithAutoCellsIsByteForByteTheCommittedOne) {
   expect_report_unchanged("study_slopes");
+}
+
+// Four instances per cell, one of which failed (slope1_auto.i3) and one left no summary
+// (slope2_single.i2): the ensemble section, its judgement of auto, and ensemble.csv.
+TEST(StudyReport, AnEnsembleStudysReportIsByteForByteTheCommittedOne) {
+  expect_report_unchanged("study_ensemble",
+                          {"study.md", "study.csv", "study.json", "ensemble.csv"});
 }
 
 }  // namespace

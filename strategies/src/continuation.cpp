@@ -51,6 +51,12 @@ int StrategyResult::iterations() const {
 
 namespace {
 
+/// run_auto's fallback: a same-grid tightening step that needs more iterations than this has
+/// left the path. Measured over 16 instances per slope at pi/60, pi/30 and pi/15: the steps
+/// after the first take 4-35 on the paths that reach the target, 41-104 and then more on those
+/// that do not (docs/experiments.md, the auto strategy).
+constexpr std::int64_t kAstrayIterations = 60;
+
 // The coordinate the secant predictor extrapolates in.
 double relaxation_coordinate(const problem::ProblemConfig& c) {
   return std::log(c.contact.kappa) - std::log(c.contact.vhat);
@@ -253,7 +259,10 @@ std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, doubl
 }
 
 std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
-                                 const backends::SolveOptions& options) {
+                                 const backends::SolveOptions& options, double start_relaxation) {
+  if (!(start_relaxation >= 1)) {
+    throw std::invalid_argument("auto_schedule: the start relaxation must be at least 1");
+  }
   std::vector<Stage> stages;
   auto add = [&](int N, double relax) {
     Stage s{"stage" + std::to_string(stages.size() + 1), target, options};
@@ -267,11 +276,13 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
     s.warm_iteration_limit = 500;
     stages.push_back(std::move(s));
   };
-  constexpr int kSteps = 9;  // relax = 8 / 2^(k/3), k = 0..9: 8, 6.35, 5.04, 4, ..., 1.26, 1
+  // relax = start / 2^(k/3) while above 1, then 1: for kappa/8, 8, 6.35, 5.04, 4, ..., 1.26, 1.
+  // (The small tolerance keeps a start that is a power of 2^(1/3) from a step of ~1 + 1e-15.)
+  const int steps = static_cast<int>(std::ceil(3 * std::log2(start_relaxation) - 1e-9));
   const int coarse = std::max(10, target.N / 4);
-  if (coarse < target.N) add(coarse, 8);
-  for (int k = 0; k < kSteps; ++k) {
-    add(target.N, std::pow(2.0, 3.0 - static_cast<double>(k) / 3.0));
+  if (coarse < target.N) add(coarse, start_relaxation);
+  for (int k = 0; k < steps; ++k) {
+    add(target.N, start_relaxation / std::pow(2.0, static_cast<double>(k) / 3.0));
     if (k > 0) stages.back().warm_adaptive_barrier = true;
     // The first step's two predecessors are on different grids: nothing to extrapolate.
     if (k > 1) stages.back().predict = true;
@@ -336,8 +347,24 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     // A chain that stopped early ends on the stage that failed.
     if (tried.converged() || interrupted(tried)) return out;
   }
-  // Fallback: the schedule as it is, from its direct coarse start.
-  append(out, run_continuation(schedule, solver, mode, nullptr, on_stage_start));
+  // Fallback: the schedule from its direct kappa/8 coarse start, its tightening steps after the
+  // first guarded: on a good path each takes 5-35 iterations, on one that has gone astray the
+  // steps grow (66, 176, 213, 392, then 500 each) until the target fails.
+  std::vector<Stage> fallback = schedule;
+  for (std::size_t i = 3; i + 1 < fallback.size(); ++i) {
+    fallback[i].may_fail = false;
+    fallback[i].warm_iteration_limit = kAstrayIterations;
+  }
+  const StrategyResult fell = run_continuation(fallback, solver, mode, nullptr, on_stage_start);
+  append(out, fell);
+  if (fell.converged() || interrupted(fell) || !fell.stopped_early) return out;
+  // Rescue: the kappa/8 solutions of such an instance lie on a branch that does not reach the
+  // target (tightening from them in smaller steps, or from a cold kappa/8 start on the fine
+  // grid, goes astray the same way), while a cold kappa/4 start finds another one. Unguarded,
+  // as the last chance: the target is always attempted.
+  std::vector<Stage> rescue = auto_schedule(target, options, 4);
+  for (Stage& st : rescue) st.label = "rescue-" + st.label;
+  append(out, run_continuation(rescue, solver, mode, nullptr, on_stage_start));
   return out;
 }
 

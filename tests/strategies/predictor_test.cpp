@@ -37,6 +37,9 @@ class ScriptedSolver : public backends::Solver {
     std::vector<double> start;
     backends::OptionMap options;
     std::optional<std::int64_t> iteration_cap;  // the leash, a solver-neutral request
+    std::optional<std::int64_t> iteration_limit;
+    double kappa = 0;
+    int N = 0;
   };
   std::vector<Call> calls;
 
@@ -48,6 +51,11 @@ class ScriptedSolver : public backends::Solver {
     call.options = o.defaults;  // what the backend applies: the defaults, then the options
     for (const auto& [key, value] : o.options) call.options[key] = value;
     call.iteration_cap = o.iteration_cap;
+    call.iteration_limit = o.iteration_limit;
+    if (const auto* c = dynamic_cast<const problem::CollocationNlp*>(&nlp)) {
+      call.kappa = c->config().contact.kappa;
+      call.N = c->config().N;
+    }
     calls.push_back(call);
     Answer a;
     if (!script.empty()) {
@@ -206,6 +214,61 @@ TEST(Predictor, AnAbandonedPredictionInRunAutosGuardedChainIsNoReasonToFallBack)
   EXPECT_NE(std::find(labels.begin(), labels.end(), "try-stage4-predicted"), labels.end());
   EXPECT_EQ(std::find(labels.begin(), labels.end(), "stage1"), labels.end());  // no fallback
   EXPECT_EQ(labels.back(), "try-stage11");
+}
+
+TEST(Predictor, AFallbackThatGoesAstrayIsRescuedFromKappaOver4) {
+  const problem::ProblemConfig t = small();
+  ScriptedSolver solver("ipopt");
+  const backends::SolveStatus max_it = backends::SolveStatus::kMaxIterations;
+  // smooth1 fails: the fallback from kappa/8. Its coarse solve, the regrid and the first step
+  // converge; the second step fails from its prediction and again from the plain start.
+  solver.script = {{max_it, {}}, {}, {}, {}, {max_it, {}}, {max_it, {}}};
+  std::vector<std::string> announced;
+  const StrategyResult r = run_auto(t, solver, WarmStartMode::kPrimal, {},
+                                    [&](const Stage& s) { announced.push_back(s.label); });
+  std::vector<std::string> labels;
+  for (const auto& s : r.stages) labels.push_back(s.label);
+  ASSERT_GE(labels.size(), 7u);
+  EXPECT_EQ(std::vector<std::string>(labels.begin(), labels.begin() + 6),
+            (std::vector<std::string>{"smooth1", "stage1", "stage2", "stage3", "stage4-predicted",
+                                      "stage4"}));
+  EXPECT_EQ(solver.calls[3].iteration_limit, 500);  // the first step: the schedule's own guard
+  EXPECT_EQ(solver.calls[5].iteration_limit, 60);   // later steps: gone astray past 60
+  // The rescue: the whole schedule again from a cold kappa/4 start on the coarse grid.
+  EXPECT_EQ(labels[6], "rescue-stage1");
+  EXPECT_EQ(solver.calls[6].N, 10);
+  EXPECT_DOUBLE_EQ(solver.calls[6].kappa, t.contact.kappa / 4);
+  EXPECT_FALSE(solver.calls[6].iteration_limit);    // a cold start keeps the spec's limit
+  EXPECT_EQ(solver.calls[7].iteration_limit, 500);  // unguarded beyond the schedule's own
+  EXPECT_EQ(labels.back(), "rescue-stage8");
+  EXPECT_DOUBLE_EQ(r.stages.back().config.contact.kappa, t.contact.kappa);
+  EXPECT_EQ(r.stages.back().config.N, t.N);
+  EXPECT_TRUE(r.converged());
+  EXPECT_EQ(announced.size(), labels.size());  // every solve is announced and reported
+}
+
+TEST(Predictor, AFallbackWhoseStepsStayShortIsNotRescued) {
+  ScriptedSolver solver("ipopt");
+  solver.script = {{backends::SolveStatus::kMaxIterations, {}}};  // only smooth1 fails
+  const StrategyResult r = run_auto(small(), solver, WarmStartMode::kPrimal);
+  ASSERT_TRUE(r.converged());
+  for (const auto& s : r.stages) EXPECT_FALSE(s.label.starts_with("rescue-")) << s.label;
+  EXPECT_EQ(r.stages.back().label, "stage11");
+}
+
+TEST(Predictor, TheAutoScheduleFromKappaOver4TightensIn2ToThe1Over3Steps) {
+  const problem::ProblemConfig t = small();
+  const std::vector<Stage> s = auto_schedule(t, {}, 4);
+  ASSERT_EQ(s.size(), 8u);  // coarse, regrid at kappa/4, kappa/3.17 .. kappa/1.26, the target
+  EXPECT_EQ(s[0].config.N, 10);
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const double relax = i + 1 < s.size() ? 4 / std::pow(2.0, (i - 1) / 3.0) : 1.0;
+    EXPECT_NEAR(s[i].config.contact.kappa, t.contact.kappa / relax, 1e-9) << i;
+    EXPECT_EQ(s[i].config.N, t.N);
+  }
+  EXPECT_EQ(auto_schedule(t, {}, 8).size(), 11u);
+  EXPECT_EQ(auto_schedule(t, {}, 1).size(), 2u);  // the coarse start and the target
+  EXPECT_THROW(auto_schedule(t, {}, 0.5), std::invalid_argument);
 }
 
 }  // namespace

@@ -112,7 +112,8 @@ StrategyResult continue_from(const StageResult* from, const std::vector<Stage>& 
 std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, double kappa1,
                              double vhat1, const backends::SolveOptions& options = {});
 
-/// stride's own schedule (`--strategy auto`), for a target problem with N intervals, kappa, vhat:
+/// stride's own schedule (`--strategy auto`), for a target problem with N intervals, kappa, vhat,
+/// starting from kappa/r, r vhat (`start_relaxation` r >= 1, default 8):
 ///   1. N/4 intervals (at least 10), kappa/8, 8 vhat, from the naive guess: a smooth contact on a
 ///      coarse grid, cheap per iteration and far less nonlinear;
 ///   2. the target grid, same contact, with the physical transfer (forces recomputed, multipliers
@@ -120,20 +121,25 @@ std::vector<Stage> two_stage(const problem::ProblemConfig& target, int N1, doubl
 ///   3.-11. the contact tightened on that grid by factors of 2^(1/3): kappa/6.35, kappa/5.04,
 ///      kappa/4, ..., kappa/1.26 (vhat likewise), then the target itself; from the second of
 ///      these on, each starts from the secant prediction of the two before it (Stage::predict).
+///      From r = 4: kappa/4, kappa/3.17, ..., kappa/1.26, the target.
 /// Why this shape: refining the grid while the contact is stiff costs hundreds of iterations;
 /// tightening on a fixed grid costs few, and fewer the smaller the step; the adaptive barrier
 /// helps the warm same-grid stages only. Intermediate stages may fail (a 500-iteration guard):
 /// the chain goes on from the last converged stage, so the target is always attempted. The
 /// measurements are in docs/experiments.md (the auto strategy).
 std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
-                                 const backends::SolveOptions& options = {});
+                                 const backends::SolveOptions& options = {},
+                                 double start_relaxation = 8);
 
 /// `--strategy auto`. First a smoother coarse chain on N/4 (kappa/32 from the naive guess, at
 /// most 180 iterations, tightened by sqrt(2) to kappa/8), then auto_schedule's fine chain from
 /// it, under a guard: each coarse tightening may take 30 iterations, the regrid stage 100, every
-/// later one 60 (a stage needing more has left the path); if the guard trips, auto_schedule as
-/// it is (kappa/8 from the naive guess). Why: the smoother start is cheaper and finds lower
-/// minima where it works, and leads the fine chain astray where it does not (docs/
+/// later one 60 (a stage needing more has left the path); if the guard trips, the fallback:
+/// auto_schedule from kappa/8 and the naive guess, its tightening steps after the first guarded
+/// at 60 iterations too; if that guard trips, the rescue: auto_schedule from kappa/4, unguarded.
+/// Why: the smoother start is cheaper and finds lower minima where it works, and leads the fine
+/// chain astray where it does not; on some instances (4 of 16 at pi/15) every kappa/8 start
+/// leads onto a branch that never reaches the target, where a kappa/4 start does (docs/
 /// experiments.md). Backends without iteration limits (Solver::capabilities) run unguarded.
 /// Every solve is reported and counted. With a `first_start` (a user's warm start) there is no
 /// smooth chain to try: auto_schedule runs from it.

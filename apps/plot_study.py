@@ -150,7 +150,7 @@ def main(out):
         ax_t.set_yscale("log")
         ax_t.set_xlabel("slope (rad)")
         ax_t.set_ylabel("total CPU s (log)")
-        ax_t.set_title("time per solve (converged)")
+        ax_t.set_title("time per solve" + (" (every instance)" if ensemble else " (converged)"))
         ax_j.set_xlabel("slope (rad)")
         ax_j.set_ylabel("objective J" + (" (log)" if ensemble else ""))
         if ensemble:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "assembly_tree.hpp"
 #include "front_factor.hpp"
@@ -44,7 +45,7 @@ struct SparseLdlt::Impl {
   std::vector<double> scaled_values;
   std::vector<double> row_norm, sweep_factor;  // equilibrate()'s work
 
-  void equilibrate(int max_sweeps, double tolerance);
+  void equilibrate(int max_sweeps, double tolerance, bool warm_start);
 
   // Factors, front by front: the front's indices in pivot order (eliminated first), the L panel
   // (all m rows of each eliminated column), and one Pivot per eliminated column. Each front is
@@ -77,6 +78,8 @@ struct SparseLdlt::Impl {
 
   Inertia inertia;
   LdltStats stats;
+  int delay_limit = 0;  // of this pass (factorize())
+  bool delay_limit_hit = false;
 
   void build_tree(const LdltOptions& options, std::span<const double> values);
 };
@@ -161,13 +164,13 @@ void grow(std::vector<double>& v, std::size_t size) {
 }  // namespace
 
 /// Ruiz's iteration: D <- D / sqrt(row norms of D A D), until every row norm is within a factor
-/// 2 of 1 or max_sweeps are done. It starts from the previous factorization's D: an interior
-/// point method's matrices change little from one call to the next, so one or two sweeps are
-/// usually enough. Rows that are entirely zero keep their factor.
-void SparseLdlt::Impl::equilibrate(int max_sweeps, double tolerance) {
+/// 2 of 1 or max_sweeps are done, from D = 1 (or, `warm_start`, from the previous
+/// factorization's D: fewer sweeps, but see LdltOptions::equilibration_warm_start for why that
+/// is off). Rows that are entirely zero keep their factor.
+void SparseLdlt::Impl::equilibrate(int max_sweeps, double tolerance, bool warm_start) {
   const detail::AssemblyTree& t = tree;
   const int n = t.n;
-  if (static_cast<int>(scale.size()) != n) scale.assign(n, 1.0);
+  if (static_cast<int>(scale.size()) != n || !warm_start) scale.assign(n, 1.0);
   scaled_values.resize(values.size());
   row_norm.resize(n);  // scale_and_measure() zeroes it
   // The current D A D and its row norms, in one pass; then each sweep rescales in one pass.
@@ -199,6 +202,24 @@ void SparseLdlt::Impl::equilibrate(int max_sweeps, double tolerance) {
 
 LdltStatus SparseLdlt::factorize(std::span<const double> values) {
   Impl& s = *impl_;
+  // A warm-started D that lets the delays run past n/2 has drifted (see
+  // LdltOptions::equilibration_warm_start): the pass stops there and is redone from D = 1.
+  const bool guarded = options_.equilibrate && options_.equilibration_warm_start;
+  s.delay_limit = guarded ? std::max(16, s.stats.n / 2) : std::numeric_limits<int>::max();
+  s.delay_limit_hit = false;
+  LdltStatus status = factorize_pass(values);
+  if (s.delay_limit_hit) {
+    s.scale.assign(s.tree.n, 1.0);
+    s.delay_limit = std::numeric_limits<int>::max();
+    s.delay_limit_hit = false;
+    ++s.stats.cold_restarts;
+    status = factorize_pass(values);
+  }
+  return status;
+}
+
+LdltStatus SparseLdlt::factorize_pass(std::span<const double> values) {
+  Impl& s = *impl_;
   s.factorized = false;
   if (!s.analysed || values.size() != s.triplets) return LdltStatus::kNotAnalysed;
   for (const double v : values) {
@@ -213,7 +234,8 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
   if (options_.equilibrate) {
     // equilibrate() leaves the row norms of the matrix it scaled in row_norm: those are the
     // column norms the zero-pivot test needs.
-    s.equilibrate(options_.equilibration_sweeps, options_.equilibration_tolerance);
+    s.equilibrate(options_.equilibration_sweeps, options_.equilibration_tolerance,
+                  options_.equilibration_warm_start);
     assembled = &s.scaled_values;
     s.column_norm.swap(s.row_norm);
   } else {
@@ -311,6 +333,10 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
     s.stats.two_by_two_pivots += counts.two_by_two;
     s.stats.flops += counts.flops;
     s.stats.delayed_pivots += fully_summed - np;
+    if (s.stats.delayed_pivots > s.delay_limit) {
+      s.delay_limit_hit = true;
+      return LdltStatus::kOk;  // factorize() starts again from D = 1
+    }
 
     // Keep the factors: indices in pivot order and the L panel.
     s.eliminated[f] = np;

@@ -398,8 +398,8 @@ TEST(SparseLdlt, BarrierSizedDiagonalsAreBalancedByEquilibrationNotDelayed) {
 }
 
 TEST(SparseLdlt, EquilibrationWarmStartedFromTheLastCallGivesTheSameSolution) {
-  // equilibrate() starts from the previous factorization's scaling: the answer to the same
-  // matrix may differ in rounding only, whatever was factorized before.
+  // With the warm start, equilibrate() starts from the previous factorization's scaling: the
+  // answer to the same matrix may differ in rounding only, whatever was factorized before.
   std::mt19937 rng(31);
   const Sym first = random_kkt(80, 30, rng);
   Sym second = first;
@@ -415,6 +415,28 @@ TEST(SparseLdlt, EquilibrationWarmStartedFromTheLastCallGivesTheSameSolution) {
   warm.solve(x_warm.data(), 1, first.n);
   fresh.solve(x_fresh.data(), 1, first.n);
   EXPECT_LE((x_warm - x_fresh).cwiseAbs().maxCoeff(), 1e-9 * x_fresh.cwiseAbs().maxCoeff());
+}
+
+TEST(SparseLdlt, AColdEquilibrationDoesNotDependOnWhatWasFactorizedBefore) {
+  // Without the warm start, from D = 1 at every call: the same matrix gives the same factors,
+  // bit for bit.
+  std::mt19937 rng(37);
+  const Sym first = random_kkt(80, 30, rng);
+  Sym second = first;
+  for (std::size_t k = 0; k < second.values.size(); ++k) second.values[k] *= 1 + 1e3 * (k % 5);
+  const stride::linalg::LdltOptions cold{.equilibration_warm_start = false};
+  SparseLdlt fresh(cold), used(cold);
+  ASSERT_EQ(fresh.analyse(first.n, first.rows, first.cols), LdltStatus::kOk);
+  ASSERT_EQ(used.analyse(first.n, first.rows, first.cols), LdltStatus::kOk);
+  ASSERT_EQ(used.factorize(first.values), LdltStatus::kOk);  // the same tree as `fresh`'s
+  ASSERT_EQ(used.factorize(second.values), LdltStatus::kOk);
+  ASSERT_EQ(used.factorize(first.values), LdltStatus::kOk);
+  ASSERT_EQ(fresh.factorize(first.values), LdltStatus::kOk);
+  Eigen::VectorXd x_used = Eigen::VectorXd::LinSpaced(first.n, 1, 3), x_fresh = x_used;
+  used.solve(x_used.data(), 1, first.n);
+  fresh.solve(x_fresh.data(), 1, first.n);
+  EXPECT_EQ(x_used, x_fresh);
+  EXPECT_EQ(used.stats().delayed_pivots, fresh.stats().delayed_pivots);
 }
 
 }  // namespace

@@ -51,6 +51,16 @@ struct LdltOptions {
   int equilibration_sweeps = 10;
   /// Sweeps stop once every row norm of D A D is within this factor of 1.
   double equilibration_tolerance = 2;
+  /// Start each factorization's sweeps from the last one's D (fewer sweeps) instead of from
+  /// D = 1. A warm D balances the row norms just as well, but along a solve's matrices it can
+  /// drift to a scaling under which the 2x2 pivots fail the threshold test: on a cold N = 250
+  /// PRR solve the delayed pivots reached 18000-22224 per factorization (204 Mflop where D = 1
+  /// needs 8.9) for 350 of 733 factorizations. So a warm pass whose delays pass n/2 stops and
+  /// the factorization is redone from D = 1 (LdltStats::cold_restarts). Kept on because over
+  /// 16-instance ensembles of the N = 200 reference problem D = 1 everywhere was no better: it
+  /// cut the delays (at N = 50 from 186 to 11 per factorization) but moved the paths, and auto
+  /// failed on one pi/15 instance more (docs/experiments.md).
+  bool equilibration_warm_start = true;
 };
 
 struct Inertia {
@@ -81,6 +91,9 @@ struct LdltStats {
   int delayed_pivots = 0;  // columns passed up to a parent front, summed over fronts
   int two_by_two_pivots = 0;
   double flops = 0;  // of the last factorize()
+  /// factorize() calls whose warm-started equilibration was abandoned for D = 1, over the
+  /// pattern's life (LdltOptions::equilibration_warm_start).
+  int cold_restarts = 0;
 };
 
 class SparseLdlt {
@@ -115,6 +128,7 @@ class SparseLdlt {
 
  private:
   struct Impl;
+  LdltStatus factorize_pass(std::span<const double> values);
   LdltOptions options_;
   std::unique_ptr<Impl> impl_;
 };

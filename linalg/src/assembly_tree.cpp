@@ -183,7 +183,7 @@ std::vector<int> paired_amd_ordering(int n, const Graph& g, std::span<const int>
 }  // namespace
 
 Pairing pair_zero_diagonals(int n, std::span<const int> rows, std::span<const int> cols,
-                            std::span<const double> values) {
+                            std::span<const double> values, double fill_ratio) {
   std::vector<double> diagonal(n, 0.0), largest(n, 0.0);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (rows[k] == cols[k]) diagonal[rows[k]] += values[k];
@@ -207,27 +207,70 @@ Pairing pair_zero_diagonals(int n, std::span<const int> rows, std::span<const in
   }
   std::sort(offdiagonal.begin(), offdiagonal.end(),
             [](const auto& x, const auto& y) { return x.first < y.first; });
-  std::vector<int> partner(n, -1);
+  // Each column's distinct neighbours in ascending order, with the summed values.
+  std::vector<std::size_t> first(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<int> neighbour;
+  std::vector<double> weight;
   for (std::size_t q = 0; q < offdiagonal.size();) {
-    const std::int64_t j = offdiagonal[q].first / n;
-    int best = -1;
-    double best_abs = 0;
-    while (q < offdiagonal.size() && offdiagonal[q].first / n == j) {
-      const std::int64_t key = offdiagonal[q].first;
-      double v = 0;
-      for (; q < offdiagonal.size() && offdiagonal[q].first == key; ++q) v += offdiagonal[q].second;
-      const int i = static_cast<int>(key % n);
-      // Any neighbour will do, even one with a zero diagonal too ([[0, b], [b, 0]] is the
-      // best 2x2 pivot there is): at an NLP's first iterate many primal diagonals are zero.
-      if (zero[j] && partner[j] < 0 && partner[i] < 0 && std::fabs(v) > best_abs) {
-        best = i;
-        best_abs = std::fabs(v);
+    const std::int64_t key = offdiagonal[q].first;
+    double v = 0;
+    for (; q < offdiagonal.size() && offdiagonal[q].first == key; ++q) v += offdiagonal[q].second;
+    neighbour.push_back(static_cast<int>(key % n));
+    weight.push_back(v);
+    ++first[static_cast<std::size_t>(key / n) + 1];
+  }
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  // How many neighbours of i are not neighbours of j: what pairing i with j adds to the couple's
+  // degree, and so to the fill the ordering cannot avoid.
+  const auto added_degree = [&](int i, int j) {
+    std::size_t a = first[i], b = first[j], added = 0;
+    while (a < first[i + 1]) {
+      if (b == first[j + 1] || neighbour[a] < neighbour[b]) {
+        added += neighbour[a] != j;
+        ++a;
+      } else if (neighbour[a] > neighbour[b]) {
+        ++b;
+      } else {
+        ++a;
+        ++b;
       }
     }
-    if (best >= 0) {
-      partner[j] = best;
-      partner[best] = static_cast<int>(j);
+    return added;
+  };
+  std::vector<int> partner(n, -1);
+  for (int j = 0; j < n; ++j) {
+    if (!zero[j] || partner[j] >= 0) continue;
+    // Any free neighbour will do, even one with a zero diagonal too ([[0, b], [b, 0]] is the
+    // best 2x2 pivot there is): at an NLP's first iterate many primal diagonals are zero.
+    double largest_free = 0;
+    for (std::size_t q = first[j]; q < first[j + 1]; ++q) {
+      if (partner[neighbour[q]] < 0) largest_free = std::max(largest_free, std::fabs(weight[q]));
     }
+    if (largest_free == 0) continue;
+    int best = -1;
+    double best_abs = 0;
+    std::size_t best_added = 0;
+    for (std::size_t q = first[j]; q < first[j + 1]; ++q) {
+      const int i = neighbour[q];
+      const double a = std::fabs(weight[q]);
+      if (partner[i] >= 0) continue;
+      if (fill_ratio <= 0) {
+        if (a > best_abs) {  // the largest coupling, the first of equals
+          best = i;
+          best_abs = a;
+        }
+        continue;
+      }
+      if (a < fill_ratio * largest_free) continue;
+      const std::size_t added = added_degree(i, j);
+      if (best < 0 || added < best_added || (added == best_added && a > best_abs)) {
+        best = i;
+        best_added = added;
+        best_abs = a;
+      }
+    }
+    partner[j] = best;
+    partner[best] = j;
   }
   return {std::move(partner), std::move(zero)};
 }

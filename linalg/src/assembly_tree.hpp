@@ -50,8 +50,11 @@ struct Pairing {
   std::vector<int> partner;         // -1: unpaired
   std::vector<char> zero_diagonal;  // which of a couple has the zero diagonal
 };
+/// `fill_ratio` > 0: among the free neighbours whose coupling is at least fill_ratio times the
+/// largest, the one that adds the fewest neighbours to the couple
+/// (LdltOptions::pairing_fill_ratio).
 Pairing pair_zero_diagonals(int n, std::span<const int> rows, std::span<const int> cols,
-                            std::span<const double> values);
+                            std::span<const double> values, double fill_ratio = 0);
 
 /// Builds the tree for an n x n pattern given as 0-based triplets of either triangle (indices
 /// already checked to lie in [0, n)). Fronts with fewer than `amalgamation` columns are merged

@@ -112,7 +112,8 @@ void SparseLdlt::Impl::build_tree(const LdltOptions& options, std::span<const do
   const int n = s.tree.n;
   detail::Pairing pairing;
   if (options.pair_zero_diagonals) {
-    pairing = detail::pair_zero_diagonals(n, s.pattern_rows, s.pattern_cols, values);
+    pairing = detail::pair_zero_diagonals(n, s.pattern_rows, s.pattern_cols, values,
+                                          options.pairing_fill_ratio);
   }
   s.tree = detail::build_assembly_tree(n, s.pattern_rows, s.pattern_cols, pairing,
                                        std::max(1, options.amalgamation));

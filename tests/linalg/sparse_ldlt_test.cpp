@@ -113,8 +113,9 @@ void expect_same_inertia(const Inertia& got, const Inertia& want, const std::str
 }
 
 /// Factorizes s, checks inertia against the dense eigenvalues and the refined residual.
-void check_matrix(const Sym& s, const std::string& what, double residual_tol = 1e-10) {
-  SparseLdlt ldlt;
+void check_matrix(const Sym& s, const std::string& what, double residual_tol = 1e-10,
+                  const stride::linalg::LdltOptions& options = {}) {
+  SparseLdlt ldlt(options);
   ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk) << what;
   const LdltStatus st = ldlt.factorize(s.values);
   const Eigen::MatrixXd a = s.dense();
@@ -437,6 +438,25 @@ TEST(SparseLdlt, AColdEquilibrationDoesNotDependOnWhatWasFactorizedBefore) {
   fresh.solve(x_fresh.data(), 1, first.n);
   EXPECT_EQ(x_used, x_fresh);
   EXPECT_EQ(used.stats().delayed_pivots, fresh.stats().delayed_pivots);
+}
+
+TEST(SparseLdlt, PairingForLessFillKeepsTheInertiaAndTheResidual) {
+  // LdltOptions::pairing_fill_ratio picks another partner for a zero diagonal: the factors
+  // change, the inertia and the solution may not. KKT matrices (zero constraint block) and
+  // matrices of [[0, 1], [1, 0]]-like couples.
+  std::mt19937 rng(41);
+  for (const double ratio : {0.1, 0.5, 1.0}) {
+    const stride::linalg::LdltOptions options{.pairing_fill_ratio = ratio};
+    for (const auto& [nx, m] : std::vector<std::pair<int, int>>{{10, 4}, {60, 30}, {200, 90}}) {
+      const Sym s = random_kkt(nx, m, rng);
+      SparseLdlt ldlt(options);
+      ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+      ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk);
+      expect_same_inertia(ldlt.inertia(), {nx, m, 0}, "ratio " + std::to_string(ratio));
+      check_matrix(s, "kkt " + std::to_string(nx) + " ratio " + std::to_string(ratio), 1e-10,
+                   options);
+    }
+  }
 }
 
 }  // namespace

@@ -44,6 +44,11 @@ struct LdltOptions {
   /// diagonal, in the same front, so a 2x2 pivot is always at hand. The zero diagonals are those
   /// of the first factorize(): the ordering is completed there, once per pattern.
   bool pair_zero_diagonals = true;
+  /// The partner of a zero diagonal: 0, the neighbour of largest coupling; r in (0, 1], among
+  /// the neighbours whose coupling is at least r times the largest, the one that adds the
+  /// fewest neighbours to the couple (less fill: on the N = 50 PRR KKT matrix with zero
+  /// constraint diagonals 0.87 against 1.33 Mflop at r = 0.1; docs/experiments.md).
+  double pairing_fill_ratio = 0;
   /// Factorize D A D with a symmetric equilibration D (Ruiz's iteration, every row's largest
   /// entry brought near 1), so the pivot and zero tests compare like with like. The inertia is
   /// that of A (a congruence keeps it); solve() undoes the scaling.

@@ -377,6 +377,8 @@ int run_solve(const SolveCommandOptions& o) {
                                {"slope", st.config.slope},
                                {"status", std::string(backends::status_name(st.result.status))},
                                {"iterations", st.result.iterations},
+                               {"restoration_iterations", st.result.restoration_iterations},
+                               {"factorizations", st.result.linear_solver.factorizations},
                                {"objective", st.result.objective},
                                {"wall_s", st.result.timings.wall_s},
                                {"cpu_s", st.result.timings.cpu_s},

@@ -114,6 +114,12 @@ TEST(SolveCommand, TwoStageWritesEachStageAndTheTotals) {
   EXPECT_DOUBLE_EQ(top["stages"][0]["vhat"].get<double>(), 0.01);
   EXPECT_EQ(top["total_iterations"].get<int>(),
             top["stages"][0]["iterations"].get<int>() + top["stages"][1]["iterations"].get<int>());
+  // Where each stage's iterations went: restoration phase, factorizations (stride's solver).
+  for (const auto& st : top["stages"]) {
+    EXPECT_GE(st["restoration_iterations"].get<int>(), 0);
+    EXPECT_LE(st["restoration_iterations"].get<int>(), st["iterations"].get<int>());
+    EXPECT_GE(st["factorizations"].get<std::int64_t>(), st["iterations"].get<std::int64_t>());
+  }
   for (const char* stage : {"stage1", "stage2"}) {
     EXPECT_TRUE(fs::exists(out / stage / "summary.json")) << stage;
     EXPECT_TRUE(fs::exists(out / stage / "trajectory.csv")) << stage;

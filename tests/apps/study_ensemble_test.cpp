@@ -90,6 +90,19 @@ TEST(StudyEnsemble, AnyRealParameterAndScaleFromTheFileOrTheCommandLine) {
   EXPECT_EQ(o.cells[0].nominal_value, 6.0);
 }
 
+TEST(StudyEnsemble, ThePapersGridTakesAnEnsembleFromTheCommandLine) {
+  const Grid g = stride::apps::make_grid("paper", {}, EnsembleOverride{3});
+  EXPECT_EQ(g.ensemble.instances, 3);
+  const auto base = stride::apps::load_run_config("", g.base_sets);
+  for (const auto& c : g.cells) {
+    EXPECT_EQ(c.nominal_value, c.slope) << c.id;  // the slope each cell solves
+    const std::string set = stride::apps::instance_sets(c, g, base, 2).back();
+    ASSERT_EQ(set.rfind("problem.slope=", 0), 0u) << c.id;
+    EXPECT_EQ(std::stod(set.substr(14)), c.slope * (1 + 2e-12)) << c.id;
+  }
+  EXPECT_EQ(stride::apps::make_grid("paper", {}).ensemble.instances, 1);
+}
+
 TEST(StudyEnsemble, BadEnsemblesAreErrorsNamingTheKey) {
   EXPECT_EQ(error_key(std::string(kSweep) + "ensemble: 0\n"), "ensemble (instances)");
   EXPECT_EQ(error_key(std::string(kSweep) + "ensemble: 100000\n"), "ensemble (instances)");

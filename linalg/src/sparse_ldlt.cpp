@@ -206,7 +206,8 @@ LdltStatus SparseLdlt::factorize(std::span<const double> values) {
   // A warm-started D that lets the delays run past n/2 has drifted (see
   // LdltOptions::equilibration_warm_start): the pass stops there and is redone from D = 1.
   const bool guarded = options_.equilibrate && options_.equilibration_warm_start;
-  s.delay_limit = guarded ? std::max(16, s.stats.n / 2) : std::numeric_limits<int>::max();
+  s.delay_limit = guarded ? std::max(16, static_cast<int>(options_.cold_restart_delays * s.stats.n))
+                          : std::numeric_limits<int>::max();
   s.delay_limit_hit = false;
   LdltStatus status = factorize_pass(values);
   if (s.delay_limit_hit) {

@@ -459,4 +459,26 @@ TEST(SparseLdlt, PairingForLessFillKeepsTheInertiaAndTheResidual) {
   }
 }
 
+TEST(SparseLdlt, AWarmPassThatDelaysTooManyPivotsIsRedoneFromAColdScaling) {
+  // Unpaired zero diagonals are delayed front after front: with the guard at its floor (16
+  // delays) the warm pass stops and the factorization is redone from D = 1, with the same
+  // inertia and a solution as good. The redo runs to the end whatever it delays.
+  std::mt19937 rng(43);
+  const Sym s = random_kkt(400, 200, rng);
+  stride::linalg::LdltOptions options{.pair_zero_diagonals = false, .cold_restart_delays = 1e-9};
+  SparseLdlt guarded(options);
+  ASSERT_EQ(guarded.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  ASSERT_EQ(guarded.factorize(s.values), LdltStatus::kOk);
+  ASSERT_GT(guarded.stats().delayed_pivots, 16);  // the redo's own delays, not cut short
+  EXPECT_EQ(guarded.stats().cold_restarts, 1);
+  expect_same_inertia(guarded.inertia(), {400, 200, 0}, "guarded");
+  check_matrix(s, "guarded", 1e-10, options);
+  // The default guard (n/2) leaves an ordinary KKT matrix alone.
+  SparseLdlt plain;
+  ASSERT_EQ(plain.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  ASSERT_EQ(plain.factorize(s.values), LdltStatus::kOk);
+  ASSERT_EQ(plain.factorize(s.values), LdltStatus::kOk);
+  EXPECT_EQ(plain.stats().cold_restarts, 0);
+}
+
 }  // namespace

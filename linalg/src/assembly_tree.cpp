@@ -135,6 +135,23 @@ std::vector<int> postorder(const std::vector<int>& parent) {
   return order;
 }
 
+/// The permutation that sorts items by (major, minor), both in [0, n): two stable counting
+/// sorts, minor then major, in O(items + n). A comparison sort of the triplets was a third of the
+/// symbolic phase.
+std::vector<int> order_by_pair(int n, const std::vector<int>& major,
+                               const std::vector<int>& minor) {
+  const std::size_t items = major.size();
+  std::vector<int> count(static_cast<std::size_t>(n) + 1), by_minor(items), order(items);
+  for (const int b : minor) ++count[b + 1];
+  std::partial_sum(count.begin(), count.end(), count.begin());
+  for (std::size_t k = 0; k < items; ++k) by_minor[count[minor[k]]++] = static_cast<int>(k);
+  std::fill(count.begin(), count.end(), 0);
+  for (const int a : major) ++count[a + 1];
+  std::partial_sum(count.begin(), count.end(), count.begin());
+  for (const int k : by_minor) order[count[major[k]]++] = k;
+  return order;
+}
+
 std::vector<int> inverse(const std::vector<int>& p) {
   std::vector<int> inv(p.size());
   for (std::size_t k = 0; k < p.size(); ++k) inv[p[k]] = static_cast<int>(k);
@@ -182,8 +199,8 @@ std::vector<int> paired_amd_ordering(int n, const Graph& g, std::span<const int>
 
 }  // namespace
 
-Pairing pair_zero_diagonals(int n, std::span<const int> rows, std::span<const int> cols,
-                            std::span<const double> values, double fill_ratio) {
+Couplings couplings(int n, std::span<const int> rows, std::span<const int> cols,
+                    std::span<const double> values) {
   std::vector<double> diagonal(n, 0.0), largest(n, 0.0);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (rows[k] == cols[k]) diagonal[rows[k]] += values[k];
@@ -193,33 +210,47 @@ Pairing pair_zero_diagonals(int n, std::span<const int> rows, std::span<const in
     largest[rows[k]] = std::max(largest[rows[k]], a);
     largest[cols[k]] = std::max(largest[cols[k]], a);
   }
-  std::vector<char> zero(n);
+  Couplings c;
+  c.zero_diagonal.resize(n);
   for (int j = 0; j < n; ++j) {
-    zero[j] = std::fabs(diagonal[j]) <= std::numeric_limits<double>::epsilon() * largest[j];
+    c.zero_diagonal[j] =
+        std::fabs(diagonal[j]) <= std::numeric_limits<double>::epsilon() * largest[j];
   }
   // Off-diagonal values by (column, row), repeats summed: the candidates of each column.
-  std::vector<std::pair<std::int64_t, double>> offdiagonal;
+  std::vector<int> column, row;
+  std::vector<double> value;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (rows[k] == cols[k]) continue;
-    const std::int64_t a = rows[k], b = cols[k];
-    offdiagonal.push_back({a * n + b, values[k]});
-    offdiagonal.push_back({b * n + a, values[k]});
+    column.insert(column.end(), {cols[k], rows[k]});
+    row.insert(row.end(), {rows[k], cols[k]});
+    value.insert(value.end(), {values[k], values[k]});
   }
-  std::sort(offdiagonal.begin(), offdiagonal.end(),
-            [](const auto& x, const auto& y) { return x.first < y.first; });
-  // Each column's distinct neighbours in ascending order, with the summed values.
-  std::vector<std::size_t> first(static_cast<std::size_t>(n) + 1, 0);
-  std::vector<int> neighbour;
-  std::vector<double> weight;
-  for (std::size_t q = 0; q < offdiagonal.size();) {
-    const std::int64_t key = offdiagonal[q].first;
+  const std::vector<int> sorted = order_by_pair(n, column, row);
+  c.first.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (std::size_t q = 0; q < sorted.size();) {
+    const int j = column[sorted[q]], i = row[sorted[q]];
     double v = 0;
-    for (; q < offdiagonal.size() && offdiagonal[q].first == key; ++q) v += offdiagonal[q].second;
-    neighbour.push_back(static_cast<int>(key % n));
-    weight.push_back(v);
-    ++first[static_cast<std::size_t>(key / n) + 1];
+    for (; q < sorted.size() && column[sorted[q]] == j && row[sorted[q]] == i; ++q) {
+      v += value[sorted[q]];
+    }
+    c.neighbour.push_back(i);
+    c.weight.push_back(v);
+    ++c.first[static_cast<std::size_t>(j) + 1];
   }
-  std::partial_sum(first.begin(), first.end(), first.begin());
+  std::partial_sum(c.first.begin(), c.first.end(), c.first.begin());
+  return c;
+}
+
+bool Couplings::any_zero_diagonal() const {
+  return std::find(zero_diagonal.begin(), zero_diagonal.end(), 1) != zero_diagonal.end();
+}
+
+Pairing pair_zero_diagonals(const Couplings& couplings, double fill_ratio) {
+  const int n = static_cast<int>(couplings.zero_diagonal.size());
+  const std::vector<char>& zero = couplings.zero_diagonal;
+  const std::vector<std::size_t>& first = couplings.first;
+  const std::vector<int>& neighbour = couplings.neighbour;
+  const std::vector<double>& weight = couplings.weight;
   // How many neighbours of i are not neighbours of j: what pairing i with j adds to the couple's
   // degree, and so to the fill the ordering cannot avoid.
   const auto added_degree = [&](int i, int j) {
@@ -272,12 +303,12 @@ Pairing pair_zero_diagonals(int n, std::span<const int> rows, std::span<const in
     partner[j] = best;
     partner[best] = j;
   }
-  return {std::move(partner), std::move(zero)};
+  return {std::move(partner), zero};
 }
 
-AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<const int> cols,
-                                 const Pairing& pairing, int amalgamation) {
-  const Graph g = symmetric_graph(n, rows, cols);
+namespace {
+
+AssemblyTree tree_of_graph(int n, const Graph& g, const Pairing& pairing, int amalgamation) {
   const bool paired = !pairing.partner.empty();
   const std::vector<int>& partner = pairing.partner;
 
@@ -434,18 +465,51 @@ AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<con
     std::sort(t.rows.begin() + t.rows_ptr[f], t.rows.end());
     const std::int64_t c = t.columns(f), r = t.row_count(f);
     t.nnz_l_predicted += c * (c - 1) / 2 + c * r;
+    for (std::int64_t k = 0; k < c; ++k) {  // as the kernel counts a 1x1 pivot's update
+      const double below = static_cast<double>(c + r - k - 1);
+      t.flops_predicted += below * (below + 1) + below;
+    }
   }
 
+  return t;
+}
+
+}  // namespace
+
+AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<const int> cols,
+                                 std::span<const Pairing> pairings, int amalgamation,
+                                 double required_gain, int* chosen) {
+  const Graph g = symmetric_graph(n, rows, cols);
+  AssemblyTree best;
+  double first_flops = 0;
+  if (chosen) *chosen = 0;
+  if (pairings.empty()) return tree_of_graph(n, g, Pairing{}, amalgamation);
+  for (std::size_t k = 0; k < pairings.size(); ++k) {
+    AssemblyTree tree = tree_of_graph(n, g, pairings[k], amalgamation);
+    const double bar = k == 0 ? 0 : std::min(best.flops_predicted, required_gain * first_flops);
+    if (k == 0) first_flops = tree.flops_predicted;
+    if (k == 0 || tree.flops_predicted < bar) {
+      best = std::move(tree);
+      if (chosen) *chosen = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+void map_entries(AssemblyTree& t, std::span<const int> rows, std::span<const int> cols) {
+  const int n = t.n;
+  const int fronts = t.fronts();
   // The lower triangle's distinct entries in the final numbering, by column then row.
   const std::size_t ne = rows.size();
+  std::vector<int> low(ne), high(ne);  // the column and the row of the lower triangle
   std::vector<std::int64_t> key(ne);
   for (std::size_t k = 0; k < ne; ++k) {
     const int a = t.inv_perm[rows[k]], b = t.inv_perm[cols[k]];
-    key[k] = static_cast<std::int64_t>(std::min(a, b)) * n + std::max(a, b);
+    low[k] = std::min(a, b);
+    high[k] = std::max(a, b);
+    key[k] = static_cast<std::int64_t>(low[k]) * n + high[k];
   }
-  std::vector<int> by_key(ne);
-  std::iota(by_key.begin(), by_key.end(), 0);
-  std::sort(by_key.begin(), by_key.end(), [&](int x, int y) { return key[x] < key[y]; });
+  const std::vector<int> by_key = order_by_pair(n, low, high);
   t.entry_of_triplet.resize(ne);
   std::vector<int> col_front(n);
   for (int f = 0; f < fronts; ++f) {
@@ -479,7 +543,6 @@ AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<con
   t.entry_col_ptr.assign(n + 1, 0);
   for (const int c : t.entry_new_col) ++t.entry_col_ptr[c + 1];
   std::partial_sum(t.entry_col_ptr.begin(), t.entry_col_ptr.end(), t.entry_col_ptr.begin());
-  return t;
 }
 
 }  // namespace stride::linalg::detail

@@ -40,7 +40,21 @@ struct AssemblyTree {
   int columns(int f) const { return begin[f + 1] - begin[f]; }
   int row_count(int f) const { return rows_ptr[f + 1] - rows_ptr[f]; }
   std::int64_t nnz_l_predicted = 0;
+  double flops_predicted = 0;  // of a factorization that delays nothing
 };
+
+/// Which columns have a zero diagonal (at most eps times their largest entry) and every
+/// column's distinct neighbours, ascending, with the summed off-diagonal values: what a pairing
+/// chooses from. Computed once for several pairing rules.
+struct Couplings {
+  std::vector<char> zero_diagonal;
+  std::vector<std::size_t> first;  // neighbours of j: [first[j], first[j + 1])
+  std::vector<int> neighbour;
+  std::vector<double> weight;
+  bool any_zero_diagonal() const;
+};
+Couplings couplings(int n, std::span<const int> rows, std::span<const int> cols,
+                    std::span<const double> values);
 
 /// Each column with a zero diagonal (a KKT constraint row) paired with a neighbour that has a
 /// nonzero one, largest |a_ij| first. A couple is ordered as one node and kept in one front, so
@@ -51,15 +65,20 @@ struct Pairing {
   std::vector<char> zero_diagonal;  // which of a couple has the zero diagonal
 };
 /// `fill_ratio` > 0: among the free neighbours whose coupling is at least fill_ratio times the
-/// largest, the one that adds the fewest neighbours to the couple
-/// (LdltOptions::pairing_fill_ratio).
-Pairing pair_zero_diagonals(int n, std::span<const int> rows, std::span<const int> cols,
-                            std::span<const double> values, double fill_ratio = 0);
+/// largest, the one that adds the fewest neighbours to the couple.
+Pairing pair_zero_diagonals(const Couplings& couplings, double fill_ratio = 0);
 
 /// Builds the tree for an n x n pattern given as 0-based triplets of either triangle (indices
-/// already checked to lie in [0, n)). Fronts with fewer than `amalgamation` columns are merged
-/// into a parent with fewer than `amalgamation` columns. An empty pairing: none.
+/// already checked to lie in [0, n)), for each pairing, and keeps the one that predicts the
+/// fewest flops, the first of equals (`chosen`: its index); no pairings: none, the plain
+/// ordering. Fronts with fewer than `amalgamation` columns are merged into a parent with fewer
+/// than `amalgamation` columns. The entry_* arrays are left to map_entries().
 AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<const int> cols,
-                                 const Pairing& pairing, int amalgamation);
+                                 std::span<const Pairing> pairings, int amalgamation,
+                                 double required_gain = 1, int* chosen = nullptr);
+
+/// Fills the tree's entry_* arrays for the triplets it was built from: the costly part of the
+/// symbolic phase (a sort of every triplet), done only for the tree that is kept.
+void map_entries(AssemblyTree& tree, std::span<const int> rows, std::span<const int> cols);
 
 }  // namespace stride::linalg::detail

@@ -3,11 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "assembly_tree.hpp"
 #include "front_factor.hpp"
 
 namespace stride::linalg {
+
+namespace {
+// LdltOptions::pairing_search's rules: the largest coupling and four fill ratios, each a
+// different trade between the coupling of a 2x2 pivot and the fill of its couple.
+constexpr double kPairingSearchRatios[] = {0.0, 0.05, 0.1, 0.3, 1.0};
+}  // namespace
 
 std::string_view ldlt_status_name(LdltStatus status) {
   switch (status) {
@@ -82,7 +89,37 @@ struct SparseLdlt::Impl {
   bool delay_limit_hit = false;
 
   void build_tree(const LdltOptions& options, std::span<const double> values);
+  void reserve_for_tree();
 };
+
+/// Sizes the panel, the stack and the index and pivot lists for a factorization that delays
+/// nothing, a quarter more for delays: grown front by front instead, the first factorization
+/// reallocated and copied them ~25 times and took page faults on each new block, which made
+/// the symbolic phase of a small matrix cost as much as 40 factorizations (N = 50 PRR).
+void SparseLdlt::Impl::reserve_for_tree() {
+  const detail::AssemblyTree& t = tree;
+  std::size_t panel_size = 0, panel_peak = 0, stack_size = 0, stack_peak = 0, indices = 0;
+  std::vector<std::size_t> block;  // the stack's contribution block sizes
+  for (int f = 0; f < t.fronts(); ++f) {
+    const std::size_t c = t.columns(f), m = c + t.row_count(f);
+    for (int k = 0; k < t.children[f]; ++k) {
+      stack_size -= block.back();
+      block.pop_back();
+    }
+    panel_peak = std::max(panel_peak, panel_size + m * m);
+    panel_size += m * c;
+    indices += m;
+    if (t.parent[f] != -1) {
+      block.push_back((m - c) * (m - c));
+      stack_size += block.back();
+      stack_peak = std::max(stack_peak, stack_size);
+    }
+  }
+  panel.resize(panel_peak + panel_peak / 4);
+  stack_values.resize(stack_peak + stack_peak / 4);
+  factor_index.reserve(indices + indices / 4);
+  pivots.reserve(static_cast<std::size_t>(t.n));
+}
 
 SparseLdlt::SparseLdlt(LdltOptions options) : options_(options), impl_(std::make_unique<Impl>()) {}
 SparseLdlt::~SparseLdlt() = default;
@@ -110,21 +147,48 @@ LdltStatus SparseLdlt::analyse(int n, std::span<const int> rows, std::span<const
 void SparseLdlt::Impl::build_tree(const LdltOptions& options, std::span<const double> values) {
   Impl& s = *this;
   const int n = s.tree.n;
-  detail::Pairing pairing;
+  // Pairing rules to try (LdltOptions::pairing_search): the one whose tree predicts the fewest
+  // flops wins, the first of equals. Without zero diagonals there is nothing to pair.
+  std::vector<double> rules;
+  detail::Couplings couplings;
   if (options.pair_zero_diagonals) {
-    pairing = detail::pair_zero_diagonals(n, s.pattern_rows, s.pattern_cols, values,
-                                          options.pairing_fill_ratio);
+    couplings = detail::couplings(n, s.pattern_rows, s.pattern_cols, values);
+    if (couplings.any_zero_diagonal()) {
+      rules.push_back(options.pairing_fill_ratio);
+      if (options.pairing_search) {
+        for (const double r : kPairingSearchRatios) {
+          if (r != options.pairing_fill_ratio) rules.push_back(r);
+        }
+      }
+    }
   }
-  s.tree = detail::build_assembly_tree(n, s.pattern_rows, s.pattern_cols, pairing,
-                                       std::max(1, options.amalgamation));
+  std::vector<detail::Pairing> pairings;
+  std::vector<double> pairing_rule;
+  for (const double rule : rules) {
+    detail::Pairing pairing = detail::pair_zero_diagonals(couplings, rule);
+    const bool repeated = std::any_of(pairings.begin(), pairings.end(),
+                                      [&](const auto& p) { return p.partner == pairing.partner; });
+    if (repeated) continue;
+    pairings.push_back(std::move(pairing));
+    pairing_rule.push_back(rule);
+  }
+  int chosen = 0;
+  s.tree = detail::build_assembly_tree(n, s.pattern_rows, s.pattern_cols, pairings,
+                                       std::max(1, options.amalgamation),
+                                       options.pairing_search_gain, &chosen);
+  s.stats.pairing_rules_tried = static_cast<int>(pairings.size());
+  s.stats.pairing_fill_ratio = pairings.empty() ? 0 : pairing_rule[chosen];
+  detail::map_entries(s.tree, s.pattern_rows, s.pattern_cols);
   s.pattern_rows = {};
   s.pattern_cols = {};
   s.tree_built = true;
   s.values.assign(s.tree.entry_new_row.size(), 0.0);
+  s.reserve_for_tree();
   s.column_norm.assign(n, 0.0);
   s.local.assign(n, -1);
   s.stats.nnz_a = static_cast<std::int64_t>(s.values.size());
   s.stats.nnz_l_predicted = s.tree.nnz_l_predicted;
+  s.stats.flops_predicted = s.tree.flops_predicted;
   s.stats.fronts = s.tree.fronts();
   for (int f = 0; f < s.tree.fronts(); ++f) {
     s.stats.largest_front =

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -446,7 +447,7 @@ TEST(SparseLdlt, PairingForLessFillKeepsTheInertiaAndTheResidual) {
   // matrices of [[0, 1], [1, 0]]-like couples.
   std::mt19937 rng(41);
   for (const double ratio : {0.1, 0.5, 1.0}) {
-    const stride::linalg::LdltOptions options{.pairing_fill_ratio = ratio};
+    const stride::linalg::LdltOptions options{.pairing_fill_ratio = ratio, .pairing_search = false};
     for (const auto& [nx, m] : std::vector<std::pair<int, int>>{{10, 4}, {60, 30}, {200, 90}}) {
       const Sym s = random_kkt(nx, m, rng);
       SparseLdlt ldlt(options);
@@ -456,6 +457,73 @@ TEST(SparseLdlt, PairingForLessFillKeepsTheInertiaAndTheResidual) {
       check_matrix(s, "kkt " + std::to_string(nx) + " ratio " + std::to_string(ratio), 1e-10,
                    options);
     }
+  }
+}
+
+TEST(SparseLdlt, PairingSearchKeepsTheCheapestTreeWhenItSavesEnough) {
+  // LdltOptions::pairing_search orders each distinct pairing of the rules 0, 0.05, 0.1, 0.3 and
+  // 1 and keeps the cheapest tree if it predicts less than pairing_search_gain times the flops
+  // of pairing_fill_ratio's (here 0): with gain 1 always the cheapest, with 0 never another,
+  // with the default the cheapest only when it saves enough. The inertia and the solution are
+  // those of the matrix whichever tree is kept.
+  std::mt19937 rng(47);
+  for (const auto& [nx, m] : std::vector<std::pair<int, int>>{{10, 4}, {60, 30}, {200, 90}}) {
+    const Sym s = random_kkt(nx, m, rng);
+    const std::string what = "kkt " + std::to_string(nx) + " x " + std::to_string(m);
+    const std::vector<double> rules{0.0, 0.05, 0.1, 0.3, 1.0};
+    std::vector<double> alone_flops;
+    for (const double ratio : rules) {
+      SparseLdlt alone({.pairing_fill_ratio = ratio, .pairing_search = false});
+      ASSERT_EQ(alone.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+      ASSERT_EQ(alone.factorize(s.values), LdltStatus::kOk);
+      EXPECT_EQ(alone.stats().pairing_rules_tried, 1) << what;
+      alone_flops.push_back(alone.stats().flops_predicted);
+    }
+    const double first = alone_flops[0];
+    const double cheapest = *std::min_element(alone_flops.begin(), alone_flops.end());
+    for (const double gain : {1.0, 0.0, stride::linalg::LdltOptions{}.pairing_search_gain}) {
+      const stride::linalg::LdltOptions options{.pairing_search_gain = gain};
+      SparseLdlt searched(options);
+      ASSERT_EQ(searched.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+      ASSERT_EQ(searched.factorize(s.values), LdltStatus::kOk);
+      const stride::linalg::LdltStats& st = searched.stats();
+      const std::string where = what + " gain " + std::to_string(gain);
+      EXPECT_GE(st.pairing_rules_tried, 1) << where;
+      EXPECT_LE(st.pairing_rules_tried, 5) << where;
+      EXPECT_EQ(st.flops_predicted, cheapest < gain * first ? cheapest : first) << where;
+      const auto rule = std::find(rules.begin(), rules.end(), st.pairing_fill_ratio);
+      ASSERT_NE(rule, rules.end()) << where;
+      EXPECT_EQ(st.flops_predicted, alone_flops[rule - rules.begin()])
+          << where << ": the rule reported is the rule of the tree kept";
+      expect_same_inertia(searched.inertia(), {nx, m, 0}, where);
+      check_matrix(s, where, 1e-10, options);
+    }
+  }
+  // Without a zero diagonal there is nothing to pair and nothing to search.
+  const Sym spd = random_kkt(50, 0, rng);
+  SparseLdlt plain;
+  ASSERT_EQ(plain.analyse(spd.n, spd.rows, spd.cols), LdltStatus::kOk);
+  ASSERT_EQ(plain.factorize(spd.values), LdltStatus::kOk);
+  EXPECT_EQ(plain.stats().pairing_rules_tried, 0);
+}
+
+TEST(SparseLdlt, PredictedFlopsAreThoseOfAFactorizationWithOnly1x1PivotsAndNoDelays) {
+  // A positive definite matrix pivots 1x1 in order and delays nothing, so the symbolic phase's
+  // prediction (the figure the pairing search compares) is the count of the numeric phase.
+  std::mt19937 rng(53);
+  for (const int n : {1, 30, 300}) {
+    Sym s = random_kkt(n, 0, rng);
+    std::uniform_int_distribution<int> pick(0, n - 1);
+    for (int k = 0; k < n; ++k) {  // a few couplings beyond the band, kept diagonally dominant
+      const int i = pick(rng), j = pick(rng);
+      if (i != j) s.add(i, j, 0.1);
+    }
+    SparseLdlt ldlt;
+    ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk);
+    ASSERT_EQ(ldlt.stats().delayed_pivots, 0);
+    ASSERT_EQ(ldlt.stats().two_by_two_pivots, 0);
+    EXPECT_EQ(ldlt.stats().flops, ldlt.stats().flops_predicted) << "n " << n;
   }
 }
 

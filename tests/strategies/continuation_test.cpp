@@ -46,20 +46,26 @@ TEST(Continuation, TwoStageOnASmallInstanceConvergesAndItsWarmStartRespectsTheBo
 }
 
 // The physical transfer's multiplier scaling against the multipliers the finer grid really
-// has: solve N = 50, refine to N = 100 and solve again (same smooth contact, same branch), then
-// compare the sizes of the N = 100 multipliers with the N = 50 ones moved across.
+// has: solve N = 80, refine to N = 160 and solve again (same smooth contact), then compare the
+// sizes of the N = 160 multipliers with the N = 80 ones moved across. The comparison means
+// something only if the fine solve stays on the coarse one's branch, so that is checked first:
+// from N = 50 the fine solve can leave it (J 0.82 -> 0.64 once the N = 50 factorization took
+// another tree), and its multipliers are then another solution's.
 TEST(Continuation, RefinedMultipliersMatchTheFineGridsWhereTheTransferScalesThem) {
-  problem::ProblemConfig coarse = target(50);
+  problem::ProblemConfig coarse = target(80);
   coarse.contact.kappa /= 8;
   coarse.contact.vhat *= 8;
   problem::ProblemConfig fine = coarse;
-  fine.N = 100;
+  fine.N = 160;
   std::vector<Stage> stages{{"coarse", coarse, {}}, {"fine", fine, {}}};
   stages[1].physical_transfer = true;
   auto solver = backends::make_ipopt_solver();
   const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kPrimalDual);
   ASSERT_TRUE(r.stages[0].result.converged()) << r.stages[0].result.message;
   ASSERT_TRUE(r.converged()) << r.stages[1].result.message;
+  ASSERT_NEAR(r.stages[1].result.objective, r.stages[0].result.objective,
+              0.05 * r.stages[0].result.objective)
+      << "the fine solve left the coarse one's branch";
   const problem::Layout from(coarse), to(fine);
   const std::vector<double> moved =
       strategies::interpolate_constraints(from, r.stages[0].result.lambda, to);
@@ -77,8 +83,11 @@ TEST(Continuation, RefinedMultipliersMatchTheFineGridsWhereTheTransferScalesThem
   };
   const double defect_ratio = rms(truth, true) / rms(moved, true);
   const double contact_ratio = rms(truth, false) / rms(moved, false);
-  std::printf("N = 50 -> 100 (h halved): defect multipliers x %.3f, contact-law ones x %.3f\n",
-              defect_ratio, contact_ratio);
+  std::printf(
+      "N = 80 -> 160 (h halved): defect multipliers x %.3f, contact-law ones x %.3f (J %.5f in "
+      "%d iterations, then %.5f in %d)\n",
+      defect_ratio, contact_ratio, r.stages[0].result.objective, r.stages[0].result.iterations,
+      r.stages[1].result.objective, r.stages[1].result.iterations);
   // Costates keep their size; the h-weighted rows halve with h.
   EXPECT_NEAR(defect_ratio, 1.0, 0.3);
   EXPECT_NEAR(contact_ratio, 0.5, 0.15);

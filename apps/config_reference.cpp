@@ -79,7 +79,7 @@ std::vector<ConfigKey> make_keys() {
        "(none)"},
       {"strategy.type", "single, two-stage, continuation or auto",
        "how the problem is solved: directly, after a coarse stage, after listed stages, or by "
-       "stride's schedule",
+       "stride's schedule (directly above N = 800, where continuation was measured not to pay)",
        ""},
       {"strategy.warm_start_mode", "primal, primal-dual or ipopt", "what a stage hands the next",
        ""},

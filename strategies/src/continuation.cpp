@@ -299,6 +299,10 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
                         WarmStartMode mode, const backends::SolveOptions& options,
                         const std::function<void(const Stage&)>& on_stage_start,
                         const StartPoint* first_start) {
+  if (target.N > kAutoLargestContinuationN && !first_start) {
+    const std::vector<Stage> direct{Stage{"single", target, options}};
+    return run_continuation(direct, solver, mode, nullptr, on_stage_start);
+  }
   const std::vector<Stage> schedule = auto_schedule(target, options);
   const int coarse = schedule.front().config.N;
   if (coarse >= target.N || first_start)

@@ -256,6 +256,32 @@ TEST(Predictor, AFallbackWhoseStepsStayShortIsNotRescued) {
   EXPECT_EQ(r.stages.back().label, "stage11");
 }
 
+TEST(Predictor, AutoOnALargeGridSolvesTheTargetDirectly) {
+  // Above kAutoLargestContinuationN intervals continuation costs more than it saves: one solve,
+  // the target itself from the naive guess, under the spec's own limits.
+  problem::ProblemConfig large;
+  large.N = strategies::kAutoLargestContinuationN + 1;
+  ScriptedSolver solver("ipopt");
+  std::vector<std::string> announced;
+  const StrategyResult r = run_auto(large, solver, WarmStartMode::kPrimal, {},
+                                    [&](const Stage& s) { announced.push_back(s.label); });
+  ASSERT_EQ(solver.calls.size(), 1u);
+  EXPECT_EQ(solver.calls[0].N, large.N);
+  EXPECT_DOUBLE_EQ(solver.calls[0].kappa, large.contact.kappa);
+  EXPECT_FALSE(solver.calls[0].iteration_limit);
+  ASSERT_EQ(r.stages.size(), 1u);
+  EXPECT_EQ(r.stages[0].label, "single");
+  EXPECT_EQ(announced, std::vector<std::string>{"single"});
+  EXPECT_TRUE(r.converged());
+  // At the bound itself the schedule runs, from its smooth coarse start on N / 4.
+  problem::ProblemConfig bound = large;
+  bound.N = strategies::kAutoLargestContinuationN;
+  ScriptedSolver scheduled("ipopt");
+  run_auto(bound, scheduled, WarmStartMode::kPrimal);
+  ASSERT_GT(scheduled.calls.size(), 1u);
+  EXPECT_EQ(scheduled.calls[0].N, bound.N / 4);
+}
+
 TEST(Predictor, TheAutoScheduleFromKappaOver4TightensIn2ToThe1Over3Steps) {
   const problem::ProblemConfig t = small();
   const std::vector<Stage> s = auto_schedule(t, {}, 4);

@@ -131,15 +131,24 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
                                  const backends::SolveOptions& options = {},
                                  double start_relaxation = 8);
 
-/// `--strategy auto`. First a smoother coarse chain on N/4 (kappa/32 from the naive guess, at
-/// most 180 iterations, tightened by sqrt(2) to kappa/8), then auto_schedule's fine chain from
-/// it, under a guard: each coarse tightening may take 30 iterations, the regrid stage 100, every
-/// later one 60 (a stage needing more has left the path); if the guard trips, the fallback:
-/// auto_schedule from kappa/8 and the naive guess, its tightening steps after the first guarded
-/// at 60 iterations too; if that guard trips, the rescue: auto_schedule from kappa/4, unguarded.
-/// Why: the smoother start is cheaper and finds lower minima where it works, and leads the fine
-/// chain astray where it does not; on some instances (4 of 16 at pi/15) every kappa/8 start
-/// leads onto a branch that never reaches the target, where a kappa/4 start does (docs/
+/// Above this many intervals run_auto() solves the target directly, as the single stage does:
+/// there the refinement onto the fine grid costs as much as a cold solve. Measured at pi/30 with
+/// the single stage and auto over ensembles (docs/experiments.md, the auto strategy): N = 400,
+/// 600 and 800, auto's median 0.34x, 0.81x and 0.70x the single stage's (4 instances each);
+/// N = 1000, 1.4x and 6.8x (2 instances: the regrid and its next step stop at their 500-iteration
+/// limits, then the rescue's do); N = 2000, 1.6x (one instance).
+inline constexpr int kAutoLargestContinuationN = 800;
+
+/// `--strategy auto`. Above kAutoLargestContinuationN intervals, the target from the naive guess
+/// (one stage, labelled "single"). Otherwise first a smoother coarse chain on N/4 (kappa/32 from
+/// the naive guess, at most 180 iterations, tightened by sqrt(2) to kappa/8), then auto_schedule's
+/// fine chain from it, under a guard: each coarse tightening may take 30 iterations, the regrid
+/// stage 100, every later one 60 (a stage needing more has left the path); if the guard trips, the
+/// fallback: auto_schedule from kappa/8 and the naive guess, its tightening steps after the first
+/// guarded at 60 iterations too; if that guard trips, the rescue: auto_schedule from kappa/4,
+/// unguarded. Why: the smoother start is cheaper and finds lower minima where it works, and leads
+/// the fine chain astray where it does not; on some instances (4 of 16 at pi/15) every kappa/8
+/// start leads onto a branch that never reaches the target, where a kappa/4 start does (docs/
 /// experiments.md). Backends without iteration limits (Solver::capabilities) run unguarded.
 /// Every solve is reported and counted. With a `first_start` (a user's warm start) there is no
 /// smooth chain to try: auto_schedule runs from it.

@@ -480,15 +480,13 @@ AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<con
                                  std::span<const Pairing> pairings, int amalgamation,
                                  double required_gain, int* chosen) {
   const Graph g = symmetric_graph(n, rows, cols);
-  AssemblyTree best;
-  double first_flops = 0;
   if (chosen) *chosen = 0;
   if (pairings.empty()) return tree_of_graph(n, g, Pairing{}, amalgamation);
-  for (std::size_t k = 0; k < pairings.size(); ++k) {
+  AssemblyTree best = tree_of_graph(n, g, pairings[0], amalgamation);
+  const double bar = required_gain * best.flops_predicted;  // what another tree must beat
+  for (std::size_t k = 1; k < pairings.size(); ++k) {
     AssemblyTree tree = tree_of_graph(n, g, pairings[k], amalgamation);
-    const double bar = k == 0 ? 0 : std::min(best.flops_predicted, required_gain * first_flops);
-    if (k == 0) first_flops = tree.flops_predicted;
-    if (k == 0 || tree.flops_predicted < bar) {
+    if (tree.flops_predicted < std::min(bar, best.flops_predicted)) {
       best = std::move(tree);
       if (chosen) *chosen = static_cast<int>(k);
     }
@@ -502,12 +500,10 @@ void map_entries(AssemblyTree& t, std::span<const int> rows, std::span<const int
   // The lower triangle's distinct entries in the final numbering, by column then row.
   const std::size_t ne = rows.size();
   std::vector<int> low(ne), high(ne);  // the column and the row of the lower triangle
-  std::vector<std::int64_t> key(ne);
   for (std::size_t k = 0; k < ne; ++k) {
     const int a = t.inv_perm[rows[k]], b = t.inv_perm[cols[k]];
     low[k] = std::min(a, b);
     high[k] = std::max(a, b);
-    key[k] = static_cast<std::int64_t>(low[k]) * n + high[k];
   }
   const std::vector<int> by_key = order_by_pair(n, low, high);
   t.entry_of_triplet.resize(ne);
@@ -518,8 +514,9 @@ void map_entries(AssemblyTree& t, std::span<const int> rows, std::span<const int
   t.entry_ptr.assign(fronts + 1, 0);
   for (std::size_t q = 0; q < ne; ++q) {
     const int k = by_key[q];
-    if (q == 0 || key[k] != key[by_key[q - 1]]) {
-      const int c = static_cast<int>(key[k] / n), r = static_cast<int>(key[k] % n);
+    const int before = q == 0 ? -1 : by_key[q - 1];
+    if (before < 0 || low[k] != low[before] || high[k] != high[before]) {
+      const int c = low[k], r = high[k];
       const int f = col_front[c];
       t.entry_new_row.push_back(r);
       t.entry_new_col.push_back(c);

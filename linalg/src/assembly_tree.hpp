@@ -69,10 +69,11 @@ struct Pairing {
 Pairing pair_zero_diagonals(const Couplings& couplings, double fill_ratio = 0);
 
 /// Builds the tree for an n x n pattern given as 0-based triplets of either triangle (indices
-/// already checked to lie in [0, n)), for each pairing, and keeps the one that predicts the
-/// fewest flops, the first of equals (`chosen`: its index); no pairings: none, the plain
-/// ordering. Fronts with fewer than `amalgamation` columns are merged into a parent with fewer
-/// than `amalgamation` columns. The entry_* arrays are left to map_entries().
+/// already checked to lie in [0, n)), for each pairing, and keeps the first pairing's tree unless
+/// another predicts fewer than `required_gain` times its flops; then the one of fewest predicted
+/// flops, the first of equals (`chosen`: its index). No pairings: none, the plain ordering. Fronts
+/// with fewer than `amalgamation` columns are merged into a parent with fewer than `amalgamation`
+/// columns. The entry_* arrays are left to map_entries().
 AssemblyTree build_assembly_tree(int n, std::span<const int> rows, std::span<const int> cols,
                                  std::span<const Pairing> pairings, int amalgamation,
                                  double required_gain = 1, int* chosen = nullptr);

@@ -147,8 +147,9 @@ LdltStatus SparseLdlt::analyse(int n, std::span<const int> rows, std::span<const
 void SparseLdlt::Impl::build_tree(const LdltOptions& options, std::span<const double> values) {
   Impl& s = *this;
   const int n = s.tree.n;
-  // Pairing rules to try (LdltOptions::pairing_search): the one whose tree predicts the fewest
-  // flops wins, the first of equals. Without zero diagonals there is nothing to pair.
+  // Pairing rules to try (LdltOptions::pairing_search): pairing_fill_ratio's tree, unless
+  // another predicts less than pairing_search_gain times its flops. Without zero diagonals there
+  // is nothing to pair.
   std::vector<double> rules;
   detail::Couplings couplings;
   if (options.pair_zero_diagonals) {

@@ -167,6 +167,8 @@ nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& n
                           {"solves", ls.solves},
                           {"singular_factorizations", ls.singular},
                           {"delayed_pivots", ls.delayed_pivots},
+                          {"analyses", ls.analyses},
+                          {"analyses_reused", ls.analyses_reused},
                           {"inertia_corrections", ls.inertia_corrections}};
   }
   s["failed_evaluations"] = r.failed_evaluations;

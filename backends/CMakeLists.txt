@@ -1,4 +1,5 @@
 stride_library(backends
+  src/analysis_cache.cpp
   src/backend_support.cpp
   src/ceres/ceres_solver.cpp
   src/ipopt/ipopt_solver.cpp

@@ -36,7 +36,9 @@ std::string_view ldlt_status_name(LdltStatus status) {
 /// contribution blocks of a front's children are the top entries of a stack when it is
 /// assembled. Everything here is sized on the first factorize() and reused after.
 struct SparseLdlt::Impl {
-  std::vector<int> pattern_rows, pattern_cols;  // until the tree is built
+  // The pattern as analyse() got it: the tree is built from it at the first factorize(), and a
+  // later analyse() of the same pattern keeps the tree (SparseLdlt::analysed_with).
+  std::vector<int> pattern_rows, pattern_cols;
   detail::AssemblyTree tree;
   std::size_t triplets = 0;
   bool analysed = false;
@@ -90,7 +92,21 @@ struct SparseLdlt::Impl {
 
   void build_tree(const LdltOptions& options, std::span<const double> values);
   void reserve_for_tree();
+  void forget_factorization();
 };
+
+/// Back to the state of a fresh analysis of the same pattern, the tree and the workspace kept:
+/// the next factorize() starts its equilibration from D = 1, as the first one does.
+void SparseLdlt::Impl::forget_factorization() {
+  factorized = false;
+  scale.clear();
+  inertia = {};
+  stats.nnz_l = 0;
+  stats.delayed_pivots = 0;
+  stats.two_by_two_pivots = 0;
+  stats.flops = 0;
+  stats.cold_restarts = 0;
+}
 
 /// Sizes the panel, the stack and the index and pivot lists for a factorization that delays
 /// nothing, a quarter more for delays: grown front by front instead, the first factorization
@@ -126,8 +142,19 @@ SparseLdlt::~SparseLdlt() = default;
 SparseLdlt::SparseLdlt(SparseLdlt&&) noexcept = default;
 SparseLdlt& SparseLdlt::operator=(SparseLdlt&&) noexcept = default;
 
+bool SparseLdlt::analysed_with(int n, std::span<const int> rows, std::span<const int> cols) const {
+  const Impl& s = *impl_;
+  return s.analysed && s.tree.n == n && std::ranges::equal(rows, s.pattern_rows) &&
+         std::ranges::equal(cols, s.pattern_cols);
+}
+
 LdltStatus SparseLdlt::analyse(int n, std::span<const int> rows, std::span<const int> cols) {
   Impl& s = *impl_;
+  if (analysed_with(n, rows, cols)) {
+    s.forget_factorization();
+    s.stats.symbolic_reused = true;
+    return LdltStatus::kOk;
+  }
   s = Impl{};
   if (n < 0 || rows.size() != cols.size()) return LdltStatus::kBadPattern;
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -180,8 +207,6 @@ void SparseLdlt::Impl::build_tree(const LdltOptions& options, std::span<const do
   s.stats.pairing_rules_tried = static_cast<int>(pairings.size());
   s.stats.pairing_fill_ratio = pairings.empty() ? 0 : pairing_rule[chosen];
   detail::map_entries(s.tree, s.pattern_rows, s.pattern_cols);
-  s.pattern_rows = {};
-  s.pattern_cols = {};
   s.tree_built = true;
   s.values.assign(s.tree.entry_new_row.size(), 0.0);
   s.reserve_for_tree();

@@ -130,6 +130,9 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
                          const StartPoint* first_start,
                          const std::function<void(const Stage&)>& on_stage_start) {
   StrategyResult out;
+  // One cache for the chain's solves unless the caller gave one: stages on one grid share the
+  // linear solver's symbolic analysis (backends::AnalysisCache).
+  const std::shared_ptr<backends::AnalysisCache> chain_cache = backends::make_analysis_cache();
   // The stage the next one starts from: the last one that converged (or the seed); and the
   // converged one before it, the other end of the secant (Stage::predict).
   std::optional<std::size_t> source, previous_source;
@@ -141,6 +144,7 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
     problem::CollocationNlp nlp(st.config);
     const problem::Layout& layout = nlp.layout();
     backends::SolveOptions options = st.options;
+    if (!options.analysis_cache) options.analysis_cache = chain_cache;
     backends::WarmStart start;
     std::optional<std::vector<double>> predicted;
     const StageResult* from = source ? &out.stages[*source] : seed;
@@ -296,9 +300,13 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
 }
 
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
-                        WarmStartMode mode, const backends::SolveOptions& options,
+                        WarmStartMode mode, const backends::SolveOptions& given_options,
                         const std::function<void(const Stage&)>& on_stage_start,
                         const StartPoint* first_start) {
+  // All of the run's chains share one cache: the fallback and the rescue meet the grids the
+  // first try did.
+  backends::SolveOptions options = given_options;
+  if (!options.analysis_cache) options.analysis_cache = backends::make_analysis_cache();
   if (target.N > kAutoLargestContinuationN && !first_start) {
     const std::vector<Stage> direct{Stage{"single", target, options}};
     return run_continuation(direct, solver, mode, nullptr, on_stage_start);

@@ -65,6 +65,52 @@ TEST(StrideLinearSolver, SeveralSolvesInARowEachUseTheirOwnFactorizations) {
   }
 }
 
+TEST(StrideLinearSolver, SolvesSharingAnAnalysisCacheReuseTheSymbolicPhaseOfTheirPattern) {
+  // The second solve of the same NLP finds the first one's solvers in the cache: every
+  // analysis it asks for is served from there, and since the kept trees were chosen on the same
+  // first matrices, its iterates are the first solve's, bit for bit. A solve on another grid
+  // finds nothing to reuse; a solve without a cache keeps and finds nothing.
+  problem::ProblemConfig c;
+  c.N = 40;
+  SolveOptions o;
+  o.options["linear_solver"] = std::string("stride");
+  o.options["max_iter"] = std::int64_t{60};
+  o.analysis_cache = make_analysis_cache();
+  const auto solve = [&](int N, const SolveOptions& options) {
+    problem::ProblemConfig config = c;
+    config.N = N;
+    problem::CollocationNlp nlp(config);
+    return make_ipopt_solver()->solve(nlp, options);
+  };
+  const SolveResult first = solve(40, o);
+  const SolveResult second = solve(40, o);
+  const SolveResult other_grid = solve(30, o);
+  SolveOptions no_cache = o;
+  no_cache.analysis_cache = nullptr;
+  const SolveResult alone = solve(40, no_cache);
+  ASSERT_GE(first.linear_solver.analyses, 1);
+  EXPECT_EQ(first.linear_solver.analyses_reused, 0);
+  EXPECT_EQ(second.linear_solver.analyses, first.linear_solver.analyses);
+  EXPECT_EQ(second.linear_solver.analyses_reused, second.linear_solver.analyses);
+  EXPECT_EQ(second.iterations, first.iterations);
+  EXPECT_EQ(second.x, first.x);
+  EXPECT_EQ(second.objective, first.objective);
+  EXPECT_EQ(other_grid.linear_solver.analyses_reused, 0);
+  EXPECT_EQ(alone.linear_solver.analyses_reused, 0);
+  EXPECT_EQ(alone.x, first.x);  // a fresh solve: the same path as the first
+}
+
+TEST(StrideLinearSolver, MumpsIgnoresTheAnalysisCache) {
+  testing::DenseNlp nlp = testing::hs71();
+  SolveOptions o;
+  o.options["linear_solver"] = std::string("mumps");
+  o.analysis_cache = make_analysis_cache();
+  const SolveResult r = make_ipopt_solver()->solve(nlp, o);
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_EQ(r.linear_solver.analyses, -1);
+  EXPECT_EQ(r.linear_solver.analyses_reused, -1);
+}
+
 TEST(StrideLinearSolver, Ma57ByNameAndUnknownSolversAreRefusedWithTheAllowedValues) {
   for (const std::string name : {"ma57", "pardiso_of_my_own"}) {
     testing::DenseNlp nlp = testing::hs71();

@@ -550,3 +550,73 @@ TEST(SparseLdlt, AWarmPassThatDelaysTooManyPivotsIsRedoneFromAColdScaling) {
 }
 
 }  // namespace
+
+TEST(SparseLdlt, AnalysingTheSamePatternAgainKeepsTheSymbolicPhaseAndForgetsTheFactors) {
+  // A chain of solves of one pattern pays for the ordering and the tree once. After the second
+  // analyse() the object behaves as a fresh one that was given the same first matrix: the same
+  // factors bit for bit (equilibration from D = 1 again), the same counts.
+  std::mt19937 rng(53);
+  const Sym first = random_kkt(120, 50, rng);
+  Sym other = first;
+  for (std::size_t k = 0; k < other.values.size(); ++k) other.values[k] *= 1 + 1e2 * (k % 3);
+  SparseLdlt fresh, reused;
+  ASSERT_EQ(fresh.analyse(first.n, first.rows, first.cols), LdltStatus::kOk);
+  ASSERT_EQ(fresh.factorize(first.values), LdltStatus::kOk);
+  ASSERT_EQ(reused.analyse(first.n, first.rows, first.cols), LdltStatus::kOk);
+  EXPECT_FALSE(reused.stats().symbolic_reused);
+  ASSERT_EQ(reused.factorize(first.values), LdltStatus::kOk);
+  ASSERT_EQ(reused.factorize(other.values), LdltStatus::kOk);  // a warm D, other factors
+  EXPECT_TRUE(reused.analysed_with(first.n, first.rows, first.cols));
+  ASSERT_EQ(reused.analyse(first.n, first.rows, first.cols), LdltStatus::kOk);
+  EXPECT_TRUE(reused.stats().symbolic_reused);
+  EXPECT_EQ(reused.stats().flops, 0);
+  EXPECT_EQ(reused.inertia().positive + reused.inertia().negative, 0);
+  ASSERT_EQ(reused.factorize(first.values), LdltStatus::kOk);
+  EXPECT_EQ(reused.stats().fronts, fresh.stats().fronts);
+  EXPECT_EQ(reused.stats().flops, fresh.stats().flops);
+  EXPECT_EQ(reused.stats().delayed_pivots, fresh.stats().delayed_pivots);
+  expect_same_inertia(reused.inertia(), fresh.inertia(), "reused");
+  Eigen::VectorXd x_reused = Eigen::VectorXd::LinSpaced(first.n, -1, 2), x_fresh = x_reused;
+  reused.solve(x_reused.data(), 1, first.n);
+  fresh.solve(x_fresh.data(), 1, first.n);
+  EXPECT_EQ(x_reused, x_fresh);
+}
+
+TEST(SparseLdlt, AKeptTreeServesOtherValuesOfThePatternAndAnotherPatternIsAnalysedAfresh) {
+  // The tree was chosen on the first matrix (its zero diagonals and couplings); kept for a
+  // matrix of other values, it still gives that matrix's exact inertia and solution. Another
+  // pattern (more triplets, the same in another order, another n) is analysed from scratch.
+  std::mt19937 rng(59);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const auto& [nx, m] : std::vector<std::pair<int, int>>{{12, 5}, {90, 40}, {250, 110}}) {
+    const std::string what = "kkt " + std::to_string(nx);
+    const Sym s = random_kkt(nx, m, rng);
+    SparseLdlt ldlt;
+    ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk);
+    Sym changed = s;
+    for (double& v : changed.values) v *= 1 + 0.5 * u(rng);
+    ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_TRUE(ldlt.stats().symbolic_reused) << what;
+    ASSERT_EQ(ldlt.factorize(changed.values), LdltStatus::kOk);
+    const Eigen::MatrixXd a = changed.dense();
+    expect_same_inertia(ldlt.inertia(), dense_inertia(a), what);
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(s.n, 1, 2), x = b;
+    ldlt.solve_refined(x.data(), 5);
+    EXPECT_LE(relative_residual(a, x, b), 1e-10) << what;
+
+    Sym regularized = s;  // delta_c on the constraint block: more triplets
+    for (int r = 0; r < m; ++r) regularized.add(nx + r, nx + r, -1e-3 * (1.5 + u(rng)));
+    Sym swapped = s;  // the same entries, values arriving in another order
+    std::swap(swapped.rows[0], swapped.rows[1]);
+    std::swap(swapped.cols[0], swapped.cols[1]);
+    EXPECT_FALSE(ldlt.analysed_with(regularized.n, regularized.rows, regularized.cols)) << what;
+    EXPECT_FALSE(ldlt.analysed_with(swapped.n, swapped.rows, swapped.cols)) << what;
+    EXPECT_FALSE(ldlt.analysed_with(s.n + 1, s.rows, s.cols)) << what;
+    ASSERT_EQ(ldlt.analyse(regularized.n, regularized.rows, regularized.cols), LdltStatus::kOk);
+    EXPECT_FALSE(ldlt.stats().symbolic_reused) << what;
+    check_matrix(regularized, what + " regularized");
+    ASSERT_EQ(ldlt.factorize(regularized.values), LdltStatus::kOk);
+    expect_same_inertia(ldlt.inertia(), dense_inertia(regularized.dense()), what);
+  }
+}

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "stride/problem/transcription.hpp"
 #include "stride/strategies/grid_transfer.hpp"
@@ -113,6 +114,31 @@ TEST(Continuation, AChainOfThreeStagesConverges) {
   ASSERT_EQ(r.stages.size(), 3u);
   EXPECT_TRUE(r.converged()) << r.stages.back().result.message;
   EXPECT_EQ(r.stages.back().result.x.size(), problem::Layout(t).num_variables());
+}
+
+TEST(Continuation, StagesOnOneGridShareTheSymbolicPhaseUnlessTheCallerGaveACache) {
+  // The chain's own cache: the second stage on the grid reuses the first one's analysis. A
+  // cache the caller put in a stage's options is used instead, so a later chain can reuse it.
+  const problem::ProblemConfig t = target(30);
+  std::vector<Stage> stages(2, Stage{"", t, {}});
+  stages[0].config.contact.kappa = t.contact.kappa / 2;
+  stages[0].config.contact.vhat = 2 * t.contact.vhat;
+  auto solver = backends::make_ipopt_solver();
+  const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kIpopt);
+  ASSERT_EQ(r.stages.size(), 2u);
+  EXPECT_EQ(r.stages[0].result.linear_solver.analyses_reused, 0);
+  EXPECT_GE(r.stages[1].result.linear_solver.analyses_reused, 1);
+  const std::shared_ptr<backends::AnalysisCache> cache = backends::make_analysis_cache();
+  std::vector<Stage> one{stages[1]};
+  one[0].options.analysis_cache = cache;
+  EXPECT_EQ(run_continuation(one, *solver, WarmStartMode::kPrimal)
+                .stages[0]
+                .result.linear_solver.analyses_reused,
+            0);
+  EXPECT_GE(run_continuation(one, *solver, WarmStartMode::kPrimal)
+                .stages[0]
+                .result.linear_solver.analyses_reused,
+            1);
 }
 
 TEST(Continuation, EveryWarmStartModeRuns) {
@@ -276,6 +302,19 @@ TEST(Continuation, RunAutoTriesTheSmoothStartFirstAndAlwaysEndsOnTheTarget) {
   EXPECT_DOUBLE_EQ(last.config.contact.vhat, t.contact.vhat);
   EXPECT_TRUE(r.converged()) << last.result.message;
   EXPECT_EQ(r.stages.size(), seen.size());  // every stage run is reported
+  // One analysis cache for the whole run: every stage after the first on its grid, in any of
+  // the chains, takes its linear solver's symbolic phase from an earlier stage.
+  std::set<int> grids;
+  for (const StageResult& s : r.stages) {
+    const backends::LinearSolverReport& ls = s.result.linear_solver;
+    EXPECT_EQ(ls.name, "stride") << s.label;
+    if (grids.count(s.config.N)) {
+      EXPECT_GE(ls.analyses_reused, 1) << s.label;
+    } else {
+      EXPECT_EQ(ls.analyses_reused, 0) << s.label;
+    }
+    grids.insert(s.config.N);
+  }
   std::printf("run_auto N = 40: %zu stages, %d iterations, objective %.5f\n", r.stages.size(),
               r.iterations(), last.result.objective);
 }

@@ -409,7 +409,7 @@ class IpoptSolver final : public Solver {
       ipopt_linear_solver::register_with_ipopt();
       linalg::LdltOptions ldlt;
       ldlt.zero_pivot_tolerance = kStrideZeroPivotTolerance;
-      session.emplace(ldlt, options.on_kkt_matrix);
+      session.emplace(ldlt, options.on_kkt_matrix, options.analysis_cache);
     }
     Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, options, result);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
@@ -422,6 +422,8 @@ class IpoptSolver final : public Solver {
       result.linear_solver.factorizations = -1;
       result.linear_solver.solves = -1;
       result.linear_solver.delayed_pivots = -1;
+      result.linear_solver.analyses = -1;
+      result.linear_solver.analyses_reused = -1;
       result.linear_solver.singular = -1;
     }
     if (const Ipopt::SmartPtr<Ipopt::IpoptData> data = app->IpoptDataObject(); IsValid(data)) {

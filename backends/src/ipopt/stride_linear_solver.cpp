@@ -8,11 +8,14 @@
 #include <mutex>
 #include <vector>
 
+#include "../analysis_cache.hpp"
+
 namespace stride::backends::ipopt_linear_solver {
 
 struct Session::State {
   linalg::LdltOptions options;
   std::function<void(const KktMatrix&)> on_matrix;
+  std::shared_ptr<AnalysisCache> cache;  // where solvers come from and go back to; may be null
   std::int64_t serial = 0;
   std::vector<std::unique_ptr<linalg::SparseLdlt>> solvers;
   std::vector<KktMatrix> patterns;  // kept only when on_matrix wants the matrices
@@ -67,7 +70,14 @@ extern "C" void stride_ma57ad(Index* n, Index* ne, const Index* irn, const Index
     rows[k] = irn[k] - 1;
     cols[k] = jcn[k] - 1;
   }
-  auto solver = std::make_unique<linalg::SparseLdlt>(g_current->options);
+  ++g_current->report.analyses;
+  std::unique_ptr<linalg::SparseLdlt> solver;
+  if (g_current->cache) solver = g_current->cache->take(*n, rows, cols, g_current->options);
+  if (solver) {
+    ++g_current->report.analyses_reused;
+  } else {
+    solver = std::make_unique<linalg::SparseLdlt>(g_current->options);
+  }
   if (solver->analyse(*n, rows, cols) != linalg::LdltStatus::kOk) {
     info[0] = kInfoError;
     return;
@@ -160,10 +170,12 @@ void register_with_ipopt() {
   });
 }
 
-Session::Session(linalg::LdltOptions options, std::function<void(const KktMatrix&)> on_matrix)
+Session::Session(linalg::LdltOptions options, std::function<void(const KktMatrix&)> on_matrix,
+                 std::shared_ptr<AnalysisCache> cache)
     : state_(std::make_unique<State>()) {
   state_->options = options;
   state_->on_matrix = std::move(on_matrix);
+  state_->cache = std::move(cache);
   state_->serial = g_next_serial++;
   state_->report.name = "stride";
   g_current = state_.get();
@@ -171,6 +183,11 @@ Session::Session(linalg::LdltOptions options, std::function<void(const KktMatrix
 
 Session::~Session() {
   if (g_current == state_.get()) g_current = nullptr;
+  // Ipopt has let go of every handle by now (the solve is over): the solvers can serve the
+  // next solve of the chain.
+  if (state_->cache) {
+    for (auto& solver : state_->solvers) state_->cache->put(std::move(solver));
+  }
 }
 
 const LinearSolverReport& Session::report() const { return state_->report; }

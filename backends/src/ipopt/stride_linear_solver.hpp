@@ -28,9 +28,12 @@ namespace stride::backends::ipopt_linear_solver {
 void register_with_ipopt();
 
 /// While a Session exists on a thread, Ipopt's MA57 calls from that thread are served by it.
+/// With a cache, each analysis first looks there for a solver of the same pattern, and the
+/// session's solvers go back there when it ends.
 class Session {
  public:
-  Session(linalg::LdltOptions options, std::function<void(const KktMatrix&)> on_matrix);
+  Session(linalg::LdltOptions options, std::function<void(const KktMatrix&)> on_matrix,
+          std::shared_ptr<AnalysisCache> cache = nullptr);
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;

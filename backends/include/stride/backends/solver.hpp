@@ -69,6 +69,16 @@ struct KktMatrix {
   std::vector<double> values;
 };
 
+/// What the solves of one chain may share: stride's linear solver with the symbolic analysis of
+/// each KKT pattern it has factorized (ordering, assembly tree, workspace), so a chain of solves
+/// on one grid pays for it once (~12-17 ms per solve at N = 200, as much as the factorizations
+/// of a short warm-started stage). A strategy makes one per run and gives it to each of its
+/// solves: the same chain then gives the same iterates however it is scheduled, and a solve
+/// given none is exactly a fresh one. Used by Ipopt with linear_solver = stride; other
+/// backends ignore it. Safe to share between threads.
+class AnalysisCache;
+std::shared_ptr<AnalysisCache> make_analysis_cache();
+
 struct SolveOptions {
   /// Options in the order they are applied, each later one winning: the backend's own defaults
   /// (the spec's settings), the requests below, `defaults` (stride's settings for this solve),
@@ -98,6 +108,9 @@ struct SolveOptions {
   /// Ipopt with linear_solver = stride: called with every matrix factorized (benchmarks capture
   /// real KKT matrices with it). Not called for MUMPS.
   std::function<void(const KktMatrix&)> on_kkt_matrix;
+  /// Analyses earlier solves left for this one to reuse, and where this one leaves its own
+  /// (null: none kept).
+  std::shared_ptr<AnalysisCache> analysis_cache;
 };
 
 /// Wall time of one kind of evaluation, and how often it ran.
@@ -117,14 +130,16 @@ struct Timings {
 
 /// What the linear solver inside the NLP solver did (Ipopt; empty for other backends).
 struct LinearSolverReport {
-  std::string name;                 // "stride" or "mumps"; empty: none
-  double factorization_wall_s = 0;  // Ipopt's timer; -1 for MUMPS (Ipopt does not time it)
-  double backsolve_wall_s = 0;      // Ipopt's timer, whichever solver
-  std::int64_t factorizations = 0;  // counted by stride's solver only (-1: not known)
-  std::int64_t solves = 0;          // right-hand sides, stride's solver only
-  std::int64_t singular = 0;        // factorizations that found zero pivots
-  std::int64_t delayed_pivots = 0;  // summed over factorizations, stride's solver only
-  int inertia_corrections = 0;      // iterations with a Hessian perturbation (delta_w > 0)
+  std::string name;                  // "stride" or "mumps"; empty: none
+  double factorization_wall_s = 0;   // Ipopt's timer; -1 for MUMPS (Ipopt does not time it)
+  double backsolve_wall_s = 0;       // Ipopt's timer, whichever solver
+  std::int64_t factorizations = 0;   // counted by stride's solver only (-1: not known)
+  std::int64_t solves = 0;           // right-hand sides, stride's solver only
+  std::int64_t singular = 0;         // factorizations that found zero pivots
+  std::int64_t delayed_pivots = 0;   // summed over factorizations, stride's solver only
+  std::int64_t analyses = 0;         // symbolic phases asked for (MA57AD calls), stride's only
+  std::int64_t analyses_reused = 0;  // of those, served from SolveOptions::analysis_cache
+  int inertia_corrections = 0;       // iterations with a Hessian perturbation (delta_w > 0)
 };
 
 struct SolveResult {

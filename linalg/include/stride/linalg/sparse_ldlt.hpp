@@ -84,6 +84,8 @@ struct LdltOptions {
   /// The warm start's guard: a pass delaying more than this fraction of n pivots (and more
   /// than 16) is redone from D = 1.
   double cold_restart_delays = 0.5;
+
+  bool operator==(const LdltOptions&) const = default;
 };
 
 struct Inertia {
@@ -119,9 +121,11 @@ struct LdltStats {
   int delayed_pivots = 0;  // columns passed up to a parent front, summed over fronts
   int two_by_two_pivots = 0;
   double flops = 0;  // of the last factorize()
-  /// factorize() calls whose warm-started equilibration was abandoned for D = 1, over the
-  /// pattern's life (LdltOptions::equilibration_warm_start).
+  /// factorize() calls whose warm-started equilibration was abandoned for D = 1, since the
+  /// last analyse() (LdltOptions::equilibration_warm_start).
   int cold_restarts = 0;
+  /// The last analyse() kept the symbolic phase of the one before (same pattern).
+  bool symbolic_reused = false;
 };
 
 class SparseLdlt {
@@ -131,8 +135,16 @@ class SparseLdlt {
   SparseLdlt(SparseLdlt&&) noexcept;
   SparseLdlt& operator=(SparseLdlt&&) noexcept;
 
-  /// The symbolic phase for an n x n matrix with the given triplets (0-based).
+  /// The symbolic phase for an n x n matrix with the given triplets (0-based). Called again
+  /// with the pattern it last analysed (analysed_with), it keeps that analysis (ordering, tree
+  /// and workspace: LdltStats::symbolic_reused) and forgets only the factorization, so a chain
+  /// of solves of one pattern pays for the symbolic phase once. The tree was chosen on the
+  /// first matrix factorized after the analysis (its zero diagonals and couplings); it is valid
+  /// for any values of the pattern.
   LdltStatus analyse(int n, std::span<const int> rows, std::span<const int> cols);
+  /// Whether the last analyse() was of exactly this pattern (the same triplets in the same
+  /// order).
+  bool analysed_with(int n, std::span<const int> rows, std::span<const int> cols) const;
 
   /// The numeric phase: values[k] belongs to triplet k of analyse().
   LdltStatus factorize(std::span<const double> values);

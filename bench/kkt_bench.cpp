@@ -7,7 +7,13 @@
 // N = 50, 200 and 2000 (N = 2000 without the converged one: a solve there takes minutes), and
 // the cart double pendulum at N = 200 (after 10 and 150 iterations). Each
 // benchmark reports the inertia found, delayed pivots and the relative residual of one solve
-// (before any refinement), and the run ends with a table of stride / MUMPS time ratios.
+// (before any refinement), and the run ends with a table of stride / MUMPS time ratios and of
+// stride's time at N = 50 and 2000 against N = 200 (issue G's targets).
+//
+// stride factorizes with its settings under Ipopt (backends::kStridePivotTolerance and
+// kStrideZeroPivotTolerance). This machine's speed swings by 30 % from minute to minute, so one
+// run is one draw: run with --benchmark_repetitions=9 --benchmark_enable_random_interleaving=true
+// and the tables use each benchmark's median over the repetitions.
 
 #include <benchmark/benchmark.h>
 #include <dmumps_c.h>
@@ -155,9 +161,17 @@ class Mumps {
   std::vector<double> values_;
 };
 
+/// stride's solver as Ipopt's adapter sets it up (the pivot tolerance at Ipopt's start value).
+stride::linalg::SparseLdlt ipopt_ldlt() {
+  stride::linalg::LdltOptions o;
+  o.pivot_tolerance = stride::backends::kStridePivotTolerance;
+  o.zero_pivot_tolerance = stride::backends::kStrideZeroPivotTolerance;
+  return stride::linalg::SparseLdlt(o);
+}
+
 void BM_KktFactorizeStride(benchmark::State& state, const Captured* c) {
   const KktMatrix& a = c->matrix;
-  stride::linalg::SparseLdlt ldlt;
+  stride::linalg::SparseLdlt ldlt = ipopt_ldlt();
   ldlt.analyse(a.n, a.rows, a.cols);
   ldlt.factorize(a.values);
   for (auto _ : state) benchmark::DoNotOptimize(ldlt.factorize(a.values));
@@ -191,7 +205,7 @@ void BM_KktFactorizeMumps(benchmark::State& state, const Captured* c) {
 
 void BM_KktSolveStride(benchmark::State& state, const Captured* c) {
   const KktMatrix& a = c->matrix;
-  stride::linalg::SparseLdlt ldlt;
+  stride::linalg::SparseLdlt ldlt = ipopt_ldlt();
   ldlt.analyse(a.n, a.rows, a.cols);
   ldlt.factorize(a.values);
   const std::vector<double> b = right_hand_side(a.n);
@@ -215,17 +229,55 @@ void BM_KktSolveMumps(benchmark::State& state, const Captured* c) {
   }
 }
 
-/// Prints as usual and keeps each benchmark's time, for the ratio table at the end.
+/// Prints as usual and keeps each benchmark's times, for the ratio tables at the end.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
-      if (r.run_type == Run::RT_Iteration) times[r.benchmark_name()] = r.GetAdjustedRealTime();
+      if (r.run_type == Run::RT_Iteration) {
+        times_[r.run_name.str()].push_back(r.GetAdjustedRealTime());
+      } else if (r.aggregate_name == "median" || r.aggregate_name == "min") {
+        // --benchmark_report_aggregates_only: only the statistics arrive
+        aggregates_[r.aggregate_name][r.run_name.str()] = r.GetAdjustedRealTime();
+        repetitions_[r.run_name.str()] = static_cast<std::size_t>(r.repetitions);
+      }
     }
   }
-  std::map<std::string, double> times;
+  /// The median over the repetitions of a benchmark (one run: its time); -1 when it did not run.
+  double median(const std::string& name) const { return statistic("median", name); }
+  /// The fastest repetition: on a machine whose speed swings, the least disturbed.
+  double min(const std::string& name) const { return statistic("min", name); }
+  double statistic(const std::string& which, const std::string& name) const {
+    if (const auto a = aggregates_.find(which); a != aggregates_.end()) {
+      if (const auto m = a->second.find(name); m != a->second.end()) return m->second;
+    }
+    const auto it = times_.find(name);
+    if (it == times_.end()) return -1;
+    std::vector<double> t = it->second;
+    std::sort(t.begin(), t.end());
+    const std::size_t n = t.size();
+    if (which == "min") return t.front();
+    return n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+  }
+  std::size_t repetitions(const std::string& name) const {
+    if (const auto r = repetitions_.find(name); r != repetitions_.end()) return r->second;
+    const auto it = times_.find(name);
+    return it == times_.end() ? 0 : it->second.size();
+  }
+
+ private:
+  std::map<std::string, std::vector<double>> times_;
+  std::map<std::string, std::map<std::string, double>> aggregates_;  // statistic -> name -> ms
+  std::map<std::string, std::size_t> repetitions_;
 };
+
+std::string ratio_text(double a, double b) {
+  if (a < 0 || b <= 0) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", a / b);
+  return buf;
+}
 
 }  // namespace
 
@@ -262,32 +314,56 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "captured %s: n = %d, %zu entries (Ipopt stopped after %d)\n",
                  c.name.c_str(), c.matrix.n, c.matrix.rows.size(), c.ipopt_iterations);
   }
+  const auto fastest = [](const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+  };
   for (const Captured& c : matrices) {
     benchmark::RegisterBenchmark(("BM_KktFactorize/stride/" + c.name).c_str(),
                                  BM_KktFactorizeStride, &c)
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->ComputeStatistics("min", fastest);
     benchmark::RegisterBenchmark(("BM_KktFactorize/mumps/" + c.name).c_str(), BM_KktFactorizeMumps,
                                  &c)
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->ComputeStatistics("min", fastest);
     benchmark::RegisterBenchmark(("BM_KktSolve/stride/" + c.name).c_str(), BM_KktSolveStride, &c)
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->ComputeStatistics("min", fastest);
     benchmark::RegisterBenchmark(("BM_KktSolve/mumps/" + c.name).c_str(), BM_KktSolveMumps, &c)
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->ComputeStatistics("min", fastest);
   }
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\n| matrix | factorize stride / mumps | solve stride / mumps |\n|---|---|---|\n");
+  // Ratios of medians over the repetitions, and of the fastest repetitions.
+  const auto ratios = [&](const std::string& a, const std::string& b) {
+    return ratio_text(reporter.median(a), reporter.median(b)) + " | " +
+           ratio_text(reporter.min(a), reporter.min(b));
+  };
+  std::printf(
+      "\n| matrix | runs | factorize stride / mumps, median | min | solve stride / mumps, median "
+      "| min |\n|---|---|---|---|---|---|\n");
   for (const Captured& c : matrices) {
-    auto ratio = [&](const std::string& what) {
-      const auto s = reporter.times.find("BM_" + what + "/stride/" + c.name);
-      const auto m = reporter.times.find("BM_" + what + "/mumps/" + c.name);
-      if (s == reporter.times.end() || m == reporter.times.end()) return std::string("-");
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.3f", s->second / m->second);
-      return std::string(buf);
-    };
-    std::printf("| %s | %s | %s |\n", c.name.c_str(), ratio("KktFactorize").c_str(),
-                ratio("KktSolve").c_str());
+    std::printf(
+        "| %s | %zu | %s | %s |\n", c.name.c_str(),
+        reporter.repetitions("BM_KktFactorize/stride/" + c.name),
+        ratios("BM_KktFactorize/stride/" + c.name, "BM_KktFactorize/mumps/" + c.name).c_str(),
+        ratios("BM_KktSolve/stride/" + c.name, "BM_KktSolve/mumps/" + c.name).c_str());
+  }
+  // Growth with N: stride's factorization at N = 50 and 2000 against the N = 200 matrix of the
+  // same stage of a solve (targets: <= 0.3x and <= 12x).
+  std::printf(
+      "\n| stride factorization | against | time ratio, median | min |\n|---|---|---|---|\n");
+  for (const auto& [small_or_large, reference] :
+       std::vector<std::pair<std::string, std::string>>{{"N50_it10", "N200_it10"},
+                                                        {"N50_it150", "N200_it150"},
+                                                        {"N50_itlast", "N200_itlast"},
+                                                        {"N2000_it10", "N200_it10"},
+                                                        {"N2000_it100", "N200_it150"}}) {
+    std::printf(
+        "| %s | %s | %s |\n", small_or_large.c_str(), reference.c_str(),
+        ratios("BM_KktFactorize/stride/" + small_or_large, "BM_KktFactorize/stride/" + reference)
+            .c_str());
   }
   benchmark::Shutdown();
   return 0;

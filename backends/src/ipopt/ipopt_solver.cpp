@@ -30,15 +30,6 @@ using Clock = std::chrono::steady_clock;
 /// (bench/results/cpp_stride_bench_solve_summary.json: 48 of 48 reference solves converge, a
 /// third of MUMPS's time per iteration). "mumps" keeps Ipopt's own default.
 constexpr const char* kDefaultLinearSolver = "stride";
-/// stride's pivot tolerance under Ipopt (its option ma57_pivtol; Ipopt's MA57 default is 1e-8).
-/// Measured over 8-instance ensembles at pi/30 and pi/15: two-stage converged 16 of 16 with
-/// 1e-6 and 15 of 16 with 1e-8, auto 14 and 13 of 16, in comparable time.
-constexpr double kStridePivotTolerance = 1e-6;
-/// Only a pivot this small against its (equilibrated) column is zero, making the matrix
-/// "singular" to Ipopt, which then perturbs the constraint block. The library's 1e-13 made
-/// Ipopt perturb on nearly every rank-deficient step: over the reference problem at 18 grids
-/// (N = 10..80) 2 solves failed with 1e-13, none with 1e-20 (MUMPS: 1).
-constexpr double kStrideZeroPivotTolerance = 1e-20;
 
 /// Ipopt reads |bound| >= 1e19 as infinite.
 double ipopt_bound(double b) {

@@ -177,6 +177,18 @@ class Solver {
   virtual SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) = 0;
 };
 
+/// stride's LDLᵀ under Ipopt (linear_solver = stride), its two tolerances; the KKT benchmark
+/// factorizes with them too. The pivot tolerance is where Ipopt starts (its option
+/// ma57_pivtol; Ipopt's MA57 default is 1e-8; Ipopt raises it when a solve is inaccurate).
+/// Measured over 8-instance ensembles at pi/30 and pi/15: two-stage converged 16 of 16 with
+/// 1e-6 and 15 of 16 with 1e-8, auto 14 and 13 of 16, in comparable time.
+inline constexpr double kStridePivotTolerance = 1e-6;
+/// Only a pivot this small against its (equilibrated) column is zero, making the matrix
+/// "singular" to Ipopt, which then perturbs the constraint block. The library's 1e-13 made
+/// Ipopt perturb on nearly every rank-deficient step: over the reference problem at 18 grids
+/// (N = 10..80) 2 solves failed with 1e-13, none with 1e-20 (MUMPS: 1).
+inline constexpr double kStrideZeroPivotTolerance = 1e-20;
+
 /// Ipopt (interior point), exact Hessian. Defaults: tol 1e-8, max_iter 5000. Its linear solver
 /// (option linear_solver): "stride" (the default), stride's own sparse LDLᵀ (linalg/), or
 /// "mumps", Ipopt's own default.

@@ -350,8 +350,9 @@ int main(int argc, char** argv) {
         ratios("BM_KktFactorize/stride/" + c.name, "BM_KktFactorize/mumps/" + c.name).c_str(),
         ratios("BM_KktSolve/stride/" + c.name, "BM_KktSolve/mumps/" + c.name).c_str());
   }
-  // Growth with N: stride's factorization at N = 50 and 2000 against the N = 200 matrix of the
-  // same stage of a solve (targets: <= 0.3x and <= 12x).
+  // Growth with N: stride's factorization at N = 50 and 2000 against an N = 200 matrix of the
+  // same stage of a solve (N = 2000's last capture is at iteration 100, against N = 200's at
+  // 150; targets: <= 0.3x and <= 12x).
   std::printf(
       "\n| stride factorization | against | time ratio, median | min |\n|---|---|---|---|\n");
   for (const auto& [small_or_large, reference] :

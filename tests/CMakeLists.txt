@@ -33,8 +33,10 @@ stride_add_test(stride_problem_tests
 target_link_libraries(stride_problem_tests PRIVATE stride::problem Eigen3::Eigen)
 
 stride_add_test(stride_backends_tests backends/ipopt_test.cpp backends/backend_suite_test.cpp
-  backends/stride_linear_solver_test.cpp)
-target_link_libraries(stride_backends_tests PRIVATE stride::backends Eigen3::Eigen)
+  backends/stride_linear_solver_test.cpp backends/analysis_cache_test.cpp)
+target_link_libraries(stride_backends_tests PRIVATE stride::backends stride::linalg Eigen3::Eigen)
+# The analysis cache's test reaches its private header.
+target_include_directories(stride_backends_tests PRIVATE ${PROJECT_SOURCE_DIR}/backends/src)
 
 stride_add_test(stride_apps_tests apps/run_config_test.cpp apps/solve_command_test.cpp
   apps/study_test.cpp apps/compare_test.cpp apps/output_dir_test.cpp apps/warm_start_test.cpp

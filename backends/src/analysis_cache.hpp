@@ -21,12 +21,13 @@ class AnalysisCache {
   std::unique_ptr<linalg::SparseLdlt> take(int n, std::span<const int> rows,
                                            std::span<const int> cols,
                                            const linalg::LdltOptions& options);
-  /// Keeps `solver` for a later take(); beyond kCapacity the oldest kept is dropped.
+  /// Keeps `solver` for a later take(), unless one of the same pattern and options is kept
+  /// already; beyond kCapacity the oldest kept is dropped.
   void put(std::unique_ptr<linalg::SparseLdlt> solver);
   std::size_t size() const;
 
-  /// An auto run meets four patterns (N/4 and N, each with its restoration phase's): two more
-  /// leave room for a chain on other grids.
+  /// An auto run meets four patterns (N/4 and N, each with its restoration phase's; one solver
+  /// kept per pattern): two more leave room for a chain on other grids.
   static constexpr std::size_t kCapacity = 6;
 
  private:

@@ -148,6 +148,11 @@ bool SparseLdlt::analysed_with(int n, std::span<const int> rows, std::span<const
          std::ranges::equal(cols, s.pattern_cols);
 }
 
+bool SparseLdlt::same_pattern_as(const SparseLdlt& other) const {
+  const Impl& o = *other.impl_;
+  return o.analysed && analysed_with(o.tree.n, o.pattern_rows, o.pattern_cols);
+}
+
 LdltStatus SparseLdlt::analyse(int n, std::span<const int> rows, std::span<const int> cols) {
   Impl& s = *impl_;
   if (analysed_with(n, rows, cols)) {

@@ -75,7 +75,8 @@ struct KktMatrix {
 /// of a short warm-started stage). A strategy makes one per run and gives it to each of its
 /// solves: the same chain then gives the same iterates however it is scheduled, and a solve
 /// given none is exactly a fresh one. Used by Ipopt with linear_solver = stride; other
-/// backends ignore it. Safe to share between threads.
+/// backends ignore it. Its operations are thread-safe, but solves sharing one concurrently
+/// would find trees in an order that depends on timing: give each chain its own.
 class AnalysisCache;
 std::shared_ptr<AnalysisCache> make_analysis_cache();
 

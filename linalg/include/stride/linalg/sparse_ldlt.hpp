@@ -145,6 +145,8 @@ class SparseLdlt {
   /// Whether the last analyse() was of exactly this pattern (the same triplets in the same
   /// order).
   bool analysed_with(int n, std::span<const int> rows, std::span<const int> cols) const;
+  /// Whether both last analysed the same pattern.
+  bool same_pattern_as(const SparseLdlt& other) const;
 
   /// The numeric phase: values[k] belongs to triplet k of analyse().
   LdltStatus factorize(std::span<const double> values);

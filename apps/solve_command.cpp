@@ -129,9 +129,10 @@ std::string make_pictures(const fs::path& dir) { return run_plot_script(kPlotScr
 
 /// summary.json, trajectory.csv, skeleton.csv, animation.html and the pictures of one solve.
 nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& nlp,
-                           const RunConfig& rc, const problem::ProblemConfig& pc,
-                           const backends::SolveResult& r, const std::string& warm_start,
-                           bool pictures) {
+                           const RunConfig& rc, const strategies::StageResult& stage,
+                           const std::string& warm_start, bool pictures) {
+  const problem::ProblemConfig& pc = stage.config;
+  const backends::SolveResult& r = stage.result;
   fs::create_directories(dir);
   nlohmann::json s;
   s["stride_version"] = STRIDE_VERSION;
@@ -150,6 +151,11 @@ nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& n
   s["bound_violation"] = r.bound_violation;
   s["wall_s"] = r.timings.wall_s;
   s["cpu_s"] = r.timings.cpu_s;
+  // Building the NLP the solve ran on (recording and colouring, or reconfiguring a recorded one
+  // when a strategy only changed parameters) is part of what a solve costs.
+  s["setup_s"] = stage.setup_s;
+  s["setup_cpu_s"] = stage.setup_cpu_s;
+  s["total_cpu_s"] = r.timings.cpu_s + stage.setup_cpu_s;
   s["eval_wall_s"] = r.timings.eval_wall_s();
   s["solver_wall_s"] = r.timings.solver_wall_s();
   s["eval"] = {{"f", timing_json(r.timings.f)},
@@ -173,7 +179,6 @@ nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& n
   }
   s["failed_evaluations"] = r.failed_evaluations;
   s["last_failure"] = r.last_failure;
-  s["setup_s"] = nlp.setup_seconds();
   s["n_variables"] = nlp.num_variables();
   s["n_constraints"] = nlp.num_constraints();
   s["jac_nnz"] = nlp.jacobian_pattern().nnz();
@@ -353,7 +358,7 @@ int run_solve(const SolveCommandOptions& o) {
   // What this run used, in full: `stride solve <dir>/config.yaml` runs it again.
   std::ofstream((root / "config.yaml").string()) << to_yaml(rc);
   if (stages.size() == 1 && sr.stages.size() == 1) {
-    write_solve(root, *nlp, rc, pc, r, rc.warm_start, o.pictures);
+    write_solve(root, *nlp, rc, sr.stages.back(), rc.warm_start, o.pictures);
   } else {
     nlohmann::json top;
     top["stride_version"] = STRIDE_VERSION;
@@ -370,7 +375,7 @@ int run_solve(const SolveCommandOptions& o) {
     top["stages"] = nlohmann::json::array();
     for (const auto& st : sr.stages) {
       const problem::CollocationNlp stage_nlp(st.config);
-      write_solve(root / st.label, stage_nlp, rc, st.config, st.result,
+      write_solve(root / st.label, stage_nlp, rc, st,
                   &st == &sr.stages.front() ? rc.warm_start : "", o.pictures);
       top["stages"].push_back({{"label", st.label},
                                {"N", st.config.N},
@@ -384,6 +389,8 @@ int run_solve(const SolveCommandOptions& o) {
                                {"objective", st.result.objective},
                                {"wall_s", st.result.timings.wall_s},
                                {"cpu_s", st.result.timings.cpu_s},
+                               {"setup_s", st.setup_s},
+                               {"setup_cpu_s", st.setup_cpu_s},
                                {"predicted", st.predicted},
                                {"dir", st.label}});
     }

@@ -57,8 +57,10 @@ json cell_result_from(const Cell& c, const fs::path& dir) {
   if (!c.two_stage) {
     r["status"] = s["status"];
     r["converged"] = s["converged"];
-    r["cpu_s"] = s["cpu_s"];
-    r["wall_s"] = s["wall_s"];
+    // The solve and the building of its NLP, as the strategies' totals count them (summaries
+    // written before set-up was counted hold only the solve's).
+    r["cpu_s"] = s.contains("total_cpu_s") ? s["total_cpu_s"] : s["cpu_s"];
+    r["wall_s"] = s["wall_s"].get<double>() + s.value("setup_s", 0.0);
     r["iterations"] = s["iterations"];
     r["objective"] = s["objective"];
     return r;

@@ -1,5 +1,7 @@
 #include "backend_support.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -7,6 +9,13 @@
 #include <vector>
 
 namespace stride::backends {
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 std::string option_text(const OptionValue& v) {
   std::ostringstream os;
   std::visit([&](const auto& x) { os << x; }, v);

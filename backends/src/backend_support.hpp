@@ -3,8 +3,6 @@
 // the option map with a clear error for anything unknown, and the result's bookkeeping at the
 // returned point (objective and violations recomputed there).
 
-#include <time.h>
-
 #include <chrono>
 #include <set>
 #include <string>
@@ -12,12 +10,6 @@
 #include "stride/backends/solver.hpp"
 
 namespace stride::backends {
-
-inline double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 /// An option's value as the user would write it (messages).
 std::string option_text(const OptionValue& v);

@@ -84,32 +84,7 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
   jac_pattern_.col.assign(all.col.begin() + static_cast<std::ptrdiff_t>(gradient_entries_),
                           all.col.end());
   setup_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  // Bounds: joint, speed, torque limits; fixed initial and final states; fn >= fn_min.
-  const double inf = ProblemConfig::kInf;
-  x_lower_.assign(layout_.num_variables(), -inf);
-  x_upper_.assign(layout_.num_variables(), inf);
-  const std::vector<double> qf = config_.final_configuration();
-  for (std::size_t k = 0; k <= N; ++k) {
-    for (std::size_t i = 0; i < n; ++i) {
-      double ql = config_.q_lower[i], qu = config_.q_upper[i];
-      double vl = -config_.qd_max[i], vu = config_.qd_max[i];
-      if (k == 0) ql = qu = config_.q_initial[i], vl = vu = config_.qd_initial[i];
-      if (k == N) ql = qu = qf[i], vl = vu = config_.qd_final[i];
-      x_lower_[layout_.q(k, i)] = ql;
-      x_upper_[layout_.q(k, i)] = qu;
-      x_lower_[layout_.qd(k, i)] = vl;
-      x_upper_[layout_.qd(k, i)] = vu;
-    }
-    if (k == N) break;
-    for (std::size_t j = 0; j < m; ++j) {
-      x_lower_[layout_.u(k, j)] = -config_.u_max[j];
-      x_upper_[layout_.u(k, j)] = config_.u_max[j];
-    }
-    for (std::size_t a = 0; a < c; ++a) x_lower_[layout_.fn(k, a)] = config_.fn_min;
-  }
-  g_bound_.assign(layout_.num_constraints(), 0.0);
-  x0_ = naive_guess(config_);
+  apply_configuration();
 
   y_.resize(1 + layout_.num_constraints());
   jac_all_.resize(all.nnz());
@@ -142,6 +117,55 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
       con_names_[layout_.tangential_contact_row(k, a)] = "contact_ft" + suffix(a) + at;
     }
   }
+}
+
+bool CollocationNlp::same_recording(const ProblemConfig& a, const ProblemConfig& b) {
+  return a.model == b.model && a.N == b.N;
+}
+
+void CollocationNlp::reconfigure(ProblemConfig config) {
+  if (!same_recording(config, config_)) {
+    throw std::invalid_argument(
+        "stride::problem::CollocationNlp::reconfigure: another model or number of intervals (N " +
+        std::to_string(config.N) + ", recorded for " + std::to_string(config_.N) +
+        "): record a new CollocationNlp");
+  }
+  config.validate();
+  config_ = std::move(config);
+  params_ = parameter_vector(config_);
+  apply_configuration();
+  values_valid_ = jac_valid_ = false;
+  least_squares_.reset();  // it holds a copy of the parameters
+}
+
+void CollocationNlp::apply_configuration() {
+  const std::size_t n = layout_.dof(), m = layout_.actuated(), c = layout_.contacts();
+  const std::size_t N = layout_.intervals();
+  // Bounds: joint, speed, torque limits; fixed initial and final states; fn >= fn_min.
+  const double inf = ProblemConfig::kInf;
+  x_lower_.assign(layout_.num_variables(), -inf);
+  x_upper_.assign(layout_.num_variables(), inf);
+  const std::vector<double> qf = config_.final_configuration();
+  for (std::size_t k = 0; k <= N; ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
+      double ql = config_.q_lower[i], qu = config_.q_upper[i];
+      double vl = -config_.qd_max[i], vu = config_.qd_max[i];
+      if (k == 0) ql = qu = config_.q_initial[i], vl = vu = config_.qd_initial[i];
+      if (k == N) ql = qu = qf[i], vl = vu = config_.qd_final[i];
+      x_lower_[layout_.q(k, i)] = ql;
+      x_upper_[layout_.q(k, i)] = qu;
+      x_lower_[layout_.qd(k, i)] = vl;
+      x_upper_[layout_.qd(k, i)] = vu;
+    }
+    if (k == N) break;
+    for (std::size_t j = 0; j < m; ++j) {
+      x_lower_[layout_.u(k, j)] = -config_.u_max[j];
+      x_upper_[layout_.u(k, j)] = config_.u_max[j];
+    }
+    for (std::size_t a = 0; a < c; ++a) x_lower_[layout_.fn(k, a)] = config_.fn_min;
+  }
+  g_bound_.assign(layout_.num_constraints(), 0.0);
+  x0_ = naive_guess(config_);
 }
 
 void CollocationNlp::set_initial_point(std::span<const double> x0) {

@@ -1,6 +1,7 @@
 #include "stride/strategies/continuation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -39,7 +40,7 @@ double StrategyResult::wall_s() const {
 
 double StrategyResult::cpu_s() const {
   double t = 0;
-  for (const auto& s : stages) t += s.result.timings.cpu_s;
+  for (const auto& s : stages) t += s.result.timings.cpu_s + s.setup_cpu_s;
   return t;
 }
 
@@ -139,9 +140,22 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
   bool predicting = true;  // until a prediction fails
   std::unique_ptr<problem::Layout> source_layout;
   if (seed) source_layout = std::make_unique<problem::Layout>(seed->config);
+  // One recording per grid: a stage that differs from the last only in parameters (contact,
+  // slope, weights, bounds) reconfigures its NLP instead of recording and colouring it again.
+  std::unique_ptr<problem::CollocationNlp> recorded;
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const Stage& st = stages[i];
-    problem::CollocationNlp nlp(st.config);
+    const auto setup_wall0 = std::chrono::steady_clock::now();
+    const double setup_cpu0 = backends::thread_cpu_seconds();
+    if (recorded && problem::CollocationNlp::same_recording(recorded->config(), st.config)) {
+      recorded->reconfigure(st.config);
+    } else {
+      recorded = std::make_unique<problem::CollocationNlp>(st.config);
+    }
+    const double setup_cpu_s = backends::thread_cpu_seconds() - setup_cpu0;
+    const double setup_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_wall0).count();
+    problem::CollocationNlp& nlp = *recorded;
     const problem::Layout& layout = nlp.layout();
     backends::SolveOptions options = st.options;
     if (!options.analysis_cache) options.analysis_cache = chain_cache;
@@ -198,7 +212,8 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
     StageResult r;
     r.label = st.label;
     r.config = st.config;
-    r.setup_s = nlp.setup_seconds();
+    r.setup_s = setup_s;
+    r.setup_cpu_s = setup_cpu_s;
     if (predicted) {
       // First from the prediction, on a short leash; if it does not converge within it, the
       // stage is solved again from the plain start (both solves are reported and counted).
@@ -216,7 +231,7 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
         if (on_stage_start) on_stage_start(st);  // every solve is announced
         r.label = st.label;
         r.predicted = false;
-        r.setup_s = 0;
+        r.setup_s = r.setup_cpu_s = 0;
         r.result = solver.solve(nlp, options);
       }
     } else {

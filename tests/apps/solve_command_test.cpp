@@ -47,13 +47,17 @@ TEST(SolveCommand, WritesCompleteParseableOutputs) {
   ASSERT_EQ(r.code, 0) << r.output;
   nlohmann::json s;
   std::ifstream(out / "summary.json") >> s;
-  for (const char* key :
-       {"status", "converged", "iterations", "restoration_iterations", "objective",
-        "constraint_violation", "wall_s", "cpu_s", "eval", "n_variables", "n_constraints",
-        "jac_nnz", "hess_nnz", "parameters", "stride_version"}) {
+  for (const char* key : {"status", "converged", "iterations", "restoration_iterations",
+                          "objective", "constraint_violation", "wall_s", "cpu_s", "eval",
+                          "n_variables", "n_constraints", "jac_nnz", "hess_nnz", "parameters",
+                          "stride_version", "setup_s", "setup_cpu_s", "total_cpu_s"}) {
     EXPECT_TRUE(s.contains(key)) << key;
   }
   EXPECT_TRUE(s["converged"].get<bool>());
+  // What the solve cost counts the recording of its NLP too.
+  EXPECT_GT(s["setup_cpu_s"].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(s["total_cpu_s"].get<double>(),
+                   s["cpu_s"].get<double>() + s["setup_cpu_s"].get<double>());
   EXPECT_EQ(s["n_variables"].get<int>(), 2 * 3 * 41 + 4 * 40);
   EXPECT_LE(s["constraint_violation"].get<double>(), 1e-6);
   EXPECT_EQ(s["parameters"]["N"].get<int>(), 40);
@@ -115,11 +119,15 @@ TEST(SolveCommand, TwoStageWritesEachStageAndTheTotals) {
   EXPECT_EQ(top["total_iterations"].get<int>(),
             top["stages"][0]["iterations"].get<int>() + top["stages"][1]["iterations"].get<int>());
   // Where each stage's iterations went: restoration phase, factorizations (stride's solver).
+  double total_cpu = 0;
   for (const auto& st : top["stages"]) {
+    total_cpu += st["cpu_s"].get<double>() + st["setup_cpu_s"].get<double>();
+    EXPECT_GT(st["setup_cpu_s"].get<double>(), 0);  // two grids: two recordings
     EXPECT_GE(st["restoration_iterations"].get<int>(), 0);
     EXPECT_LE(st["restoration_iterations"].get<int>(), st["iterations"].get<int>());
     EXPECT_GE(st["factorizations"].get<std::int64_t>(), st["iterations"].get<std::int64_t>());
   }
+  EXPECT_NEAR(top["total_cpu_s"].get<double>(), total_cpu, 1e-12);
   for (const char* stage : {"stage1", "stage2"}) {
     EXPECT_TRUE(fs::exists(out / stage / "summary.json")) << stage;
     EXPECT_TRUE(fs::exists(out / stage / "trajectory.csv")) << stage;

@@ -210,6 +210,86 @@ INSTANTIATE_TEST_SUITE_P(Chains, Derivatives, ::testing::Values(0, 1), [](const 
   return info.param == 0 ? "prr_N200" : "cart_pendulum";
 });
 
+// A reconfigured NLP is the fresh recording of its new configuration, bit for bit: the tapes
+// read every changed value as a parameter or a bound, none as a recorded constant.
+TEST(Transcription, AReconfiguredNlpEvaluatesAsAFreshRecording) {
+  ProblemConfig first;
+  first.N = 12;
+  first.contact.kappa = 1e4 / 8;
+  ProblemConfig second = first;
+  second.contact.kappa = 1e4 / 5.04;
+  second.contact.vhat = 5e-3 * 5.04;
+  second.slope = 0.2;
+  second.T = 5.5;
+  second.weights.sliding = 0.02;
+  second.u_max = {40.0, 45.0};
+  second.fn_min = 0.5;
+  second.distance = 2.5;
+  CollocationNlp reused{first};
+  std::vector<double> g(reused.num_constraints());
+  const std::vector<double> at_first = random_point(reused, 3);
+  ASSERT_TRUE(reused.constraints(at_first, g).ok);  // fills the caches the change must drop
+  ASSERT_TRUE(CollocationNlp::same_recording(first, second));
+  reused.reconfigure(second);
+  CollocationNlp fresh{second};
+  EXPECT_EQ(reused.config(), second);
+
+  const auto equal = [](std::span<const double> a, std::span<const double> b) {
+    return std::vector<double>(a.begin(), a.end()) == std::vector<double>(b.begin(), b.end());
+  };
+  EXPECT_TRUE(equal(reused.variable_lower(), fresh.variable_lower()));
+  EXPECT_TRUE(equal(reused.variable_upper(), fresh.variable_upper()));
+  EXPECT_TRUE(equal(reused.initial_point(), fresh.initial_point()));
+  EXPECT_TRUE(equal(reused.parameters(), fresh.parameters()));
+  EXPECT_EQ(reused.jacobian_pattern().col, fresh.jacobian_pattern().col);
+  EXPECT_EQ(reused.hessian_pattern().col, fresh.hessian_pattern().col);
+
+  const std::vector<double> x = random_point(fresh, 5);
+  std::vector<double> lambda(fresh.num_constraints());
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> d(-1, 1);
+  for (double& l : lambda) l = d(rng);
+  double f_reused = 0, f_fresh = 0;
+  std::vector<double> g_fresh(fresh.num_constraints()), grad(fresh.num_variables()),
+      grad_fresh(fresh.num_variables()), jac(fresh.jacobian_pattern().nnz()), jac_fresh(jac.size()),
+      hess(fresh.hessian_pattern().nnz()), hess_fresh(hess.size());
+  for (const std::vector<double>* point : {&x, &at_first}) {  // at_first: the dropped cache's x
+    ASSERT_TRUE(reused.objective(*point, f_reused).ok);
+    ASSERT_TRUE(fresh.objective(*point, f_fresh).ok);
+    EXPECT_EQ(f_reused, f_fresh);
+    ASSERT_TRUE(reused.constraints(*point, g).ok);
+    ASSERT_TRUE(fresh.constraints(*point, g_fresh).ok);
+    EXPECT_EQ(g, g_fresh);
+    ASSERT_TRUE(reused.gradient(*point, grad).ok);
+    ASSERT_TRUE(fresh.gradient(*point, grad_fresh).ok);
+    EXPECT_EQ(grad, grad_fresh);
+    ASSERT_TRUE(reused.jacobian(*point, jac).ok);
+    ASSERT_TRUE(fresh.jacobian(*point, jac_fresh).ok);
+    EXPECT_EQ(jac, jac_fresh);
+    ASSERT_TRUE(reused.hessian(*point, 0.7, lambda, hess).ok);
+    ASSERT_TRUE(fresh.hessian(*point, 0.7, lambda, hess_fresh).ok);
+    EXPECT_EQ(hess, hess_fresh);
+  }
+}
+
+TEST(Transcription, ReconfigureRefusesAnotherGridOrModelAndABadValue) {
+  ProblemConfig c;
+  c.N = 8;
+  CollocationNlp nlp{c};
+  ProblemConfig finer = c;
+  finer.N = 16;
+  EXPECT_FALSE(CollocationNlp::same_recording(c, finer));
+  EXPECT_THROW(nlp.reconfigure(finer), std::invalid_argument);
+  ProblemConfig other_model = c;
+  other_model.model.links[0].mass += 1;
+  EXPECT_FALSE(CollocationNlp::same_recording(c, other_model));
+  EXPECT_THROW(nlp.reconfigure(other_model), std::invalid_argument);
+  ProblemConfig bad = c;
+  bad.contact.kappa = -1;
+  EXPECT_THROW(nlp.reconfigure(bad), ConfigError);
+  EXPECT_EQ(nlp.config(), c);  // nothing changed
+}
+
 TEST(Transcription, AFailedEvaluationNamesTheConstraint) {
   ProblemConfig c;
   c.N = 10;

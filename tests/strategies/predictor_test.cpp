@@ -1,6 +1,7 @@
 // The secant predictor of a continuation (Stage::predict), against a scripted solver: what each
 // stage is started from and with which options, when a prediction is retried from the plain
-// start and when it is not made at all. No optimisation runs here.
+// start and when it is not made at all; and which NLP each solve runs on (one recording per
+// grid). No optimisation runs here.
 
 #include <gtest/gtest.h>
 
@@ -40,6 +41,7 @@ class ScriptedSolver : public backends::Solver {
     std::optional<std::int64_t> iteration_limit;
     double kappa = 0;
     int N = 0;
+    const problem::Nlp* nlp = nullptr;
   };
   std::vector<Call> calls;
 
@@ -52,6 +54,7 @@ class ScriptedSolver : public backends::Solver {
     for (const auto& [key, value] : o.options) call.options[key] = value;
     call.iteration_cap = o.iteration_cap;
     call.iteration_limit = o.iteration_limit;
+    call.nlp = &nlp;
     if (const auto* c = dynamic_cast<const problem::CollocationNlp*>(&nlp)) {
       call.kappa = c->config().contact.kappa;
       call.N = c->config().N;
@@ -280,6 +283,38 @@ TEST(Predictor, AutoOnALargeGridSolvesTheTargetDirectly) {
   run_auto(bound, scheduled, WarmStartMode::kPrimal);
   ASSERT_GT(scheduled.calls.size(), 1u);
   EXPECT_EQ(scheduled.calls[0].N, bound.N / 4);
+}
+
+TEST(Predictor, StagesOnOneGridRunOnOneRecordingAndItsSetUpIsCounted) {
+  const problem::ProblemConfig t = small();
+  std::vector<Stage> stages = tightening(t, 2);  // three stages on N = 12
+  Stage finer{"finer", t, {}};
+  finer.config.N = 24;
+  Stage steeper = finer;
+  steeper.label = "steeper";
+  steeper.config.slope = 0.2;
+  stages.push_back(finer);
+  stages.push_back(steeper);
+  ScriptedSolver solver("scripted");
+  const StrategyResult r = run_continuation(stages, solver, WarmStartMode::kIpopt);
+  ASSERT_EQ(solver.calls.size(), 5u);
+  EXPECT_EQ(solver.calls[1].nlp, solver.calls[0].nlp);
+  EXPECT_EQ(solver.calls[2].nlp, solver.calls[0].nlp);
+  EXPECT_NE(solver.calls[3].nlp, solver.calls[0].nlp);  // another grid: recorded anew
+  EXPECT_EQ(solver.calls[4].nlp, solver.calls[3].nlp);  // another slope: a parameter
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    EXPECT_EQ(solver.calls[i].kappa, stages[i].config.contact.kappa) << i;  // reconfigured
+    EXPECT_EQ(solver.calls[i].N, stages[i].config.N) << i;
+  }
+  // The scripted solves take no time: what the result counts is the set-up.
+  double setup = 0;
+  for (const StageResult& s : r.stages) {
+    EXPECT_GE(s.setup_cpu_s, 0) << s.label;
+    setup += s.setup_cpu_s;
+  }
+  EXPECT_GT(r.stages[0].setup_cpu_s, 0);
+  EXPECT_GT(r.stages[0].setup_s, 0);
+  EXPECT_DOUBLE_EQ(r.cpu_s(), setup);
 }
 
 TEST(Predictor, TheAutoScheduleFromKappaOver4TightensIn2ToThe1Over3Steps) {

@@ -120,6 +120,9 @@ struct EvalTiming {
   std::int64_t calls = 0;
 };
 
+/// The calling thread's CPU clock (s): what `Timings::cpu_s` and strategies' set-up times read.
+double thread_cpu_seconds();
+
 struct Timings {
   double wall_s = 0, cpu_s = 0;      // the whole solve (cpu: the solving thread's clock)
   EvalTiming f, grad, g, jac, hess;  // derivative evaluations

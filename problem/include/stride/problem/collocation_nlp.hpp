@@ -19,6 +19,18 @@ class CollocationNlp final : public Nlp {
   /// Validates the configuration (ConfigError on a bad value), records the tapes and patterns.
   explicit CollocationNlp(ProblemConfig config, ad::BatchOptions batch = {});
 
+  /// Whether the two configurations record the same tapes: the same model and number of
+  /// intervals (everything else — horizon, slope, contact, weights, bounds — is a tape parameter
+  /// or a bound).
+  static bool same_recording(const ProblemConfig& a, const ProblemConfig& b);
+  /// Becomes the transcription of `config`, keeping the recorded tapes, patterns and colourings:
+  /// new parameters, bounds and naive guess; the evaluation caches and the least-squares form
+  /// are dropped. std::invalid_argument unless same_recording(config, config()); ConfigError on a
+  /// bad value (nothing changed then). Why: a continuation that tightens the contact on one grid
+  /// changes only parameters, and recording and colouring again costs ~2.4 ms at N = 200 per
+  /// stage.
+  void reconfigure(ProblemConfig config);
+
   const ProblemConfig& config() const { return config_; }
   const Layout& layout() const { return layout_; }
   std::span<const double> parameters() const { return params_; }
@@ -52,6 +64,7 @@ class CollocationNlp final : public Nlp {
   std::string describe(const EvalStatus& status) const override;
 
  private:
+  void apply_configuration();  // bounds and naive guess from config_
   EvalStatus ensure_values(std::span<const double> x);
   EvalStatus ensure_jacobian(std::span<const double> x);
 

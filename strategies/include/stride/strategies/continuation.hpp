@@ -67,7 +67,9 @@ struct StageResult {
   std::string label;
   problem::ProblemConfig config;
   backends::SolveResult result;
-  double setup_s = 0;  // recording + patterns of this stage's NLP
+  /// Building this stage's NLP (recording, patterns, colouring; or reconfiguring the last
+  /// stage's when only parameters changed: CollocationNlp::reconfigure): wall and CPU seconds.
+  double setup_s = 0, setup_cpu_s = 0;
   /// This solve started from the secant prediction (Stage::predict). An abandoned prediction is
   /// a result of its own, labelled `<label>-predicted`, followed by the plain solve.
   bool predicted = false;
@@ -84,7 +86,7 @@ struct StartPoint {
 struct StrategyResult {
   std::vector<StageResult> stages;
   bool converged() const { return !stages.empty() && stages.back().result.converged(); }
-  /// Sums over the stages that ran.
+  /// Sums over the stages that ran, set-up included (cpu: the solving thread's clock).
   double wall_s() const;
   double cpu_s() const;
   int iterations() const;

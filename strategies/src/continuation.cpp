@@ -58,6 +58,14 @@ namespace {
 /// that do not (docs/experiments.md, the auto strategy).
 constexpr std::int64_t kAstrayIterations = 60;
 
+/// run_auto's smooth start (kappa/32 on the coarse grid, from the naive guess): one that needs
+/// more iterations has found a branch its chain rarely follows to the target. Measured at
+/// 1de6a8f over the 48 spec-slope and 52 slope-sweep instances: of the 42 smooth starts whose
+/// chain reached the target 40 took at most 132 iterations (the others 144 and 155), while 13 of
+/// the 36 whose chain later went astray took 141-178. It was 180: 140 gives up those two smooth
+/// paths and saves 40 coarse iterations wherever the start fails (docs/experiments.md).
+constexpr std::int64_t kSmoothStartIterations = 140;
+
 // The coordinate the secant predictor extrapolates in.
 double relaxation_coordinate(const problem::ProblemConfig& c) {
   return std::log(c.contact.kappa) - std::log(c.contact.vhat);
@@ -347,7 +355,7 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     if (smooth.empty()) {
       // Guard: a smooth coarse solve that needs more has found a branch the tightening cannot
       // follow (docs/experiments.md).
-      if (!s.options.iteration_limit) s.options.iteration_limit = 180;
+      if (!s.options.iteration_limit) s.options.iteration_limit = kSmoothStartIterations;
     } else {
       // Guard: a coarse sqrt(2) step that needs more is on a path that later goes astray.
       s.warm_iteration_limit = 30;

@@ -373,8 +373,9 @@ int run_solve(const SolveCommandOptions& o) {
     top["total_cpu_s"] = sr.cpu_s();
     top["total_iterations"] = sr.iterations();
     top["stages"] = nlohmann::json::array();
+    std::unique_ptr<problem::CollocationNlp> recorded;  // one recording per grid, as the solve
     for (const auto& st : sr.stages) {
-      const problem::CollocationNlp stage_nlp(st.config);
+      const problem::CollocationNlp& stage_nlp = problem::reuse_recording(recorded, st.config);
       write_solve(root / st.label, stage_nlp, rc, st,
                   &st == &sr.stages.front() ? rc.warm_start : "", o.pictures);
       top["stages"].push_back({{"label", st.label},

@@ -138,6 +138,16 @@ void CollocationNlp::reconfigure(ProblemConfig config) {
   least_squares_.reset();  // it holds a copy of the parameters
 }
 
+CollocationNlp& reuse_recording(std::unique_ptr<CollocationNlp>& slot,
+                                const ProblemConfig& config) {
+  if (slot && CollocationNlp::same_recording(slot->config(), config)) {
+    slot->reconfigure(config);
+  } else {
+    slot = std::make_unique<CollocationNlp>(config);
+  }
+  return *slot;
+}
+
 void CollocationNlp::apply_configuration() {
   const std::size_t n = layout_.dof(), m = layout_.actuated(), c = layout_.contacts();
   const std::size_t N = layout_.intervals();

@@ -155,15 +155,10 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
     const Stage& st = stages[i];
     const auto setup_wall0 = std::chrono::steady_clock::now();
     const double setup_cpu0 = backends::thread_cpu_seconds();
-    if (recorded && problem::CollocationNlp::same_recording(recorded->config(), st.config)) {
-      recorded->reconfigure(st.config);
-    } else {
-      recorded = std::make_unique<problem::CollocationNlp>(st.config);
-    }
+    problem::CollocationNlp& nlp = problem::reuse_recording(recorded, st.config);
     const double setup_cpu_s = backends::thread_cpu_seconds() - setup_cpu0;
     const double setup_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_wall0).count();
-    problem::CollocationNlp& nlp = *recorded;
     const problem::Layout& layout = nlp.layout();
     backends::SolveOptions options = st.options;
     if (!options.analysis_cache) options.analysis_cache = chain_cache;

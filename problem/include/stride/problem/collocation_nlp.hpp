@@ -84,4 +84,8 @@ class CollocationNlp final : public Nlp {
   std::unique_ptr<LeastSquaresObjective> least_squares_;
 };
 
+/// `slot` made the transcription of `config`: the NLP it holds reconfigured when it was recorded
+/// for the same model and grid (CollocationNlp::same_recording), a new recording otherwise.
+CollocationNlp& reuse_recording(std::unique_ptr<CollocationNlp>& slot, const ProblemConfig& config);
+
 }  // namespace stride::problem

@@ -61,7 +61,7 @@ constexpr std::int64_t kAstrayIterations = 60;
 /// run_auto's smooth start (kappa/32 on the coarse grid, from the naive guess): one that needs
 /// more iterations has found a branch its chain rarely follows to the target. Measured at
 /// 1de6a8f over the 48 spec-slope and 52 slope-sweep instances: of the 42 smooth starts whose
-/// chain reached the target 40 took at most 132 iterations (the others 144 and 155), while 13 of
+/// chain reached the target 40 took at most 132 iterations (the others 144 and 155), while 14 of
 /// the 36 whose chain later went astray took 141-178. It was 180: 140 gives up those two smooth
 /// paths and saves 40 coarse iterations wherever the start fails (docs/experiments.md).
 constexpr std::int64_t kSmoothStartIterations = 140;

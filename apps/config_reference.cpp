@@ -77,9 +77,11 @@ std::vector<ConfigKey> make_keys() {
        "(none)"},
       {"warm_start", "path", "start from an earlier trajectory.csv instead of the naive guess",
        "(none)"},
-      {"strategy.type", "single, two-stage, continuation or auto",
-       "how the problem is solved: directly, after a coarse stage, after listed stages, or by "
-       "stride's schedule (directly above N = 800, where continuation was measured not to pay)",
+      {"strategy.type", "single, two-stage, continuation, auto or race",
+       "how the problem is solved: directly, after a coarse stage, after listed stages, by "
+       "stride's schedule (directly above N = 800, where continuation was measured not to pay), "
+       "or by a race of that schedule and the kappa/4 one on two threads (the wall time's tail "
+       "cut, about twice the CPU time)",
        ""},
       {"strategy.warm_start_mode", "primal, primal-dual or ipopt", "what a stage hands the next",
        ""},

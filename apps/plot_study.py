@@ -21,7 +21,13 @@ def instances(c):
             if isinstance(r.get("cpu_s"), (int, float))]
 
 
+def is_race(c):
+    return c.get("strategy") == "race"
+
+
 def cell_colour(c):
+    if is_race(c):
+        return "tab:purple"
     return "tab:green" if c.get("automatic") else "tab:blue" if c["two_stage"] else "tab:gray"
 
 
@@ -47,7 +53,8 @@ def spread_boxes(ax, cells):
     ax.set_ylabel("total CPU s (log)")
     n = max(len(d) for d in data) if data else 0
     ax.set_title(f"spread over {n} instances per cell: box quartiles, whiskers min-max\n"
-                 "gray single stage, blue two-stage, green auto; red x: not converged",
+                 "gray single stage, blue two-stage, green auto, purple race (CPU of both "
+                 "threads); red x: not converged",
                  fontsize=9)
     ax.grid(alpha=0.3, axis="y")
 
@@ -112,7 +119,8 @@ def main(out):
         # median over each ensemble, with every instance as a point).
         fig, (ax_t, ax_j) = plt.subplots(1, 2, figsize=(12, 4.2))
         kinds = [("single stage", lambda c: not c["two_stage"] and not c.get("automatic"), "tab:gray", "o"),
-                 ("auto", lambda c: c.get("automatic"), "tab:green", "s"),
+                 ("auto", lambda c: c.get("automatic") and not is_race(c), "tab:green", "s"),
+                 ("race (CPU, both threads)", is_race, "tab:purple", "D"),
                  ("two-stage", lambda c: c["two_stage"], "tab:blue", "^")]
         for label, pick, colour, marker in kinds:
             if ensemble:

@@ -289,8 +289,8 @@ void read_strategy(const YAML::Node& n, RunConfig& r) {
   if (n["type"]) {
     r.strategy = as_string(n["type"], "strategy.type");
     if (r.strategy != "single" && r.strategy != "two-stage" && r.strategy != "continuation" &&
-        r.strategy != "auto") {
-      bad("strategy.type", n["type"], "single, two-stage, continuation or auto");
+        r.strategy != "auto" && r.strategy != "race") {
+      bad("strategy.type", n["type"], "single, two-stage, continuation, auto or race");
     }
   }
   if (n["warm_start_mode"]) {

@@ -24,6 +24,7 @@
 #include "run_config.hpp"
 #include "stride/problem/fd_check.hpp"
 #include "stride/strategies/continuation.hpp"
+#include "stride/strategies/race.hpp"
 #include "trajectory_io.hpp"
 
 extern char** environ;
@@ -269,6 +270,32 @@ class LongRunReport {
   int restoration_ = 0;
 };
 
+/// summary.json's account of a race: who won, and what each entrant did.
+nlohmann::json race_json(const strategies::RaceResult& race) {
+  nlohmann::json entrants = nlohmann::json::array();
+  for (const auto& e : race.entrants) {
+    const auto& stages = e.result.stages;
+    entrants.push_back({{"name", e.name},
+                        {"converged", e.result.converged()},
+                        {"status", stages.empty() ? "none"
+                                                  : std::string(backends::status_name(
+                                                        stages.back().result.status))},
+                        {"stopped_by_race", e.stopped},
+                        {"solves", stages.size()},
+                        {"iterations", e.result.iterations()},
+                        {"work", e.work},
+                        {"objective", stages.empty() ? 0.0 : stages.back().result.objective},
+                        {"wall_s", e.wall_s},
+                        {"cpu_s", e.result.cpu_s()}});
+  }
+  return {{"winner", race.won().name},
+          {"wall_s", race.wall_s},
+          {"cpu_s", race.cpu_s()},
+          {"concurrent", race.concurrent},
+          {"work_model", "iterations on N intervals count (N + 30) / (target N + 30)"},
+          {"entrants", entrants}};
+}
+
 }  // namespace
 
 int run_solve(const SolveCommandOptions& o) {
@@ -322,22 +349,46 @@ int run_solve(const SolveCommandOptions& o) {
     }
   }
   const strategies::WarmStartMode mode = strategies::parse_mode(rc.warm_start_mode);
+  const auto print_stage = [&](const std::string& prefix, const strategies::Stage& st) {
+    const problem::Layout sizes_only(st.config);  // sizes without recording tapes
+    std::printf(
+        "stride solve [%s%s]: N = %d, T = %g s, slope = %.6g rad, kappa = %g, vhat = %g;"
+        " %zu variables, %zu constraints\n",
+        prefix.c_str(), st.label.c_str(), st.config.N, st.config.T, st.config.slope,
+        st.config.contact.kappa, st.config.contact.vhat, sizes_only.num_variables(),
+        sizes_only.num_constraints());
+  };
   const auto announce = [&](const strategies::Stage& st) {
     if (o.quiet) {
       long_run.start(st.label);
       return;
     }
-    const problem::Layout sizes_only(st.config);  // sizes without recording tapes
-    std::printf(
-        "stride solve [%s]: N = %d, T = %g s, slope = %.6g rad, kappa = %g, vhat = %g;"
-        " %zu variables, %zu constraints\n",
-        st.label.c_str(), st.config.N, st.config.T, st.config.slope, st.config.contact.kappa,
-        st.config.contact.vhat, sizes_only.num_variables(), sizes_only.num_constraints());
+    print_stage("", st);
   };
   const strategies::StartPoint* start = warm ? &*warm : nullptr;
+  std::optional<strategies::RaceResult> race;
+  if (rc.strategy == "race") {
+    // Two threads at once: their iteration tables would interleave, so each says only which
+    // stage it starts and, when one runs long, where it is.
+    std::vector<LongRunReport> long_runs(2, long_run);
+    strategies::RaceCallbacks callbacks;
+    callbacks.on_stage_start = [&](std::size_t entrant, const strategies::Stage& st) {
+      LongRunReport& report = long_runs.at(entrant);
+      report.start((entrant == 0 ? "auto/" : "") + st.label);
+      if (!o.quiet) print_stage(entrant == 0 ? "auto/" : "", st);
+    };
+    callbacks.on_iteration = [&](std::size_t entrant, const backends::IterationInfo& i) {
+      long_runs.at(entrant)(i);
+    };
+    const std::string backend = rc.backend;
+    race = strategies::run_race(
+        pc, [&] { return backends::make_solver(backend); }, mode, so, callbacks, start);
+  }
   const strategies::StrategyResult sr =
-      rc.strategy == "auto" ? strategies::run_auto(pc, *solver, mode, so, announce, start)
-                            : strategies::run_continuation(stages, *solver, mode, start, announce);
+      race ? race->won().result
+      : rc.strategy == "auto"
+          ? strategies::run_auto(pc, *solver, mode, so, announce, start)
+          : strategies::run_continuation(stages, *solver, mode, start, announce);
 
   const backends::SolveResult& r = sr.stages.back().result;
   if (r.status == backends::SolveStatus::kInvalidOption ||
@@ -357,7 +408,7 @@ int run_solve(const SolveCommandOptions& o) {
   const fs::path root = out.file("");
   // What this run used, in full: `stride solve <dir>/config.yaml` runs it again.
   std::ofstream((root / "config.yaml").string()) << to_yaml(rc);
-  if (stages.size() == 1 && sr.stages.size() == 1) {
+  if (!race && stages.size() == 1 && sr.stages.size() == 1) {
     write_solve(root, *nlp, rc, sr.stages.back(), rc.warm_start, o.pictures);
   } else {
     nlohmann::json top;
@@ -369,9 +420,10 @@ int run_solve(const SolveCommandOptions& o) {
     top["status"] = std::string(backends::status_name(r.status));
     top["objective"] = r.objective;
     top["constraint_violation"] = r.constraint_violation;
-    top["total_wall_s"] = sr.wall_s();
-    top["total_cpu_s"] = sr.cpu_s();
+    top["total_wall_s"] = race ? race->wall_s : sr.wall_s();
+    top["total_cpu_s"] = race ? race->cpu_s() : sr.cpu_s();
     top["total_iterations"] = sr.iterations();
+    if (race) top["race"] = race_json(*race);
     top["stages"] = nlohmann::json::array();
     std::unique_ptr<problem::CollocationNlp> recorded;  // one recording per grid, as the solve
     for (const auto& st : sr.stages) {
@@ -409,7 +461,19 @@ int run_solve(const SolveCommandOptions& o) {
         sres.timings.wall_s, sres.timings.eval_wall_s(), backend_label(sres.backend).c_str(),
         sres.timings.solver_wall_s(), sres.timings.cpu_s);
   }
-  if (sr.stages.size() > 1) {
+  if (race) {
+    for (const auto& e : race->entrants) {
+      std::printf(
+          "stride solve: race entrant %s: %s after %zu solves, %d iterations (work %.1f), "
+          "%.2f s wall, %.2f s cpu%s\n",
+          e.name.c_str(), e.result.converged() ? "converged" : "not converged",
+          e.result.stages.size(), e.result.iterations(), e.work, e.wall_s, e.result.cpu_s(),
+          e.stopped ? " (stopped: beaten)" : "");
+    }
+    std::printf("stride solve: race won by %s: %d iterations; the race %.2f s wall, %.2f s cpu%s\n",
+                race->won().name.c_str(), sr.iterations(), race->wall_s, race->cpu_s(),
+                race->concurrent ? "" : " (in turn: this linear solver cannot run two at once)");
+  } else if (sr.stages.size() > 1) {
     std::printf("stride solve: %s strategy, %zu stages: %d iterations, %.2f s wall, %.2f s cpu\n",
                 rc.strategy.c_str(), sr.stages.size(), sr.iterations(), sr.wall_s(), sr.cpu_s());
   }

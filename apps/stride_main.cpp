@@ -66,10 +66,13 @@ int main(int argc, char** argv) {
                       "print the effective configuration (the file and every --set applied) as "
                       "YAML and exit; every key is in docs/config.md");
   solve_cmd
-      ->add_option("--strategy", solve.strategy,
-                   "single, two-stage (default stage 1: N/2, kappa/2, 2 vhat), "
-                   "continuation (strategy.stages in the config) or auto (stride's schedule)")
-      ->check(CLI::IsMember({"single", "two-stage", "continuation", "auto"}));
+      ->add_option(
+          "--strategy", solve.strategy,
+          "single, two-stage (default stage 1: N/2, kappa/2, 2 vhat), "
+          "continuation (strategy.stages in the config), auto (stride's schedule) or race (auto "
+          "against the kappa/4 schedule on two threads: the first to converge by work "
+          "wins)")
+      ->check(CLI::IsMember({"single", "two-stage", "continuation", "auto", "race"}));
 
   stride::apps::SolveCommandOptions check;
   check.out.clear();

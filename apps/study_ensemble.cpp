@@ -106,7 +106,7 @@ void write_ensemble_section(std::ostream& md, const std::vector<json>& results, 
     }
   }
 
-  std::ostringstream table;
+  std::ostringstream table, race_table;
   int auto_cells = 0, auto_met = 0;
   for (const auto& r : results) {
     if (!r.contains("ensemble") || (!r["two_stage"].get<bool>() && !r.value("automatic", false)))
@@ -127,6 +127,16 @@ void write_ensemble_section(std::ostream& md, const std::vector<json>& results, 
       ++auto_cells;
       auto_met += verdict == "met";
     }
+    if (r.value("strategy", "") == "race" && e.contains("wall_s") && s.contains("wall_s")) {
+      // Two threads: the wall time is what a race buys, its CPU time what it costs.
+      const json& single_wall = s["wall_s"]["median"];
+      race_table << "| " << r["id"].get<std::string>() << " | "
+                 << ratio_text(ratio(e["wall_s"]["median"], single_wall)) << " / "
+                 << ratio_text(ratio(e["wall_s"]["p90"], single_wall)) << " / "
+                 << ratio_text(ratio(e["wall_s"]["worst"], single_wall)) << " | "
+                 << ratio_text(median) << " / " << ratio_text(p90) << " / " << ratio_text(worst)
+                 << " |\n";
+    }
     table << "| " << r["id"].get<std::string>() << " | " << it->first << " | " << converged_text(e)
           << " (" << converged_text(s) << ") | " << ratio_text(median) << " | " << ratio_text(p90)
           << " | " << ratio_text(worst) << " | " << figure(j, 4) << " (" << figure(single_j, 4)
@@ -143,8 +153,16 @@ void write_ensemble_section(std::ostream& md, const std::vector<json>& results, 
         "targets |\n|---|---|---|---|---|---|---|---|\n"
      << table.str();
   if (auto_cells) {
-    md << "\n`--strategy auto` meets every target in " << auto_met << " of " << auto_cells
-       << " cells.\n";
+    md << "\n"
+       << (race_table.str().empty() ? "`--strategy auto` meets" : "auto and race meet")
+       << " every target in " << auto_met << " of " << auto_cells << " cells.\n";
+  }
+  if (!race_table.str().empty()) {
+    md << "\n### The race in wall time\n\n`--strategy race` runs two schedules on two threads: "
+          "its wall time over the single stage's median wall time, beside its CPU time (both "
+          "threads) over the single stage's median CPU time.\n\n| cell | wall: median / p90 / "
+          "worst | CPU: median / p90 / worst |\n|---|---|---|\n"
+       << race_table.str();
   }
 }
 

@@ -164,10 +164,10 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (k != "base" && k != "reference" && k != "slopes" && k != "N1" && k != "kappa_factor" &&
-        k != "vhat_factor" && k != "auto" && k != "ensemble") {
-      throw ConfigError(
-          "grid." + k, "(present)",
-          "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, auto, ensemble");
+        k != "vhat_factor" && k != "auto" && k != "race" && k != "ensemble") {
+      throw ConfigError("grid." + k, "(present)",
+                        "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, "
+                        "auto, race, ensemble");
     }
   }
   if (root["base"]) {
@@ -181,6 +181,7 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
                                                     : std::vector<double>{base.problem.slope};
   const bool reference = read_flag(root, "reference", true);
   const bool automatic = read_flag(root, "auto", false);
+  const bool race = read_flag(root, "race", false);
   for (std::size_t s = 0; s < slopes.size(); ++s) {
     ProblemConfig c = base.problem;
     c.slope = slopes[s];
@@ -198,12 +199,12 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
     kf = read_list(root["kappa_factor"], "grid.kappa_factor");
     vf = read_list(root["vhat_factor"], "grid.vhat_factor");
   }
-  if (!reference && !automatic && !two_stage) {
+  if (!reference && !automatic && !race && !two_stage) {
     throw ConfigError("--grid", name,
-                      "at least one kind of cell: reference: true, auto: true, or the two-stage "
-                      "axes N1, kappa_factor, vhat_factor");
+                      "at least one kind of cell: reference: true, auto: true, race: true, or the "
+                      "two-stage axes N1, kappa_factor, vhat_factor");
   }
-  const double per_slope = (reference ? 1.0 : 0.0) + (automatic ? 1.0 : 0.0) +
+  const double per_slope = (reference ? 1.0 : 0.0) + (automatic ? 1.0 : 0.0) + (race ? 1.0 : 0.0) +
                            static_cast<double>(N1.size() * kf.size() * vf.size());
   if (per_slope * static_cast<double>(slopes.size()) > kMaxCells) {
     throw ConfigError("--grid",
@@ -216,6 +217,10 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
     if (automatic) {
       g.cells.push_back(
           {table + "_auto", table, slopes[s], false, 0, 1, 1, true, table + "_single"});
+    }
+    if (race) {
+      g.cells.push_back(
+          {table + "_race", table, slopes[s], false, 0, 1, 1, true, table + "_single", true});
     }
     for (double n1 : N1) {
       if (!(n1 >= 2 && n1 <= ProblemConfig::kMaxIntervals) || n1 != std::floor(n1)) {
@@ -294,7 +299,9 @@ std::vector<std::string> cell_sets(const Cell& c, const Grid& g, const RunConfig
          "strategy.stage1.contact.kappa=" + num(base.problem.contact.kappa * c.kappa_factor, 17),
          "strategy.stage1.contact.vhat=" + num(base.problem.contact.vhat * c.vhat_factor, 17)});
   } else {
-    a.push_back(std::string("strategy.type=") + (c.automatic ? "auto" : "single"));
+    a.push_back(std::string("strategy.type=") + (c.race        ? "race"
+                                                 : c.automatic ? "auto"
+                                                               : "single"));
   }
   return a;
 }

@@ -5,7 +5,8 @@
 //
 // A grid file: base (problem overrides for every cell), slopes (a list; default the base's),
 // reference (a single-stage cell per slope, default true), auto (an `--strategy auto` cell per
-// slope, default false), and the two-stage axes N1, kappa_factor, vhat_factor (all three or
+// slope, default false), race (an `--strategy race` cell per slope, default false), and the
+// two-stage axes N1, kappa_factor, vhat_factor (all three or
 // none): a two-stage cell for every combination, and ensemble: K instances of every cell
 // (`ensemble: K`, or a map {instances, scale, parameter}).
 
@@ -26,6 +27,8 @@ struct Cell {
   /// of the same slope it is measured against.
   bool automatic = false;
   std::string against{};
+  /// With `automatic`: `--strategy race` (auto against the kappa/4 schedule) instead.
+  bool race = false;
   /// The ensemble's parameter as this cell solves it (instance 0's value).
   double nominal_value = 0;
 };

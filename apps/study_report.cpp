@@ -41,6 +41,12 @@ std::string cell_text(const json& r) {
   return os.str();
 }
 
+/// "single", "two-stage", "auto" or "race" (rows written before the field: from the flags).
+std::string strategy_of(const json& r) {
+  if (r.contains("strategy")) return r["strategy"].get<std::string>();
+  return r.value("automatic", false) ? "auto" : r["two_stage"].get<bool>() ? "two-stage" : "single";
+}
+
 /// An auto cell against the single-stage cell it names in `against`.
 struct AutoComparison {
   std::string single = "-";  // the single stage's cell text
@@ -110,8 +116,9 @@ void write_custom_auto_section(std::ostream& md, const std::vector<json>& result
       fast += c.ratio <= 0.25;
       better += c.dj <= 0;
     }
-    table << "| " << num(a["slope"].get<double>(), 5) << " | " << c.single << " | " << cell_text(a)
-          << " | " << c.ratio_text() << " | " << c.dj_text() << " |\n";
+    table << "| " << num(a["slope"].get<double>(), 5) << (strategy_of(a) == "race" ? " (race)" : "")
+          << " | " << c.single << " | " << cell_text(a) << " | " << c.ratio_text() << " | "
+          << c.dj_text() << " |\n";
   }
   if (!rows) return;
   md << "\n## `--strategy auto` against the single stage of each slope\n\n| slope | single stage "
@@ -193,11 +200,8 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
   for (const auto& r : results) {
     const bool two = r["two_stage"].get<bool>() && r.contains("stage2");
     csv << r["id"].get<std::string>() << "," << r["table"].get<std::string>() << ","
-        << num(r["slope"].get<double>(), 10) << ","
-        << (r.value("automatic", false)  ? "auto"
-            : r["two_stage"].get<bool>() ? "two-stage"
-                                         : "single")
-        << "," << (r["two_stage"].get<bool>() ? 1 : 0) << "," << r["N1"].get<int>() << ","
+        << num(r["slope"].get<double>(), 10) << "," << strategy_of(r) << ","
+        << (r["two_stage"].get<bool>() ? 1 : 0) << "," << r["N1"].get<int>() << ","
         << r["kappa_factor"].get<double>() << "," << r["vhat_factor"].get<double>() << ","
         << r["status"].get<std::string>() << "," << (r.value("converged", false) ? 1 : 0) << ","
         << (two ? num(r["stage1"]["cpu_s"].get<double>()) : "") << ","
@@ -294,10 +298,8 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
         saving = num(100 * (1 - r["cpu_s"].get<double>() / ref), 3) + " %";
       }
       md << "| " << r["id"].get<std::string>() << " | " << num(r["slope"].get<double>(), 5) << " | "
-         << (two                           ? std::to_string(r["N1"].get<int>())
-             : r.value("automatic", false) ? "auto"
-                                           : "single")
-         << " | " << (two ? num(r["kappa_factor"].get<double>()) : "-") << " | "
+         << (two ? std::to_string(r["N1"].get<int>()) : strategy_of(r)) << " | "
+         << (two ? num(r["kappa_factor"].get<double>()) : "-") << " | "
          << (two ? num(r["vhat_factor"].get<double>()) : "-") << " | " << cell_text(r) << " | "
          << saving << " |\n";
     }

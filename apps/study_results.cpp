@@ -22,6 +22,10 @@ json cell_fields(const Cell& c) {
           {"kappa_factor", c.kappa_factor},
           {"vhat_factor", c.vhat_factor},
           {"automatic", c.automatic},
+          {"strategy", c.race        ? "race"
+                       : c.automatic ? "auto"
+                       : c.two_stage ? "two-stage"
+                                     : "single"},
           {"against", c.against}};
 }
 
@@ -52,6 +56,7 @@ json cell_result_from(const Cell& c, const fs::path& dir) {
     r["wall_s"] = s["total_wall_s"];
     r["iterations"] = s["total_iterations"];
     r["objective"] = s["objective"];
+    if (s.contains("race")) r["race"] = s["race"];
     return r;
   }
   if (!c.two_stage) {
@@ -145,7 +150,7 @@ json ensemble_cell_result(const Cell& c, const fs::path& cells, int repeat, cons
   json r = repeated_cell_result(c, cells, repeat, 0);
   if (e.instances <= 1) return r;
   json instances = json::array();
-  std::vector<double> cpu, iterations, objective;
+  std::vector<double> cpu, wall, iterations, objective;
   int converged = 0, missing = 0;
   for (int k = 0; k < e.instances; ++k) {
     const json run = k == 0 ? r : repeated_cell_result(c, cells, repeat, k);
@@ -159,6 +164,7 @@ json ensemble_cell_result(const Cell& c, const fs::path& cells, int repeat, cons
     const auto number = [&](const char* f) { return run.contains(f) && run[f].is_number(); };
     if (number("cpu_s") && number("iterations") && number("objective")) {
       cpu.push_back(run["cpu_s"].get<double>());
+      if (number("wall_s")) wall.push_back(run["wall_s"].get<double>());
       iterations.push_back(run["iterations"].get<double>());
       objective.push_back(run["objective"].get<double>());
     } else {
@@ -172,6 +178,7 @@ json ensemble_cell_result(const Cell& c, const fs::path& cells, int repeat, cons
                    {"converged", converged},
                    {"missing", missing},
                    {"cpu_s", spread(cpu)},
+                   {"wall_s", spread(wall)},
                    {"iterations", spread(iterations)},
                    {"objective", spread(objective)},
                    {"runs", instances}};

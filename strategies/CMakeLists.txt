@@ -1,5 +1,7 @@
 stride_library(strategies
   src/continuation.cpp
   src/grid_transfer.cpp
+  src/race.cpp
 )
-target_link_libraries(stride_strategies PUBLIC stride::backends)
+find_package(Threads REQUIRED)
+target_link_libraries(stride_strategies PUBLIC stride::backends PRIVATE Threads::Threads)

@@ -49,5 +49,6 @@ target_compile_definitions(stride_apps_tests PRIVATE STRIDE_EXE="$<TARGET_FILE:s
 add_dependencies(stride_apps_tests stride)
 
 stride_add_test(stride_strategies_tests strategies/continuation_test.cpp
-  strategies/predictor_test.cpp strategies/transfer_test.cpp strategies/grid_transfer_test.cpp)
+  strategies/predictor_test.cpp strategies/transfer_test.cpp strategies/grid_transfer_test.cpp
+  strategies/race_test.cpp)
 target_link_libraries(stride_strategies_tests PRIVATE stride::strategies)

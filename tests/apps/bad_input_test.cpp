@@ -231,7 +231,7 @@ TEST_P(CtrlC, StopsCleanlyAndWritesTheLastIterateWhole) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryStrategy, CtrlC,
-                         ::testing::Values("single", "two-stage", "continuation", "auto"),
+                         ::testing::Values("single", "two-stage", "continuation", "auto", "race"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& ch : n) ch = ch == '-' ? '_' : ch;

@@ -134,6 +134,44 @@ TEST(SolveCommand, TwoStageWritesEachStageAndTheTotals) {
   }
 }
 
+TEST(SolveCommand, ARaceWritesTheWinnersStagesAndWhatBothEntrantsDid) {
+  const fs::path out = scratch("race");
+  const CommandRun r =
+      run("solve --quiet --no-pictures --strategy race --set problem.N=30 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("race won by"), std::string::npos) << r.output;
+  nlohmann::json top;
+  std::ifstream(out / "summary.json") >> top;
+  EXPECT_EQ(top["strategy"].get<std::string>(), "race");
+  EXPECT_TRUE(top["converged"].get<bool>());
+  const nlohmann::json& race = top["race"];
+  ASSERT_EQ(race["entrants"].size(), 2u);
+  EXPECT_EQ(race["entrants"][0]["name"].get<std::string>(), "auto");
+  EXPECT_EQ(race["entrants"][1]["name"].get<std::string>(), "kappa4");
+  EXPECT_TRUE(race["concurrent"].get<bool>());
+  const std::string winner = race["winner"].get<std::string>();
+  // The race costs both threads' CPU time; its iterations are the winner's (deterministic).
+  double cpu = 0;
+  for (const auto& e : race["entrants"]) {
+    cpu += e["cpu_s"].get<double>();
+    if (e["name"] == winner) {
+      EXPECT_TRUE(e["converged"].get<bool>());
+      EXPECT_EQ(e["iterations"], top["total_iterations"]);
+      EXPECT_EQ(e["solves"].get<std::size_t>(), top["stages"].size());
+    }
+  }
+  EXPECT_NEAR(top["total_cpu_s"].get<double>(), cpu, 1e-12);
+  EXPECT_DOUBLE_EQ(top["total_wall_s"].get<double>(), race["wall_s"].get<double>());
+  int iterations = 0;
+  for (const auto& st : top["stages"]) {
+    iterations += st["iterations"].get<int>();
+    const std::string label = st["label"].get<std::string>();
+    EXPECT_EQ(label.rfind("kappa4-", 0) == 0, winner == "kappa4") << label;
+    EXPECT_TRUE(fs::exists(out / label / "trajectory.csv")) << label;
+  }
+  EXPECT_EQ(top["total_iterations"].get<int>(), iterations);
+}
+
 TEST(SolveCommand, AContinuationFromTheConfig) {
   const fs::path cfg = stride::testing::process_dir() / "stride_test_cont.yaml";
   std::ofstream(cfg) << "problem: {N: 30}\nstrategy:\n  type: continuation\n"

@@ -126,6 +126,34 @@ TEST(Study, ASlopeSweepWithAutoComparesEachSlopeWithItsSingleStage) {
   }
 }
 
+TEST(Study, ARaceCellIsJudgedInWallAndCpuTimeAgainstTheSingleStage) {
+  TempDir t("study");
+  const fs::path grid = t / "race.yaml";
+  std::ofstream(grid) << "base: {N: 12}\nslopes: [0.06]\nrace: true\nensemble: 2\n";
+  const fs::path out_dir = fresh(t, "race");
+  std::string out;
+  ASSERT_EQ(run("study --grid " + grid.string() + " --jobs 1 --out " + out_dir.string(), &out), 0)
+      << out;
+  const auto cells = outcome(out_dir);
+  EXPECT_EQ(cells.size(), 2u);
+  EXPECT_TRUE(cells.count("slope1_race"));
+  std::ifstream md((out_dir / "study.md").string());
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("### The race in wall time"), std::string::npos) << text;
+  EXPECT_NE(text.find("| slope1_race | slope1_single |"), std::string::npos) << text;
+  std::ifstream csv((out_dir / "study.csv").string());
+  const std::string table((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  EXPECT_NE(table.find(",race,"), std::string::npos) << table;
+  nlohmann::json s;
+  std::ifstream((out_dir / "study.json").string()) >> s;
+  for (const auto& c : s["cells"]) {
+    if (c["id"] != "slope1_race") continue;
+    EXPECT_EQ(c["strategy"].get<std::string>(), "race");
+    EXPECT_EQ(c["race"]["entrants"].size(), 2u);
+    EXPECT_TRUE(c["ensemble"]["wall_s"]["median"].is_number());
+  }
+}
+
 TEST(Study, BadGridsAndShardsAreClearErrors) {
   TempDir t("study");
   const fs::path bad = t / "bad.yaml";
@@ -143,6 +171,9 @@ TEST(Study, BadGridsAndShardsAreClearErrors) {
   EXPECT_EQ(run("study --grid " + bad.string() + " --out " + t.str("x"), &out), 2);
   EXPECT_NE(out.find("grid.auto"), std::string::npos) << out;
   EXPECT_NE(out.find("true or false"), std::string::npos) << out;
+  std::ofstream(bad) << "race: 2\n";
+  EXPECT_EQ(run("study --grid " + bad.string() + " --out " + t.str("x"), &out), 2);
+  EXPECT_NE(out.find("grid.race"), std::string::npos) << out;
   std::ofstream(bad) << "reference: false\n";  // nothing to solve
   EXPECT_EQ(run("study --grid " + bad.string() + " --out " + t.str("x"), &out), 2);
   EXPECT_NE(out.find("at least one kind of cell"), std::string::npos) << out;

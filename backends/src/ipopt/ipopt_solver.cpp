@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -30,6 +31,15 @@ using Clock = std::chrono::steady_clock;
 /// (bench/results/cpp_stride_bench_solve_summary.json: 48 of 48 reference solves converge, a
 /// third of MUMPS's time per iteration). "mumps" keeps Ipopt's own default.
 constexpr const char* kDefaultLinearSolver = "stride";
+
+/// MUMPS, as Ipopt 3.11 drives it, is not safe to run on two threads at once (two concurrent
+/// solves end in "PB allocation in DMUMPS_LOAD_INIT" and a heap error): solves with it take this
+/// lock for as long as their Ipopt application lives, so they run one at a time in a process.
+/// stride's own solver keeps its state per solve and needs none.
+std::mutex& mumps_mutex() {
+  static std::mutex m;
+  return m;
+}
 
 /// Ipopt reads |bound| >= 1e19 as infinite.
 double ipopt_bound(double b) {
@@ -305,12 +315,40 @@ std::string ipopt_status_text(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
+/// The linear solver a solve with these options uses: the last linear_solver that is text among
+/// the defaults, the option file and the options, in the order they are applied (an unreadable
+/// file counts as naming none: the solve itself reports it).
+std::string linear_solver_of(const SolveOptions& options) {
+  std::string chosen = kDefaultLinearSolver;
+  const auto take = [&](const OptionValue& v) {
+    if (const auto* text = std::get_if<std::string>(&v)) chosen = *text;
+  };
+  if (const auto it = options.defaults.find("linear_solver"); it != options.defaults.end())
+    take(it->second);
+  if (!options.option_file.empty()) {
+    std::vector<FileOption> from_file;
+    std::string error;
+    if (read_ipopt_option_file(options.option_file, from_file, error)) {
+      for (const FileOption& o : from_file) {
+        if (o.name == "linear_solver") take(o.value);
+      }
+    }
+  }
+  if (const auto it = options.options.find("linear_solver"); it != options.options.end())
+    take(it->second);
+  return chosen;
+}
+
 class IpoptSolver final : public Solver {
  public:
   std::string name() const override { return "ipopt"; }
 
   SolverCapabilities capabilities() const override {
     return {.multiplier_warm_start = true, .barrier = true, .iteration_limits = true};
+  }
+
+  bool concurrent_solves(const SolveOptions& options) const override {
+    return linear_solver_of(options) != "mumps";
   }
 
   SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) override {
@@ -320,6 +358,8 @@ class IpoptSolver final : public Solver {
     const double cpu0 = thread_cpu_seconds();
 
     check_warm_start(nlp, options.warm_start, name());
+    // Declared before the application, so released after it is gone (with MUMPS in it).
+    std::unique_lock<std::mutex> mumps_lock(mumps_mutex(), std::defer_lock);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     Ipopt::OptionsList& opts = *app->Options();
     // The spec's settings, stride's defaults, the option file's, then `options`: each later
@@ -395,6 +435,7 @@ class IpoptSolver final : public Solver {
       return result;
     }
 
+    if (linear_solver == "mumps") mumps_lock.lock();
     std::optional<ipopt_linear_solver::Session> session;
     if (linear_solver == "stride") {
       ipopt_linear_solver::register_with_ipopt();

@@ -179,6 +179,13 @@ class Solver {
   /// Strategies ask this instead of the backend's name. Default: none of the requests.
   virtual SolverCapabilities capabilities() const { return {}; }
   virtual SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) = 0;
+  /// Whether solves with these options may run on two threads at once, each with a solver of
+  /// its own (strategies::race asks). Default: yes. Ipopt with MUMPS: no (MUMPS as Ipopt 3.11
+  /// drives it keeps global state; such solves are serialized in a process anyway).
+  virtual bool concurrent_solves(const SolveOptions& options) const {
+    (void)options;
+    return true;
+  }
 };
 
 /// stride's LDLᵀ under Ipopt (linear_solver = stride), its two tolerances; the KKT benchmark

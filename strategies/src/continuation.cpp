@@ -66,6 +66,14 @@ constexpr std::int64_t kAstrayIterations = 60;
 /// paths and saves 40 coarse iterations wherever the start fails (docs/experiments.md).
 constexpr std::int64_t kSmoothStartIterations = 140;
 
+/// run_auto's smooth start, watched: one whose primal infeasibility has not once been at most
+/// 1 by its 70th iteration is abandoned there (docs/experiments.md). Measured at d62ff00 from
+/// the iterations of every smooth start of the 48 spec-slope and 52 slope-sweep instances: by
+/// iteration 70 the least infeasibility of the 40 whose chain reached the target was at most
+/// 0.18, while 41 of the 60 whose chain went astray (15 of the 16 at pi/15) had never been below
+/// 1.6; at iteration 60 one good start (slope 0.0952, instance 2) had not been below 2.4.
+constexpr backends::ProgressGuard kSmoothStartProgress{70, 1.0};
+
 // The coordinate the secant predictor extrapolates in.
 double relaxation_coordinate(const problem::ProblemConfig& c) {
   return std::log(c.contact.kappa) - std::log(c.contact.vhat);
@@ -351,6 +359,7 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
       // Guard: a smooth coarse solve that needs more has found a branch the tightening cannot
       // follow (docs/experiments.md).
       if (!s.options.iteration_limit) s.options.iteration_limit = kSmoothStartIterations;
+      if (!s.options.progress_guard) s.options.progress_guard = kSmoothStartProgress;
     } else {
       // Guard: a coarse sqrt(2) step that needs more is on a path that later goes astray.
       s.warm_iteration_limit = 30;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -211,6 +212,37 @@ TEST(Ipopt, IterationLimitIsADefaultAndTheCapTheSmallerOfAll) {
   EXPECT_EQ(iterations(cap), 2);
   const SolverCapabilities c = make_ipopt_solver()->capabilities();
   EXPECT_TRUE(c.multiplier_warm_start && c.barrier && c.iteration_limits);
+}
+
+// SolveOptions::progress_guard: a solve whose primal infeasibility has not once been at most the
+// threshold by the guard's iteration ends there, as a spent budget (not as the user's stop); a
+// guard the solve satisfies changes nothing.
+TEST(Ipopt, AProgressGuardEndsASolveThatIsNotGettingFeasible) {
+  problem::CollocationNlp nlp(small_prr());
+  std::vector<double> infeasibility;
+  SolveOptions plain;
+  plain.on_iteration = [&](const IterationInfo& i) {
+    infeasibility.push_back(i.primal_infeasibility);
+  };
+  const SolveResult free_run = make_ipopt_solver()->solve(nlp, plain);
+  ASSERT_TRUE(free_run.converged()) << free_run.message;
+  ASSERT_GT(infeasibility.size(), 6u);
+  // At iteration 5, just below the least infeasibility of iterations 0..5: the guard trips.
+  const double least = *std::min_element(infeasibility.begin(), infeasibility.begin() + 6);
+  SolveOptions tight;
+  tight.progress_guard = ProgressGuard{5, 0.5 * least};
+  const SolveResult stopped = make_ipopt_solver()->solve(nlp, tight);
+  EXPECT_EQ(stopped.status, SolveStatus::kMaxIterations);
+  EXPECT_EQ(stopped.iterations, 5);
+  EXPECT_NE(stopped.message.find("progress guard"), std::string::npos) << stopped.message;
+  EXPECT_EQ(stopped.x.size(), nlp.num_variables());
+  // At the least infeasibility itself it does not.
+  SolveOptions met;
+  met.progress_guard = ProgressGuard{5, least};
+  const SolveResult same = make_ipopt_solver()->solve(nlp, met);
+  EXPECT_TRUE(same.converged()) << same.message;
+  EXPECT_EQ(same.iterations, free_run.iterations);
+  EXPECT_EQ(same.x, free_run.x);
 }
 
 TEST(Capabilities, OnlyWhatEachBackendDoes) {

@@ -39,6 +39,7 @@ class ScriptedSolver : public backends::Solver {
     backends::OptionMap options;
     std::optional<std::int64_t> iteration_cap;  // the leash, a solver-neutral request
     std::optional<std::int64_t> iteration_limit;
+    std::optional<backends::ProgressGuard> progress_guard;
     double kappa = 0;
     int N = 0;
     const problem::Nlp* nlp = nullptr;
@@ -54,6 +55,7 @@ class ScriptedSolver : public backends::Solver {
     for (const auto& [key, value] : o.options) call.options[key] = value;
     call.iteration_cap = o.iteration_cap;
     call.iteration_limit = o.iteration_limit;
+    call.progress_guard = o.progress_guard;
     call.nlp = &nlp;
     if (const auto* c = dynamic_cast<const problem::CollocationNlp*>(&nlp)) {
       call.kappa = c->config().contact.kappa;
@@ -248,6 +250,21 @@ TEST(Predictor, AFallbackThatGoesAstrayIsRescuedFromKappaOver4) {
   EXPECT_EQ(r.stages.back().config.N, t.N);
   EXPECT_TRUE(r.converged());
   EXPECT_EQ(announced.size(), labels.size());  // every solve is announced and reported
+}
+
+TEST(Predictor, OnlyTheSmoothStartIsWatchedForProgress) {
+  ScriptedSolver solver("ipopt");
+  solver.script = {{backends::SolveStatus::kMaxIterations, {}}};  // smooth1 is abandoned
+  const StrategyResult r = run_auto(small(), solver, WarmStartMode::kPrimal);
+  ASSERT_TRUE(r.converged());
+  ASSERT_GE(solver.calls.size(), 2u);
+  EXPECT_EQ(solver.calls[0].iteration_limit, 140);
+  ASSERT_TRUE(solver.calls[0].progress_guard);
+  EXPECT_EQ(solver.calls[0].progress_guard->iterations, 70);
+  EXPECT_DOUBLE_EQ(solver.calls[0].progress_guard->primal_infeasibility, 1.0);
+  for (std::size_t i = 1; i < solver.calls.size(); ++i)
+    EXPECT_FALSE(solver.calls[i].progress_guard) << r.stages[i].label;
+  EXPECT_EQ(r.stages[1].label, "stage1");  // then the fallback, as after any failed smooth start
 }
 
 TEST(Predictor, AFallbackWhoseStepsStayShortIsNotRescued) {

@@ -8,9 +8,11 @@
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -185,11 +187,19 @@ class NlpAdapter final : public Ipopt::TNLP {
       }
     }
     if (aborted_) return false;
+    if (const auto& guard = options_.progress_guard) {
+      least_infeasibility_ = std::min(least_infeasibility_, inf_pr);
+      if (iter >= guard->iterations && !(least_infeasibility_ <= guard->primal_infeasibility)) {
+        guard_tripped_ = true;
+        return false;
+      }
+    }
     return !(options_.stop && options_.stop->load());
   }
 
   int last_iteration() const { return last_iteration_; }
   bool aborted() const { return aborted_; }
+  bool guard_tripped() const { return guard_tripped_; }
 
  private:
   bool fail(const std::string& why) {
@@ -226,6 +236,8 @@ class NlpAdapter final : public Ipopt::TNLP {
   SolveResult& result_;
   int last_iteration_ = 0;
   bool aborted_ = false;
+  double least_infeasibility_ = std::numeric_limits<double>::infinity();
+  bool guard_tripped_ = false;  // SolveOptions::progress_guard stopped the solve
 };
 
 /// Sets one option; an integer may stand for a real, and text for either. linear_solver is
@@ -471,6 +483,11 @@ class IpoptSolver final : public Solver {
     if (adapter->aborted()) {
       result.status = SolveStatus::kEvaluationError;
       result.message += ": " + result.last_failure;
+    } else if (adapter->guard_tripped()) {
+      result.status = SolveStatus::kMaxIterations;
+      result.message = "stopped by the progress guard: primal infeasibility above " +
+                       option_text(options.progress_guard->primal_infeasibility) + " for " +
+                       std::to_string(options.progress_guard->iterations) + " iterations";
     }
     const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
     result.iterations = IsValid(stats) ? stats->IterationCount() : adapter->last_iteration();

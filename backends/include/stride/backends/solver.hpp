@@ -80,6 +80,15 @@ struct KktMatrix {
 class AnalysisCache;
 std::shared_ptr<AnalysisCache> make_analysis_cache();
 
+/// A guard on a solve's progress: stop after `iterations` iterations when the primal
+/// infeasibility (the solver's own measure, as IterationInfo reports it) has not once been at
+/// most `primal_infeasibility` by then. The solve ends as kMaxIterations: its budget, spent
+/// early on a path that is not converging.
+struct ProgressGuard {
+  std::int64_t iterations = 0;
+  double primal_infeasibility = 0;
+};
+
 struct SolveOptions {
   /// Options in the order they are applied, each later one winning: the backend's own defaults
   /// (the spec's settings), the requests below, `defaults` (stride's settings for this solve),
@@ -93,6 +102,7 @@ struct SolveOptions {
   /// The smaller of this and whatever limit the options give: a short leash that even an
   /// explicit max_iter does not lift.
   std::optional<std::int64_t> iteration_cap;
+  std::optional<ProgressGuard> progress_guard;  // with iteration_limits (Solver::capabilities)
   bool adaptive_barrier = false;  // barrier methods: update the barrier parameter adaptively
   /// Barrier methods: the warm start is close to the solution, so keep it close. Use tiny
   /// pushes away from the bounds and a small initial barrier parameter.

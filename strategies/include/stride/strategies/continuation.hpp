@@ -143,7 +143,9 @@ inline constexpr int kAutoLargestContinuationN = 800;
 
 /// `--strategy auto`. Above kAutoLargestContinuationN intervals, the target from the naive guess
 /// (one stage, labelled "single"). Otherwise first a smoother coarse chain on N/4 (kappa/32 from
-/// the naive guess, at most 140 iterations, tightened by sqrt(2) to kappa/8), then auto_schedule's
+/// the naive guess, at most 140 iterations, abandoned at the 70th when its primal infeasibility
+/// has not once been at most 1 (backends::ProgressGuard), tightened by sqrt(2) to kappa/8), then
+/// auto_schedule's
 /// fine chain from it, under a guard: each coarse tightening may take 30 iterations, the regrid
 /// stage 100, every later one 60 (a stage needing more has left the path); if the guard trips, the
 /// fallback: auto_schedule from kappa/8 and the naive guess, its tightening steps after the first

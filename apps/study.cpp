@@ -76,6 +76,13 @@ int run_study(const StudyOptions& o) {
                         .c_str()
                   : "",
               jobs, o.out.c_str());
+  const bool races = std::any_of(cells.begin(), cells.end(), [](const Cell& c) { return c.race; });
+  if (races && jobs > 1) {
+    std::printf(
+        "stride study: note: a race cell runs two threads; with %d solves at a time they "
+        "share the cores, and their times measure that (--jobs 1 gives each the machine)\n",
+        jobs);
+  }
   std::fflush(stdout);
   const fs::path cells_dir = out / "cells";
   const PoolResult pool =

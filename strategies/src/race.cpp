@@ -89,7 +89,8 @@ RaceResult race(const std::vector<RaceEntry>& entries, int target_N,
     const auto t0 = std::chrono::steady_clock::now();
     Track& track = tracks[i];
     backends::SolveOptions o = options;
-    o.analysis_cache = backends::make_analysis_cache();  // shared, the chains' order would leak
+    // One per entrant: a shared one would be filled in an order that depends on the threads.
+    o.analysis_cache = backends::make_analysis_cache();
     o.stop = &track.stop;
     o.on_iteration = [&, i](const backends::IterationInfo& info) {
       const std::lock_guard<std::mutex> lock(mutex);
@@ -127,8 +128,20 @@ RaceResult race(const std::vector<RaceEntry>& entries, int target_N,
   for (const auto& s : solvers) concurrent = concurrent && s->concurrent_solves(options);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::thread> threads;
+  const auto stop_and_join = [&] {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      for (Track& t : tracks) t.stop = true;
+    }
+    for (std::thread& t : threads) t.join();
+  };
   if (concurrent) {
-    for (std::size_t i = 1; i < n; ++i) threads.emplace_back(run_one, i);
+    try {
+      for (std::size_t i = 1; i < n; ++i) threads.emplace_back(run_one, i);
+    } catch (...) {  // no thread to be had: end those started, then say so
+      stop_and_join();
+      throw;
+    }
   }
   run_one(0);
   for (std::thread& t : threads) t.join();

@@ -22,6 +22,7 @@ int run(const std::string& args, std::string* output = nullptr) {
   return stride::testing::run_stride(args, output);
 }
 
+using stride::testing::read_text;
 using stride::testing::TempDir;
 
 /// Where a study of this test writes: inside the test's own directory (never shared by tests
@@ -91,8 +92,7 @@ TEST(Study, RepeatedRunsReportTheirMedianAndAgreeInEverythingButTime) {
     EXPECT_TRUE(
         fs::exists(thrice / "cells" / (c["id"].get<std::string>() + ".run3") / "summary.json"));
   }
-  std::ifstream md((thrice / "study.md").string());
-  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  const std::string text = read_text(thrice / "study.md");
   EXPECT_NE(text.find("each cell solved 3 times"), std::string::npos);
   EXPECT_EQ(run("study --grid " + grid + " --repeat 0 --out " + fresh(t, "r0").string(), &out), 2);
   EXPECT_NE(out.find("--repeat"), std::string::npos) << out;
@@ -111,14 +111,12 @@ TEST(Study, ASlopeSweepWithAutoComparesEachSlopeWithItsSingleStage) {
   for (const char* id : {"slope1_single", "slope1_auto", "slope2_single", "slope2_auto"}) {
     EXPECT_TRUE(cells.count(id)) << id;
   }
-  std::ifstream md((out_dir / "study.md").string());
-  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  const std::string text = read_text(out_dir / "study.md");
   EXPECT_NE(text.find("`--strategy auto` against the single stage of each slope"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("Over the 2 slopes where both converged"), std::string::npos) << text;
-  std::ifstream csv((out_dir / "study.csv").string());
-  const std::string table((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  const std::string table = read_text(out_dir / "study.csv");
   EXPECT_NE(table.find(",auto,"), std::string::npos) << table;
   // The slope plot drew, unless there is no matplotlib to draw it with.
   if (out.find("python3 with matplotlib not found") == std::string::npos) {
@@ -137,12 +135,10 @@ TEST(Study, ARaceCellIsJudgedInWallAndCpuTimeAgainstTheSingleStage) {
   const auto cells = outcome(out_dir);
   EXPECT_EQ(cells.size(), 2u);
   EXPECT_TRUE(cells.count("slope1_race"));
-  std::ifstream md((out_dir / "study.md").string());
-  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  const std::string text = read_text(out_dir / "study.md");
   EXPECT_NE(text.find("### The race in wall time"), std::string::npos) << text;
   EXPECT_NE(text.find("| slope1_race | slope1_single |"), std::string::npos) << text;
-  std::ifstream csv((out_dir / "study.csv").string());
-  const std::string table((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  const std::string table = read_text(out_dir / "study.csv");
   EXPECT_NE(table.find(",race,"), std::string::npos) << table;
   nlohmann::json s;
   std::ifstream((out_dir / "study.json").string()) >> s;

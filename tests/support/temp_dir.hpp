@@ -6,6 +6,8 @@
 #include <stdlib.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -42,6 +44,12 @@ class TempDir {
 inline const TempDir& process_dir() {
   static const TempDir dir("process");
   return dir;
+}
+
+/// The whole of a file the test's command wrote, as text (empty when there is none).
+inline std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace stride::testing

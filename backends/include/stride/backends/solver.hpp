@@ -215,14 +215,27 @@ inline constexpr double kStrideZeroPivotTolerance = 1e-20;
 /// "mumps", Ipopt's own default.
 std::unique_ptr<Solver> make_ipopt_solver();
 
-/// NLopt's SLSQP (sequential quadratic programming, dense). Options (SolveOptions::options):
-///   constraint_tol (1e-8)  max |violation| of each constraint SLSQP aims at;
+/// NLopt's SLSQP (sequential quadratic programming with a dense quasi-Newton matrix). It sees
+/// the free variables only (fixed_variables = keep: all), in units where the identity, its first
+/// quasi-Newton matrix, matches the Lagrangian's curvature at the start, and the objective and
+/// constraint rows scaled down the way Ipopt's gradient-based scaling does; it is converged only
+/// when it stopped on ftol or xtol with every constraint within constraint_tol. Options
+/// (SolveOptions::options):
+///   constraint_tol (1e-8)   max |violation| of each constraint, in the problem's units;
 ///   ftol_rel (1e-12), xtol_rel (1e-10)  its stopping tolerances;
-///   max_eval (2000)        objective evaluations (one per SLSQP iteration, plus line searches);
-///   max_time (0: none)     seconds;
-///   memory_limit_mb (2048) the dense workspace SLSQP would need is estimated before starting
-///                          and a larger problem is refused (status kRefused, the estimate in
-///                          the message).
+///   stop_rule ("restart")   what ends it on ftol/xtol (or round-off) while violated: "restart"
+///                           starts it again from where it stopped (max_restarts, 20; three
+///                           restarts in a row that do not lower the violation by a tenth end
+///                           it), "no_tolerances" turns ftol/xtol off, "nlopt" accepts NLopt
+///                           2.7.1's stop as it is;
+///   variable_scaling ("hessian" | "none"), scaling_max_gradient (100; 0: no row scaling),
+///   obj_scaling_factor (1), fixed_variables ("remove" | "keep");
+///   max_eval (2000)         objective evaluations over all restarts (one per SLSQP iteration,
+///                           plus line searches);
+///   max_time (0: none)      seconds;
+///   memory_limit_mb (2048)  the dense workspace SLSQP would need is estimated before starting
+///                           and a larger problem is refused (status kRefused, the estimate in
+///                           the message).
 std::unique_ptr<Solver> make_slsqp_solver();
 
 /// Ceres (Levenberg-Marquardt on bound-constrained least squares) on an augmented Lagrangian:

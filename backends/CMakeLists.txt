@@ -1,4 +1,5 @@
 stride_library(backends
+  src/al_schedule.cpp
   src/analysis_cache.cpp
   src/backend_support.cpp
   src/gradient_scaling.cpp

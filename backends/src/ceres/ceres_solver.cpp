@@ -1,17 +1,25 @@
 // The Ceres adapter: the Nlp as a bound-constrained least-squares problem on an augmented
-// Lagrangian, solved by Levenberg-Marquardt, with an outer loop on the multipliers and the
-// penalty. The only file of stride that includes Ceres's headers.
+// Lagrangian, solved by Levenberg-Marquardt (or dogleg), with an outer loop on the multipliers
+// and the penalty. The only file of stride that includes Ceres's headers.
 //
 //   minimise 1/2 |r_f(x)|^2 + sum_i rho/2 (c_i(x) + lambda_i / rho)^2,   x_lower <= x <= x_upper
 //
 // r_f: the problem's own least-squares objective (Nlp::least_squares), else one residual
-// sqrt(2 (f + objective_offset)). c_i: each equality g_i - b_i, and each finite side of an
-// inequality as max(0, .) (the squared hinge is C^1). After each inner solve:
-// lambda += rho c (the first-order multiplier update), and rho *= rho_factor when the violation
-// fell by less than 4x. Every variable is its own parameter block and every residual its own
-// residual block over the variables its Jacobian row touches, so Ceres sees the NLP's sparsity;
-// all residuals and Jacobians come from one batch evaluation per point (an EvaluationCallback),
-// the cost functions only hand out their entries.
+// sqrt(2 (f + objective_offset)), both times sqrt(s_f). c_i: each equality s_j (g_j - b_j), and
+// each finite side of an inequality as max(0, .) (the squared hinge is C^1). s_f and s_j are
+// Ipopt's gradient-based scaling at the start (gradient_scaling.hpp): the penalty weighs rows
+// alike, so a row of large gradients would otherwise set every step.
+//
+// The outer loop follows LANCELOT's schedule (al_schedule.hpp: multipliers updated only when the
+// violation meets the current feasibility target eta_k, else rho raised; each subproblem solved
+// to the projected-gradient tolerance omega_k, which is Ceres's own gradient test under bounds);
+// schedule = classic keeps stride's earlier rule (multipliers updated after every subproblem,
+// rho *= rho_factor when the violation fell by less than 4x), for comparison.
+//
+// Every variable is its own parameter block and every residual its own residual block over the
+// variables its Jacobian row touches, so Ceres sees the NLP's sparsity; all residuals and
+// Jacobians come from one batch evaluation per point (an EvaluationCallback), the cost functions
+// only hand out their entries.
 
 #include <ceres/ceres.h>
 
@@ -20,18 +28,21 @@
 #include <sstream>
 #include <vector>
 
+#include "../al_schedule.hpp"
 #include "../backend_support.hpp"
+#include "../gradient_scaling.hpp"
 
 namespace stride::backends {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// One constraint side: value s (g_j - b), equality or hinge.
+/// One constraint side: value scale sign (g_j - b), equality or hinge.
 struct Piece {
   std::size_t row;
   double sign, bound;
   bool equality;
+  double scale = 1;
 };
 
 /// Everything evaluated at the current point, shared by the cost functions.
@@ -39,7 +50,8 @@ struct Shared final : ceres::EvaluationCallback {
   problem::Nlp* nlp = nullptr;
   problem::LeastSquaresObjective* ls = nullptr;
   double objective_offset = 0;
-  std::vector<double> x;  // the parameter blocks live here
+  double objective_scale = 1;  // s_f
+  std::vector<double> x;       // the parameter blocks live here
   std::vector<Piece> pieces;
   std::vector<double> lambda;  // per piece
   double rho = 10;
@@ -90,8 +102,8 @@ struct Shared final : ceres::EvaluationCallback {
   std::pair<double, double> piece_value(std::size_t p) const {
     const Piece& q = pieces[p];
     const double s = std::sqrt(rho);
-    const double t = q.sign * (g[q.row] - q.bound) + lambda[p] / rho;
-    if (q.equality || t > 0) return {s * t, s * q.sign};
+    const double t = q.scale * q.sign * (g[q.row] - q.bound) + lambda[p] / rho;
+    if (q.equality || t > 0) return {s * t, s * q.scale * q.sign};
     return {0.0, 0.0};
   }
 };
@@ -106,10 +118,11 @@ class ObjectiveResidual final : public ceres::CostFunction {
   bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
     if (!s_.ok) return false;
     const ad::SparsityPattern& p = s_.ls->residual_jacobian_pattern();
-    residuals[0] = s_.r[row_];
+    const double scale = std::sqrt(s_.objective_scale);
+    residuals[0] = scale * s_.r[row_];
     if (jacobians) {
       for (auto k = p.row_begin[row_], j = 0u; k < p.row_begin[row_ + 1]; ++k, ++j) {
-        if (jacobians[j]) jacobians[j][0] = s_.rjac[k];
+        if (jacobians[j]) jacobians[j][0] = scale * s_.rjac[k];
       }
     }
     return true;
@@ -129,11 +142,11 @@ class ObjectiveRoot final : public ceres::CostFunction {
   }
   bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
     if (!s_.ok) return false;
-    const double root = std::sqrt(2 * (s_.f_value + s_.objective_offset));
+    const double root = std::sqrt(2 * s_.objective_scale * (s_.f_value + s_.objective_offset));
     residuals[0] = root;
     if (jacobians) {
       for (std::size_t j = 0; j < s_.grad.size(); ++j) {
-        if (jacobians[j]) jacobians[j][0] = s_.grad[j] / root;
+        if (jacobians[j]) jacobians[j][0] = s_.objective_scale * s_.grad[j] / root;
       }
     }
     return true;
@@ -194,11 +207,15 @@ class Progress final : public ceres::IterationCallback {
 /// The options this backend reads (solver.ceres.*), with their defaults.
 struct AlOptions {
   double tol = 1e-8;
-  std::int64_t max_outer = 30;
-  double rho_init = 10, rho_factor = 10, rho_max = 1e12;
+  double optimality_tol = 1e-6;  // omega*: the last subproblem's projected gradient (scaled)
+  std::string schedule = "lancelot";
+  std::int64_t max_outer = 50;
+  double rho_init = 10, rho_factor = 100, rho_max = 1e12;
   std::int64_t max_inner = 500;
   double max_time = 0;
   double offset = 0;
+  double scaling_max_gradient = 100;  // Ipopt's nlp_scaling_max_gradient; 0: none
+  std::string trust_region = "levenberg_marquardt";
   std::string linear = "sparse_normal_cholesky";
   std::int64_t threads = 1;
 };
@@ -209,39 +226,72 @@ std::string read_options(const SolveOptions& options, AlOptions& o) {
   for (const auto& [key, value] : options.options) merged[key] = value;
   OptionReader read("ceres", merged);
   o.tol = read.number("constraint_tol", o.tol);
+  o.optimality_tol = read.number("optimality_tol", o.optimality_tol);
+  o.schedule = read.text("schedule", o.schedule, {"lancelot", "classic"});
   o.max_outer = read.integer("max_outer", o.max_outer);
   o.rho_init = read.number("rho_init", o.rho_init);
-  o.rho_factor = read.number("rho_factor", o.rho_factor);
+  // The classic rule raised rho tenfold; LANCELOT's tau is 100.
+  o.rho_factor = read.number("rho_factor", o.schedule == "classic" ? 10 : o.rho_factor);
   o.rho_max = read.number("rho_max", o.rho_max);
   o.max_inner = read.integer("max_inner_iterations", o.max_inner);
   o.max_time = read.number("max_time", o.max_time);
   o.offset = read.number("objective_offset", o.offset);
+  o.scaling_max_gradient = read.number("scaling_max_gradient", o.scaling_max_gradient);
+  o.trust_region = read.text("trust_region", o.trust_region, {"levenberg_marquardt", "dogleg"});
   o.linear = read.text("linear_solver", o.linear, {"sparse_normal_cholesky", "dense_qr"});
   o.threads = read.integer("threads", o.threads);
-  return read.error(options.option_file);
+  std::string e = read.error(options.option_file);
+  if (!e.empty()) return e;
+  const auto bad = [&](const std::string& key, const std::string& value, const char* allowed) {
+    e += std::string(e.empty() ? "" : " ") + "solver.ceres." + key + " = " + value +
+         ": allowed: " + allowed + ".";
+  };
+  if (!(o.tol > 0)) bad("constraint_tol", option_text(o.tol), "a number > 0");
+  if (!(o.optimality_tol > 0)) bad("optimality_tol", option_text(o.optimality_tol), "a number > 0");
+  if (!(o.rho_init > 0)) bad("rho_init", option_text(o.rho_init), "a number > 0");
+  if (!(o.rho_factor > 1)) bad("rho_factor", option_text(o.rho_factor), "a number > 1");
+  if (!(o.rho_max >= o.rho_init)) bad("rho_max", option_text(o.rho_max), "a number >= rho_init");
+  if (o.max_outer < 1) bad("max_outer", std::to_string(o.max_outer), "an integer >= 1");
+  if (o.max_inner < 1) {
+    bad("max_inner_iterations", std::to_string(o.max_inner), "an integer >= 1");
+  }
+  if (!(o.scaling_max_gradient >= 0)) {
+    bad("scaling_max_gradient", option_text(o.scaling_max_gradient), "a number >= 0 (0: none)");
+  }
+  if (o.threads < 1) bad("threads", std::to_string(o.threads), "an integer >= 1");
+  return e;
 }
 
-/// The start (the warm start's x clamped into the bounds), each constraint side as a piece,
-/// their multipliers (the warm start's for equalities), and the evaluation buffers.
-void prepare(problem::Nlp& nlp, const WarmStart* w, Shared& s) {
+/// The start (the warm start's x clamped into the bounds), the scaling there, each constraint
+/// side as a piece, their multipliers (the warm start's, in the scaled problem's units), and the
+/// evaluation buffers.
+void prepare(problem::Nlp& nlp, const WarmStart* w, double scaling_max_gradient, Shared& s) {
   const std::size_t n = nlp.num_variables(), m = nlp.num_constraints();
   const auto x0 = w && !w->x.empty() ? std::span<const double>(w->x) : nlp.initial_point();
   s.x.assign(x0.begin(), x0.end());
   const auto lo = nlp.variable_lower(), up = nlp.variable_upper();
   for (std::size_t i = 0; i < n; ++i) s.x[i] = std::clamp(s.x[i], lo[i], up[i]);
+  const GradientScaling scaling = gradient_scaling(nlp, s.x, scaling_max_gradient);
+  s.objective_scale = scaling.objective;
   for (std::size_t j = 0; j < m; ++j) {
     const double gl = nlp.constraint_lower()[j], gu = nlp.constraint_upper()[j];
+    const double sj = scaling.constraints[j];
     if (gl == gu) {
-      s.pieces.push_back({j, 1, gl, true});
+      s.pieces.push_back({j, 1, gl, true, sj});
       continue;
     }
-    if (std::isfinite(gu)) s.pieces.push_back({j, 1, gu, false});
-    if (std::isfinite(gl)) s.pieces.push_back({j, -1, gl, false});
+    if (std::isfinite(gu)) s.pieces.push_back({j, 1, gu, false, sj});
+    if (std::isfinite(gl)) s.pieces.push_back({j, -1, gl, false, sj});
   }
   s.lambda.assign(s.pieces.size(), 0.0);
-  if (w && !w->lambda.empty()) {  // Ipopt's sign convention is ours: L = f + lambda^T g
+  if (w && !w->lambda.empty()) {
+    // Ipopt's sign convention is ours (L = f + lambda^T g): an active upper side has
+    // lambda >= 0, an active lower side lambda <= 0. In the scaled problem, s_f L reads
+    // s_f f + sum (s_f lambda_j / s_j) (s_j g_j).
     for (std::size_t p = 0; p < s.pieces.size(); ++p) {
-      s.lambda[p] = s.pieces[p].equality ? w->lambda[s.pieces[p].row] : 0.0;
+      const Piece& q = s.pieces[p];
+      const double l = w->lambda[q.row];
+      s.lambda[p] = s.objective_scale * (q.equality ? l : std::max(0.0, q.sign * l)) / q.scale;
     }
   }
   s.g.resize(m);
@@ -298,12 +348,13 @@ void build_problem(problem::Nlp& nlp, Shared& s, ceres::Problem& problem) {
   }
 }
 
-/// Levenberg-Marquardt for each inner solve, with tolerances tight enough that the outer loop
-/// decides when to stop.
+/// The inner solver: Levenberg-Marquardt or dogleg, with tolerances tight enough that the outer
+/// loop decides when to stop (it sets the gradient tolerance, omega_k, per subproblem).
 ceres::Solver::Options inner_solver_options(const AlOptions& o, bool log) {
   ceres::Solver::Options so;
   so.minimizer_type = ceres::TRUST_REGION;
-  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.trust_region_strategy_type =
+      o.trust_region == "dogleg" ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
   if (o.linear == "dense_qr") {
     so.linear_solver_type = ceres::DENSE_QR;
   } else {
@@ -325,21 +376,69 @@ ceres::Solver::Options inner_solver_options(const AlOptions& o, bool log) {
 /// How the outer loop ended.
 struct OuterLoop {
   int outer = 0;
-  std::string last_message;  // the last inner solve's
+  int multiplier_updates = 0, penalty_raises = 0;
+  std::string last_message;              // the last inner solve's
+  double projected_gradient = INFINITY;  // at the end of the last inner solve (scaled units)
   bool done = false, stopped = false, timed_out = false, stalled = false;
 };
 
-/// Inner solve, then lambda += rho c, and rho *= rho_factor when the violation fell less than
-/// 4x; until the violation is at most tol, the outer limit, the time limit, a stop, or rho at
-/// its limit.
+/// lambda += rho c over every piece (hinges kept >= 0), in the scaled problem's units.
+void update_multipliers(Shared& s) {
+  for (std::size_t q = 0; q < s.pieces.size(); ++q) {
+    const Piece& p = s.pieces[q];
+    const double c = p.scale * p.sign * (s.g[p.row] - p.bound);
+    s.lambda[q] = p.equality ? s.lambda[q] + s.rho * c : std::max(0.0, s.lambda[q] + s.rho * c);
+  }
+}
+
+/// What the schedule decides after a subproblem. `classic`: stride's earlier rule, multipliers
+/// after every subproblem and rho raised when the violation fell by less than 4x.
+class OuterSchedule {
+ public:
+  explicit OuterSchedule(const AlOptions& o)
+      : o_(o),
+        lancelot_({.rho_init = o.rho_init,
+                   .rho_factor = o.rho_factor,
+                   .rho_max = o.rho_max,
+                   .eta_target = o.tol,
+                   .omega_target = o.optimality_tol}) {}
+
+  double rho() const { return o_.schedule == "classic" ? rho_ : lancelot_.rho(); }
+  /// The gradient tolerance of the next subproblem.
+  double omega() const { return o_.schedule == "classic" ? 1e-14 : lancelot_.omega(); }
+
+  AlSchedule::Step next(double violation, double projected_gradient, bool stagnated) {
+    if (o_.schedule != "classic") return lancelot_.next(violation, projected_gradient, stagnated);
+    if (violation <= o_.tol) return AlSchedule::Step::kConverged;
+    const bool slow = violation > 0.25 * previous_;
+    previous_ = violation;
+    if (!slow) return AlSchedule::Step::kUpdateMultipliers;
+    if (rho_ * o_.rho_factor > o_.rho_max) return AlSchedule::Step::kPenaltyAtLimit;
+    rho_ *= o_.rho_factor;
+    return AlSchedule::Step::kRaisePenalty;  // the classic rule updates the multipliers too
+  }
+
+ private:
+  const AlOptions& o_;
+  AlSchedule lancelot_;
+  double rho_ = o_.rho_init, previous_ = INFINITY;
+};
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Subproblems until the schedule says converged, or the outer limit, the time limit, a stop, or
+/// rho at its limit.
 OuterLoop run_outer_loop(problem::Nlp& nlp, const AlOptions& o, Shared& s,
                          ceres::Solver::Options& so, ceres::Problem& problem,
                          Clock::time_point wall0) {
   OuterLoop l;
-  double violation = INFINITY, previous = INFINITY;
+  OuterSchedule schedule(o);
+  s.rho = schedule.rho();
   for (; l.outer < o.max_outer && !l.done; ++l.outer) {
     if (o.max_time > 0) {
-      const double left = o.max_time - std::chrono::duration<double>(Clock::now() - wall0).count();
+      const double left = o.max_time - seconds_since(wall0);
       if (left <= 0) {
         l.timed_out = true;
         break;
@@ -355,9 +454,12 @@ OuterLoop run_outer_loop(problem::Nlp& nlp, const AlOptions& o, Shared& s,
         s.objective_offset = std::max(o.offset, 1 + 2 * std::abs(s.f_value) - s.f_value);
       }
     }
+    so.gradient_tolerance = schedule.omega();
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
     l.last_message = summary.message;
+    if (!summary.iterations.empty())
+      l.projected_gradient = summary.iterations.back().gradient_max_norm;
     if (summary.termination_type == ceres::USER_FAILURE) {
       l.stopped = true;
       ++l.outer;
@@ -365,28 +467,30 @@ OuterLoop run_outer_loop(problem::Nlp& nlp, const AlOptions& o, Shared& s,
     }
     s.PrepareForEvaluation(false, true);
     if (!s.ok) break;
-    violation = bound_violation(s.g, nlp.constraint_lower(), nlp.constraint_upper());
-    if (violation <= o.tol) {
+    const double violation = bound_violation(s.g, nlp.constraint_lower(), nlp.constraint_upper());
+    // Ceres's CONVERGENCE is any of its tests: below the gradient tolerance asked for, or no
+    // more progress by its function or step tolerance (stagnation).
+    const bool stagnated = summary.termination_type == ceres::CONVERGENCE &&
+                           !(l.projected_gradient <= so.gradient_tolerance);
+    const AlSchedule::Step step = schedule.next(violation, l.projected_gradient, stagnated);
+    if (step == AlSchedule::Step::kConverged) {
       l.done = true;
       ++l.outer;
       break;
     }
-    for (std::size_t q = 0; q < s.pieces.size(); ++q) {
-      const Piece& p = s.pieces[q];
-      const double c = p.sign * (s.g[p.row] - p.bound);
-      s.lambda[q] = p.equality ? s.lambda[q] + s.rho * c : std::max(0.0, s.lambda[q] + s.rho * c);
+    if (step == AlSchedule::Step::kPenaltyAtLimit) {
+      l.stalled = true;
+      ++l.outer;
+      break;
     }
-    if (violation > 0.25 * previous) {
-      if (s.rho * o.rho_factor > o.rho_max) {
-        l.stalled = true;
-        ++l.outer;
-        break;
-      }
-      s.rho *= o.rho_factor;
+    if (step == AlSchedule::Step::kUpdateMultipliers || o.schedule == "classic") {
+      update_multipliers(s);
+      ++l.multiplier_updates;
     }
-    previous = violation;
+    if (step == AlSchedule::Step::kRaisePenalty) ++l.penalty_raises;
+    s.rho = schedule.rho();
     if (summary.termination_type == ceres::NO_CONVERGENCE && o.max_time > 0 &&
-        std::chrono::duration<double>(Clock::now() - wall0).count() >= o.max_time) {
+        seconds_since(wall0) >= o.max_time) {
       l.timed_out = true;
       ++l.outer;
       break;
@@ -398,8 +502,10 @@ OuterLoop run_outer_loop(problem::Nlp& nlp, const AlOptions& o, Shared& s,
 /// The status and message of a finished loop.
 void report(const OuterLoop& l, const Shared& s, const AlOptions& o, SolveResult& result) {
   std::ostringstream msg;
-  msg << "augmented Lagrangian: " << l.outer << " outer iterations, rho = " << s.rho
-      << ", max violation " << result.constraint_violation
+  msg << "augmented Lagrangian (" << o.schedule << "): " << l.outer << " outer iterations ("
+      << l.multiplier_updates << " multiplier updates, " << l.penalty_raises
+      << " penalty raises), rho = " << s.rho << ", max violation " << result.constraint_violation
+      << ", projected gradient " << l.projected_gradient
       << "; last inner solve: " << l.last_message;
   result.message = msg.str();
   if (!s.ok) {
@@ -414,10 +520,13 @@ void report(const OuterLoop& l, const Shared& s, const AlOptions& o, SolveResult
     result.status = SolveStatus::kTimeLimit;
   } else if (l.stalled) {
     result.status = SolveStatus::kStalled;
-    result.message += " (the violation stopped falling with rho at its limit " +
-                      std::to_string(o.rho_max) + ": stalled, which shows no infeasibility)";
+    std::ostringstream os;
+    os << " (the violation stayed above the feasibility target with rho at its limit " << o.rho_max
+       << ": stalled, which shows no infeasibility)";
+    result.message += os.str();
   } else {
     result.status = SolveStatus::kMaxIterations;
+    result.message += " (max_outer reached)";
   }
 }
 
@@ -446,7 +555,7 @@ class CeresSolver final : public Solver {
     s.ls = nlp.least_squares();
     s.objective_offset = o.offset;
     s.rho = o.rho_init;
-    prepare(nlp, options.warm_start, s);
+    prepare(nlp, options.warm_start, o.scaling_max_gradient, s);
     ceres::Problem::Options po;
     po.evaluation_callback = &s;
     ceres::Problem problem(po);
@@ -459,9 +568,11 @@ class CeresSolver final : public Solver {
     const OuterLoop l = run_outer_loop(nlp, o, s, so, problem, wall0);
 
     result.x = s.x;
+    // Back to the problem's units: lambda_j = s_j mu_j / s_f.
     result.lambda.assign(nlp.num_constraints(), 0.0);
     for (std::size_t q = 0; q < s.pieces.size(); ++q) {
-      result.lambda[s.pieces[q].row] += s.pieces[q].sign * s.lambda[q];
+      const Piece& p = s.pieces[q];
+      result.lambda[p.row] += p.sign * p.scale * s.lambda[q] / s.objective_scale;
     }
     result.iterations = inner_count;
     result.outer_iterations = l.outer;

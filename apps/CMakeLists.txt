@@ -13,11 +13,15 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py 
 add_library(stride_app STATIC
   ad_demo.cpp
   compare.cpp
+  compare_report.cpp
+  compare_starts.cpp
+  compare_suite.cpp
   config_reference.cpp
   config_yaml.cpp
   exit_codes.cpp
   interrupt.cpp
   output_dir.cpp
+  performance_profile.cpp
   run_config.cpp
   solve_command.cpp
   study.cpp

@@ -126,29 +126,51 @@ int main(int argc, char** argv) {
 
   stride::apps::CompareOptions compare;
   CLI::App* compare_cmd = app.add_subcommand(
-      "compare", "The same NLP at several grid sizes through every backend (Ipopt, SLSQP, Ceres)");
-  compare_cmd->add_option("config", compare.config, "YAML configuration file")
-      ->check(CLI::ExistingFile);
+      "compare",
+      "The same NLP instances, from the same starts, through every solver (Ipopt, SLSQP, Ceres): "
+      "a suite file's, or one configuration's at several sizes");
+  CLI::Option* compare_config =
+      compare_cmd->add_option("config", compare.config, "YAML configuration file")
+          ->check(CLI::ExistingFile);
+  CLI::Option* compare_suite =
+      compare_cmd->add_option("--suite", compare.suite,
+                              "a suite file: models, N, starts, ensemble, solvers, time_limit "
+                              "(bench/suites/solvers.yaml)");
   compare_cmd
       ->add_option("--set", compare.sets,
                    "override a key, problem or solver options (keys: stride config-reference)")
       ->type_name("KEY=VALUE");
   compare_cmd->add_option("--out", compare.out, "output directory")->capture_default_str();
-  compare_cmd->add_option("--sizes", compare.sizes, "grid sizes N")
-      ->delimiter(',')
-      ->check(CLI::Range(2, 100000))
-      ->capture_default_str();
-  compare_cmd->add_option("--backends", compare.backends, "backends to run")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"ipopt", "slsqp", "ceres"}))
-      ->capture_default_str();
-  compare_cmd->add_option("--starts", compare.starts, "naive (the paper's guess), relaxed")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"naive", "relaxed"}))
-      ->capture_default_str();
-  compare_cmd->add_option("--time-limit", compare.time_limit, "seconds per solve")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  CLI::Option* compare_sizes = compare_cmd->add_option("--sizes", compare.sizes, "grid sizes N")
+                                   ->delimiter(',')
+                                   ->check(CLI::Range(2, 100000))
+                                   ->capture_default_str();
+  CLI::Option* compare_backends =
+      compare_cmd
+          ->add_option("--backends", compare.backends,
+                       "solvers: ipopt, ipopt-mumps, ipopt-lbfgs, slsqp, ceres, slsqp-plain, "
+                       "ceres-plain")
+          ->delimiter(',')
+          ->capture_default_str();
+  CLI::Option* compare_starts =
+      compare_cmd
+          ->add_option("--starts", compare.starts,
+                       "naive, relaxed, near_kappa, near_coarse, near_distance, near_T")
+          ->delimiter(',')
+          ->capture_default_str();
+  CLI::Option* compare_ensemble =
+      compare_cmd->add_option("--ensemble", compare.ensemble, "instances per size (slope moved)")
+          ->check(CLI::Range(1, 1000))
+          ->capture_default_str();
+  for (CLI::Option* o :
+       {compare_config, compare_sizes, compare_backends, compare_starts, compare_ensemble}) {
+    compare_suite->excludes(o);
+  }
+  CLI::Option* compare_time_limit =
+      compare_cmd
+          ->add_option("--time-limit", compare.time_limit, "seconds per solve (over a suite's)")
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str();
   compare_cmd->add_flag("--quiet", compare.quiet, "no line per finished solve");
 
   CLI::App* reference_cmd =
@@ -163,6 +185,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   solve.pictures = !no_pictures;
+  compare.time_limit_given = compare_time_limit->count() > 0;
   return stride::apps::run_guarded([&] {
     if (*ad_demo) return stride::apps::run_ad_demo(demo);
     if (*reference_cmd) {

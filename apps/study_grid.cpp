@@ -57,68 +57,6 @@ bool read_flag(const YAML::Node& root, const std::string& key, bool fallback) {
   }
 }
 
-/// The ensemble of a grid file: `ensemble: K`, or {instances: K, scale: s, parameter: key}.
-Ensemble read_ensemble(const YAML::Node& n) {
-  Ensemble e;
-  if (!n) return e;
-  const auto scalar_text = [](const YAML::Node& x) {
-    return x.IsScalar() ? x.as<std::string>() : std::string("(not a scalar)");
-  };
-  if (n.IsScalar()) {
-    try {
-      e.instances = n.as<int>();
-    } catch (const YAML::Exception&) {
-      throw ConfigError("grid.ensemble", scalar_text(n),
-                        "a number of instances, or {instances, scale, parameter}");
-    }
-    return e;
-  }
-  if (!n.IsMap()) {
-    throw ConfigError("grid.ensemble", "(not a scalar or map)",
-                      "a number of instances, or {instances, scale, parameter}");
-  }
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    try {
-      if (k == "instances") {
-        e.instances = kv.second.as<int>();
-      } else if (k == "scale") {
-        e.scale = kv.second.as<double>();
-      } else if (k == "parameter") {
-        e.parameter = kv.second.as<std::string>();
-      } else {
-        throw ConfigError("grid.ensemble." + k, "(present)",
-                          "a known key: instances, scale, parameter");
-      }
-    } catch (const YAML::Exception&) {
-      throw ConfigError("grid.ensemble." + k, scalar_text(kv.second),
-                        k == "instances" ? "an integer"
-                        : k == "scale"   ? "a number"
-                                         : "a configuration key, e.g. problem.slope");
-    }
-  }
-  return e;
-}
-
-/// The single real number at dotted `key` of a configuration, if there is one.
-std::optional<double> number_at(const RunConfig& config, const std::string& key) {
-  YAML::Node node = YAML::Load(to_yaml(config));
-  std::istringstream parts(key);
-  std::string part;
-  while (std::getline(parts, part, '.')) {
-    const YAML::Node& map = node;
-    if (!map.IsMap() || !map[part]) return std::nullopt;
-    node.reset(map[part]);  // reset, not assignment: assigning a Node writes through it
-  }
-  if (!node.IsScalar()) return std::nullopt;
-  try {
-    const double v = node.as<double>();
-    return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
-  } catch (const YAML::Exception&) {
-    return std::nullopt;
-  }
-}
-
 /// Checks the ensemble (after the command line's say) and fills each cell's nominal value.
 void set_ensemble(Grid& g, Ensemble e, const EnsembleOverride& o) {
   if (o.instances != 0) e.instances = o.instances;
@@ -239,7 +177,7 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
       }
     }
   }
-  g.ensemble = read_ensemble(root["ensemble"]);
+  g.ensemble = read_ensemble(root["ensemble"], "grid.ensemble");
   return g;
 }
 
@@ -288,6 +226,65 @@ Grid paper_grid(const std::vector<std::string>& sets) {
 }
 
 }  // namespace
+
+Ensemble read_ensemble(const YAML::Node& n, const std::string& key, Ensemble e) {
+  if (!n) return e;
+  const auto scalar_text = [](const YAML::Node& x) {
+    return x.IsScalar() ? x.as<std::string>() : std::string("(not a scalar)");
+  };
+  if (n.IsScalar()) {
+    try {
+      e.instances = n.as<int>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError(key, scalar_text(n),
+                        "a number of instances, or {instances, scale, parameter}");
+    }
+    return e;
+  }
+  if (!n.IsMap()) {
+    throw ConfigError(key, "(not a scalar or map)",
+                      "a number of instances, or {instances, scale, parameter}");
+  }
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    try {
+      if (k == "instances") {
+        e.instances = kv.second.as<int>();
+      } else if (k == "scale") {
+        e.scale = kv.second.as<double>();
+      } else if (k == "parameter") {
+        e.parameter = kv.second.as<std::string>();
+      } else {
+        throw ConfigError(key + "." + k, "(present)", "a known key: instances, scale, parameter");
+      }
+    } catch (const YAML::Exception&) {
+      throw ConfigError(key + "." + k, scalar_text(kv.second),
+                        k == "instances" ? "an integer"
+                        : k == "scale"   ? "a number"
+                                         : "a configuration key, e.g. problem.slope");
+    }
+  }
+  return e;
+}
+
+/// The single real number at dotted `key` of a configuration, if there is one.
+std::optional<double> number_at(const RunConfig& config, const std::string& key) {
+  YAML::Node node = YAML::Load(to_yaml(config));
+  std::istringstream parts(key);
+  std::string part;
+  while (std::getline(parts, part, '.')) {
+    const YAML::Node& map = node;
+    if (!map.IsMap() || !map[part]) return std::nullopt;
+    node.reset(map[part]);  // reset, not assignment: assigning a Node writes through it
+  }
+  if (!node.IsScalar()) return std::nullopt;
+  try {
+    const double v = node.as<double>();
+    return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+}
 
 std::vector<std::string> cell_sets(const Cell& c, const Grid& g, const RunConfig& base) {
   std::vector<std::string> a = g.base_sets;

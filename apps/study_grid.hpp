@@ -10,10 +10,15 @@
 // none): a two-stage cell for every combination, and ensemble: K instances of every cell
 // (`ensemble: K`, or a map {instances, scale, parameter}).
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "run_config.hpp"
+
+namespace YAML {
+class Node;
+}
 
 namespace stride::apps {
 
@@ -80,6 +85,14 @@ std::vector<std::string> cell_sets(const Cell& c, const Grid& g, const RunConfig
 std::vector<std::string> instance_sets(const Cell& c, const Grid& g, const RunConfig& base, int k);
 /// The value instance k of a cell solves with.
 double instance_value(const Cell& c, const Ensemble& e, int k);
+
+/// The ensemble a YAML node gives (`K`, or a map {instances, scale, parameter}) over `defaults`,
+/// key by key; an absent node gives `defaults`. `key` names the node in messages (e.g.
+/// "grid.ensemble"). The values are checked where the ensemble is used.
+Ensemble read_ensemble(const YAML::Node& node, const std::string& key, Ensemble defaults = {});
+
+/// The single real number at dotted `key` of a configuration, if there is one.
+std::optional<double> number_at(const RunConfig& config, const std::string& key);
 
 /// `v` with up to `precision` significant digits.
 std::string num(double v, int precision = 6);

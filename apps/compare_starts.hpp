@@ -1,0 +1,33 @@
+#pragma once
+// The starts of `stride compare`: the same point, made once per instance and kind, for every
+// solver (compare_suite.hpp names the kinds). A start other than the naive guess is an Ipopt
+// optimum of a related problem; the solve that made it is not counted, and a start whose solve
+// did not converge is still used but says so in every row that starts from it.
+
+#include <string>
+
+#include "run_config.hpp"
+#include "stride/backends/solver.hpp"
+
+namespace stride::apps {
+
+struct Start {
+  backends::WarmStart warm;  // empty x: the NLP's own initial point (the naive guess)
+  /// The making solve's status ("converged", ...), or "naive guess".
+  std::string status;
+  /// The start carries Ipopt's multipliers (the near starts): a barrier method is then told the
+  /// point is near a solution (SolveOptions::warm_start_near_solution), as Ipopt's warm-start
+  /// documentation advises.
+  bool primal_dual = false;
+};
+
+/// The problem whose Ipopt optimum starts `kind` on `config`'s problem (the naive and
+/// coarse kinds: the problem itself, the coarse one on N/2 intervals).
+problem::ProblemConfig neighbour_problem(const std::string& kind,
+                                         const problem::ProblemConfig& config);
+
+/// Makes the start of `kind` for the instance `config` (its Ipopt options apply to the making
+/// solve, which gets `time_limit` seconds).
+Start make_start(const std::string& kind, const RunConfig& config, double time_limit);
+
+}  // namespace stride::apps

@@ -118,4 +118,17 @@ void finish_result(problem::Nlp& nlp, SolveResult& r) {
       std::max(0.0, bound_violation(r.x, nlp.variable_lower(), nlp.variable_upper()));
 }
 
+void label_by_violation(SolveResult& r) {
+  if (!r.converged()) return;
+  const double worst = std::max(r.constraint_violation, r.bound_violation);
+  if (r.x.empty() || !(worst > kConvergedViolation)) return;
+  std::ostringstream os;
+  os << r.message << " (" << status_name(r.status)
+     << " by the solver's own test, but the returned point violates the "
+     << (r.constraint_violation >= r.bound_violation ? "constraints" : "bounds") << " by " << worst
+     << " > " << kConvergedViolation << ")";
+  r.message = os.str();
+  r.status = SolveStatus::kInaccurate;
+}
+
 }  // namespace stride::backends

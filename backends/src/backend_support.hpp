@@ -52,4 +52,9 @@ double constraint_violation(problem::Nlp& nlp, std::span<const double> x);
 /// Fills objective, constraint_violation and bound_violation of `r` at r.x.
 void finish_result(problem::Nlp& nlp, SolveResult& r);
 
+/// The honest label, every backend's last word on a status: a converged or acceptable result
+/// whose point violates the constraints or bounds by more than kConvergedViolation becomes
+/// kInaccurate, its message saying by how much.
+void label_by_violation(SolveResult& r);
+
 }  // namespace stride::backends

@@ -28,6 +28,8 @@ std::string_view status_name(SolveStatus s) {
       return "time_limit";
     case SolveStatus::kRefused:
       return "refused";
+    case SolveStatus::kInaccurate:
+      return "inaccurate";
     case SolveStatus::kFailed:
       return "failed";
   }

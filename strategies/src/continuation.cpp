@@ -93,7 +93,7 @@ bool worth_a_plain_retry(backends::SolveStatus s) {
   using backends::SolveStatus;
   return s == SolveStatus::kMaxIterations || s == SolveStatus::kFailed ||
          s == SolveStatus::kInfeasible || s == SolveStatus::kStalled ||
-         s == SolveStatus::kEvaluationError;
+         s == SolveStatus::kEvaluationError || s == SolveStatus::kInaccurate;
 }
 
 // The secant prediction for stage `st` (Stage::predict) from the two converged stages before

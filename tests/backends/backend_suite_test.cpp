@@ -54,6 +54,34 @@ TEST_P(Backend, SolvesAnEqualityConstrainedQuadraticToTolerance) {
   ASSERT_TRUE(r.converged()) << status_name(r.status) << ": " << r.message;
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.x[i], kkt(i), 1e-6) << i;
   EXPECT_LE(r.constraint_violation, 1e-7);
+  // The known multipliers (L = f + lambda^T g). NLopt's API returns none for SLSQP.
+  if (GetParam() == "slsqp") {
+    EXPECT_TRUE(r.lambda.empty());
+  } else {
+    ASSERT_EQ(r.lambda.size(), 2u);
+    for (int j = 0; j < 2; ++j) EXPECT_NEAR(r.lambda[j], kkt(4 + j), 1e-5) << j;
+  }
+}
+
+TEST_P(Backend, NeverCallsConvergedAPointThatViolatesTheConstraints) {
+  // Each solver's own test made loose enough to pass at a point that is not feasible to
+  // kConvergedViolation: the backend must then say kInaccurate, not converged.
+  auto nlp = testing::hs71();
+  SolveOptions o;
+  if (GetParam() == "ipopt") {
+    o.options = {
+        {"tol", 1e-1}, {"constr_viol_tol", 1e-1}, {"dual_inf_tol", 1e3}, {"compl_inf_tol", 1e-1}};
+  } else if (GetParam() == "slsqp") {
+    o.options = {{"constraint_tol", 1e-2}, {"ftol_rel", 1e-2}, {"xtol_rel", 1e-2}};
+  } else {
+    o.options = {{"constraint_tol", 1e-2}, {"optimality_tol", 1e-1}};
+  }
+  const SolveResult r = solver()->solve(nlp, o);
+  EXPECT_EQ(r.status, SolveStatus::kInaccurate) << status_name(r.status) << ": " << r.message;
+  EXPECT_GT(std::max(r.constraint_violation, r.bound_violation), kConvergedViolation);
+  EXPECT_NE(r.message.find("violates"), std::string::npos) << r.message;
+  std::printf("%s loose: %s, violation %.3g\n", GetParam().c_str(),
+              std::string(status_name(r.status)).c_str(), r.constraint_violation);
 }
 
 TEST_P(Backend, ReportsAnInfeasibleProblemAsAStatus) {
@@ -174,6 +202,62 @@ TEST(Slsqp, RefusesAProblemWhoseDenseWorkspaceWouldNotFit) {
   EXPECT_NE(r.message.find("MB"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("memory_limit_mb"), std::string::npos) << r.message;
   std::printf("%s\n", r.message.c_str());
+}
+
+TEST(Slsqp, RestartsWhereNlopt271StopsOnFtolWithTheConstraintsViolated) {
+  SolveOptions o;
+  o.options["stop_rule"] = std::string("nlopt");
+  auto nlp = testing::flat_circle();
+  const SolveResult plain = make_slsqp_solver()->solve(nlp, o);
+  EXPECT_EQ(plain.status, SolveStatus::kStalled) << plain.message;
+  EXPECT_NE(plain.message.find("FTOL_REACHED"), std::string::npos) << plain.message;
+  EXPECT_GT(plain.constraint_violation, 1e-3);
+  EXPECT_EQ(plain.outer_iterations, 1);  // one run
+
+  o.options["stop_rule"] = std::string("restart");
+  const SolveResult restarted = make_slsqp_solver()->solve(nlp, o);
+  ASSERT_EQ(restarted.status, SolveStatus::kConverged) << restarted.message;
+  EXPECT_LE(restarted.constraint_violation, 1e-8);
+  EXPECT_GT(restarted.outer_iterations, 1);
+  EXPECT_NE(restarted.message.find("restarts"), std::string::npos) << restarted.message;
+
+  // Without ftol and xtol only the line search ends it: at a feasible point, by round-off, which
+  // is acceptable but not SLSQP's own optimality test.
+  o.options["stop_rule"] = std::string("no_tolerances");
+  const SolveResult untested = make_slsqp_solver()->solve(nlp, o);
+  EXPECT_LE(untested.constraint_violation, 1e-8) << untested.message;
+  EXPECT_NE(untested.status, SolveStatus::kConverged) << untested.message;
+  std::printf("flat circle: nlopt %s, restart %s (%d runs), no_tolerances %s\n",
+              std::string(status_name(plain.status)).c_str(),
+              std::string(status_name(restarted.status)).c_str(), restarted.outer_iterations,
+              std::string(status_name(untested.status)).c_str());
+}
+
+TEST(Slsqp, TakesFixedVariablesOutAndScalesThemBack) {
+  // x2 fixed at 0.5 by its bounds: SLSQP must return it untouched, and the free ones optimal.
+  using Vec = testing::DenseNlp::Vec;
+  testing::DenseNlp::Functions fn;
+  fn.f = [](const Vec& x) { return (x[0] - 1) * (x[0] - 1) + 100 * (x[1] - x[2]) * (x[1] - x[2]); };
+  fn.grad = [](const Vec& x) {
+    return Vec{2 * (x[0] - 1), 200 * (x[1] - x[2]), -200 * (x[1] - x[2])};
+  };
+  fn.g = [](const Vec& x) { return Vec{x[0] + x[1]}; };
+  fn.jac = [](const Vec&) { return Vec{1, 1, 0}; };
+  fn.hess = [](const Vec&, double s, const Vec&) {
+    return Vec{2 * s, 0, 200 * s, 0, -200 * s, 200 * s};
+  };
+  testing::DenseNlp nlp(3, 1, fn, {0, 0, 0.5}, {-10, -10, 0.5}, {10, 10, 0.5}, {2}, {2});
+  for (const char* fixed : {"remove", "keep"}) {
+    SolveOptions o;
+    o.options["fixed_variables"] = std::string(fixed);
+    const SolveResult r = make_slsqp_solver()->solve(nlp, o);
+    ASSERT_TRUE(r.converged()) << fixed << ": " << r.message;
+    EXPECT_EQ(r.x[2], 0.5) << fixed;
+    // min (x0 - 1)^2 + 100 (x1 - 0.5)^2 on x0 + x1 = 2: x0 = 1 + 100 (1.5 - x0) ...
+    const double x0 = (1 + 100 * 1.5) / 101;
+    EXPECT_NEAR(r.x[0], x0, 1e-6) << fixed;
+    EXPECT_NEAR(r.x[1], 2 - x0, 1e-6) << fixed;
+  }
 }
 
 TEST(LeastSquares, HalfTheSquaredResidualsIsTheObjectiveOnTheContactModel) {

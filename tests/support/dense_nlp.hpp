@@ -160,4 +160,18 @@ inline DenseNlp infeasible() {
   return DenseNlp(2, 1, fn, {0.5, 0.5}, {0, 0}, {1, 1}, {3}, {3});
 }
 
+/// min 0 (a constant) subject to x1^2 + x2^2 = 1, from (3, 3). Each SLSQP line search leaves the
+/// objective where it was, so NLopt 2.7.1's ftol test ends SLSQP after its second iteration
+/// with the constraint still violated (stevengj/nlopt#368): the case its restarts are for.
+inline DenseNlp flat_circle() {
+  using Vec = DenseNlp::Vec;
+  DenseNlp::Functions fn;
+  fn.f = [](const Vec&) { return 0.0; };
+  fn.grad = [](const Vec&) { return Vec{0, 0}; };
+  fn.g = [](const Vec& x) { return Vec{x[0] * x[0] + x[1] * x[1]}; };
+  fn.jac = [](const Vec& x) { return Vec{2 * x[0], 2 * x[1]}; };
+  fn.hess = [](const Vec&, double, const Vec& l) { return Vec{2 * l[0], 0, 2 * l[0]}; };
+  return DenseNlp(2, 1, fn, {3, 3}, {-kInf, -kInf}, {kInf, kInf}, {1}, {1});
+}
+
 }  // namespace stride::testing

@@ -578,6 +578,7 @@ class CeresSolver final : public Solver {
     result.outer_iterations = l.outer;
     finish_result(nlp, result);
     report(l, s, o, result);
+    label_by_violation(result);
     result.failed_evaluations = s.failures;
     record_timings(result, wall0, cpu0, s.timings);
     return result;

@@ -498,6 +498,7 @@ class IpoptSolver final : public Solver {
     // Objective and violations at the returned point, recomputed: Ipopt relaxes bounds
     // internally.
     finish_result(nlp, result);
+    label_by_violation(result);
     result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
     result.timings.cpu_s = thread_cpu_seconds() - cpu0;
     return result;

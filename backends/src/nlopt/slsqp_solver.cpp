@@ -526,6 +526,7 @@ class SlsqpSolver final : public Solver {
     result.outer_iterations = runs.count;
     finish_result(nlp, result);
     label(runs, c, o, result);
+    label_by_violation(result);
     record_timings(result, wall0, cpu0, c.timings);
     return result;
   }

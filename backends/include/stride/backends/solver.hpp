@@ -32,8 +32,15 @@ enum class SolveStatus {
   kInvalidOption,    // an option the solver rejected
   kTimeLimit,        // the solve's time limit was reached
   kRefused,          // the backend declined the problem before starting (e.g. too large)
+  kInaccurate,       // the solver's own test passed, but the point it returned violates the
+                     // constraints or bounds by more than kConvergedViolation (recomputed in the
+                     // problem's units; a solver tests its own scaled problem)
   kFailed,           // anything else (restoration failure, tiny steps, ...)
 };
+
+/// No backend reports a point converged (or acceptable) whose recomputed violation of the
+/// constraints or of the bounds is above this: it reports kInaccurate.
+inline constexpr double kConvergedViolation = 1e-6;
 
 std::string_view status_name(SolveStatus s);
 inline bool converged(SolveStatus s) {

@@ -68,18 +68,6 @@ Suite suite_from_options(const CompareOptions& o) {
   return s;
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
-
-std::string sci(double v) {
-  std::ostringstream os;
-  os << std::scientific << std::setprecision(1) << v;
-  return os.str();
-}
-
 /// The options of one entrant's solve from one start: the configuration's own options for its
 /// backend, then the entrant's, then the time limit unless either set one.
 backends::SolveOptions solve_options(const Entrant& e, const Instance& i, const Start& start,
@@ -172,8 +160,8 @@ int run_compare(const CompareOptions& o) {
               "viol %s\n",
               rows.size(), total, instance.model.c_str(), instance.N, instance.k, start.c_str(),
               entrant.name.c_str(), row.status.c_str(), row.iterations, row.cpu_s,
-              row.has_point ? fixed(row.objective, 5).c_str() : "-",
-              row.has_point ? sci(row.constraint_violation).c_str() : "-");
+              row.has_point ? fixed_text(row.objective, 5).c_str() : "-",
+              row.has_point ? sci_text(row.constraint_violation).c_str() : "-");
           std::fflush(stdout);
         }
       }

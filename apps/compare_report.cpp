@@ -16,17 +16,8 @@ namespace {
 
 using nlohmann::json;
 
-std::string fixed(double v, int digits) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
-
-std::string sci(double v) {
-  std::ostringstream os;
-  os << std::scientific << std::setprecision(1) << v;
-  return os.str();
-}
+std::string fixed(double v, int digits) { return fixed_text(v, digits); }
+std::string sci(double v) { return sci_text(v); }
 
 std::string csv_text(std::string s) {
   for (char& c : s) {
@@ -318,6 +309,18 @@ void write_markdown(const std::filesystem::path& path, const Suite& suite,
 }
 
 }  // namespace
+
+std::string fixed_text(double v, int digits) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+std::string sci_text(double v) {
+  std::ostringstream os;
+  os << std::scientific << std::setprecision(1) << v;
+  return os.str();
+}
 
 json row_json(const CompareRow& r, double time_limit) {
   return {{"model", r.model},

@@ -40,6 +40,10 @@ struct CompareRow {
 
 nlohmann::json row_json(const CompareRow& r, double time_limit);
 
+/// `v` with `digits` decimals; `v` as 1.2e-03.
+std::string fixed_text(double v, int digits);
+std::string sci_text(double v);
+
 /// compare.csv, compare.json, compare.md and profile.csv into `dir`.
 void write_compare_report(const std::filesystem::path& dir, const Suite& suite,
                           const std::vector<CompareRow>& rows);

@@ -68,6 +68,14 @@ std::string OptionReader::text(const std::string& key, const std::string& fallba
   return fallback;
 }
 
+void OptionReader::require(bool ok, const std::string& key, const std::string& allowed) {
+  if (ok) return;
+  const auto it = options_.find(key);
+  error_ += "solver." + backend_ + "." + key + " = " +
+            (it == options_.end() ? std::string("(default)") : option_text(it->second)) +
+            ": allowed: " + allowed + ". ";
+}
+
 std::string OptionReader::error(const std::string& option_file) const {
   std::string e = error_;
   if (!option_file.empty()) {

@@ -30,8 +30,10 @@ class OptionReader {
   std::int64_t integer(const std::string& key, std::int64_t fallback);
   std::string text(const std::string& key, const std::string& fallback,
                    const std::set<std::string>& allowed);
-  /// Empty when every option was known and well-typed, and no option file was given (only
-  /// Ipopt reads one).
+  /// A range check: unless `ok`, error() names the key, the value given and `allowed`.
+  void require(bool ok, const std::string& key, const std::string& allowed);
+  /// Empty when every option was known, well-typed and in range, and no option file was given
+  /// (only Ipopt reads one).
   std::string error(const std::string& option_file = "") const;
 
  private:

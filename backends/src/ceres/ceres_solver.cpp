@@ -240,25 +240,16 @@ std::string read_options(const SolveOptions& options, AlOptions& o) {
   o.trust_region = read.text("trust_region", o.trust_region, {"levenberg_marquardt", "dogleg"});
   o.linear = read.text("linear_solver", o.linear, {"sparse_normal_cholesky", "dense_qr"});
   o.threads = read.integer("threads", o.threads);
-  std::string e = read.error(options.option_file);
-  if (!e.empty()) return e;
-  const auto bad = [&](const std::string& key, const std::string& value, const char* allowed) {
-    e += std::string(e.empty() ? "" : " ") + "solver.ceres." + key + " = " + value +
-         ": allowed: " + allowed + ".";
-  };
-  if (!(o.tol > 0)) bad("constraint_tol", option_text(o.tol), "a number > 0");
-  if (!(o.optimality_tol > 0)) bad("optimality_tol", option_text(o.optimality_tol), "a number > 0");
-  if (!(o.rho_init > 0)) bad("rho_init", option_text(o.rho_init), "a number > 0");
-  if (!(o.rho_factor > 1)) bad("rho_factor", option_text(o.rho_factor), "a number > 1");
-  if (!(o.rho_max >= o.rho_init)) bad("rho_max", option_text(o.rho_max), "a number >= rho_init");
-  if (o.max_outer < 1) bad("max_outer", std::to_string(o.max_outer), "an integer >= 1");
-  if (o.max_inner < 1) {
-    bad("max_inner_iterations", std::to_string(o.max_inner), "an integer >= 1");
-  }
-  if (!(o.scaling_max_gradient >= 0)) {
-    bad("scaling_max_gradient", option_text(o.scaling_max_gradient), "a number >= 0 (0: none)");
-  }
-  if (o.threads < 1) bad("threads", std::to_string(o.threads), "an integer >= 1");
+  read.require(o.tol > 0, "constraint_tol", "a number > 0");
+  read.require(o.optimality_tol > 0, "optimality_tol", "a number > 0");
+  read.require(o.rho_init > 0, "rho_init", "a number > 0");
+  read.require(o.rho_factor > 1, "rho_factor", "a number > 1");
+  read.require(o.rho_max >= o.rho_init, "rho_max", "a number >= rho_init");
+  read.require(o.max_outer >= 1, "max_outer", "an integer >= 1");
+  read.require(o.max_inner >= 1, "max_inner_iterations", "an integer >= 1");
+  read.require(o.scaling_max_gradient >= 0, "scaling_max_gradient", "a number >= 0 (0: none)");
+  read.require(o.threads >= 1, "threads", "an integer >= 1");
+  const std::string e = read.error(options.option_file);
   return e;
 }
 

@@ -219,24 +219,12 @@ std::string read_options(const SolveOptions& options, SlsqpOptions& o) {
   o.obj_scaling_factor = read.number("obj_scaling_factor", o.obj_scaling_factor);
   o.variable_scaling = read.text("variable_scaling", o.variable_scaling, {"none", "hessian"});
   o.fixed_variables = read.text("fixed_variables", o.fixed_variables, {"remove", "keep"});
-  std::string e = read.error(options.option_file);
-  const auto bad = [&](const char* key, const std::string& value, const char* allowed) {
-    e += std::string(e.empty() ? "" : " ") + "solver.slsqp." + key + " = " + value + ": " +
-         allowed + ".";
-  };
-  if (e.empty()) {
-    if (!(o.constraint_tol > 0)) {
-      bad("constraint_tol", option_text(o.constraint_tol), "allowed: a number > 0");
-    }
-    if (o.max_eval < 1) bad("max_eval", std::to_string(o.max_eval), "allowed: an integer >= 1");
-    if (o.max_restarts < 0) {
-      bad("max_restarts", std::to_string(o.max_restarts), "allowed: an integer >= 0");
-    }
-    if (!(o.scaling_max_gradient >= 0)) {
-      bad("scaling_max_gradient", option_text(o.scaling_max_gradient),
-          "allowed: a number >= 0 (0: no scaling)");
-    }
-  }
+  read.require(o.constraint_tol > 0, "constraint_tol", "a number > 0");
+  read.require(o.max_eval >= 1, "max_eval", "an integer >= 1");
+  read.require(o.max_restarts >= 0, "max_restarts", "an integer >= 0");
+  read.require(o.scaling_max_gradient >= 0, "scaling_max_gradient", "a number >= 0 (0: none)");
+  read.require(o.obj_scaling_factor > 0, "obj_scaling_factor", "a number > 0");
+  const std::string e = read.error(options.option_file);
   return e;
 }
 

@@ -71,10 +71,17 @@ std::vector<ConfigKey> make_keys() {
       {"solver.ipopt.<option>", "number or string",
        "any Ipopt option, e.g. max_iter, tol; linear_solver stride (ours) or mumps",
        "tol 1e-8, max_iter 5000, linear_solver stride, ma57_pivtol 1e-6"},
-      {"solver.slsqp.<option>", "number", "NLopt SLSQP: max_iter, max_time, ftol_rel, xtol_rel",
-       "(none)"},
-      {"solver.ceres.<option>", "number", "Ceres penalty: max_iter, max_time, penalty, ...",
-       "(none)"},
+      {"solver.slsqp.<option>", "number or word",
+       "NLopt SLSQP: constraint_tol, ftol_rel, xtol_rel, stop_rule (restart, no_tolerances, "
+       "nlopt), max_restarts, variable_scaling (hessian, none), scaling_max_gradient, "
+       "obj_scaling_factor, fixed_variables (remove, keep), max_eval, max_time, memory_limit_mb",
+       "constraint_tol 1e-8, stop_rule restart, variable_scaling hessian, max_eval 2000"},
+      {"solver.ceres.<option>", "number or word",
+       "Ceres augmented Lagrangian: constraint_tol, optimality_tol, schedule (lancelot, "
+       "classic), rho_init, rho_factor, rho_max, max_outer, max_inner_iterations, "
+       "scaling_max_gradient, trust_region (levenberg_marquardt, dogleg), linear_solver "
+       "(sparse_normal_cholesky, dense_qr), objective_offset, max_time, threads",
+       "constraint_tol 1e-8, schedule lancelot, rho_init 10, rho_factor 100, rho_max 1e12"},
       {"warm_start", "path", "start from an earlier trajectory.csv instead of the naive guess",
        "(none)"},
       {"strategy.type", "single, two-stage, continuation, auto or race",

@@ -87,7 +87,7 @@ CompareRow make_row(const Instance& i, const std::string& start, const Start& ma
                     const backends::SolveResult& r) {
   CompareRow row;
   row.model = i.model, row.N = i.N, row.instance = i.k, row.parameter_value = i.parameter_value;
-  row.start = start, row.start_status = made.status;
+  row.start = start, row.start_status = made.status, row.start_violation = made.violation;
   row.solver = e.name, row.backend = e.backend;
   row.n_variables = nlp.num_variables(), row.n_constraints = nlp.num_constraints();
   row.status = std::string(backends::status_name(r.status));

@@ -105,16 +105,18 @@ PerformanceProfile group_profile(const Suite& suite, const std::vector<CompareRo
 
 void write_csv(const std::filesystem::path& path, const std::vector<CompareRow>& rows) {
   std::ofstream f(path);
-  f << "model,N,instance,parameter_value,start,start_status,solver,backend,n_variables,"
+  f << "model,N,instance,parameter_value,start,start_status,start_violation,solver,backend,n_"
+       "variables,"
        "n_constraints,status,converged,solved,iterations,outer_iterations,wall_s,cpu_s,"
        "objective,constraint_violation,bound_violation,message\n";
   f << std::setprecision(17);
   for (const CompareRow& r : rows) {
     f << r.model << ',' << r.N << ',' << r.instance << ',' << r.parameter_value << ',' << r.start
-      << ',' << csv_text(r.start_status) << ',' << r.solver << ',' << r.backend << ','
-      << r.n_variables << ',' << r.n_constraints << ',' << r.status << ',' << r.converged << ','
-      << r.solved() << ',' << r.iterations << ',' << r.outer_iterations << ',' << r.wall_s << ','
-      << r.cpu_s << ',';
+      << ',' << csv_text(r.start_status) << ',';
+    if (std::isfinite(r.start_violation)) f << r.start_violation;
+    f << ',' << r.solver << ',' << r.backend << ',' << r.n_variables << ',' << r.n_constraints
+      << ',' << r.status << ',' << r.converged << ',' << r.solved() << ',' << r.iterations << ','
+      << r.outer_iterations << ',' << r.wall_s << ',' << r.cpu_s << ',';
     if (r.has_point) {
       f << r.objective << ',' << r.constraint_violation << ',' << r.bound_violation;
     } else {
@@ -329,6 +331,8 @@ json row_json(const CompareRow& r, double time_limit) {
           {"parameter_value", r.parameter_value},
           {"start", r.start},
           {"start_status", r.start_status},
+          {"start_violation",
+           std::isfinite(r.start_violation) ? json(r.start_violation) : json(nullptr)},
           {"solver", r.solver},
           {"backend", r.backend},
           {"n_variables", r.n_variables},

@@ -22,6 +22,7 @@ struct CompareRow {
   int N = 0, instance = 0;
   double parameter_value = 0;
   std::string start, start_status;
+  double start_violation = 0;  // NaN: the naive guess
   std::string solver, backend;
   std::size_t n_variables = 0, n_constraints = 0;
   std::string status;

@@ -32,7 +32,9 @@ problem::ProblemConfig neighbour_problem(const std::string& kind,
   return p;
 }
 
-Start make_start(const std::string& kind, const RunConfig& config, double time_limit) {
+namespace {
+
+Start made_start(const std::string& kind, const RunConfig& config, double time_limit) {
   Start s;
   if (kind == "naive") {
     s.status = "naive guess";
@@ -66,11 +68,26 @@ Start make_start(const std::string& kind, const RunConfig& config, double time_l
   // contact-law multipliers scale with the interval (grid_transfer.hpp).
   const problem::Layout from(neighbour), to(config.problem);
   s.warm.x = strategies::interpolate(from, made.x, to);
+  strategies::project_contact_forces(config.problem, s.warm.x);
   if (s.primal_dual) {
     s.warm.lambda = strategies::interpolate_constraints(from, made.lambda, to);
     strategies::rescale_multipliers(to, config.problem.step() / neighbour.step(), s.warm.lambda);
     s.warm.z_lower = strategies::interpolate(from, made.z_lower, to);
     s.warm.z_upper = strategies::interpolate(from, made.z_upper, to);
+  }
+  return s;
+}
+
+}  // namespace
+
+Start make_start(const std::string& kind, const RunConfig& config, double time_limit) {
+  Start s = made_start(kind, config, time_limit);
+  if (!s.warm.x.empty()) {
+    problem::CollocationNlp nlp(config.problem);
+    std::vector<double> g(nlp.num_constraints());
+    s.violation = nlp.constraints(s.warm.x, g).ok
+                      ? backends::bound_violation(g, nlp.constraint_lower(), nlp.constraint_upper())
+                      : INFINITY;
   }
   return s;
 }

@@ -4,6 +4,7 @@
 // optimum of a related problem; the solve that made it is not counted, and a start whose solve
 // did not converge is still used but says so in every row that starts from it.
 
+#include <cmath>
 #include <string>
 
 #include "run_config.hpp"
@@ -19,6 +20,8 @@ struct Start {
   /// point is near a solution (SolveOptions::warm_start_near_solution), as Ipopt's warm-start
   /// documentation advises.
   bool primal_dual = false;
+  /// The start's own max constraint violation on the instance (NaN for the naive guess).
+  double violation = NAN;
 };
 
 /// The problem whose Ipopt optimum starts `kind` on `config`'s problem (the naive and
@@ -27,7 +30,11 @@ problem::ProblemConfig neighbour_problem(const std::string& kind,
                                          const problem::ProblemConfig& config);
 
 /// Makes the start of `kind` for the instance `config` (its Ipopt options apply to the making
-/// solve, which gets `time_limit` seconds).
+/// solve, which gets `time_limit` seconds). The coarse start is moved onto the instance's grid
+/// the way stride's continuation moves a stage: states interpolated, controls piecewise
+/// constant, the contact forces recomputed from the moved motion (the stiff contact laws would
+/// otherwise start violated by the interpolation alone), the contact-law multipliers scaled
+/// with the interval.
 Start make_start(const std::string& kind, const RunConfig& config, double time_limit);
 
 }  // namespace stride::apps

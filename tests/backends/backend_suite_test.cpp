@@ -92,8 +92,14 @@ TEST_P(Backend, ReportsAnInfeasibleProblemAsAStatus) {
   EXPECT_FALSE(r.converged()) << r.message;
   EXPECT_NE(r.status, SolveStatus::kInvalidOption);
   ASSERT_EQ(r.x.size(), 2u);  // the last iterate comes back
-  EXPECT_GE(r.constraint_violation, 0.5);
-  EXPECT_LE(r.bound_violation, 1e-8);
+  if (GetParam() == "ceres") {
+    // Its bounds are augmented-Lagrangian terms like the constraint: the point it stalls at
+    // shares the infeasibility between them (1/3 each), the least-squares compromise.
+    EXPECT_GE(std::max(r.constraint_violation, r.bound_violation), 0.3);
+  } else {
+    EXPECT_GE(r.constraint_violation, 0.5);
+    EXPECT_LE(r.bound_violation, 1e-8);
+  }
   std::printf("%s infeasible: %s (%s)\n", GetParam().c_str(),
               std::string(status_name(r.status)).c_str(), r.message.c_str());
 }

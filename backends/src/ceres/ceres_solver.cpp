@@ -10,6 +10,11 @@
 // Ipopt's gradient-based scaling at the start (gradient_scaling.hpp): the penalty weighs rows
 // alike, so a row of large gradients would otherwise set every step.
 //
+// Each finite bound of a free variable is a hinge piece too (bound_handling = lagrangian): Ceres
+// projects a trust-region step onto the box, and where the step pushes a variable into its
+// bound the decrease it predicted never comes, so the radius shrinks to nothing and the solve
+// stalls (docs/experiments.md). Its points may then violate a bound by up to constraint_tol.
+//
 // The outer loop follows LANCELOT's schedule (al_schedule.hpp: multipliers updated only when the
 // violation meets the current feasibility target eta_k, else rho raised; each subproblem solved
 // to the projected-gradient tolerance omega_k, which is Ceres's own gradient test under bounds);
@@ -39,10 +44,11 @@ using Clock = std::chrono::steady_clock;
 
 /// One constraint side: value scale sign (g_j - b), equality or hinge.
 struct Piece {
-  std::size_t row;
+  std::size_t row;  // the constraint row, or the variable when on_variable
   double sign, bound;
   bool equality;
   double scale = 1;
+  bool on_variable = false;  // a bound of variable `row` (bound_handling = lagrangian)
 };
 
 /// Everything evaluated at the current point, shared by the cost functions.
@@ -98,11 +104,14 @@ struct Shared final : ceres::EvaluationCallback {
     have_jacobians = evaluate_jacobians;
   }
 
+  /// What piece q bounds: g at its row, or the variable.
+  double value(const Piece& q) const { return q.on_variable ? x[q.row] : g[q.row]; }
+
   /// Augmented-Lagrangian residual of piece p and its scale on the Jacobian row (0: inactive).
   std::pair<double, double> piece_value(std::size_t p) const {
     const Piece& q = pieces[p];
     const double s = std::sqrt(rho);
-    const double t = q.scale * q.sign * (g[q.row] - q.bound) + lambda[p] / rho;
+    const double t = q.scale * q.sign * (value(q) - q.bound) + lambda[p] / rho;
     if (q.equality || t > 0) return {s * t, s * q.scale * q.sign};
     return {0.0, 0.0};
   }
@@ -182,6 +191,23 @@ class ConstraintResidual final : public ceres::CostFunction {
   std::size_t piece_;
 };
 
+/// A variable's bound as an augmented-Lagrangian hinge, over that variable alone.
+class BoundResidual final : public ceres::SizedCostFunction<1, 1> {
+ public:
+  BoundResidual(const Shared& s, std::size_t piece) : s_(s), piece_(piece) {}
+  bool Evaluate(double const* const*, double* residuals, double** jacobians) const override {
+    if (!s_.ok) return false;
+    const auto [value, scale] = s_.piece_value(piece_);
+    residuals[0] = value;
+    if (jacobians && jacobians[0]) jacobians[0][0] = scale;
+    return true;
+  }
+
+ private:
+  const Shared& s_;
+  std::size_t piece_;
+};
+
 class Progress final : public ceres::IterationCallback {
  public:
   Progress(const SolveOptions& o, int& count) : o_(o), count_(count) {}
@@ -211,11 +237,12 @@ struct AlOptions {
   std::string schedule = "lancelot";
   std::int64_t max_outer = 50;
   double rho_init = 10, rho_factor = 100, rho_max = 1e12;
-  std::int64_t max_inner = 500;
+  std::int64_t max_inner = 1000;
   double max_time = 0;
   double offset = 0;
   double scaling_max_gradient = 100;  // Ipopt's nlp_scaling_max_gradient; 0: none
   std::string trust_region = "levenberg_marquardt";
+  std::string bound_handling = "lagrangian";
   std::string linear = "sparse_normal_cholesky";
   std::int64_t threads = 1;
 };
@@ -238,6 +265,7 @@ std::string read_options(const SolveOptions& options, AlOptions& o) {
   o.offset = read.number("objective_offset", o.offset);
   o.scaling_max_gradient = read.number("scaling_max_gradient", o.scaling_max_gradient);
   o.trust_region = read.text("trust_region", o.trust_region, {"levenberg_marquardt", "dogleg"});
+  o.bound_handling = read.text("bound_handling", o.bound_handling, {"lagrangian", "ceres"});
   o.linear = read.text("linear_solver", o.linear, {"sparse_normal_cholesky", "dense_qr"});
   o.threads = read.integer("threads", o.threads);
   read.require(o.tol > 0, "constraint_tol", "a number > 0");
@@ -256,7 +284,8 @@ std::string read_options(const SolveOptions& options, AlOptions& o) {
 /// The start (the warm start's x clamped into the bounds), the scaling there, each constraint
 /// side as a piece, their multipliers (the warm start's, in the scaled problem's units), and the
 /// evaluation buffers.
-void prepare(problem::Nlp& nlp, const WarmStart* w, double scaling_max_gradient, Shared& s) {
+void prepare(problem::Nlp& nlp, const WarmStart* w, double scaling_max_gradient,
+             bool bounds_in_lagrangian, Shared& s) {
   const std::size_t n = nlp.num_variables(), m = nlp.num_constraints();
   const auto x0 = w && !w->x.empty() ? std::span<const double>(w->x) : nlp.initial_point();
   s.x.assign(x0.begin(), x0.end());
@@ -274,12 +303,28 @@ void prepare(problem::Nlp& nlp, const WarmStart* w, double scaling_max_gradient,
     if (std::isfinite(gu)) s.pieces.push_back({j, 1, gu, false, sj});
     if (std::isfinite(gl)) s.pieces.push_back({j, -1, gl, false, sj});
   }
+  const std::size_t constraint_pieces = s.pieces.size();
+  if (bounds_in_lagrangian) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (lo[i] == up[i]) continue;  // fixed: a constant block
+      if (std::isfinite(up[i])) s.pieces.push_back({i, 1, up[i], false, 1, true});
+      if (std::isfinite(lo[i])) s.pieces.push_back({i, -1, lo[i], false, 1, true});
+    }
+  }
   s.lambda.assign(s.pieces.size(), 0.0);
+  if (w && !w->z_lower.empty() && !w->z_upper.empty()) {
+    // Ipopt's bound multipliers: grad f + J^T lambda - z_L + z_U = 0, z >= 0, which are the
+    // hinges' own (x - u <= 0 with z_U, l - x <= 0 with z_L), times s_f.
+    for (std::size_t p = constraint_pieces; p < s.pieces.size(); ++p) {
+      const Piece& q = s.pieces[p];
+      s.lambda[p] = s.objective_scale * (q.sign > 0 ? w->z_upper[q.row] : w->z_lower[q.row]);
+    }
+  }
   if (w && !w->lambda.empty()) {
     // Ipopt's sign convention is ours (L = f + lambda^T g): an active upper side has
     // lambda >= 0, an active lower side lambda <= 0. In the scaled problem, s_f L reads
     // s_f f + sum (s_f lambda_j / s_j) (s_j g_j).
-    for (std::size_t p = 0; p < s.pieces.size(); ++p) {
+    for (std::size_t p = 0; p < constraint_pieces; ++p) {
       const Piece& q = s.pieces[p];
       const double l = w->lambda[q.row];
       s.lambda[p] = s.objective_scale * (q.equality ? l : std::max(0.0, q.sign * l)) / q.scale;
@@ -297,7 +342,8 @@ void prepare(problem::Nlp& nlp, const WarmStart* w, double scaling_max_gradient,
 
 /// Every variable a parameter block with its bounds, every residual a block over the variables
 /// of its Jacobian row: Ceres sees the NLP's sparsity.
-void build_problem(problem::Nlp& nlp, Shared& s, ceres::Problem& problem) {
+void build_problem(problem::Nlp& nlp, Shared& s, bool bounds_in_lagrangian,
+                   ceres::Problem& problem) {
   const std::size_t n = nlp.num_variables();
   std::vector<double*> all;
   for (std::size_t i = 0; i < n; ++i) {
@@ -320,6 +366,10 @@ void build_problem(problem::Nlp& nlp, Shared& s, ceres::Problem& problem) {
     problem.AddResidualBlock(new ObjectiveRoot(s, n), nullptr, all);
   }
   for (std::size_t q = 0; q < s.pieces.size(); ++q) {
+    if (s.pieces[q].on_variable) {
+      problem.AddResidualBlock(new BoundResidual(s, q), nullptr, &s.x[s.pieces[q].row]);
+      continue;
+    }
     if (nlp.jacobian_pattern().row_begin[s.pieces[q].row] ==
         nlp.jacobian_pattern().row_begin[s.pieces[q].row + 1]) {
       continue;
@@ -334,6 +384,7 @@ void build_problem(problem::Nlp& nlp, Shared& s, ceres::Problem& problem) {
       problem.SetParameterBlockConstant(&s.x[i]);
       continue;
     }
+    if (bounds_in_lagrangian) continue;
     if (std::isfinite(lo[i])) problem.SetParameterLowerBound(&s.x[i], 0, lo[i]);
     if (std::isfinite(up[i])) problem.SetParameterUpperBound(&s.x[i], 0, up[i]);
   }
@@ -377,7 +428,7 @@ struct OuterLoop {
 void update_multipliers(Shared& s) {
   for (std::size_t q = 0; q < s.pieces.size(); ++q) {
     const Piece& p = s.pieces[q];
-    const double c = p.scale * p.sign * (s.g[p.row] - p.bound);
+    const double c = p.scale * p.sign * (s.value(p) - p.bound);
     s.lambda[q] = p.equality ? s.lambda[q] + s.rho * c : std::max(0.0, s.lambda[q] + s.rho * c);
   }
 }
@@ -458,7 +509,10 @@ OuterLoop run_outer_loop(problem::Nlp& nlp, const AlOptions& o, Shared& s,
     }
     s.PrepareForEvaluation(false, true);
     if (!s.ok) break;
-    const double violation = bound_violation(s.g, nlp.constraint_lower(), nlp.constraint_upper());
+    // With the bounds in the Lagrangian, they are constraints like the others.
+    const double violation =
+        std::max(bound_violation(s.g, nlp.constraint_lower(), nlp.constraint_upper()),
+                 bound_violation(s.x, nlp.variable_lower(), nlp.variable_upper()));
     // Ceres's CONVERGENCE is any of its tests: below the gradient tolerance asked for, or no
     // more progress by its function or step tolerance (stagnation).
     const bool stagnated = summary.termination_type == ceres::CONVERGENCE &&
@@ -546,11 +600,12 @@ class CeresSolver final : public Solver {
     s.ls = nlp.least_squares();
     s.objective_offset = o.offset;
     s.rho = o.rho_init;
-    prepare(nlp, options.warm_start, o.scaling_max_gradient, s);
+    const bool bounds_in_lagrangian = o.bound_handling == "lagrangian";
+    prepare(nlp, options.warm_start, o.scaling_max_gradient, bounds_in_lagrangian, s);
     ceres::Problem::Options po;
     po.evaluation_callback = &s;
     ceres::Problem problem(po);
-    build_problem(nlp, s, problem);
+    build_problem(nlp, s, bounds_in_lagrangian, problem);
     ceres::Solver::Options so = inner_solver_options(o, options.solver_log);
     int inner_count = 0;
     Progress progress(options, inner_count);
@@ -561,9 +616,18 @@ class CeresSolver final : public Solver {
     result.x = s.x;
     // Back to the problem's units: lambda_j = s_j mu_j / s_f.
     result.lambda.assign(nlp.num_constraints(), 0.0);
+    if (bounds_in_lagrangian) {
+      result.z_lower.assign(nlp.num_variables(), 0.0);
+      result.z_upper.assign(nlp.num_variables(), 0.0);
+    }
     for (std::size_t q = 0; q < s.pieces.size(); ++q) {
       const Piece& p = s.pieces[q];
-      result.lambda[p.row] += p.sign * p.scale * s.lambda[q] / s.objective_scale;
+      const double mu = s.lambda[q] / s.objective_scale;
+      if (!p.on_variable) {
+        result.lambda[p.row] += p.sign * p.scale * mu;
+      } else {
+        (p.sign > 0 ? result.z_upper : result.z_lower)[p.row] = mu;
+      }
     }
     result.iterations = inner_count;
     result.outer_iterations = l.outer;

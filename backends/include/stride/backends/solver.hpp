@@ -245,13 +245,21 @@ std::unique_ptr<Solver> make_ipopt_solver();
 ///                           the message).
 std::unique_ptr<Solver> make_slsqp_solver();
 
-/// Ceres (Levenberg-Marquardt on bound-constrained least squares) on an augmented Lagrangian:
+/// Ceres on an augmented Lagrangian: Levenberg-Marquardt (or dogleg) on the least-squares
 /// residuals 1/2 |r_f|^2 (Nlp::least_squares(), else sqrt(2 (f + objective_offset))) plus
-/// sqrt(rho) (c + lambda / rho) per constraint; outer loop updates lambda and raises rho until
-/// max |c| <= constraint_tol. Options:
-///   constraint_tol (1e-8), max_outer (30), rho_init (10), rho_factor (10), rho_max (1e12),
-///   max_inner_iterations (500), max_time (0: none), objective_offset (0),
-///   linear_solver ("sparse_normal_cholesky" | "dense_qr"), threads (1).
+/// sqrt(rho) (c + lambda / rho) per constraint, and per finite bound of a free variable as a
+/// hinge (bound_handling = lagrangian; "ceres": Ceres's own projection onto the bounds, which
+/// stalls where a step pushes a variable into its bound), the objective and rows scaled the way
+/// Ipopt's gradient-based scaling does. The outer loop follows LANCELOT's schedule: multipliers
+/// updated when the violation meets eta_k, else rho raised; converged when the constraints and
+/// bounds hold to constraint_tol and the last subproblem was solved to optimality_tol (or
+/// Ceres could make no more progress on it). Its returned point may violate a bound by up to
+/// constraint_tol, as it may a constraint. Options:
+///   constraint_tol (1e-8), optimality_tol (1e-6), schedule ("lancelot" | "classic": stride's
+///   earlier rule), rho_init (10), rho_factor (100; classic 10), rho_max (1e12), max_outer (50),
+///   max_inner_iterations (1000), scaling_max_gradient (100; 0: none), bound_handling,
+///   trust_region ("levenberg_marquardt" | "dogleg"), linear_solver ("sparse_normal_cholesky" |
+///   "dense_qr"), max_time (0: none), objective_offset (0), threads (1).
 std::unique_ptr<Solver> make_ceres_solver();
 
 /// "ipopt", "slsqp" or "ceres"; std::invalid_argument otherwise.

@@ -1,5 +1,6 @@
 #include "compare_starts.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "stride/problem/collocation_nlp.hpp"
@@ -85,9 +86,13 @@ Start make_start(const std::string& kind, const RunConfig& config, double time_l
   if (!s.warm.x.empty()) {
     problem::CollocationNlp nlp(config.problem);
     std::vector<double> g(nlp.num_constraints());
-    s.violation = nlp.constraints(s.warm.x, g).ok
-                      ? backends::bound_violation(g, nlp.constraint_lower(), nlp.constraint_upper())
-                      : INFINITY;
+    // The constraints and the bounds: a neighbour's end state violates the instance's bounds.
+    s.violation =
+        nlp.constraints(s.warm.x, g).ok
+            ? std::max(
+                  backends::bound_violation(g, nlp.constraint_lower(), nlp.constraint_upper()),
+                  backends::bound_violation(s.warm.x, nlp.variable_lower(), nlp.variable_upper()))
+            : INFINITY;
   }
   return s;
 }

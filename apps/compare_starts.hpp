@@ -20,7 +20,8 @@ struct Start {
   /// point is near a solution (SolveOptions::warm_start_near_solution), as Ipopt's warm-start
   /// documentation advises.
   bool primal_dual = false;
-  /// The start's own max constraint violation on the instance (NaN for the naive guess).
+  /// The start's own max violation of the instance's constraints and bounds (NaN for the naive
+  /// guess).
   double violation = NAN;
 };
 

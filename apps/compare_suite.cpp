@@ -176,15 +176,20 @@ const std::vector<Entrant>& builtin_entrants() {
       {"ipopt-lbfgs", "ipopt", OptionMap{{"hessian_approximation", std::string("limited-memory")}}},
       {"slsqp", "slsqp", {}},
       {"ceres", "ceres", {}},
+      // The adapters' settings before issue J. SLSQP's best point is stride's own rule now
+      // (NLopt 2.7.1 returned the infeasible point of least objective).
       {"slsqp-plain", "slsqp",
        OptionMap{{"stop_rule", std::string("nlopt")},
                  {"scaling_max_gradient", 0.0},
                  {"variable_scaling", std::string("none")},
-                 {"fixed_variables", std::string("keep")}}},
+                 {"fixed_variables", std::string("keep")},
+                 {"max_eval", std::int64_t{2000}}}},
       {"ceres-plain", "ceres",
        OptionMap{{"schedule", std::string("classic")},
                  {"scaling_max_gradient", 0.0},
-                 {"max_outer", std::int64_t{30}}}},
+                 {"bound_handling", std::string("ceres")},
+                 {"max_outer", std::int64_t{30}},
+                 {"max_inner_iterations", std::int64_t{500}}}},
   };
   return all;
 }

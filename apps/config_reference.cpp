@@ -75,7 +75,7 @@ std::vector<ConfigKey> make_keys() {
        "NLopt SLSQP: constraint_tol, ftol_rel, xtol_rel, stop_rule (restart, no_tolerances, "
        "nlopt), max_restarts, variable_scaling (hessian, none), scaling_max_gradient, "
        "obj_scaling_factor, fixed_variables (remove, keep), max_eval, max_time, memory_limit_mb",
-       "constraint_tol 1e-8, stop_rule restart, variable_scaling hessian, max_eval 2000"},
+       "constraint_tol 1e-8, stop_rule restart, variable_scaling hessian, max_eval 5000"},
       {"solver.ceres.<option>", "number or word",
        "Ceres augmented Lagrangian: constraint_tol, optimality_tol, schedule (lancelot, "
        "classic), rho_init, rho_factor, rho_max, max_outer, max_inner_iterations, "

@@ -13,4 +13,4 @@ N: [10, 20, 40]
 starts: [naive, relaxed, near_kappa, near_coarse, near_distance, near_T]
 ensemble: {instances: 4, scale: 1e-12, parameter: problem.slope}
 solvers: [ipopt, ipopt-mumps, ipopt-lbfgs, slsqp, ceres]
-time_limit: 60
+time_limit: 180

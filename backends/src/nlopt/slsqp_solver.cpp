@@ -192,7 +192,7 @@ void inequality_trampoline(unsigned m, double* r, unsigned n, const double* x, d
 struct SlsqpOptions {
   double constraint_tol = 1e-8;
   double ftol_rel = 1e-12, xtol_rel = 1e-10;
-  std::int64_t max_eval = 2000;
+  std::int64_t max_eval = 5000;
   double max_time = 0;
   double memory_limit_mb = 2048;
   double scaling_max_gradient = 100;  // Ipopt's nlp_scaling_max_gradient; 0: no scaling

@@ -237,7 +237,7 @@ std::unique_ptr<Solver> make_ipopt_solver();
 ///                           2.7.1's stop as it is;
 ///   variable_scaling ("hessian" | "none"), scaling_max_gradient (100; 0: no row scaling),
 ///   obj_scaling_factor (1), fixed_variables ("remove" | "keep");
-///   max_eval (2000)         objective evaluations over all restarts (one per SLSQP iteration,
+///   max_eval (5000)         objective evaluations over all restarts (one per SLSQP iteration,
 ///                           plus line searches);
 ///   max_time (0: none)      seconds;
 ///   memory_limit_mb (2048)  the dense workspace SLSQP would need is estimated before starting

@@ -14,6 +14,8 @@ namespace fs = std::filesystem;
 
 /// More solves than a day of this machine is a mistake in the file, said at once.
 constexpr double kMaxSolves = 100000;
+/// Each (model, N) is loaded to check it: a bound on the checking too.
+constexpr double kMaxGrids = 1000;
 
 std::string scalar_text(const YAML::Node& n) {
   return n.IsScalar() ? n.as<std::string>() : std::string(n.IsMap() ? "(a map)" : "(a list)");
@@ -149,8 +151,34 @@ SuiteModel read_model(const std::string& name, const YAML::Node& n, const std::s
   return m;
 }
 
-/// Loads every instance once: a bad key, a bad value or an ensemble parameter the model has
-/// not (or has as 0) fails now, naming the model.
+/// Instance k of model m at N, its configuration loaded.
+Instance make_instance(const SuiteModel& m, int N, int k) {
+  const std::string where = "suite.models." + m.name;
+  std::vector<std::string> sets = m.sets;
+  sets.push_back("problem.N=" + std::to_string(N));
+  Instance i{m.name, N, k, 0, {}};
+  try {
+    const std::optional<double> nominal =
+        number_at(load_run_config(m.config, sets), m.ensemble.parameter);
+    if (!nominal || *nominal == 0) {
+      throw ConfigError(where + ".ensemble.parameter", m.ensemble.parameter,
+                        std::string("a configuration key with one real, non-zero value (the "
+                                    "model has ") +
+                            (nominal ? "0" : "none") + "), e.g. problem.slope");
+    }
+    i.parameter_value = *nominal * (1 + k * m.ensemble.scale);
+    if (k > 0) sets.push_back(m.ensemble.parameter + "=" + num(i.parameter_value, 17));
+    i.config = load_run_config(m.config, sets);
+  } catch (const ConfigError& e) {
+    if (e.key().rfind("suite.", 0) == 0) throw;
+    throw ConfigError(where + " (N = " + std::to_string(N) + "): " + e.key(), e.value(),
+                      e.allowed());
+  }
+  return i;
+}
+
+/// A bad key, a bad value or an ensemble parameter a model has not (or has as 0) fails now,
+/// naming the model.
 void check_instances(const Suite& s) {
   const double solves = static_cast<double>(s.sizes.size() * s.starts.size() * s.solvers.size());
   double instances = 0;
@@ -158,12 +186,24 @@ void check_instances(const Suite& s) {
     check_ensemble(m.ensemble, "suite.models." + m.name + ".ensemble");
     instances += m.ensemble.instances;
   }
+  if (static_cast<double>(s.models.size() * s.sizes.size()) > kMaxGrids) {
+    throw ConfigError("suite",
+                      num(static_cast<double>(s.models.size() * s.sizes.size())) + " grids",
+                      "at most " + num(kMaxGrids) + " (models x N)");
+  }
   if (instances * solves > kMaxSolves) {
     throw ConfigError(
         "suite", num(instances * solves) + " solves",
         "at most " + num(kMaxSolves) + " (models x instances x N x starts x solvers)");
   }
-  for (const Instance& i : suite_instances(s)) (void)i;
+  // The first and the most perturbed instance of every model and size: the others differ from
+  // them only in the ensemble parameter's value.
+  for (const SuiteModel& m : s.models) {
+    for (const int N : s.sizes) {
+      (void)make_instance(m, N, 0);
+      if (m.ensemble.instances > 1) (void)make_instance(m, N, m.ensemble.instances - 1);
+    }
+  }
 }
 
 }  // namespace
@@ -203,33 +243,8 @@ const std::vector<std::string>& start_kinds() {
 std::vector<Instance> suite_instances(const Suite& s) {
   std::vector<Instance> out;
   for (const SuiteModel& m : s.models) {
-    const std::string where = "suite.models." + m.name;
-    std::optional<double> nominal;
     for (const int N : s.sizes) {
-      for (int k = 0; k < m.ensemble.instances; ++k) {
-        std::vector<std::string> sets = m.sets;
-        sets.push_back("problem.N=" + std::to_string(N));
-        Instance i{m.name, N, k, 0, {}};
-        try {
-          if (!nominal) {
-            nominal = number_at(load_run_config(m.config, sets), m.ensemble.parameter);
-            if (!nominal || *nominal == 0) {
-              throw ConfigError(where + ".ensemble.parameter", m.ensemble.parameter,
-                                std::string("a configuration key with one real, non-zero value "
-                                            "(the model has ") +
-                                    (nominal ? "0" : "none") + "), e.g. problem.slope");
-            }
-          }
-          i.parameter_value = *nominal * (1 + k * m.ensemble.scale);
-          if (k > 0) sets.push_back(m.ensemble.parameter + "=" + num(i.parameter_value, 17));
-          i.config = load_run_config(m.config, sets);
-        } catch (const ConfigError& e) {
-          if (e.key().rfind("suite.", 0) == 0) throw;
-          throw ConfigError(where + " (N = " + std::to_string(N) + "): " + e.key(), e.value(),
-                            e.allowed());
-        }
-        out.push_back(std::move(i));
-      }
+      for (int k = 0; k < m.ensemble.instances; ++k) out.push_back(make_instance(m, N, k));
     }
   }
   return out;

@@ -1,0 +1,4 @@
+models: {prr: {}}
+N: [6]
+starts: [warm]
+solvers: [ipopt]

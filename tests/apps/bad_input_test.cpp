@@ -253,4 +253,19 @@ TEST(CtrlC, AStudyStopsItsSolvesAndWritesNothing) {
   }
 }
 
+TEST(CtrlC, ACompareStopsItsSolveAndWritesNothing) {
+  TempDir t("ctrlc_compare");
+  std::string text;
+  run_shell(
+      std::string(STRIDE_EXE) + " compare --sizes 200 --backends ipopt --starts naive --out " +
+          quote(t.str("out")) + " 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo exit=$?",
+      &text);
+  EXPECT_NE(text.find("exit=130"), std::string::npos) << text;
+  EXPECT_NE(text.find("interrupted"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(t / "out"));
+  for (const auto& e : fs::directory_iterator(t.path())) {
+    EXPECT_EQ(e.path().filename().string().rfind("out.", 0), std::string::npos) << e.path();
+  }
+}
+
 }  // namespace

@@ -70,10 +70,11 @@ std::vector<ConfigKey> make_keys() {
        "(none)"},
       {"solver.ipopt.<option>", "number or string",
        "any Ipopt option, e.g. max_iter, tol; linear_solver stride (ours) or mumps",
-       "tol 1e-8, max_iter 5000, linear_solver stride, ma57_pivtol 1e-6"},
+       "tol 1e-8, constr_viol_tol 1e-6, max_iter 5000, linear_solver stride, ma57_pivtol 1e-6"},
       {"solver.slsqp.<option>", "number or word",
        "NLopt SLSQP: constraint_tol, ftol_rel, xtol_rel, stop_rule (restart, no_tolerances, "
-       "nlopt), max_restarts, variable_scaling (hessian, none), scaling_max_gradient, "
+       "nlopt), max_restarts, restart_objective_factor, variable_scaling (hessian, none), "
+       "scaling_max_gradient, "
        "obj_scaling_factor, fixed_variables (remove, keep), max_eval, max_time, memory_limit_mb",
        "constraint_tol 1e-8, stop_rule restart, variable_scaling hessian, max_eval 5000"},
       {"solver.ceres.<option>", "number or word",

@@ -111,7 +111,8 @@ TEST(Continuation, AChainOfThreeStagesConverges) {
   const StrategyResult r = run_continuation(stages, *solver, WarmStartMode::kPrimalDual, {},
                                             [&](const Stage& s) { seen.push_back(s.label); });
   EXPECT_EQ(seen, (std::vector<std::string>{"coarse", "middle", "target"}));
-  ASSERT_EQ(r.stages.size(), 3u);
+  ASSERT_EQ(r.stages.size(), 3u) << backends::status_name(r.stages.back().result.status) << ": "
+                                 << r.stages.back().result.message;
   EXPECT_TRUE(r.converged()) << r.stages.back().result.message;
   EXPECT_EQ(r.stages.back().result.x.size(), problem::Layout(t).num_variables());
 }

@@ -380,6 +380,12 @@ class IpoptSolver final : public Solver {
     std::string linear_solver = kDefaultLinearSolver;
     opts.SetStringValue("linear_solver", linear_solver == "stride" ? "ma57" : linear_solver);
     opts.SetNumericValue("tol", 1e-8);
+    // Ipopt tests tol on its scaled problem, and the unscaled violation only against
+    // constr_viol_tol (1e-4; acceptable_constr_viol_tol 1e-2): with rows scaled down by its
+    // gradient-based scaling it called points violated by 1e-5 solved. stride calls nothing
+    // converged above kConvergedViolation, so Ipopt is asked for that too.
+    opts.SetNumericValue("constr_viol_tol", kConvergedViolation);
+    opts.SetNumericValue("acceptable_constr_viol_tol", kConvergedViolation);
     opts.SetIntegerValue("max_iter", 5000);
     opts.SetNumericValue("ma57_pivtol", kStridePivotTolerance);  // read only by stride's solver
     opts.SetStringValue("sb", "yes");

@@ -201,6 +201,7 @@ struct SlsqpOptions {
   std::string fixed_variables = "remove";
   double obj_scaling_factor = 1;  // Ipopt's option of that name: times the gradient-based factor
   std::string variable_scaling = "hessian";
+  double restart_objective_factor = 0.01;  // the objective's weight in every run after the first
 };
 
 std::string read_options(const SolveOptions& options, SlsqpOptions& o) {
@@ -218,12 +219,15 @@ std::string read_options(const SolveOptions& options, SlsqpOptions& o) {
   o.max_restarts = read.integer("max_restarts", o.max_restarts);
   o.obj_scaling_factor = read.number("obj_scaling_factor", o.obj_scaling_factor);
   o.variable_scaling = read.text("variable_scaling", o.variable_scaling, {"none", "hessian"});
+  o.restart_objective_factor = read.number("restart_objective_factor", o.restart_objective_factor);
   o.fixed_variables = read.text("fixed_variables", o.fixed_variables, {"remove", "keep"});
   read.require(o.constraint_tol > 0, "constraint_tol", "a number > 0");
   read.require(o.max_eval >= 1, "max_eval", "an integer >= 1");
   read.require(o.max_restarts >= 0, "max_restarts", "an integer >= 0");
   read.require(o.scaling_max_gradient >= 0, "scaling_max_gradient", "a number >= 0 (0: none)");
   read.require(o.obj_scaling_factor > 0, "obj_scaling_factor", "a number > 0");
+  read.require(o.restart_objective_factor > 0 && o.restart_objective_factor <= 1,
+               "restart_objective_factor", "a number in (0, 1]");
   const std::string e = read.error(options.option_file);
   return e;
 }
@@ -318,6 +322,9 @@ Runs run_slsqp(Context& c, const SlsqpOptions& o, std::vector<double>& x, Clock:
       runs.why_last = "restarted " + std::to_string(o.max_restarts) + " times (max_restarts)";
       break;
     }
+    // A restart weighs the objective less, so that SLSQP's merit function lets it take the
+    // steps toward feasibility its line search refused; its KKT points are the same.
+    if (runs.count == 1) c.objective_scale *= o.restart_objective_factor;
     stale = c.best_violation < 0.9 * least ? 0 : stale + 1;
     least = std::min(least, c.best_violation);
     if (stale >= kStaleRestarts) {

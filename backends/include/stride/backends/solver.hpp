@@ -217,9 +217,10 @@ inline constexpr double kStridePivotTolerance = 1e-6;
 /// (N = 10..80) 2 solves failed with 1e-13, none with 1e-20 (MUMPS: 1).
 inline constexpr double kStrideZeroPivotTolerance = 1e-20;
 
-/// Ipopt (interior point), exact Hessian. Defaults: tol 1e-8, max_iter 5000. Its linear solver
-/// (option linear_solver): "stride" (the default), stride's own sparse LDLᵀ (linalg/), or
-/// "mumps", Ipopt's own default.
+/// Ipopt (interior point), exact Hessian. Defaults: tol 1e-8, constr_viol_tol and
+/// acceptable_constr_viol_tol kConvergedViolation (its unscaled feasibility), max_iter 5000. Its
+/// linear solver (option linear_solver): "stride" (the default), stride's own sparse LDLᵀ
+/// (linalg/), or "mumps", Ipopt's own default.
 std::unique_ptr<Solver> make_ipopt_solver();
 
 /// NLopt's SLSQP (sequential quadratic programming with a dense quasi-Newton matrix). It sees
@@ -233,8 +234,10 @@ std::unique_ptr<Solver> make_ipopt_solver();
 ///   stop_rule ("restart")   what ends it on ftol/xtol (or round-off) while violated: "restart"
 ///                           starts it again from where it stopped (max_restarts, 20; three
 ///                           restarts in a row that do not lower the violation by a tenth end
-///                           it), "no_tolerances" turns ftol/xtol off, "nlopt" accepts NLopt
-///                           2.7.1's stop as it is;
+///                           it), its objective weighted by restart_objective_factor (0.01: the
+///                           same KKT points, but a merit function that lets it take the steps
+///                           toward feasibility its line search refused), "no_tolerances" turns
+///                           ftol/xtol off, "nlopt" accepts NLopt 2.7.1's stop as it is;
 ///   variable_scaling ("hessian" | "none"), scaling_max_gradient (100; 0: no row scaling),
 ///   obj_scaling_factor (1), fixed_variables ("remove" | "keep");
 ///   max_eval (5000)         objective evaluations over all restarts (one per SLSQP iteration,

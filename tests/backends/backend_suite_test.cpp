@@ -31,7 +31,9 @@ TEST_P(Backend, SolvesHockSchittkowski71AndRespectsItsBounds) {
   const double expected[] = {1.0, 4.7429994, 3.8211503, 1.3794082};
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.x[i], expected[i], gauss_newton ? 2e-2 : 1e-4) << i;
   EXPECT_LE(r.constraint_violation, 1e-6);
-  EXPECT_LE(r.bound_violation, 0.0);  // x1 sits on its bound, never below it
+  // x1 sits on its bound: SLSQP never goes below it; Ipopt returns the point it converged at on
+  // its bounds relaxed by 1e-8, Ceres a point within its constraint tolerance of them.
+  EXPECT_LE(r.bound_violation, GetParam() == "slsqp" ? 0.0 : 1e-7);
   // Each kind of evaluation is booked under its own name (not all under f).
   for (const EvalTiming* t : {&r.timings.f, &r.timings.grad, &r.timings.g, &r.timings.jac})
     EXPECT_GT(t->calls, 0);

@@ -129,7 +129,8 @@ TEST(Ipopt, SmallPrrInstanceConvergesAndRespectsBounds) {
   const SolveResult r = make_ipopt_solver()->solve(nlp, {});
   ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_LE(r.constraint_violation, 1e-6);
-  EXPECT_LE(r.bound_violation, 0.0);
+  // The point Ipopt converged at, on its bounds relaxed by bound_relax_factor (1e-8).
+  EXPECT_LE(r.bound_violation, 1e-7);
   EXPECT_GT(r.iterations, 5);
   EXPECT_GT(r.timings.hess.calls, 0);
   EXPECT_GT(r.timings.wall_s, r.timings.eval_wall_s());

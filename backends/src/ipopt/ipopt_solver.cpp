@@ -386,6 +386,11 @@ class IpoptSolver final : public Solver {
     // converged above kConvergedViolation, so Ipopt is asked for that too.
     opts.SetNumericValue("constr_viol_tol", kConvergedViolation);
     opts.SetNumericValue("acceptable_constr_viol_tol", kConvergedViolation);
+    // Ipopt solves on bounds relaxed by bound_relax_factor (1e-8) and would move its answer back
+    // inside the original ones, which leaves stiff rows violated (1e-5 where 1e-8 of a variable
+    // meets a contact stiffness of 1e4): the point it converged at is returned instead, its
+    // bound violation (at most ~1e-8) recomputed and reported.
+    opts.SetStringValue("honor_original_bounds", "no");
     opts.SetIntegerValue("max_iter", 5000);
     opts.SetNumericValue("ma57_pivtol", kStridePivotTolerance);  // read only by stride's solver
     opts.SetStringValue("sb", "yes");

@@ -362,7 +362,11 @@ void write_compare_report(const std::filesystem::path& dir, const Suite& suite,
   all["solvers"] = json::array();
   for (const Entrant& e : suite.solvers) {
     json options = json::object();
-    for (const auto& [k, v] : e.options) std::visit([&](const auto& x) { options[k] = x; }, v);
+    // A named reference, not a structured binding: C++17 lambdas cannot capture the latter.
+    for (const auto& option : e.options) {
+      const std::string& key = option.first;
+      std::visit([&](const auto& x) { options[key] = x; }, option.second);
+    }
     all["solvers"].push_back({{"name", e.name}, {"backend", e.backend}, {"options", options}});
   }
   all["models"] = json::array();

@@ -154,6 +154,13 @@ SuiteModel read_model(const std::string& name, const YAML::Node& n, const std::s
 /// Instance k of model m at N, its configuration loaded.
 Instance make_instance(const SuiteModel& m, int N, int k) {
   const std::string where = "suite.models." + m.name;
+  // The sizes are the comparison's own: a --set of N would be replaced unread (even `abc`).
+  for (const std::string& set : m.sets) {
+    if (set.rfind("problem.N=", 0) == 0) {
+      throw ConfigError("--set problem.N", set.substr(10),
+                        "no --set of N: the grid sizes come from --sizes or the suite's N");
+    }
+  }
   std::vector<std::string> sets = m.sets;
   sets.push_back("problem.N=" + std::to_string(N));
   Instance i{m.name, N, k, 0, {}};

@@ -18,8 +18,13 @@ StopOnSigint::StopOnSigint() {
   sa.sa_handler = on_sigint;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &previous_);
+  // SIGTERM is how batch schedulers (Slurm, systemd) stop a job: the same clean stop.
+  sigaction(SIGTERM, &sa, &previous_term_);
 }
 
-StopOnSigint::~StopOnSigint() { sigaction(SIGINT, &previous_, nullptr); }
+StopOnSigint::~StopOnSigint() {
+  sigaction(SIGTERM, &previous_term_, nullptr);
+  sigaction(SIGINT, &previous_, nullptr);
+}
 
 }  // namespace stride::apps

@@ -1,5 +1,6 @@
-// Ctrl-C as a request, not a kill: while a StopOnSigint exists, SIGINT only raises a flag that
-// solvers poll (SolveOptions::stop) and commands check before they commit their output.
+// Ctrl-C as a request, not a kill: while a StopOnSigint exists, SIGINT (and SIGTERM, a batch
+// scheduler's stop) only raises a flag that solvers poll (SolveOptions::stop) and commands check
+// before they commit their output.
 #pragma once
 
 #include <signal.h>
@@ -19,12 +20,13 @@ class StopOnSigint {
   StopOnSigint(const StopOnSigint&) = delete;
   StopOnSigint& operator=(const StopOnSigint&) = delete;
 
-  /// The flag SIGINT raises; a solver polls it between iterations.
+  /// The flag SIGINT or SIGTERM raises; a solver polls it between iterations.
   static std::atomic<bool>& flag();
   static bool requested() { return flag().load(); }
 
  private:
   struct sigaction previous_ {};
+  struct sigaction previous_term_ {};
 };
 
 }  // namespace stride::apps

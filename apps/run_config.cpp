@@ -62,8 +62,14 @@ std::vector<double> as_doubles(const YAML::Node& n, const std::string& key) {
 /// Fails on any key of `n` not in `known`.
 void only(const YAML::Node& n, const std::string& where, std::set<std::string> known) {
   if (!n.IsMap()) bad(where, n, "a map");
+  std::set<std::string> seen;
   for (const auto& kv : n) {
     const std::string k = kv.first.as<std::string>();
+    // YAML allows a repeated key to be read as either value; yaml-cpp keeps the first silently.
+    if (!seen.insert(k).second) {
+      throw ConfigError(where.empty() ? k : where + "." + k, dump(kv.second),
+                        "each key once (it is given twice in this map)");
+    }
     if (!known.count(k)) {
       std::string list;
       for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
@@ -154,7 +160,13 @@ problem::PlanarChain read_model(const YAML::Node& n) {
       only(p, k, {"name", "link", "point"});
       problem::ContactPoint cp;
       cp.name = p["name"] ? as_string(p["name"], k + ".name") : "contact" + std::to_string(i);
-      cp.link = static_cast<std::size_t>(as_int(p["link"], k + ".link"));
+      const int link = as_int(p["link"], k + ".link");
+      // Checked here, while it is still signed: -1 would wrap to 1.8e19 as an index.
+      if (link < 0 || static_cast<std::size_t>(link) >= n["links"].size()) {
+        bad(k + ".link", p["link"],
+            "the index of one of the " + std::to_string(n["links"].size()) + " links (0-based)");
+      }
+      cp.link = static_cast<std::size_t>(link);
       if (p["point"]) {
         const auto v = as_doubles(p["point"], k + ".point");
         if (v.size() != 2) bad(k + ".point", p["point"], "[x, y] in the link frame (m)");
@@ -369,9 +381,26 @@ void check_memory(const ProblemConfig& c, const std::string& key) {
   }
 }
 
-RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& overrides) {
+/// A relative path written in a configuration file means "beside this file", wherever stride
+/// is run from (and the config.yaml a run saves keeps working from anywhere): made absolute
+/// here, before --set (whose paths are the shell's, relative to the current directory).
+void resolve_file_paths(YAML::Node& root, const std::string& config_path) {
+  if (config_path.empty() || !root.IsMap()) return;
+  const std::filesystem::path dir = std::filesystem::absolute(config_path).parent_path();
+  const auto resolve = [&](YAML::Node node) {
+    if (!node || !node.IsScalar() || node.Scalar().empty()) return;
+    const std::filesystem::path p(node.Scalar());
+    if (p.is_relative()) node = (dir / p).lexically_normal().string();
+  };
+  resolve(root["warm_start"]);
+  if (root["solver"] && root["solver"].IsMap()) resolve(root["solver"]["option_file"]);
+}
+
+RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& overrides,
+                           const std::string& config_path) {
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) bad("config", root, "a map with problem, solver, warm_start, strategy");
+  resolve_file_paths(root, config_path);
   for (const auto& o : overrides) set_path(root, o);
   only(root, "", {"problem", "solver", "warm_start", "strategy"});
   RunConfig r;
@@ -421,11 +450,12 @@ RunConfig load_run_config(const std::string& path, const std::vector<std::string
     }
     text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
-  return parse_run_config_text(text, path.empty() ? "config" : path, overrides);
+  return parse_run_config_text(text, path.empty() ? "config" : path, overrides, path);
 }
 
 RunConfig parse_run_config_text(const std::string& text, const std::string& name,
-                                const std::vector<std::string>& overrides) {
+                                const std::vector<std::string>& overrides,
+                                const std::string& config_path) {
   YAML::Node root(YAML::NodeType::Map);
   try {
     if (!text.empty()) root = YAML::Load(text);
@@ -436,7 +466,7 @@ RunConfig parse_run_config_text(const std::string& text, const std::string& name
     throw ConfigError("config", name, std::string("well-formed YAML (") + e.what() + ")");
   }
   try {
-    return parse_run_config(root, overrides);
+    return parse_run_config(root, overrides, config_path);
   } catch (const YAML::Exception& e) {
     // A shape the readers above did not expect (e.g. a key that is itself a map).
     throw ConfigError("config", name,

@@ -62,9 +62,12 @@ struct RunConfig {
 /// ConfigError, and nothing else for any text: the option file named must be readable, and the
 /// problem (and every stage's) must fit in this machine's memory.
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides);
-/// The same from YAML text; `name` stands for it in messages.
+/// The same from YAML text; `name` stands for it in messages. Relative paths in the text
+/// (warm_start, solver.option_file) are resolved against config_path's directory when it is
+/// given, as load_run_config does for its file; --set's paths stay the current directory's.
 RunConfig parse_run_config_text(const std::string& text, const std::string& name,
-                                const std::vector<std::string>& overrides);
+                                const std::vector<std::string>& overrides,
+                                const std::string& config_path = "");
 
 /// The effective configuration as YAML text (for summaries and reproducibility).
 std::string to_yaml(const RunConfig& config);

@@ -116,10 +116,15 @@ std::string run_plot_script(const char* script_text, const fs::path& dir) {
     }
   }
   if (python.empty()) return "python3 with matplotlib not found (Debian: python3-matplotlib)";
+  if (StopOnSigint::requested()) return "interrupted before plotting";
   const fs::path script = dir / ".plot.py";
-  std::ofstream(script) << script_text;
+  // Ctrl-C reaches the whole process group: the plot stops quietly (no KeyboardInterrupt
+  // traceback), and stride, which has the signal too, says what was not written.
+  std::ofstream(script) << "import signal\nsignal.signal(signal.SIGINT, signal.SIG_DFL)\n"
+                        << script_text;
   const int rc = run_program({python, script.string(), dir.string()}, false);
   fs::remove(script);
+  if (StopOnSigint::requested()) return "interrupted while plotting";
   if (rc != 0) return "the plotting script failed (exit " + std::to_string(rc) + ")";
   return {};
 }
@@ -312,7 +317,9 @@ int run_solve(const SolveCommandOptions& o) {
       return 0;
     }
     OutputDir::check(o.out);  // before any solving: a refusal comes at once
-    if (!rc.warm_start.empty()) warm = read_trajectory(rc.warm_start, rc.problem.model);
+    if (!rc.warm_start.empty()) {
+      warm = read_trajectory(rc.warm_start, rc.problem.model, rc.problem.T);
+    }
     nlp = std::make_unique<problem::CollocationNlp>(rc.problem);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride solve: %s\n", e.what());
@@ -447,6 +454,16 @@ int run_solve(const SolveCommandOptions& o) {
                                {"predicted", st.predicted},
                                {"dir", st.label}});
     }
+    // The final stage's result at the top, where a single solve writes its own: a user looks
+    // there first, not in stage11/ (summary.json stays the chain's).
+    const std::string& last = sr.stages.back().label;
+    top["final_stage"] = last;
+    for (const char* file :
+         {"trajectory.csv", "skeleton.csv", "animation.html", "trajectory.png", "frames.png"}) {
+      if (fs::exists(root / last / file)) {
+        fs::copy_file(root / last / file, root / file, fs::copy_options::overwrite_existing);
+      }
+    }
     std::ofstream((root / "summary.json").string()) << top.dump(2) << "\n";
   }
   out.commit();
@@ -470,7 +487,9 @@ int run_solve(const SolveCommandOptions& o) {
           e.result.stages.size(), e.result.iterations(), e.work, e.wall_s, e.result.cpu_s(),
           e.stopped ? " (stopped: beaten)" : "");
     }
-    std::printf("stride solve: race won by %s: %d iterations; the race %.2f s wall, %.2f s cpu%s\n",
+    // A race that no entrant finished (stopped, or both failed) has no winner to name.
+    std::printf("stride solve: %s %s: %d iterations; the race %.2f s wall, %.2f s cpu%s\n",
+                sr.converged() ? "race won by" : "race not won; its best entrant",
                 race->won().name.c_str(), sr.iterations(), race->wall_s, race->cpu_s(),
                 race->concurrent ? "" : " (in turn: this linear solver cannot run two at once)");
   } else if (sr.stages.size() > 1) {
@@ -479,6 +498,10 @@ int run_solve(const SolveCommandOptions& o) {
   }
   std::printf("  results in %s\n", o.out.c_str());
   if (r.status == backends::SolveStatus::kInterrupted) return 130;
+  if (StopOnSigint::requested()) {  // after the solve: while its results were written
+    std::printf("stride solve: interrupted while writing the pictures; the data files are whole\n");
+    return 130;
+  }
   return sr.converged() ? 0 : 1;
 }
 

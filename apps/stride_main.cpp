@@ -94,7 +94,12 @@ int main(int argc, char** argv) {
                    "solves at a time (default: the number of cores); concurrent solves slow "
                    "each other by up to a third, so use 1 when the timings are the point")
       ->check(CLI::Range(0, 1024));
-  study_cmd->add_option("--shard", study.shard, "run the i-th of n deterministic slices, i/n");
+  study_cmd->add_option("--shard", study.shard, "run the i-th of n deterministic slices, i/n")
+      ->check([](const std::string& v) {
+        // Given but empty would otherwise mean "no shard": every cell.
+        return v.empty() ? std::string("i/n with 1 <= i <= n, e.g. 2/4; got an empty value")
+                         : std::string();
+      });
   study_cmd
       ->add_option("--repeat", study.repeat,
                    "solve each cell this many times and report its median-CPU run")

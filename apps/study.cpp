@@ -6,6 +6,8 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include "interrupt.hpp"
@@ -117,6 +119,41 @@ int run_study(const StudyOptions& o) {
   return 0;
 }
 
+namespace {
+
+/// The shards merged are all n of one split, each once (or a single whole study).
+void check_shards(const std::map<std::string, std::string>& shards) {
+  if (shards.size() == 1 && shards.begin()->second.empty()) return;  // one whole study
+  int n = 0;
+  std::map<int, std::string> seen;  // i -> the directory that ran it
+  for (const auto& [d, shard] : shards) {
+    int i = 0, count = 0;
+    char slash = 0;
+    std::istringstream is(shard);
+    if (shard.empty() || !(is >> i >> slash >> count) || slash != '/') {
+      throw ConfigError("study merge", d,
+                        "shards of one study (--shard i/n); this one is a whole study");
+    }
+    if (n == 0) n = count;
+    if (count != n) {
+      throw ConfigError("study merge", d + " (shard " + shard + ")",
+                        "shards of one split into " + std::to_string(n));
+    }
+    if (!seen.emplace(i, d).second) {
+      throw ConfigError("study merge", d + " (shard " + shard + ")",
+                        "each shard once (" + seen[i] + " is shard " + shard + " too)");
+    }
+  }
+  for (int i = 1; i <= n; ++i) {
+    if (!seen.count(i)) {
+      throw ConfigError("study merge", "shard " + std::to_string(i) + "/" + std::to_string(n),
+                        "all " + std::to_string(n) + " shards of the study (this one is missing)");
+    }
+  }
+}
+
+}  // namespace
+
 int run_study_merge(const std::vector<std::string>& dirs, const std::string& out) {
   // Every cell directory of every shard, in the order of the full grid where known.
   bool paper = true;
@@ -126,7 +163,15 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
   std::map<std::string, Ensemble> ensembles;  // study directory -> its instances
   EnsembleOverride ensemble;
   Grid grid;
+  std::map<std::string, std::string> shards;  // study directory -> its --shard ("" for whole)
+  std::string first_dir;
   try {
+    std::set<std::string> given;
+    for (const auto& d : dirs) {
+      if (!given.insert(fs::weakly_canonical(d).string()).second) {
+        throw ConfigError("study merge", d, "each study once (it is given twice)");
+      }
+    }
     for (const auto& d : dirs) {
       std::ifstream g((fs::path(d) / "grid.json").string());
       json gj;
@@ -136,9 +181,25 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
       try {
         g >> gj;
         paper = paper && gj.at("paper").get<bool>();
-        grid_name = gj.at("grid").get<std::string>();
-        sets = gj.at("base_sets").get<std::vector<std::string>>();
+        const std::string this_grid = gj.at("grid").get<std::string>();
+        const auto this_sets = gj.at("base_sets").get<std::vector<std::string>>();
+        // Shards of one study only: the same grid, --set and --repeat.
+        if (first_dir.empty()) {
+          first_dir = d;
+          grid_name = this_grid;
+          sets = this_sets;
+        } else if (this_grid != grid_name || this_sets != sets) {
+          throw ConfigError("study merge", d,
+                            "shards of one study: the grid and --set of " + first_dir +
+                                " (this one ran " + this_grid + " with other settings)");
+        }
         repeats[d] = gj.value("repeat", 1);
+        if (repeats[d] != repeats[first_dir]) {
+          throw ConfigError("study merge", d,
+                            "shards of one study: --repeat " + std::to_string(repeats[first_dir]) +
+                                " as " + first_dir);
+        }
+        shards[d] = gj.value("shard", std::string());
         Ensemble& e = ensembles[d];
         if (gj.contains("ensemble")) {
           e.instances = gj["ensemble"].at("instances").get<int>();
@@ -157,7 +218,17 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
                           "studies of the same ensemble (instances, scale and parameter)");
       }
     }
+    check_shards(shards);
     grid = make_grid(grid_name, sets, ensemble);
+    for (const auto& c : grid.cells) {
+      const bool found = std::any_of(dirs.begin(), dirs.end(), [&](const std::string& d) {
+        return fs::exists(fs::path(d) / "cells" / c.id / "summary.json");
+      });
+      if (!found) {
+        throw ConfigError("study merge", "cell " + c.id,
+                          "every cell of the grid in one of the studies merged (none has it)");
+      }
+    }
     OutputDir::check(out);
     // The report replaces --out whole: it must not take a shard's cells with it.
     const fs::path target = fs::weakly_canonical(out);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iterator>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -36,11 +37,19 @@ std::vector<double> read_list(const YAML::Node& n, const std::string& key) {
     throw ConfigError(key, n.IsDefined() ? "(not a list)" : "(missing)", "a non-empty list");
   }
   std::vector<double> v;
+  std::map<std::string, std::size_t> seen;  // a value as cells name it -> its index
   for (const auto& x : n) {
     try {
       v.push_back(x.as<double>());
     } catch (const YAML::Exception&) {
       throw ConfigError(key, x.as<std::string>(), "numbers");
+    }
+    // Cells are named by their values to 6 digits: a repeat would share a folder and a row.
+    const auto [at, fresh] = seen.emplace(num(v.back()), v.size() - 1);
+    if (!fresh) {
+      throw ConfigError(key + "[" + std::to_string(v.size() - 1) + "]", num(v.back(), 17),
+                        "values distinct to 6 digits (" + key + "[" + std::to_string(at->second) +
+                            "] is " + num(v[at->second], 17) + ")");
     }
   }
   return v;
@@ -364,6 +373,11 @@ std::vector<Cell> shard_cells(const std::vector<Cell>& all, const std::string& s
   std::istringstream is(shard);
   if (!(is >> i >> slash >> n) || slash != '/' || n < 1 || i < 1 || i > n || !is.eof()) {
     throw ConfigError("--shard", shard, "i/n with 1 <= i <= n, e.g. 2/4");
+  }
+  // A shard with no cell would end "done" having solved nothing.
+  if (static_cast<std::size_t>(n) > all.size()) {
+    throw ConfigError("--shard", shard,
+                      "i/n with n at most the grid's " + std::to_string(all.size()) + " cells");
   }
   std::vector<Cell> out;
   for (std::size_t k = 0; k < all.size(); ++k) {

@@ -1,5 +1,6 @@
 #include "trajectory_io.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -102,18 +103,58 @@ void write_trajectory(const std::string& path, const problem::CollocationNlp& nl
   }
 }
 
-strategies::StartPoint read_trajectory(const std::string& path, const problem::PlanarChain& model) {
+strategies::StartPoint read_trajectory(const std::string& path, const problem::PlanarChain& model,
+                                       double horizon) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw ConfigError("warm_start", path + " (a directory)", "a readable trajectory.csv");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("warm_start", path, "a readable trajectory.csv");
-  return parse_trajectory(in, path, model);
+  return parse_trajectory(in, path, model, horizon);
 }
 
+namespace {
+
+std::string shown(double v, int digits) {
+  std::ostringstream os;
+  os << std::setprecision(digits) << v;
+  return os.str();
+}
+
+/// The rows are taken as the grid points k = 0..N of a uniform grid over [0, T] (as stride
+/// writes them): a t column that says otherwise would put each row at the wrong time, so it is
+/// refused, naming the row (interpolating an uneven file is the tool's job that wrote it).
+void check_time_column(const std::vector<std::vector<double>>& rows, const std::string& name,
+                       double horizon) {
+  const std::size_t N = rows.size() - 1;
+  const double span = rows.back()[0];
+  const auto where = [&](std::size_t k) { return name + ":" + std::to_string(k + 2); };
+  if (!(span > 0)) {
+    throw ConfigError("warm_start", where(N) + " t = " + shown(span, 6),
+                      "a t column increasing from 0 (the grid points 0..N of [0, T])");
+  }
+  const double h = span / static_cast<double>(N);
+  // Loose enough for times printed with 6 significant digits (other tools' default).
+  const double tolerance = std::max(1e-3 * h, 1e-6 * span);
+  for (std::size_t k = 0; k <= N; ++k) {
+    const double t = rows[k][0];
+    if (!(std::fabs(t - static_cast<double>(k) * h) <= tolerance)) {
+      throw ConfigError("warm_start", where(k) + " t = " + shown(t, 9),
+                        "evenly spaced times from 0, " + shown(static_cast<double>(k) * h, 9) +
+                            " in this row (rows are the grid points of [0, T], step T/N)");
+    }
+  }
+  if (horizon > 0 && std::fabs(span - horizon) > 1e-6 * horizon) {
+    throw ConfigError("warm_start", name + " spans t = 0 to " + shown(span, 9),
+                      "a trajectory over the problem's horizon, 0 to T = " + shown(horizon, 9));
+  }
+}
+
+}  // namespace
+
 strategies::StartPoint parse_trajectory(std::istream& in, const std::string& name,
-                                        const problem::PlanarChain& model) {
+                                        const problem::PlanarChain& model, double horizon) {
   const auto cols = trajectory_columns(model);
   std::string line;
   read_line(in, line);
@@ -167,6 +208,7 @@ strategies::StartPoint parse_trajectory(std::istream& in, const std::string& nam
     throw ConfigError("warm_start", name + " with " + std::to_string(rows.size()) + " rows",
                       "at least 3 rows (N >= 2 intervals)");
   }
+  check_time_column(rows, name, horizon);
   const problem::Layout from(model.dof(), model.num_actuated(), model.contacts.size(),
                              rows.size() - 1);
   std::vector<double> xf(from.num_variables());

@@ -25,11 +25,13 @@ inline constexpr std::size_t kMaxTrajectoryRows = 1'000'001;
 /// Reads a trajectory.csv of `model` (any number of rows >= 3, each its node) into a starting
 /// point on its own grid. Throws problem::ConfigError (key "warm_start") naming the file, the
 /// line and what is wrong; a header that differs is shown by its first differing column, with
-/// invisible characters escaped.
-strategies::StartPoint read_trajectory(const std::string& path, const problem::PlanarChain& model);
+/// invisible characters escaped. The t column must be the grid points of a uniform grid from
+/// 0 (the rows are placed by index), and with horizon > 0 end at it (the problem's T).
+strategies::StartPoint read_trajectory(const std::string& path, const problem::PlanarChain& model,
+                                       double horizon = 0);
 /// The same from a stream; `name` stands for it in messages.
 strategies::StartPoint parse_trajectory(std::istream& in, const std::string& name,
-                                        const problem::PlanarChain& model);
+                                        const problem::PlanarChain& model, double horizon = 0);
 
 /// skeleton.csv: world points of the stick figure per node (link origins, the last link's tip,
 /// the contact points), for the pictures.

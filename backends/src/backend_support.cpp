@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -48,9 +49,14 @@ std::int64_t OptionReader::integer(const std::string& key, std::int64_t fallback
   known_.insert(key);
   const auto it = options_.find(key);
   if (it == options_.end()) return fallback;
-  if (const auto* i = std::get_if<std::int64_t>(&it->second)) return *i;
+  // Every integer option is stored in an int: a larger one would wrap (2^32 + 1 to 1).
+  const auto* i = std::get_if<std::int64_t>(&it->second);
+  if (i && *i >= std::numeric_limits<int>::min() && *i <= std::numeric_limits<int>::max()) {
+    return *i;
+  }
   error_ += "solver." + backend_ + "." + key + " = " + option_text(it->second) +
-            ": expected an integer. ";
+            (i ? ": out of range; allowed: an integer of at most 2147483647. "
+               : ": expected an integer. ");
   return fallback;
 }
 

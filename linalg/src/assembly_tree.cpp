@@ -300,6 +300,7 @@ Pairing pair_zero_diagonals(const Couplings& couplings, double fill_ratio) {
         best_abs = a;
       }
     }
+    if (best < 0) continue;  // no neighbour passed the rule (a fill ratio above 1)
     partner[j] = best;
     partner[best] = j;
   }

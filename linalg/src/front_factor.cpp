@@ -101,6 +101,8 @@ class Front {
 };
 
 STRIDE_INLINE_KERNEL void count_sign(double d, FrontCounts& c) {
+  // A NaN compares false and would count as negative: flag it instead of trusting its sign.
+  if (!std::isfinite(d)) c.not_finite = true;
   (d > 0 ? c.positive : c.negative) += 1;
 }
 
@@ -128,6 +130,7 @@ STRIDE_INLINE_KERNEL void eliminate_one(Front& f, int k, std::vector<Pivot>& piv
   std::copy(ck + p, ck + m, f.w_column(k));
   for (int i = k + 1; i < m; ++i) ck[i] *= inv;
   pivots.push_back({Pivot::kOne, inv, 0, 0});
+  if (!std::isfinite(inv)) c.not_finite = true;
   count_sign(ck[k], c);
   c.flops += static_cast<double>(m - k - 1) * (m - k) + (m - k - 1);
 }
@@ -162,6 +165,11 @@ STRIDE_INLINE_KERNEL void eliminate_two(Front& f, int k, std::vector<Pivot>& piv
   c0[k + 1] = 0;  // L is the identity within a 2x2 block; D holds the coupling
   pivots.push_back({Pivot::kFirstOfTwo, i11, i21, i22});
   pivots.push_back({Pivot::kSecondOfTwo, 0, 0, 0});
+  // An overflowed determinant leaves finite but meaningless inverse entries (0 from x / inf).
+  if (!(std::isfinite(a11) && std::isfinite(a21) && std::isfinite(a22) && std::isfinite(det) &&
+        std::isfinite(i11) && std::isfinite(i21) && std::isfinite(i22))) {
+    c.not_finite = true;
+  }
   if (det < 0) {
     ++c.positive;
     ++c.negative;

@@ -20,6 +20,9 @@ struct FrontCounts {
   int positive = 0, negative = 0, zero = 0;
   int two_by_two = 0;
   double flops = 0;
+  /// A pivot was NaN or infinite (overflow in the updates): its sign means nothing, so neither
+  /// does the inertia.
+  bool not_finite = false;
 };
 
 /// A dense symmetric front: column-major, leading dimension ld, lower triangle valid. Its first

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "assembly_tree.hpp"
@@ -28,8 +30,47 @@ std::string_view ldlt_status_name(LdltStatus status) {
       return "bad pattern";
     case LdltStatus::kNotAnalysed:
       return "not analysed";
+    case LdltStatus::kBadOptions:
+      return "bad options";
   }
   return "unknown";
+}
+
+namespace {
+
+/// "name = value: allowed <what>", or empty when `ok`.
+std::string range_error(bool ok, const char* name, double value, const char* allowed) {
+  if (ok) return {};
+  std::ostringstream os;
+  os << "LdltOptions::" << name << " = " << value << ": allowed " << allowed;
+  return os.str();
+}
+
+}  // namespace
+
+std::string ldlt_options_error(const LdltOptions& o) {
+  // NaN fails every comparison below, so it is refused too.
+  for (std::string message : {
+           range_error(o.pivot_tolerance >= 0 && o.pivot_tolerance <= 0.5, "pivot_tolerance",
+                       o.pivot_tolerance, "[0, 0.5]"),
+           range_error(o.zero_pivot_tolerance >= 0 && o.zero_pivot_tolerance < 1,
+                       "zero_pivot_tolerance", o.zero_pivot_tolerance, "[0, 1)"),
+           range_error(o.amalgamation >= 1, "amalgamation", o.amalgamation, "an integer >= 1"),
+           range_error(o.pairing_fill_ratio >= 0 && o.pairing_fill_ratio <= 1, "pairing_fill_ratio",
+                       o.pairing_fill_ratio, "[0, 1]"),
+           range_error(o.pairing_search_gain >= 0 && o.pairing_search_gain <= 1,
+                       "pairing_search_gain", o.pairing_search_gain, "[0, 1]"),
+           range_error(o.equilibration_sweeps >= 0, "equilibration_sweeps", o.equilibration_sweeps,
+                       "an integer >= 0"),
+           range_error(o.equilibration_tolerance >= 1 && std::isfinite(o.equilibration_tolerance),
+                       "equilibration_tolerance", o.equilibration_tolerance,
+                       "a finite number >= 1"),
+           range_error(o.cold_restart_delays >= 0 && std::isfinite(o.cold_restart_delays),
+                       "cold_restart_delays", o.cold_restart_delays, "a finite number >= 0"),
+       }) {
+    if (!message.empty()) return message;
+  }
+  return {};
 }
 
 /// The multifrontal numeric phase. Fronts are visited in the tree's postorder, so the
@@ -156,11 +197,13 @@ bool SparseLdlt::same_pattern_as(const SparseLdlt& other) const {
 LdltStatus SparseLdlt::analyse(int n, std::span<const int> rows, std::span<const int> cols) {
   Impl& s = *impl_;
   if (analysed_with(n, rows, cols)) {
+    if (!ldlt_options_error(options_).empty()) return LdltStatus::kBadOptions;
     s.forget_factorization();
     s.stats.symbolic_reused = true;
     return LdltStatus::kOk;
   }
   s = Impl{};
+  if (!ldlt_options_error(options_).empty()) return LdltStatus::kBadOptions;
   if (n < 0 || rows.size() != cols.size()) return LdltStatus::kBadPattern;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (rows[k] < 0 || rows[k] >= n || cols[k] < 0 || cols[k] >= n) return LdltStatus::kBadPattern;
@@ -222,12 +265,16 @@ void SparseLdlt::Impl::build_tree(const LdltOptions& options, std::span<const do
   s.stats.flops_predicted = s.tree.flops_predicted;
   s.stats.fronts = s.tree.fronts();
   for (int f = 0; f < s.tree.fronts(); ++f) {
-    s.stats.largest_front =
-        std::max(s.stats.largest_front, s.tree.columns(f) + s.tree.row_count(f));
+    s.stats.largest_front_predicted =
+        std::max(s.stats.largest_front_predicted, s.tree.columns(f) + s.tree.row_count(f));
   }
 }
 
 namespace {
+
+bool all_finite(std::span<const double> v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
 
 /// to[e] = from[e] * factor[row] * factor[col] (no factor: a copy; no `to`: nothing stored),
 /// and each row's largest |to| in row_norm. Column by column, with the column's own maximum in
@@ -319,20 +366,27 @@ LdltStatus SparseLdlt::factorize_pass(std::span<const double> values) {
   Impl& s = *impl_;
   s.factorized = false;
   if (!s.analysed || values.size() != s.triplets) return LdltStatus::kNotAnalysed;
-  for (const double v : values) {
-    if (!std::isfinite(v)) return LdltStatus::kNotFinite;
-  }
+  if (!ldlt_options_error(options_).empty()) return LdltStatus::kBadOptions;
+  if (!all_finite(values)) return LdltStatus::kNotFinite;
   if (!s.tree_built) s.build_tree(options_, values);
   const detail::AssemblyTree& t = s.tree;
 
   std::fill(s.values.begin(), s.values.end(), 0.0);
   for (std::size_t k = 0; k < values.size(); ++k) s.values[t.entry_of_triplet[k]] += values[k];
+  // Finite duplicates can sum to infinity.
+  if (!all_finite(s.values)) return LdltStatus::kNotFinite;
   const std::vector<double>* assembled = &s.values;
   if (options_.equilibrate) {
     // equilibrate() leaves the row norms of the matrix it scaled in row_norm: those are the
     // column norms the zero-pivot test needs.
     s.equilibrate(options_.equilibration_sweeps, options_.equilibration_tolerance,
                   options_.equilibration_warm_start);
+    // A warm-started D fitted to a matrix of very different magnitude can overflow D A D:
+    // start again from D = 1; a matrix whose cold scaling overflows too is refused.
+    if (!all_finite(s.scaled_values) || !all_finite(s.scale)) {
+      s.equilibrate(options_.equilibration_sweeps, options_.equilibration_tolerance, false);
+      if (!all_finite(s.scaled_values) || !all_finite(s.scale)) return LdltStatus::kNotFinite;
+    }
     assembled = &s.scaled_values;
     s.column_norm.swap(s.row_norm);
   } else {
@@ -350,6 +404,7 @@ LdltStatus SparseLdlt::factorize_pass(std::span<const double> values) {
   s.stack_indices.clear();
   s.inertia = {};
   s.stats.nnz_l = 0;
+  s.stats.largest_front = 0;
   s.stats.delayed_pivots = 0;
   s.stats.two_by_two_pivots = 0;
   s.stats.flops = 0;
@@ -430,6 +485,8 @@ LdltStatus SparseLdlt::factorize_pass(std::span<const double> values) {
     s.stats.two_by_two_pivots += counts.two_by_two;
     s.stats.flops += counts.flops;
     s.stats.delayed_pivots += fully_summed - np;
+    s.stats.largest_front = std::max(s.stats.largest_front, m);
+    if (counts.not_finite) return LdltStatus::kNotFinite;  // s.factorized stays false
     if (s.stats.delayed_pivots > s.delay_limit) {
       s.delay_limit_hit = true;
       return LdltStatus::kOk;  // factorize() starts again from D = 1

@@ -44,19 +44,21 @@ void ProblemConfig::validate() const {
   const std::size_t n = model.dof(), m = model.num_actuated();
   require(N >= 2 && N <= kMaxIntervals, "problem.N", N,
           "an integer in [2, " + std::to_string(kMaxIntervals) + "]");
-  require(std::isfinite(T) && T > 0, "problem.T", T, "a finite number > 0 (s)");
+  // Upper (and lower) limits far beyond any robot's: values past them are finite but overflow
+  // the transcription's arithmetic (Ipopt then stops on Invalid_Number_Detected).
+  require(T > 0 && T <= 1e6, "problem.T", T, "a number in (0, 1e6] (s)");
   require(std::isfinite(slope) && std::fabs(slope) < std::numbers::pi / 2, "problem.slope", slope,
           "a number in (-pi/2, pi/2) (rad)");
-  require(std::isfinite(gravity) && gravity >= 0, "problem.gravity", gravity,
-          "a finite number >= 0 (m/s^2)");
-  require(std::isfinite(contact.f0) && contact.f0 > 0, "problem.contact.f0", contact.f0,
-          "a finite number > 0 (N)");
-  require(std::isfinite(contact.kappa) && contact.kappa > 0, "problem.contact.kappa", contact.kappa,
-          "a finite number > 0 (N/m)");
+  require(gravity >= 0 && gravity <= 1e6, "problem.gravity", gravity,
+          "a number in [0, 1e6] (m/s^2)");
+  require(contact.f0 > 0 && contact.f0 <= 1e12, "problem.contact.f0", contact.f0,
+          "a number in (0, 1e12] (N)");
+  require(contact.kappa > 0 && contact.kappa <= 1e12, "problem.contact.kappa", contact.kappa,
+          "a number in (0, 1e12] (N/m)");
   require(std::isfinite(contact.mu) && contact.mu >= 0, "problem.contact.mu", contact.mu,
           "a finite number >= 0");
-  require(std::isfinite(contact.vhat) && contact.vhat > 0, "problem.contact.vhat", contact.vhat,
-          "a finite number > 0 (m/s)");
+  require(contact.vhat >= 1e-12 && contact.vhat <= 1e6, "problem.contact.vhat", contact.vhat,
+          "a number in [1e-12, 1e6] (m/s)");
   const std::pair<const char*, double> w[] = {{"control", weights.control},
                                               {"acceleration", weights.acceleration},
                                               {"sliding", weights.sliding},
@@ -96,8 +98,8 @@ void ProblemConfig::validate() const {
             "|value| <= problem.qd_max" + idx + " = " + str(qd_max[i]));
   }
   for (std::size_t j = 0; j < m; ++j) {
-    require(std::isfinite(u_max[j]) && u_max[j] > 0, "problem.u_max[" + std::to_string(j) + "]",
-            u_max[j], "a finite number > 0");
+    require(u_max[j] >= 1e-9 && u_max[j] <= 1e12, "problem.u_max[" + std::to_string(j) + "]",
+            u_max[j], "a number in [1e-9, 1e12]");
   }
 }
 

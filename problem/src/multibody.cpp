@@ -65,9 +65,16 @@ void PlanarChain::validate() const {
   }
   for (std::size_t i = 0; i < links.size(); ++i) {
     const std::string l = "links[" + std::to_string(i) + "]";
-    if (!(links[i].mass > 0)) bad(l + ".mass", links[i].mass, "must be > 0 (kg)");
-    if (!(links[i].length >= 0)) bad(l + ".length", links[i].length, "must be >= 0 (m)");
-    if (!(links[i].inertia >= 0)) bad(l + ".inertia", links[i].inertia, "must be >= 0 (kg m^2)");
+    // Bounded far beyond any robot: larger finite values overflow the dynamics' products.
+    if (!(links[i].mass > 0 && links[i].mass <= 1e9)) {
+      bad(l + ".mass", links[i].mass, "a number in (0, 1e9] (kg)");
+    }
+    if (!(links[i].length >= 0 && links[i].length <= 1e6)) {
+      bad(l + ".length", links[i].length, "a number in [0, 1e6] (m)");
+    }
+    if (!(links[i].inertia >= 0 && links[i].inertia <= 1e12)) {
+      bad(l + ".inertia", links[i].inertia, "a number in [0, 1e12] (kg m^2)");
+    }
     const Joint& j = joints[i];
     if (j.type == JointType::kPrismatic) {
       const double norm = std::hypot(j.axis_x, j.axis_y);
@@ -78,6 +85,14 @@ void PlanarChain::validate() const {
     if (j.coordinate.empty()) {
       throw ConfigError("problem.model.joints[" + std::to_string(i) + "].coordinate", "\"\"",
                         "a non-empty name");
+    }
+    // The coordinates name the CSV columns (a warm start is read back by them).
+    for (std::size_t e = 0; e < i; ++e) {
+      if (joints[e].coordinate == j.coordinate) {
+        throw ConfigError("problem.model.joints[" + std::to_string(i) + "].coordinate",
+                          "\"" + j.coordinate + "\"",
+                          "a name no other joint has (joints[" + std::to_string(e) + "] has it)");
+      }
     }
   }
   for (std::size_t c = 0; c < contacts.size(); ++c) {

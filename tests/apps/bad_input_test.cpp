@@ -50,6 +50,16 @@ void make_inputs(const fs::path& d) {
   write(d / "pendulum.csv",
         "t,x,q2,q3,x_dot,qd2,qd3,u_x,ft,fn\n0,0,0,0,0,0,0,0,0,0\n0.1,0,0,0,0,0,0,0,0,0\n");
   write(d / "two_rows.csv", kHeader + "0,0,0,0,0,0,0,0,0,0,0\n6,3,0,0,0,0,0,0,0,0,0\n");
+  // The rows are the grid points of [0, T]: times that are uneven, going back or another span.
+  write(d / "uneven_t.csv", kHeader +
+                                "0,0,0,0,0,0,0,0,0,0,0\n2.2,1,0,0,0,0,0,0,0,0,0\n"
+                                "6,3,0,0,0,0,0,0,0,0,0\n");
+  write(d / "backwards_t.csv", kHeader +
+                                   "0,0,0,0,0,0,0,0,0,0,0\n-3,1,0,0,0,0,0,0,0,0,0\n"
+                                   "-6,3,0,0,0,0,0,0,0,0,0\n");
+  write(d / "short_span.csv", kHeader +
+                                  "0,0,0,0,0,0,0,0,0,0,0\n1,1,0,0,0,0,0,0,0,0,0\n"
+                                  "2,3,0,0,0,0,0,0,0,0,0\n");
   write(d / "no_value.opt", "tol 1e-7\nmax_iter\n");
   write(d / "open_quote.opt", "mu_strategy \"adaptive\n");
   write(d / "mine/thesis.tex", "my work");
@@ -58,8 +68,10 @@ void make_inputs(const fs::path& d) {
   write(d / "mapkey.yaml", "{problem: 1}: 2\n");
   write(d / "deep.yaml", std::string(20000, '[') + std::string(20000, ']') + "\n");
   write(d / "tabs.yaml", "problem:\n\tN: 3\n");
+  write(d / "twice.yaml", "problem:\n  N: 30\n  slope: 0.1\n  N: 40\n");
   write(d / "grid_nan.yaml", "slopes: [.nan]\n");
   write(d / "grid_steep.yaml", "slopes: [0.1, 1.7]\n");
+  write(d / "grid_repeat.yaml", "slopes: [0.1, 0.2, 0.1]\n");
   std::string many = "slopes: [";
   for (int i = 0; i < 20001; ++i) many += (i ? ", " : "") + std::to_string(0.01 + 1e-6 * i);
   write(d / "grid_many.yaml", many + "]\n");
@@ -101,6 +113,14 @@ const BadInput kCases[] = {
     {"SolveHorizonInf", "solve --set problem.T=.inf", "problem.T"},
     {"SolveGravityHuge", "solve --set problem.gravity=1e400", "problem.gravity"},
     {"SolveFrictionNegative", "solve --set problem.contact.mu=-0.1", "problem.contact.mu"},
+    // Finite but absurd: they used to end in Ipopt's Invalid_Number_Detected.
+    {"SolveHorizonAbsurd", "solve --set problem.T=1e308", "problem.T = 1e+308"},
+    {"SolveStiffnessAbsurd", "solve --set problem.contact.kappa=1e300", "problem.contact.kappa"},
+    {"SolveMassAbsurd", "solve --set 'problem.model={joints: [{}], links: [{mass: 1e300}]}'",
+     "problem.model.links[0].mass"},
+    {"SolveTorqueLimitAbsurd", "solve --set problem.u_max=[1e-300,50]", "problem.u_max[0]"},
+    {"SolveCeresNegativeTime", "solve --set solver.backend=ceres --set solver.ceres.max_time=-1",
+     "solver.ceres.max_time"},
     {"SolveWeightText", "solve --set problem.weights.control=abc", "problem.weights.control"},
     {"SolveUnknownModel", "solve --set problem.model=hexapod", "problem.model"},
     {"SolveEmptyChain", "solve --set 'problem.model={joints: [], links: []}'",
@@ -108,11 +128,25 @@ const BadInput kCases[] = {
     {"SolveChainNanMass", "solve --set 'problem.model={joints: [{}], links: [{mass: .nan}]}'",
      "problem.model.links[0].mass"},
     {"SolveBoundsOfTheWrongSize", "solve --set problem.u_max=[50]", "problem.u_max"},
+    {"SolveChainContactOnLinkMinusOne",
+     "solve --set 'problem.model={joints: [{}], links: [{}], contacts: [{link: -1}]}'",
+     "problem.model.contacts[0].link = -1"},
+    {"SolveChainTwoJointsNamedAlike",
+     "solve --set 'problem.model={joints: [{coordinate: hip}, {coordinate: hip}], links: [{}, "
+     "{}]}'",
+     "problem.model.joints[1].coordinate"},
     {"SolveStageTooCoarse", "solve --strategy continuation --set 'strategy.stages=[{N: 1}]'",
      "strategy.stages[0].N"},
     {"SolveIpoptOptionAList", "solve --set solver.ipopt.max_iter=[1,2]", "solver.ipopt.max_iter"},
     {"SolveSlsqpOptionText", "solve --set solver.backend=slsqp --set solver.slsqp.max_eval=abc",
      "max_eval"},
+    // Integers past an int would wrap (2^32 + 1 to 1) in Ipopt's Index or the adapters' fields.
+    {"SolveIpoptIntegerThatWouldWrap", "solve --set solver.ipopt.max_iter=4294967297",
+     "solver.ipopt.max_iter"},
+    {"SolveSlsqpIntegerThatWouldWrap",
+     "solve --set solver.backend=slsqp --set solver.slsqp.max_eval=4294967297",
+     "solver.slsqp.max_eval"},
+    {"CompareNNotANumber", "compare --sizes 6 --set problem.N=abc", "problem.N"},
     {"SolveSetWithoutEquals", "solve --set noequals", "--set"},
     {"SolveSetWithoutKey", "solve --set =5", "--set"},
     {"SolveAutoOnATooCoarseGrid", "solve --strategy auto --set problem.N=1", "problem.N"},
@@ -120,6 +154,11 @@ const BadInput kCases[] = {
     {"WarmStartNan", "solve --set warm_start={dir}/nan.csv", "finite numbers"},
     {"WarmStartOfAnotherModel", "solve --set warm_start={dir}/pendulum.csv", "header column 2"},
     {"WarmStartTooShort", "solve --set warm_start={dir}/two_rows.csv", "at least 3 rows"},
+    {"WarmStartUnevenTimes", "solve --set warm_start={dir}/uneven_t.csv", "uneven_t.csv:3 t = 2.2"},
+    {"WarmStartTimesGoingBack", "solve --set warm_start={dir}/backwards_t.csv",
+     "backwards_t.csv:4 t = -6"},
+    {"WarmStartOfAnotherHorizon", "solve --set warm_start={dir}/short_span.csv",
+     "spans t = 0 to 2"},
     {"WarmStartADirectory", "solve --set warm_start={dir}", "warm_start"},
     {"WarmStartMissing", "solve --set warm_start={dir}/none.csv", "{dir}/none.csv"},
     // solve: option files missing or malformed
@@ -136,12 +175,14 @@ const BadInput kCases[] = {
     {"ConfigAMapAsKey", "solve {dir}/mapkey.yaml", "config"},
     {"ConfigNestedTooDeep", "solve {dir}/deep.yaml", "config"},
     {"ConfigWithTabs", "solve {dir}/tabs.yaml", "tabs.yaml"},
+    {"ConfigAKeyGivenTwice", "solve {dir}/twice.yaml", "problem.N = 40: allowed: each key once"},
     // solve: output directories that are not stride's
     {"OutAFolderOfTheUsers", "solve --quiet --out {dir}/mine", "{dir}/mine", false},
     {"OutAFile", "solve --quiet --out {dir}/afile", "it is a file", false},
     // study
     {"StudySlopeNan", "study --grid {dir}/grid_nan.yaml", "grid.slopes[0]"},
     {"StudySlopeTooSteep", "study --grid {dir}/grid_steep.yaml", "grid.slopes[1]"},
+    {"StudyARepeatedValue", "study --grid {dir}/grid_repeat.yaml", "grid.slopes[2]"},
     {"StudyTooManyCells", "study --grid {dir}/grid_many.yaml", "cells"},
     {"StudyStageTooFine", "study --grid {dir}/grid_n1.yaml", "grid.N1"},
     {"StudyBaseInvalid", "study --grid {dir}/grid_base.yaml", "problem.N"},
@@ -199,26 +240,28 @@ TEST(BadInput, OutAsTheCurrentDirectoryIsRefusedAndItIsLeftAlone) {
 }
 
 // Ctrl-C during each strategy: the solve stops at its next iteration, the stages run so far
-// and the last iterate are written whole, and the exit code is 130.
+// and the last iterate are written whole, and the exit code is 130. SIGTERM (what Slurm sends
+// at a job's time limit) the same: "single-sigterm".
 class CtrlC : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CtrlC, StopsCleanlyAndWritesTheLastIterateWhole) {
   TempDir t("ctrlc");
   const fs::path out = t / "out";
   std::string args = "solve --quiet --no-pictures --out " + quote(out.string());
+  const bool sigterm = GetParam() == "single-sigterm";
   if (GetParam() == "continuation") {
     write(t / "cont.yaml", "strategy:\n  type: continuation\n  stages:\n    - {N: 100}\n");
     args += " " + quote(t.str("cont.yaml"));
   } else {
-    args += " --strategy " + GetParam();
+    args += " --strategy " + std::string(sigterm ? "single" : GetParam());
   }
   // The reference problem takes seconds under every strategy; interrupt it well before. MUMPS
   // is pinned: its paths here are known to run for seconds, where stride's faster solver can
   // end a stage (converged or not) within the half second.
   args += " --set solver.ipopt.linear_solver=mumps";
   std::string text;
-  run_shell(std::string(STRIDE_EXE) + " " + args +
-                " & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo exit=$?",
+  run_shell(std::string(STRIDE_EXE) + " " + args + " & pid=$!; sleep 0.5; kill -" +
+                (sigterm ? "TERM" : "INT") + " $pid; wait $pid; echo exit=$?",
             &text);
   EXPECT_NE(text.find("exit=130"), std::string::npos) << text;
   nlohmann::json s;
@@ -231,7 +274,8 @@ TEST_P(CtrlC, StopsCleanlyAndWritesTheLastIterateWhole) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryStrategy, CtrlC,
-                         ::testing::Values("single", "two-stage", "continuation", "auto", "race"),
+                         ::testing::Values("single", "two-stage", "continuation", "auto", "race",
+                                           "single-sigterm"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& ch : n) ch = ch == '-' ? '_' : ch;

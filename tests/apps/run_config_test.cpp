@@ -60,7 +60,9 @@ warm_start: earlier/trajectory.csv
   EXPECT_EQ(std::get<std::string>(r.ipopt.at("mu_strategy")), "adaptive");
   EXPECT_EQ(std::get<std::int64_t>(r.ipopt.at("max_iter")), 100);
   EXPECT_DOUBLE_EQ(std::get<double>(r.ipopt.at("tol")), 1e-7);
-  EXPECT_EQ(r.warm_start, "earlier/trajectory.csv");
+  // A relative path in a file is beside the file; one given with --set is the shell's.
+  EXPECT_EQ(r.warm_start,
+            (std::filesystem::absolute(path).parent_path() / "earlier/trajectory.csv").string());
   r = load_run_config(
       path, {"problem.N=80", "problem.T=4", "problem.slope=0.2", "problem.distance=1.5",
              "problem.contact.kappa=2e4", "problem.contact.vhat=0.02", "problem.contact.f0=10",

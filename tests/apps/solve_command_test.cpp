@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -104,6 +105,39 @@ TEST(SolveCommand, WithoutAPlottingToolTheSolveSucceedsAndSaysWhatItSkipped) {
   EXPECT_TRUE(fs::exists(out / "trajectory.csv"));
 }
 
+TEST(SolveCommand, IpoptsLogSaysOnceThatItsMa57IsStridesOwnSolver) {
+  const fs::path out = scratch("ma57banner");
+  const CommandRun r =
+      run("solve --no-pictures --set solver.log=solver --set problem.N=10 --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  const std::size_t ours = r.output.find("is stride's own sparse LDLT");
+  ASSERT_NE(ours, std::string::npos) << r.output;
+  EXPECT_LT(ours, r.output.find("running with linear solver ma57")) << "said before Ipopt's banner";
+  EXPECT_EQ(r.output.find("is stride's own sparse LDLT", ours + 1), std::string::npos);
+}
+
+// Issue K: at N = 30 auto's tightening stages each ended Solve_Succeeded while the point stride
+// re-evaluated violated the constraints by up to 5.6e-4 (Ipopt had moved its converged point
+// back inside the original bounds: honor_original_bounds). Converged now means converged there.
+TEST(SolveCommand, EveryStageCalledConvergedMeetsTheConstraintsWhereStrideChecksThem) {
+  const fs::path out = scratch("auto30");
+  const CommandRun r =
+      run("solve --quiet --no-pictures --strategy auto --set problem.N=30 --out " + out.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  nlohmann::json top;
+  std::ifstream(out / "summary.json") >> top;
+  int converged = 0;
+  for (const auto& st : top["stages"]) {
+    nlohmann::json s;
+    std::ifstream(out / st["dir"].get<std::string>() / "summary.json") >> s;
+    if (!s["converged"].get<bool>()) continue;
+    ++converged;
+    EXPECT_LE(s["constraint_violation"].get<double>(), 1e-6) << st["label"];
+    EXPECT_LE(s["bound_violation"].get<double>(), 1e-6) << st["label"];
+  }
+  EXPECT_GT(converged, 3);
+}
+
 TEST(SolveCommand, TwoStageWritesEachStageAndTheTotals) {
   const fs::path out = scratch("twostage");
   const CommandRun r =
@@ -131,6 +165,15 @@ TEST(SolveCommand, TwoStageWritesEachStageAndTheTotals) {
   for (const char* stage : {"stage1", "stage2"}) {
     EXPECT_TRUE(fs::exists(out / stage / "summary.json")) << stage;
     EXPECT_TRUE(fs::exists(out / stage / "trajectory.csv")) << stage;
+  }
+  // The answer is at the top, as after a single solve: the final stage's files.
+  EXPECT_EQ(top["final_stage"].get<std::string>(), "stage2");
+  for (const char* file : {"trajectory.csv", "skeleton.csv", "animation.html"}) {
+    ASSERT_TRUE(fs::exists(out / file)) << file;
+    std::ifstream a(out / file), b(out / "stage2" / file);
+    const std::string top_text((std::istreambuf_iterator<char>(a)), {});
+    const std::string stage_text((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_EQ(top_text, stage_text) << file;
   }
 }
 

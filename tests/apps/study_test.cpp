@@ -10,6 +10,9 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "run_command.hpp"
 #include "temp_dir.hpp"
@@ -68,6 +71,23 @@ TEST(Study, ResultsDoNotDependOnJobsAndShardsMergeIntoTheWhole) {
   EXPECT_EQ(outcome(merged), whole);
   for (const char* f : {"study.md", "study.csv", "study.json"}) {
     EXPECT_TRUE(fs::exists(merged / f)) << f;
+  }
+  // Shards that are not one study's whole split are refused, naming what is wrong.
+  const fs::path other = fresh(t, "other"), whole_again = fresh(t, "bad");
+  ASSERT_EQ(
+      run("study --grid " + grid + " --shard 2/2 --set problem.N=20 --out " + other.string(), &out),
+      0)
+      << out;
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {s1.string() + " " + s1.string(), "given twice"},
+      {s1.string(), "shard 2/2"},
+      {s1.string() + " " + other.string(), "other settings"},
+      {one.string() + " " + s2.string(), "whole study"},
+  };
+  for (const auto& [inputs, why] : bad) {
+    EXPECT_EQ(run("study merge " + inputs + " --out " + whole_again.string(), &out), 2) << inputs;
+    EXPECT_NE(out.find(why), std::string::npos) << inputs << "\n" << out;
+    EXPECT_FALSE(fs::exists(whole_again / "study.md")) << inputs;
   }
 }
 
@@ -179,6 +199,12 @@ TEST(Study, BadGridsAndShardsAreClearErrors) {
   EXPECT_EQ(run("study --grid " + grid_file(t) + " --shard 3/2 --out /tmp/stride_study_x", &out),
             2);
   EXPECT_NE(out.find("--shard"), std::string::npos) << out;
+  // Given empty it is not "no shard"; more shards than cells leave some with nothing to do.
+  EXPECT_EQ(run("study --grid " + grid_file(t) + " --shard '' --out " + t.str("x"), &out), 2);
+  EXPECT_NE(out.find("--shard"), std::string::npos) << out;
+  EXPECT_EQ(run("study --grid " + grid_file(t) + " --shard 7/7 --out " + t.str("x"), &out), 2);
+  EXPECT_NE(out.find("cells"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(t.str("x"))) << "nothing written";
   EXPECT_EQ(run("study merge /nonexistent/dir", &out), 2);
 }
 

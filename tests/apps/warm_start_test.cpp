@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -101,6 +102,33 @@ TEST(WarmStart, AHeaderThatDiffersNamesTheFirstDifferentColumnWithInvisiblesShow
   EXPECT_NE(out.find("column 4"), std::string::npos) << out;
   EXPECT_NE(out.find("q3\\t"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(t / "o"));
+}
+
+/// A relative warm_start in a configuration file means beside that file, wherever stride runs
+/// from; the config.yaml a run saves names it absolutely, so it runs again from anywhere.
+TEST(WarmStart, ARelativePathInAConfigFileIsBesideTheFile) {
+  TempDir t("warm");
+  const fs::path dir = t / "project";
+  fs::create_directories(dir);
+  fs::copy_file(coarse_trajectory(t), dir / "coarse.csv");
+  std::ofstream(dir / "config.yaml") << "problem: {N: 20}\nwarm_start: coarse.csv\n";
+  const fs::path out = t / "o";
+  std::string text;
+  ASSERT_EQ(run_stride("solve --quiet --no-pictures " + quote((dir / "config.yaml").string()) +
+                           " --out " + quote(out.string()),
+                       &text),
+            0)
+      << text;
+  std::ifstream saved(out / "config.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(saved)), {});
+  EXPECT_NE(yaml.find(fs::absolute(dir / "coarse.csv").lexically_normal().string()),
+            std::string::npos)
+      << yaml;
+  EXPECT_EQ(run_stride("solve --quiet --no-pictures " + quote((out / "config.yaml").string()) +
+                           " --out " + quote((t / "again").string()),
+                       &text),
+            0)
+      << text;
 }
 
 }  // namespace

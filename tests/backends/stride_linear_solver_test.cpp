@@ -2,9 +2,12 @@
 // The same NLPs as with MUMPS converge to the same solutions, the hook-registered solver is what
 // ran (it counts its factorizations), and the choice is reported and validated.
 
+#include "ipopt/stride_linear_solver.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "dense_nlp.hpp"
 #include "stride/backends/solver.hpp"
@@ -135,6 +138,51 @@ TEST(StrideLinearSolver, TheKktMatricesCanBeWatched) {
   ASSERT_TRUE(r.converged());
   EXPECT_EQ(seen, r.linear_solver.factorizations);
   EXPECT_GE(n, 4 + 2);  // 4 variables and 2 constraints, at least
+}
+
+TEST(StrideLinearSolver, ANestedSessionGivesTheThreadBackToTheOuterOne) {
+  using ipopt_linear_solver::Session;
+  Session outer({}, nullptr);
+  EXPECT_TRUE(outer.serves_this_thread());
+  {
+    Session inner({}, nullptr);
+    EXPECT_TRUE(inner.serves_this_thread());
+    EXPECT_FALSE(outer.serves_this_thread());
+  }
+  ASSERT_TRUE(outer.serves_this_thread()) << "the inner session left the thread to nobody";
+  std::vector<int> irn{1, 2, 2}, jcn{1, 1, 2}, keep(3), ifact(3);
+  std::vector<double> a{2, 1, -2};
+  ASSERT_EQ(ipopt_linear_solver::ma57_analyse_for_test(2, irn, jcn, keep), 0);
+  EXPECT_EQ(ipopt_linear_solver::ma57_factorize_for_test(2, a, keep, ifact), 0);
+}
+
+TEST(StrideLinearSolver, AnalysingAPatternAgainReleasesTheSolversItReplaces) {
+  // Ipopt analyses its restoration system anew at every entry into restoration, with a new
+  // KEEP: the old solvers of that pattern can no longer be reached and must not pile up. The
+  // first of a pattern stays (the analysis cache receives it at the end), and the newest.
+  ipopt_linear_solver::Session session({}, nullptr);
+  const std::vector<int> irn{1, 2, 2, 3, 3}, jcn{1, 1, 2, 2, 3};
+  const std::vector<double> values{4, 1, 3, 1, -2};
+  std::vector<std::vector<int>> keeps;
+  for (int k = 0; k < 40; ++k) {
+    std::vector<int> keep(3), ifact(3);
+    std::vector<double> a = values;
+    ASSERT_EQ(ipopt_linear_solver::ma57_analyse_for_test(3, irn, jcn, keep), 0);
+    ASSERT_EQ(ipopt_linear_solver::ma57_factorize_for_test(3, a, keep, ifact), 0);
+    keeps.push_back(keep);
+  }
+  EXPECT_EQ(session.live_solvers(), 2u);
+  EXPECT_EQ(session.report().analyses, 40);
+  // Another pattern is a solver of its own.
+  const std::vector<int> irn2{1, 2}, jcn2{1, 2};
+  std::vector<int> keep2(3), ifact(3);
+  ASSERT_EQ(ipopt_linear_solver::ma57_analyse_for_test(2, irn2, jcn2, keep2), 0);
+  EXPECT_EQ(session.live_solvers(), 3u);
+  // A released handle is refused (MA57's error), the first and the newest still factorize.
+  std::vector<double> a = values;
+  EXPECT_EQ(ipopt_linear_solver::ma57_factorize_for_test(3, a, keeps[5], ifact), -1);
+  EXPECT_EQ(ipopt_linear_solver::ma57_factorize_for_test(3, a, keeps.front(), ifact), 0);
+  EXPECT_EQ(ipopt_linear_solver::ma57_factorize_for_test(3, a, keeps.back(), ifact), 0);
 }
 
 }  // namespace

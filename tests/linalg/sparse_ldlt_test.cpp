@@ -12,6 +12,8 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -619,4 +621,113 @@ TEST(SparseLdlt, AKeptTreeServesOtherValuesOfThePatternAndAnotherPatternIsAnalys
     ASSERT_EQ(ldlt.factorize(regularized.values), LdltStatus::kOk);
     expect_same_inertia(ldlt.inertia(), dense_inertia(regularized.dense()), what);
   }
+}
+
+// Issue K, linalg at its edges: finite input that turns non-finite inside the factorization is
+// an error, never kOk with an inertia read off NaN signs; options out of range are refused.
+
+TEST(SparseLdlt, FiniteDuplicatesThatSumToInfinityAreNotFinite) {
+  Sym s;
+  s.n = 2;
+  s.add(0, 0, 1e308);
+  s.add(0, 0, 1e308);  // summed: inf
+  s.add(1, 0, 1);
+  s.add(1, 1, -1);
+  SparseLdlt ldlt;
+  ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  EXPECT_EQ(ldlt.factorize(s.values), LdltStatus::kNotFinite);
+}
+
+TEST(SparseLdlt, AWarmScalingThatOverflowsANewMatrixIsRedoneCold) {
+  // The first matrix's entries are ~1e-300: its D is ~1e150. The second's are ~1e300, and
+  // D A D warm-started from the first D overflows; scaled from D = 1 it is an ordinary matrix.
+  Sym tiny;
+  tiny.n = 2;
+  tiny.add(0, 0, 2e-300);
+  tiny.add(1, 0, 1e-300);
+  tiny.add(1, 1, -2e-300);
+  Sym huge = tiny;
+  huge.values = {2e300, 1e300, -2e300};
+  SparseLdlt ldlt({.equilibration_warm_start = true});
+  ASSERT_EQ(ldlt.analyse(tiny.n, tiny.rows, tiny.cols), LdltStatus::kOk);
+  ASSERT_EQ(ldlt.factorize(tiny.values), LdltStatus::kOk);
+  expect_same_inertia(ldlt.inertia(), {1, 1, 0}, "tiny");
+  ASSERT_EQ(ldlt.factorize(huge.values), LdltStatus::kOk);
+  expect_same_inertia(ldlt.inertia(), {1, 1, 0}, "huge after tiny");
+  Eigen::VectorXd b(2);
+  b << 1e300, -1e300;
+  Eigen::VectorXd x = b;
+  ldlt.solve(x.data(), 1, 2);
+  EXPECT_LE(relative_residual(huge.dense(), x, b), 1e-14);
+}
+
+TEST(SparseLdlt, APivotThatOverflowsWithoutScalingIsNotFinite) {
+  // Unscaled, the 2x2 pivot's determinant 1e-300 - 1e400 overflows: its inverse would be zeros
+  // and the inertia a guess. Equilibrated, the same matrix factorizes.
+  Sym s;
+  s.n = 2;
+  s.add(0, 0, 1e-300);
+  s.add(1, 0, 1e200);
+  s.add(1, 1, 1);
+  SparseLdlt unscaled({.equilibrate = false});
+  ASSERT_EQ(unscaled.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  EXPECT_EQ(unscaled.factorize(s.values), LdltStatus::kNotFinite);
+  SparseLdlt scaled;
+  ASSERT_EQ(scaled.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  ASSERT_EQ(scaled.factorize(s.values), LdltStatus::kOk);
+  expect_same_inertia(scaled.inertia(), {1, 1, 0}, "equilibrated");
+}
+
+TEST(SparseLdlt, OptionsOutOfRangeAreRefusedNamingTheField) {
+  using stride::linalg::LdltOptions;
+  EXPECT_EQ(stride::linalg::ldlt_options_error({}), "");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<LdltOptions, std::string>> bad{
+      {{.pivot_tolerance = 0.7}, "pivot_tolerance"},
+      {{.pivot_tolerance = nan}, "pivot_tolerance"},
+      {{.zero_pivot_tolerance = -1}, "zero_pivot_tolerance"},
+      {{.amalgamation = 0}, "amalgamation"},
+      {{.pairing_fill_ratio = 1.5}, "pairing_fill_ratio"},  // wrote partner[-1] before
+      {{.pairing_search_gain = -0.1}, "pairing_search_gain"},
+      {{.equilibration_sweeps = -1}, "equilibration_sweeps"},
+      {{.equilibration_tolerance = 0.5}, "equilibration_tolerance"},
+      {{.cold_restart_delays = -1}, "cold_restart_delays"},
+  };
+  std::mt19937 rng(61);
+  const Sym s = random_kkt(20, 8, rng);
+  for (const auto& [options, field] : bad) {
+    const std::string e = stride::linalg::ldlt_options_error(options);
+    EXPECT_NE(e.find("LdltOptions::" + field + " = "), std::string::npos) << e;
+    EXPECT_NE(e.find("allowed"), std::string::npos) << e;
+    SparseLdlt ldlt(options);
+    EXPECT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kBadOptions) << field;
+    EXPECT_EQ(ldlt.factorize(s.values), LdltStatus::kNotAnalysed) << field;
+  }
+  // A tolerance set out of range after the analysis is refused at the factorization.
+  SparseLdlt later;
+  ASSERT_EQ(later.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  later.set_pivot_tolerance(2);
+  EXPECT_EQ(later.factorize(s.values), LdltStatus::kBadOptions);
+  later.set_pivot_tolerance(1e-6);
+  EXPECT_EQ(later.factorize(s.values), LdltStatus::kOk);
+  // The largest fill ratio allowed, 1, pairs each zero diagonal with its largest coupling.
+  check_matrix(s, "fill ratio 1", 1e-10, {.pairing_fill_ratio = 1, .pairing_search = false});
+}
+
+TEST(SparseLdlt, TheLargestFrontIsTheOneFactorizedDelaysIncluded) {
+  // Unpaired zero diagonals are delayed up the tree: the fronts that receive them are larger
+  // than the symbolic phase predicted. Without delays the two agree.
+  std::mt19937 rng(67);
+  const Sym s = random_kkt(200, 100, rng);
+  SparseLdlt delaying({.pair_zero_diagonals = false, .equilibration_warm_start = false});
+  ASSERT_EQ(delaying.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  ASSERT_EQ(delaying.factorize(s.values), LdltStatus::kOk);
+  ASSERT_GT(delaying.stats().delayed_pivots, 0);
+  EXPECT_GT(delaying.stats().largest_front, delaying.stats().largest_front_predicted);
+  const Sym spd = random_kkt(200, 0, rng);
+  SparseLdlt plain;
+  ASSERT_EQ(plain.analyse(spd.n, spd.rows, spd.cols), LdltStatus::kOk);
+  ASSERT_EQ(plain.factorize(spd.values), LdltStatus::kOk);
+  ASSERT_EQ(plain.stats().delayed_pivots, 0);
+  EXPECT_EQ(plain.stats().largest_front, plain.stats().largest_front_predicted);
 }

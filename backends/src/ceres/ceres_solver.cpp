@@ -262,6 +262,7 @@ std::string read_options(const SolveOptions& options, AlOptions& o) {
   o.rho_max = read.number("rho_max", o.rho_max);
   o.max_inner = read.integer("max_inner_iterations", o.max_inner);
   o.max_time = read.number("max_time", o.max_time);
+  read.require(o.max_time >= 0, "max_time", "seconds >= 0 (0: no limit)");
   o.offset = read.number("objective_offset", o.offset);
   o.scaling_max_gradient = read.number("scaling_max_gradient", o.scaling_max_gradient);
   o.trust_region = read.text("trust_region", o.trust_region, {"levenberg_marquardt", "dogleg"});

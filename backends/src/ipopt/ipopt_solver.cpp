@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -254,7 +255,11 @@ bool set_option(Ipopt::OptionsList& list, const std::string& key, const OptionVa
     return list.SetStringValue(key, *text == "stride" ? "ma57" : *text);
   }
   if (const auto* i = std::get_if<std::int64_t>(&v)) {
-    return list.SetIntegerValue(key, static_cast<Index>(*i)) ||
+    // Ipopt's integers are an Index (int): a larger value would wrap (2^32 + 1 to 1), so it is
+    // offered as a number only, which an integer option refuses.
+    const bool fits =
+        *i >= std::numeric_limits<Index>::min() && *i <= std::numeric_limits<Index>::max();
+    return (fits && list.SetIntegerValue(key, static_cast<Index>(*i))) ||
            list.SetNumericValue(key, static_cast<double>(*i));
   }
   if (const auto* d = std::get_if<double>(&v)) return list.SetNumericValue(key, *d);
@@ -465,6 +470,14 @@ class IpoptSolver final : public Solver {
       linalg::LdltOptions ldlt;
       ldlt.zero_pivot_tolerance = kStrideZeroPivotTolerance;
       session.emplace(ldlt, options.on_kkt_matrix, options.analysis_cache);
+      // Ipopt's own banner below names the MA57 interface it calls through.
+      if (options.solver_log) {
+        std::printf(
+            "stride: Ipopt's \"linear solver ma57\" below is stride's own sparse LDLT "
+            "(linear_solver = stride), called through Ipopt's MA57 interface; no HSL "
+            "code runs\n");
+        std::fflush(stdout);
+      }
     }
     Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, options, result);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));

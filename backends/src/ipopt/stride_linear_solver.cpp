@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstring>
 #include <mutex>
+#include <type_traits>
 #include <vector>
 
 #include "../analysis_cache.hpp"
@@ -20,6 +21,7 @@ struct Session::State {
   std::vector<std::unique_ptr<linalg::SparseLdlt>> solvers;
   std::vector<KktMatrix> patterns;  // kept only when on_matrix wants the matrices
   LinearSolverReport report;
+  State* outer = nullptr;  // the session this one hides while it lives (nested solves)
 };
 
 namespace {
@@ -49,6 +51,21 @@ linalg::SparseLdlt* find(const Index* where, Index length) {
   const Index slot = where[2];
   if (slot < 0 || slot >= static_cast<Index>(g_current->solvers.size())) return nullptr;
   return g_current->solvers[slot].get();
+}
+
+/// Ipopt analyses a pattern again only from a linear solver that is starting over (its
+/// restoration phase's, at every entry into restoration) and has dropped its old KEEP, so the
+/// slots of that pattern are dead: without this, each entry kept one more solver and its
+/// factors until the session ended (40 re-analyses of an n = 2e5 matrix: 2.9 GB). The first
+/// slot of a pattern stays, because that is the one the analysis cache receives at the end; a
+/// retired slot's handle is refused from then on.
+void retire_reanalysed(const linalg::SparseLdlt& fresh) {
+  bool first = true;
+  for (auto& solver : g_current->solvers) {
+    if (!solver || !solver->same_pattern_as(fresh)) continue;
+    if (!first) solver.reset();
+    first = false;
+  }
 }
 
 extern "C" void stride_ma57id(double* cntl, Index* icntl) {
@@ -82,6 +99,7 @@ extern "C" void stride_ma57ad(Index* n, Index* ne, const Index* irn, const Index
     info[0] = kInfoError;
     return;
   }
+  retire_reanalysed(*solver);
   const Index slot = static_cast<Index>(g_current->solvers.size());
   g_current->solvers.push_back(std::move(solver));
   if (g_current->on_matrix) {
@@ -178,11 +196,13 @@ Session::Session(linalg::LdltOptions options, std::function<void(const KktMatrix
   state_->cache = std::move(cache);
   state_->serial = g_next_serial++;
   state_->report.name = "stride";
+  state_->outer = g_current;
   g_current = state_.get();
 }
 
 Session::~Session() {
-  if (g_current == state_.get()) g_current = nullptr;
+  // Sessions nest (a solve inside a solve's callback): the outer one serves its thread again.
+  if (g_current == state_.get()) g_current = state_->outer;
   // Ipopt has let go of every handle by now (the solve is over): the solvers can serve the
   // next solve of the chain.
   if (state_->cache) {
@@ -191,5 +211,33 @@ Session::~Session() {
 }
 
 const LinearSolverReport& Session::report() const { return state_->report; }
+
+bool Session::serves_this_thread() const { return g_current == state_.get(); }
+
+std::size_t Session::live_solvers() const {
+  return static_cast<std::size_t>(std::count_if(state_->solvers.begin(), state_->solvers.end(),
+                                                [](const auto& s) { return s != nullptr; }));
+}
+
+int ma57_analyse_for_test(int n, std::span<const int> irn, std::span<const int> jcn,
+                          std::span<int> keep) {
+  static_assert(std::is_same_v<Index, int>);
+  Index ne = static_cast<Index>(irn.size()), lkeep = static_cast<Index>(keep.size());
+  Index info[40];
+  double rinfo[20];
+  stride_ma57ad(&n, &ne, irn.data(), jcn.data(), &lkeep, keep.data(), nullptr, nullptr, info,
+                rinfo);
+  return info[0];
+}
+
+int ma57_factorize_for_test(int n, std::span<double> a, std::span<int> keep, std::span<int> ifact) {
+  Index ne = static_cast<Index>(a.size()), lfact = 1, lkeep = static_cast<Index>(keep.size());
+  Index lifact = static_cast<Index>(ifact.size());
+  Index info[40];
+  double fact = 0, rinfo[20], cntl[5] = {1e-6, 0, 0, 0, 0};
+  stride_ma57bd(&n, &ne, a.data(), &fact, &lfact, ifact.data(), &lifact, &lkeep, keep.data(),
+                nullptr, nullptr, cntl, info, rinfo);
+  return info[0];
+}
 
 }  // namespace stride::backends::ipopt_linear_solver

@@ -15,9 +15,11 @@
 // call. Several objects live at once (the restoration phase has its own linear solver).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 
 #include "stride/backends/solver.hpp"
 #include "stride/linalg/sparse_ldlt.hpp"
@@ -41,11 +43,22 @@ class Session {
   /// Counts so far (factorizations, solves, singular, delayed pivots); the name and Ipopt's
   /// timers are filled in by the backend.
   const LinearSolverReport& report() const;
+  /// Whether Ipopt's MA57 calls from this thread reach this session now.
+  bool serves_this_thread() const;
+  /// Solvers that a handle can still reach (re-analysed patterns' old slots are released).
+  std::size_t live_solvers() const;
 
   struct State;
 
  private:
   std::unique_ptr<State> state_;
 };
+
+/// The calls Ipopt makes, for tests (Ipopt's MA57 wrappers are not exported): MA57AD on 1-based
+/// triplets with a KEEP array (length >= 3), MA57BD with it and an IFACT array (length >= 3).
+/// Each returns MA57's INFO(1): 0 ok, 4 singular, -1 refused.
+int ma57_analyse_for_test(int n, std::span<const int> irn, std::span<const int> jcn,
+                          std::span<int> keep);
+int ma57_factorize_for_test(int n, std::span<double> a, std::span<int> keep, std::span<int> ifact);
 
 }  // namespace stride::backends::ipopt_linear_solver

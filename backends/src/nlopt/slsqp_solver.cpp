@@ -213,6 +213,7 @@ std::string read_options(const SolveOptions& options, SlsqpOptions& o) {
   o.xtol_rel = read.number("xtol_rel", o.xtol_rel);
   o.max_eval = read.integer("max_eval", o.max_eval);
   o.max_time = read.number("max_time", o.max_time);
+  read.require(o.max_time >= 0, "max_time", "seconds >= 0 (0: no limit)");
   o.memory_limit_mb = read.number("memory_limit_mb", o.memory_limit_mb);
   o.scaling_max_gradient = read.number("scaling_max_gradient", o.scaling_max_gradient);
   o.stop_rule = read.text("stop_rule", o.stop_rule, {"restart", "no_tolerances", "nlopt"});

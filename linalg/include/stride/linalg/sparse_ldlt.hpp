@@ -98,12 +98,19 @@ enum class LdltStatus {
   kOk,           // factorized, nonsingular
   kSingular,     // factorized with zero pivots (inertia().zero > 0); solve() gives a solution
                  // of the consistent part
-  kNotFinite,    // a value is NaN or infinite: nothing was factorized
+  kNotFinite,    // a value is NaN or infinite, or became so when duplicates were summed,
+                 // when the matrix was equilibrated or at a pivot: no factorization to use
   kBadPattern,   // analyse(): an index out of range, or n < 0
   kNotAnalysed,  // factorize() before analyse(), or values of the wrong length
+  kBadOptions,   // an LdltOptions field outside its range (ldlt_options_error says which)
 };
 
 std::string_view ldlt_status_name(LdltStatus status);
+
+/// Empty when every field of `options` is in its range; otherwise names the first field out of
+/// range, its value and what is allowed. analyse() and factorize() refuse such options
+/// (kBadOptions) rather than index out of bounds (as CHOLMOD, MA57 and SSIDS check theirs).
+std::string ldlt_options_error(const LdltOptions& options);
 
 /// What the last analyse() and factorize() found; the numbers a benchmark reports.
 struct LdltStats {
@@ -116,6 +123,9 @@ struct LdltStats {
   double pairing_fill_ratio = 0;
   int pairing_rules_tried = 0;
   int fronts = 0;  // nodes of the assembly tree
+  /// Rows of the largest front if nothing is delayed (the symbolic phase's prediction), and of
+  /// the largest front the last factorize() assembled, its delayed columns included.
+  int largest_front_predicted = 0;
   int largest_front = 0;
   std::int64_t nnz_l = 0;  // entries of L actually stored by the last factorize()
   int delayed_pivots = 0;  // columns passed up to a parent front, summed over fronts

@@ -1,0 +1,50 @@
+"""Auto against the single stage per grid size (issue K), from `stride study` outputs of
+bench/grids/small_n.yaml, one per N, in DIR/N<N>/:
+
+    python3 bench/small_n_auto.py DIR > table.md
+
+Per N and slope: instances converged, median and worst J (over the converged instances) and
+median CPU s of each; the issue's test (auto converged wherever the single stage converged,
+median J at most the single stage's, worst J at most 1.05x its worst) per row."""
+import json
+import pathlib
+import statistics
+import sys
+
+
+def runs(cell):
+    return {r["instance"]: r for r in cell["ensemble"]["runs"]}
+
+
+def summary(rs):
+    ok = [r for r in rs.values() if r["converged"]]
+    js = [r["objective"] for r in ok]
+    cpu = [r["cpu_s"] for r in rs.values()]
+    return (len(ok), len(rs), statistics.median(js) if js else float("nan"),
+            max(js) if js else float("nan"), statistics.median(cpu))
+
+
+def main(root):
+    dirs = sorted(pathlib.Path(root).glob("N*"), key=lambda p: int(p.name[1:]))
+    print("| N | slope | single: conv, median J, worst J, median CPU s | auto: conv, median J, "
+          "worst J, median CPU s | auto passes |")
+    print("|---|---|---|---|---|")
+    failed = 0
+    for d in dirs:
+        cells = {c["id"]: c for c in json.load(open(d / "study.json"))["cells"]}
+        for table in sorted({c["table"] for c in cells.values()}):
+            single, auto = runs(cells[table + "_single"]), runs(cells[table + "_auto"])
+            s, a = summary(single), summary(auto)
+            lost = [k for k, r in single.items() if r["converged"] and not auto[k]["converged"]]
+            passes = not lost and a[2] <= s[2] * (1 + 1e-9) and a[3] <= 1.05 * s[3]
+            failed += not passes
+            slope = cells[table + "_single"]["slope"]
+            print(f"| {d.name[1:]} | {slope:.5f} | {s[0]}/{s[1]}, {s[2]:.4f}, {s[3]:.4f}, {s[4]:.2f} "
+                  f"| {a[0]}/{a[1]}, {a[2]:.4f}, {a[3]:.4f}, {a[4]:.2f} | "
+                  f"{'yes' if passes else 'no' + (' (lost instances ' + str(lost) + ')' if lost else '')} |")
+    print()
+    print(f"rows failing the test: {failed}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

@@ -25,7 +25,8 @@ def summary(rs):
 
 
 def main(root):
-    dirs = sorted(pathlib.Path(root).glob("N*"), key=lambda p: int(p.name[1:]))
+    dirs = sorted((p for p in pathlib.Path(root).glob("N*") if p.is_dir() and p.name[1:].isdigit()),
+                  key=lambda p: int(p.name[1:]))
     print("| N | slope | single: conv, median J, worst J, median CPU s | auto: conv, median J, "
           "worst J, median CPU s | auto passes |")
     print("|---|---|---|---|---|")

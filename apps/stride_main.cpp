@@ -4,7 +4,10 @@
 #include <malloc.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 #include "ad_demo.hpp"
 #include "compare.hpp"
@@ -12,6 +15,24 @@
 #include "exit_codes.hpp"
 #include "solve_command.hpp"
 #include "study.hpp"
+
+namespace {
+
+/// CLI11's PositiveNumber and NonNegativeNumber name their bound in full ("not in range
+/// 0.000000 to 17976931348623157...", 309 digits): the same checks, said in a line.
+CLI::Validator number_check(bool zero_allowed) {
+  return CLI::Validator(
+      [zero_allowed](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool parsed = end != text.c_str() && *end == '\0';
+        if (parsed && std::isfinite(v) && (v > 0 || (zero_allowed && v == 0))) return std::string();
+        return "value " + text + ": allowed: a finite number " + (zero_allowed ? ">= 0" : "> 0");
+      },
+      zero_allowed ? "NONNEGATIVE" : "POSITIVE");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // MUMPS allocates and frees its workspace on every factorization; served by mmap, each block
@@ -57,7 +78,7 @@ int main(int argc, char** argv) {
       ->add_option("--report-every", solve.report_every_s,
                    "with --quiet: every this many seconds of a long solve, a line saying where "
                    "it is (stage, iteration, restoration phase); 0: never")
-      ->check(CLI::NonNegativeNumber)
+      ->check(number_check(true))
       ->capture_default_str();
   bool no_pictures = false;
   solve_cmd->add_flag("--no-pictures", no_pictures,
@@ -117,7 +138,7 @@ int main(int argc, char** argv) {
   study_cmd
       ->add_option("--ensemble-scale", study.ensemble.scale,
                    "the ensemble's relative perturbation step (default 1e-12)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_check(false));
   study_cmd->add_option("--ensemble-parameter", study.ensemble.parameter,
                         "the key the ensemble perturbs (default problem.slope)");
   study_cmd->add_flag("--cell-pictures", study.cell_pictures,
@@ -174,7 +195,7 @@ int main(int argc, char** argv) {
   CLI::Option* compare_time_limit =
       compare_cmd
           ->add_option("--time-limit", compare.time_limit, "seconds per solve (over a suite's)")
-          ->check(CLI::PositiveNumber)
+          ->check(number_check(false))
           ->capture_default_str();
   compare_cmd->add_flag("--quiet", compare.quiet, "no line per finished solve");
 

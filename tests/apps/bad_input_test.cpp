@@ -147,6 +147,9 @@ const BadInput kCases[] = {
      "solve --set solver.backend=slsqp --set solver.slsqp.max_eval=4294967297",
      "solver.slsqp.max_eval"},
     {"CompareNNotANumber", "compare --sizes 6 --set problem.N=abc", "problem.N"},
+    // CLI11's own range check printed its bound, DBL_MAX, in 309 digits.
+    {"CompareTimeLimitNegative", "compare --sizes 6 --time-limit -1e300",
+     "--time-limit: value -1e300: allowed: a finite number > 0"},
     {"SolveSetWithoutEquals", "solve --set noequals", "--set"},
     {"SolveSetWithoutKey", "solve --set =5", "--set"},
     {"SolveAutoOnATooCoarseGrid", "solve --strategy auto --set problem.N=1", "problem.N"},

@@ -731,3 +731,46 @@ TEST(SparseLdlt, TheLargestFrontIsTheOneFactorizedDelaysIncluded) {
   ASSERT_EQ(plain.stats().delayed_pivots, 0);
   EXPECT_EQ(plain.stats().largest_front, plain.stats().largest_front_predicted);
 }
+
+TEST(SparseLdlt, MatricesAbove600RowsHaveTheDenseInertia) {
+  // Larger fronts and deeper trees than the other random tests reach.
+  std::mt19937 rng(71);
+  for (const int n : {700, 1000}) {
+    check_matrix(random_symmetric(n, 4, rng), "random n " + std::to_string(n), 1e-9);
+  }
+  check_matrix(random_kkt(600, 300, rng), "kkt 600 x 300");
+}
+
+TEST(SparseLdlt, AnArrowMatrixDelaysEveryLeafToTheRootAndKeepsItsInertia) {
+  // Small diagonals of both signs, each coupled only to the last row: with u = 0.1 no leaf can
+  // pivot (|d| < u |b|), so every column is delayed into the root, which then holds them all.
+  const int n = 200;
+  Sym s;
+  s.n = n;
+  for (int i = 0; i + 1 < n; ++i) {
+    s.add(i, i, (i % 2 ? 1e-3 : -1e-3) * (1 + 0.001 * i));
+    s.add(n - 1, i, 1 + 0.01 * i);
+  }
+  s.add(n - 1, n - 1, 2);
+  const stride::linalg::LdltOptions options{.pivot_tolerance = 0.1, .amalgamation = 1};
+  SparseLdlt ldlt(options);
+  ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+  ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk);
+  EXPECT_GE(ldlt.stats().delayed_pivots, n / 2);
+  EXPECT_GT(ldlt.stats().largest_front, ldlt.stats().largest_front_predicted);
+  check_matrix(s, "arrow", 1e-10, options);
+}
+
+TEST(SparseLdlt, TheIpoptBackendsTolerancesKeepTheDenseInertia) {
+  // Under Ipopt stride factorizes with u = 1e-6 and zero pivots below 1e-20 (backends/), not
+  // with these defaults: nonsingular matrices keep their inertia and residual there too.
+  const stride::linalg::LdltOptions backend{.pivot_tolerance = 1e-6, .zero_pivot_tolerance = 1e-20};
+  std::mt19937 rng(73);
+  for (const int n : {5, 40, 300}) {
+    check_matrix(random_kkt(n, n / 2, rng), "kkt " + std::to_string(n), 1e-10, backend);
+    const Sym s = random_symmetric(n, 3, rng);
+    if (separation(s.dense()) > 1e-8) {
+      check_matrix(s, "random " + std::to_string(n), 1e-9, backend);
+    }
+  }
+}

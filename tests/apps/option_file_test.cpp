@@ -57,6 +57,24 @@ TEST(OptionFile, AnOptionIpoptRejectsNamesTheFileAndTheLine) {
 }
 
 /// Regression: the file overrode the command line.
+TEST(OptionFile, ABinaryFileIsSaidToBeOneNotEchoed) {
+  TempDir t("optfile");
+  const fs::path opt = t / "garbage.opt";
+  std::ofstream(opt, std::ios::binary) << "tol 1e-7\r\nmax_iter \x01\x9b\xff\x7f 3\n";
+  std::string out;
+  EXPECT_EQ(run_stride("solve --quiet --set problem.N=10 --set solver.option_file=" +
+                           quote(opt.string()) + " --out " + quote(t.str("o")),
+                       &out),
+            2)
+      << out;
+  EXPECT_NE(out.find("garbage.opt:2: byte 0x01 is not text"), std::string::npos) << out;
+  for (const char c : out) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    EXPECT_TRUE(u == '\n' || (u >= 0x20 && u < 0x7f)) << "raw byte " << int(u) << " in: " << out;
+  }
+  EXPECT_FALSE(fs::exists(t / "o"));
+}
+
 TEST(OptionFile, TheFileIsReadAndSetWinsOverIt) {
   TempDir t("optfile");
   const fs::path opt = t / "ipopt.opt";

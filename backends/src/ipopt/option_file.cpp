@@ -1,6 +1,7 @@
 #include "option_file.hpp"
 
 #include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -20,6 +21,18 @@ bool read_ipopt_option_file(const std::string& path, std::vector<FileOption>& op
   std::vector<Token> tokens;
   std::string line;
   for (int lineno = 1; std::getline(in, line); ++lineno) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF line ends
+    // Option names and values are plain ASCII: a binary file is said to be one, not echoed.
+    for (const char ch : line) {
+      const unsigned char c = static_cast<unsigned char>(ch);
+      if ((c < 0x20 && c != '\t') || c >= 0x7f) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x", c);
+        error = path + ":" + std::to_string(lineno) + ": byte " + hex +
+                " is not text (an Ipopt option file holds `name value` lines of plain text)";
+        return false;
+      }
+    }
     std::size_t i = 0;
     while (i < line.size()) {
       const unsigned char c = static_cast<unsigned char>(line[i]);

@@ -91,8 +91,10 @@ int run_study(const StudyOptions& o) {
       run_cells(exe, cells, grid, base, repeat, jobs, cells_dir, o.cell_pictures);
   if (pool.outcome == PoolResult::kSpawnFailed) return 1;
   if (StopOnSigint::requested()) {
-    std::fprintf(stderr, "stride study: interrupted after %zu of %zu solves; %s not written\n",
-                 pool.done, pool.total, o.out.c_str());
+    std::fprintf(stderr,
+                 "stride study: interrupted: %zu of %zu solves finished, %zu stopped mid-solve; "
+                 "%s not written\n",
+                 pool.done, pool.total, pool.stopped, o.out.c_str());
     return 130;
   }
   std::vector<json> results;

@@ -81,9 +81,9 @@ PoolResult run_cells(const std::string& exe, const std::vector<Cell>& cells, con
     return run_dir(cells_dir, job_cell(job), job_run(job), job_instance(job));
   };
   std::map<pid_t, std::size_t> running;
-  std::size_t next = 0, done = 0;
+  std::size_t next = 0, done = 0, stopped = 0;
   bool forwarded = false;
-  while (done < total && !(StopOnSigint::requested() && running.empty())) {
+  while (done + stopped < total && !(StopOnSigint::requested() && running.empty())) {
     while (!StopOnSigint::requested() && next < total && static_cast<int>(running.size()) < jobs) {
       const Cell& c = job_cell(next);
       const fs::path dir = job_dir(next);
@@ -93,7 +93,7 @@ PoolResult run_cells(const std::string& exe, const std::vector<Cell>& cells, con
       if (pid < 0) {
         std::fprintf(stderr, "stride study: could not start a solve for %s\n", c.id.c_str());
         stop_and_reap(running);
-        return {PoolResult::kSpawnFailed, done, total};
+        return {PoolResult::kSpawnFailed, done, total, stopped};
       }
       running[pid] = next++;
     }
@@ -115,8 +115,12 @@ PoolResult run_cells(const std::string& exe, const std::vector<Cell>& cells, con
     const Cell& c = job_cell(job);
     const fs::path dir = job_dir(job);
     running.erase(it);
+    // Reaped after the stop: it was cut short (its last iterate written), not finished.
+    if (StopOnSigint::requested()) {
+      ++stopped;
+      continue;
+    }
     ++done;
-    if (StopOnSigint::requested()) continue;
     const json r = cell_result(c, dir);
     const int width = 30, filled = static_cast<int>(width * done / total);
     std::printf("[%s%s] %3zu/%zu %-24s %s %s\n", std::string(filled, '#').c_str(),
@@ -126,7 +130,8 @@ PoolResult run_cells(const std::string& exe, const std::vector<Cell>& cells, con
                 r["status"].get<std::string>().c_str());
     std::fflush(stdout);
   }
-  return {StopOnSigint::requested() ? PoolResult::kInterrupted : PoolResult::kDone, done, total};
+  return {StopOnSigint::requested() ? PoolResult::kInterrupted : PoolResult::kDone, done, total,
+          stopped};
 }
 
 }  // namespace stride::apps

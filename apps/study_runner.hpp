@@ -15,6 +15,7 @@ namespace stride::apps {
 struct PoolResult {
   enum Outcome { kDone, kInterrupted, kSpawnFailed } outcome = kDone;
   std::size_t done = 0, total = 0;  // solves finished, solves in all
+  std::size_t stopped = 0;          // solves that were running when a stop was asked for
 };
 
 /// Runs the `repeat` solves of each instance of each cell (grid.ensemble) into `cells_dir`

@@ -291,9 +291,11 @@ TEST(CtrlC, AStudyStopsItsSolvesAndWritesNothing) {
   std::string text;
   run_shell(std::string(STRIDE_EXE) + " study --jobs 1 --grid " + quote(t.str("grid.yaml")) +
                 " --out " + quote(t.str("out")) +
-                " & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo exit=$?",
+                " 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo exit=$?",
             &text);
   EXPECT_NE(text.find("exit=130"), std::string::npos) << text;
+  // The solve cut short is counted as such, not as finished.
+  EXPECT_NE(text.find("1 stopped mid-solve"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(t / "out"));
   for (const auto& e : fs::directory_iterator(t.path())) {
     EXPECT_EQ(e.path().filename().string().rfind("out.", 0), std::string::npos) << e.path();

@@ -3,13 +3,16 @@
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 #include <system_error>
 #include <vector>
@@ -92,6 +95,77 @@ void remove_earlier_output(const fs::path& dir) {
   }
 }
 
+/// The outputs this process is writing, each claimed by an exclusive lock on `<target>.lock`
+/// beside it, from OutputDir::check() until its OutputDir ends (or the process does): a second
+/// stride aiming at the same directory is refused at its start instead of replacing the first
+/// one's results when it ends. A lock file this process created is removed with the claim; one
+/// it found (a stale lock of a killed run, or a file of the user's) is only locked, never
+/// removed.
+class OutputLocks {
+ public:
+  ~OutputLocks() {
+    for (const auto& [path, held] : held_) drop(path, held);
+  }
+
+  /// Gives `target` up (its OutputDir is done with it).
+  void release(const fs::path& target) {
+    const auto it = held_.find(target.string() + ".lock");
+    if (it == held_.end()) return;
+    drop(it->first, it->second);
+    held_.erase(it);
+  }
+
+  /// Claims `target`; throws ConfigError while another process holds it. Nothing happens when
+  /// its parent does not exist yet (the OutputDir that creates it claims it then).
+  void claim(const fs::path& target) {
+    const std::string path = target.string() + ".lock";
+    if (held_.count(path)) return;
+    for (int attempt = 0; attempt < 16; ++attempt) {
+      bool created = true;
+      int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+      if (fd < 0 && errno == EEXIST) {
+        created = false;
+        fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+      }
+      if (fd < 0) {
+        if (errno == ENOENT) continue;  // removed between the two opens: try again
+        return;  // a parent to be created, or no permission: nothing to lock against
+      }
+      if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        ::close(fd);
+        throw ConfigError("--out", target.string(),
+                          "a directory no other stride is writing now (" + path +
+                              " is locked by a run in progress)");
+      }
+      // The file we locked must still be the one at the path (its owner may have removed it).
+      struct stat locked {
+      }, named{};
+      if (::fstat(fd, &locked) == 0 && ::stat(path.c_str(), &named) == 0 &&
+          locked.st_ino == named.st_ino && locked.st_dev == named.st_dev) {
+        held_[path] = {fd, created};
+        return;
+      }
+      ::close(fd);
+    }
+  }
+
+ private:
+  struct Held {
+    int fd;
+    bool created;
+  };
+  static void drop(const std::string& path, const Held& held) {
+    if (held.created) ::unlink(path.c_str());  // before the unlock: no one can lock it meanwhile
+    ::close(held.fd);
+  }
+  std::map<std::string, Held> held_;
+};
+
+OutputLocks& output_locks() {
+  static OutputLocks locks;
+  return locks;
+}
+
 }  // namespace
 
 void OutputDir::check(const fs::path& target) {
@@ -102,11 +176,13 @@ void OutputDir::check(const fs::path& target) {
     throw ConfigError("--out", t.string() + " (" + why + ")",
                       kAllowed + "; choose another --out, or empty or move that one yourself");
   }
+  output_locks().claim(t);
 }
 
 OutputDir::OutputDir(fs::path target) : target_(normalised(target)) {
   check(target_);
   if (target_.has_parent_path()) fs::create_directories(target_.parent_path());
+  output_locks().claim(target_);  // now that its parent exists
   // mkdtemp makes a directory of a new name, so nothing already there is ever taken over.
   std::string pattern = target_.string() + ".tmp-XXXXXX";
   if (!mkdtemp(pattern.data())) {
@@ -125,6 +201,7 @@ OutputDir::~OutputDir() {
     std::error_code ec;
     fs::remove_all(temp_, ec);
   }
+  output_locks().release(target_);
 }
 
 void OutputDir::commit() {

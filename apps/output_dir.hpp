@@ -20,8 +20,10 @@ class OutputDir {
   /// Name of the list of files an output holds, written at its top on commit.
   static constexpr const char* kManifest = ".stride-output";
 
-  /// Throws problem::ConfigError (key `--out`) unless `target` may be written (above). Touches
-  /// nothing: call it before any long work, so a refusal comes at once.
+  /// Throws problem::ConfigError (key `--out`) unless `target` may be written (above) and no
+  /// other stride is writing it: the target is claimed for this process (a lock on
+  /// `<target>.lock`, removed at exit) but not touched. Call it before any long work, so a
+  /// refusal comes at once.
   static void check(const std::filesystem::path& target);
 
   /// check(target), then creates the temporary sibling (and the target's missing parents).

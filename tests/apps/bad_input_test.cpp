@@ -229,6 +229,25 @@ TEST(BadInput, AProblemTooLargeForThisMachinesMemoryIsRefusedBeforeAllocating) {
   EXPECT_FALSE(fs::exists(t / "out"));
 }
 
+TEST(BadInput, ASecondRunIntoAnOutputBeingWrittenIsRefusedAtItsStart) {
+  // Both used to report success, the second's results silently replacing the first's.
+  TempDir t("badinput");
+  const std::string out = quote(t.str("out"));
+  std::string text;
+  run_shell(std::string(STRIDE_EXE) + " solve --quiet --no-pictures --out " + out +
+                " > /dev/null 2>&1 & first=$!; sleep 0.5; " + STRIDE_EXE +
+                " solve --quiet --no-pictures --set problem.N=10 --out " + out +
+                " 2>&1; echo second=$?; wait $first; echo first=$?",
+            &text);
+  EXPECT_NE(text.find("second=2"), std::string::npos) << text;
+  EXPECT_NE(text.find("is locked by a run in progress"), std::string::npos) << text;
+  EXPECT_NE(text.find("first=0"), std::string::npos) << text;
+  nlohmann::json s;
+  std::ifstream(t / "out" / "summary.json") >> s;
+  EXPECT_EQ(s["parameters"]["N"].get<int>(), 200) << "the first run's results";
+  EXPECT_FALSE(fs::exists(t / "out.lock")) << "the lock goes with its run";
+}
+
 TEST(BadInput, OutAsTheCurrentDirectoryIsRefusedAndItIsLeftAlone) {
   TempDir t("badinput");
   write(t / "keep.txt", "keep");

@@ -21,8 +21,10 @@ if(NOT STRIDE_SANITIZE)
   stride_add_test(stride_ad_alloc_tests ad/allocation_test.cpp)
 endif()
 
-stride_add_test(stride_linalg_tests linalg/sparse_ldlt_test.cpp)
+stride_add_test(stride_linalg_tests linalg/sparse_ldlt_test.cpp linalg/front_factor_test.cpp)
 target_link_libraries(stride_linalg_tests PRIVATE stride::linalg Eigen3::Eigen)
+# The front kernel's test reaches its private header.
+target_include_directories(stride_linalg_tests PRIVATE ${PROJECT_SOURCE_DIR}/linalg/src)
 
 stride_add_test(stride_problem_tests
   problem/config_test.cpp

@@ -100,6 +100,15 @@ class Front {
   double* w_ = nullptr;
 };
 
+/// The power of two that brings |x| near 1 (1 for zero or non-finite x). Scaling by it is exact
+/// short of overflow and underflow, so a pivot test on scaled entries decides exactly as on the
+/// entries themselves, while products of entries near the bottom of the double range (1e-165
+/// squared is 0) keep their value: a front that was not equilibrated is judged by its shape,
+/// not by where its entries sit in the exponent range.
+STRIDE_INLINE_KERNEL double unit_scale(double x) {
+  return x > 0 && std::isfinite(x) ? std::scalbn(1.0, -std::ilogb(x)) : 1.0;
+}
+
 STRIDE_INLINE_KERNEL void count_sign(double d, FrontCounts& c) {
   // A NaN compares false and would count as negative: flag it instead of trusting its sign.
   if (!std::isfinite(d)) c.not_finite = true;
@@ -141,8 +150,12 @@ STRIDE_INLINE_KERNEL void eliminate_two(Front& f, int k, std::vector<Pivot>& piv
   double* c0 = f.column(k);
   double* c1 = f.column(k + 1);
   const double a11 = c0[k], a21 = c0[k + 1], a22 = c1[k + 1];
-  const double det = a11 * a22 - a21 * a21;
-  const double i11 = a22 / det, i21 = -a21 / det, i22 = a11 / det;
+  // The block's inverse from its entries in units of the largest (unit_scale): the same bits
+  // as unscaled arithmetic wherever that neither overflows nor underflows.
+  const double t = unit_scale(std::max({std::fabs(a11), std::fabs(a21), std::fabs(a22)}));
+  const double b11 = a11 * t, b21 = a21 * t, b22 = a22 * t;
+  const double det = b11 * b22 - b21 * b21;
+  const double i11 = b22 / det * t, i21 = -b21 / det * t, i22 = b11 / det * t;
   double* l0 = work;
   double* l1 = work + m;
   for (int i = k + 2; i < m; ++i) {
@@ -182,12 +195,15 @@ STRIDE_INLINE_KERNEL void eliminate_two(Front& f, int k, std::vector<Pivot>& piv
 
 /// Whether the 2x2 block of columns j and r is an acceptable pivot: not nearly singular, and
 /// its L entries bounded by 1/u (Duff and Reid's test).
+/// Both sides of each test are products of two entries: they are compared in units of |a21|
+/// (unit_scale), so that entries whose products underflow are judged as their scaled twins.
 STRIDE_INLINE_KERNEL bool two_by_two_passes(Front& f, int k, int j, int r, double u) {
-  const double a11 = f.at(j, j), a21 = f.at(r, j), a22 = f.at(r, r);
+  const double t = unit_scale(std::fabs(f.at(r, j)));
+  const double a11 = f.at(j, j) * t, a21 = f.at(r, j) * t, a22 = f.at(r, r) * t;
   const double det = a11 * a22 - a21 * a21;
   const double scale = std::max(std::fabs(a11 * a22), a21 * a21);
   if (!(std::fabs(det) > 4 * kEps * scale)) return false;
-  const double gj = f.column_max(k, j, r), gr = f.column_max(k, r, j);
+  const double gj = f.column_max(k, j, r) * t, gr = f.column_max(k, r, j) * t;
   const double ad = std::fabs(det);
   return u * (std::fabs(a22) * gj + std::fabs(a21) * gr) <= ad &&
          u * (std::fabs(a21) * gj + std::fabs(a11) * gr) <= ad;
@@ -206,23 +222,26 @@ STRIDE_INLINE_KERNEL int forced_pivot(Front& f, int k, std::vector<Pivot>& pivot
                                       double* work) {
   int r = -1;
   double r_abs = 0;
-  const double lambda = f.column_max(k, k, -1, &r, &r_abs);
-  const double akk = std::fabs(f.at(k, k));
+  const double lambda_raw = f.column_max(k, k, -1, &r, &r_abs);
+  // In units of lambda (unit_scale): akk sigma against lambda^2 must not be 0 >= 0 when the
+  // front's entries are so small that their products underflow.
+  const double t = unit_scale(lambda_raw), lambda = lambda_raw * t;
+  const double akk = std::fabs(f.at(k, k)) * t;
   if (r < 0 || akk >= kBunchKaufmanAlpha * lambda) {
     eliminate_one(f, k, pivots, c);
     return 1;
   }
-  const double sigma = f.column_max(k, r, -1);
+  const double sigma = f.column_max(k, r, -1) * t;
   if (akk * sigma >= kBunchKaufmanAlpha * lambda * lambda) {
     eliminate_one(f, k, pivots, c);
     return 1;
   }
-  if (std::fabs(f.at(r, r)) >= kBunchKaufmanAlpha * sigma) {
+  if (std::fabs(f.at(r, r)) * t >= kBunchKaufmanAlpha * sigma) {
     f.swap(k, r);
     eliminate_one(f, k, pivots, c);
     return 1;
   }
-  const double det = f.at(k, k) * f.at(r, r) - f.at(r, k) * f.at(r, k);
+  const double det = (f.at(k, k) * t) * (f.at(r, r) * t) - (f.at(r, k) * t) * (f.at(r, k) * t);
   if (det == 0) {  // cannot happen in exact arithmetic after the tests above; be safe
     eliminate_zero(f, k, pivots, c);
     return 1;
@@ -291,6 +310,7 @@ STRIDE_VECTOR_CLONES FrontCounts factor_front(FrontView view, double u, bool mus
     if (taken == 0) {
       if (!must_finish) break;  // the rest is delayed to the parent
       taken = forced_pivot(f, k, pivots, c, work);
+      ++c.forced;
     }
     k += taken;
   }

@@ -19,6 +19,7 @@ struct FrontCounts {
   int eliminated = 0;
   int positive = 0, negative = 0, zero = 0;
   int two_by_two = 0;
+  int forced = 0;  // pivots (1x1 or 2x2) taken by forced_pivot()
   double flops = 0;
   /// A pivot was NaN or infinite (overflow in the updates): its sign means nothing, so neither
   /// does the inertia.

@@ -145,6 +145,7 @@ void SparseLdlt::Impl::forget_factorization() {
   stats.nnz_l = 0;
   stats.delayed_pivots = 0;
   stats.two_by_two_pivots = 0;
+  stats.forced_pivots = 0;
   stats.flops = 0;
   stats.cold_restarts = 0;
 }
@@ -407,6 +408,7 @@ LdltStatus SparseLdlt::factorize_pass(std::span<const double> values) {
   s.stats.largest_front = 0;
   s.stats.delayed_pivots = 0;
   s.stats.two_by_two_pivots = 0;
+  s.stats.forced_pivots = 0;
   s.stats.flops = 0;
 
   for (int f = 0; f < fronts; ++f) {
@@ -483,6 +485,7 @@ LdltStatus SparseLdlt::factorize_pass(std::span<const double> values) {
     s.inertia.negative += counts.negative;
     s.inertia.zero += counts.zero;
     s.stats.two_by_two_pivots += counts.two_by_two;
+    s.stats.forced_pivots += counts.forced;
     s.stats.flops += counts.flops;
     s.stats.delayed_pivots += fully_summed - np;
     s.stats.largest_front = std::max(s.stats.largest_front, m);

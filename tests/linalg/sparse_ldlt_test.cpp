@@ -662,13 +662,14 @@ TEST(SparseLdlt, AWarmScalingThatOverflowsANewMatrixIsRedoneCold) {
 }
 
 TEST(SparseLdlt, APivotThatOverflowsWithoutScalingIsNotFinite) {
-  // Unscaled, the 2x2 pivot's determinant 1e-300 - 1e400 overflows: its inverse would be zeros
-  // and the inertia a guess. Equilibrated, the same matrix factorizes.
+  // Unscaled, either diagonal 2e293 passes u = 1e-8 against 1e301 as a 1x1 pivot, and the
+  // update of the other, 2e293 - 1e602 / 2e293, overflows: its sign would be a guess.
+  // Equilibrated, the same matrix factorizes.
   Sym s;
   s.n = 2;
-  s.add(0, 0, 1e-300);
-  s.add(1, 0, 1e200);
-  s.add(1, 1, 1);
+  s.add(0, 0, 2e293);
+  s.add(1, 0, 1e301);
+  s.add(1, 1, 2e293);
   SparseLdlt unscaled({.equilibrate = false});
   ASSERT_EQ(unscaled.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
   EXPECT_EQ(unscaled.factorize(s.values), LdltStatus::kNotFinite);
@@ -676,6 +677,28 @@ TEST(SparseLdlt, APivotThatOverflowsWithoutScalingIsNotFinite) {
   ASSERT_EQ(scaled.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
   ASSERT_EQ(scaled.factorize(s.values), LdltStatus::kOk);
   expect_same_inertia(scaled.inertia(), {1, 1, 0}, "equilibrated");
+}
+
+TEST(SparseLdlt, ATwoByTwoPivotWhoseDeterminantOverflowsIsInvertedInUnitsOfItsLargestEntry) {
+  // [1e-300 1e200; 1e200 1]: the determinant 1e-300 - 1e400 overflows, and its inverse used to
+  // be zeros (then reported kNotFinite). In units of 1e200 it is -1: the block is inverted
+  // there, unscaled as well as equilibrated.
+  Sym s;
+  s.n = 2;
+  s.add(0, 0, 1e-300);
+  s.add(1, 0, 1e200);
+  s.add(1, 1, 1);
+  for (const bool equilibrate : {false, true}) {
+    SparseLdlt ldlt({.equilibrate = equilibrate});
+    ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk) << equilibrate;
+    expect_same_inertia(ldlt.inertia(), {1, 1, 0}, "2x2");
+    // A x = (1e200, 1) has the solution x = (0, 1).
+    std::vector<double> x{1e200, 1};
+    ldlt.solve(x.data(), 1, 2);
+    EXPECT_NEAR(x[0], 0.0, 1e-199) << equilibrate;
+    EXPECT_NEAR(x[1], 1.0, 1e-15) << equilibrate;
+  }
 }
 
 TEST(SparseLdlt, OptionsOutOfRangeAreRefusedNamingTheField) {
@@ -772,5 +795,30 @@ TEST(SparseLdlt, TheIpoptBackendsTolerancesKeepTheDenseInertia) {
     if (separation(s.dense()) > 1e-8) {
       check_matrix(s, "random " + std::to_string(n), 1e-9, backend);
     }
+  }
+}
+
+TEST(SparseLdlt, AMatrixNearTheBottomOfTheDoubleRangeFactorizesWithoutEquilibration) {
+  // Without equilibration the pivot tests see the entries as given: a nonsingular matrix whose
+  // entries' products underflow (1e-170 squared is 0) came back kNotFinite, its 2x2 blocks
+  // judged singular and a zero forced as a 1x1 pivot. It keeps its dense inertia now.
+  std::mt19937 rng(31);
+  const stride::linalg::LdltOptions raw{.pivot_tolerance = 0.5, .equilibrate = false};
+  for (const double scale : {1e-160, 1e-170, 1e-200}) {
+    Sym s;
+    s.n = 2;
+    s.add(1, 0, scale);  // [0 s; s 0]
+    SparseLdlt ldlt(raw);
+    ASSERT_EQ(ldlt.analyse(s.n, s.rows, s.cols), LdltStatus::kOk);
+    ASSERT_EQ(ldlt.factorize(s.values), LdltStatus::kOk) << scale;
+    expect_same_inertia(ldlt.inertia(), {1, 1, 0}, "[0 s; s 0]");
+    Sym r = random_symmetric(40, 3, rng);
+    const Inertia want = dense_inertia(r.dense());
+    if (want.zero > 0) continue;
+    for (double& v : r.values) v *= scale;
+    SparseLdlt big(raw);
+    ASSERT_EQ(big.analyse(r.n, r.rows, r.cols), LdltStatus::kOk);
+    ASSERT_EQ(big.factorize(r.values), LdltStatus::kOk) << scale;
+    expect_same_inertia(big.inertia(), want, "random 40 scaled");
   }
 }

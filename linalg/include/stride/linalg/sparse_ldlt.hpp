@@ -130,6 +130,10 @@ struct LdltStats {
   std::int64_t nnz_l = 0;  // entries of L actually stored by the last factorize()
   int delayed_pivots = 0;  // columns passed up to a parent front, summed over fronts
   int two_by_two_pivots = 0;
+  /// Pivots a root front took by Bunch-Kaufman's rule because none of its columns passed the
+  /// threshold test (there is no parent to delay to): their growth is bounded by Bunch and
+  /// Kaufman's constant instead of 1/u.
+  int forced_pivots = 0;
   double flops = 0;  // of the last factorize()
   /// factorize() calls whose warm-started equilibration was abandoned for D = 1, since the
   /// last analyse() (LdltOptions::equilibration_warm_start).

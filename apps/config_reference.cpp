@@ -69,8 +69,11 @@ std::vector<ConfigKey> make_keys() {
        "solver.ipopt",
        "(none)"},
       {"solver.ipopt.<option>", "number or string",
-       "any Ipopt option, e.g. max_iter, tol; linear_solver stride (ours) or mumps",
-       "tol 1e-8, constr_viol_tol 1e-6, max_iter 5000, linear_solver stride, ma57_pivtol 1e-6"},
+       "any Ipopt option, e.g. max_iter, tol; linear_solver stride (ours) or mumps; "
+       "stride_zero_pivot_tolerance in [0, 0.01] (stride's LDLT: a pivot at most this times its "
+       "equilibrated column is zero)",
+       "tol 1e-8, constr_viol_tol 1e-6, max_iter 5000, linear_solver stride, ma57_pivtol 1e-6, "
+       "stride_zero_pivot_tolerance 1e-20"},
       {"solver.slsqp.<option>", "number or word",
        "NLopt SLSQP: constraint_tol, ftol_rel, xtol_rel, stop_rule (restart, no_tolerances, "
        "nlopt), max_restarts, restart_objective_factor, variable_scaling (hessian, none), "

@@ -362,24 +362,49 @@ void set_path(YAML::Node root, const std::string& assignment) {
   chain.back()[parts.back()] = value;
 }
 
-/// What a solve of `c` needs in memory, measured on the PRR (~27 KB per interval at N = 20000,
-/// tapes, patterns and MUMPS's factors together), with a margin.
-constexpr double kBytesPerInterval = 40e3;
+/// What a solve of `c` needs in memory per interval: the Hessian and Jacobian blocks of an
+/// interval grow as the square of the model's coordinates (measured: ~27 KB an interval for the
+/// PRR's 3 at N = 20000, tapes, patterns and MUMPS's factors together; 6.5 and 23.5 MB for
+/// chains of 40 and 80 links), with a margin.
+constexpr double kBytesPerIntervalAndCoordinateSquared = 5e3;
+
+double bytes_per_interval(const ProblemConfig& c) {
+  const double dof = static_cast<double>(std::max<std::size_t>(c.model.dof(), 3));
+  return kBytesPerIntervalAndCoordinateSquared * dof * dof;
+}
+
+std::string byte_text(double bytes) {
+  std::ostringstream os;
+  os << std::setprecision(3);
+  if (bytes >= 1e9) {
+    os << bytes / 1e9 << " GB";
+  } else if (bytes >= 1e6) {
+    os << bytes / 1e6 << " MB";
+  } else {
+    os << bytes / 1e3 << " KB";
+  }
+  return os.str();
+}
 
 void check_memory(const ProblemConfig& c, const std::string& key) {
   const double pages = static_cast<double>(sysconf(_SC_PHYS_PAGES));
   const double page = static_cast<double>(sysconf(_SC_PAGE_SIZE));
   if (!(pages > 0 && page > 0)) return;  // unknown: nothing to judge by
-  const double per = kBytesPerInterval * static_cast<double>(c.model.dof()) / 3.0;
-  const double fits = pages * page / std::max(per, kBytesPerInterval / 3.0);
+  const double per = bytes_per_interval(c);
+  const double fits = std::floor(pages * page / per);
   if (static_cast<double>(c.N) > fits) {
     std::ostringstream os;
-    os << "at most " << static_cast<long long>(fits) << " intervals on this machine (a solve needs "
-       << "about " << static_cast<long long>(per / 1e3) << " KB per interval; "
-       << std::setprecision(3) << pages * page / 1e9 << " GB of memory here)";
+    os << "at most " << static_cast<long long>(fits) << " intervals on this machine (a solve "
+       << "of this model, " << c.model.dof() << " coordinates, needs about " << byte_text(per)
+       << " per interval; " << byte_text(pages * page) << " of memory here)";
     throw ConfigError(key, std::to_string(c.N), os.str());
   }
 }
+
+/// Set-up seconds per interval and cubed coordinate, measured on chains of 40 and 80 links.
+constexpr double kSetupSecondsPerIntervalAndCoordinateCubed = 6e-7;
+/// A set-up expected to take longer is announced.
+constexpr double kAnnouncedSetupSeconds = 10;
 
 /// A relative path written in a configuration file means "beside this file", wherever stride
 /// is run from (and the config.yaml a run saves keeps working from anywhere): made absolute
@@ -439,6 +464,26 @@ RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& over
 }
 
 }  // namespace
+
+std::string setup_notice(const ProblemConfig& c) {
+  const double dof = static_cast<double>(c.model.dof());
+  const double seconds =
+      kSetupSecondsPerIntervalAndCoordinateCubed * static_cast<double>(c.N) * dof * dof * dof;
+  if (!(seconds > kAnnouncedSetupSeconds)) return {};
+  std::ostringstream os;
+  os << std::setprecision(2) << "setting up the NLP of " << c.N << " intervals of a model of "
+     << c.model.dof() << " coordinates: expected to take about ";
+  if (seconds < 120) {
+    os << std::lround(seconds) << " s";
+  } else if (seconds < 7200) {
+    os << std::lround(seconds / 60) << " min";
+  } else {
+    os << seconds / 3600 << " h";
+  }
+  os << " before the first iteration (it grows as N times the cube of the coordinates; Ctrl-C "
+        "takes effect when it is done)";
+  return os.str();
+}
 
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
   std::string text;

@@ -62,6 +62,12 @@ struct RunConfig {
 /// ConfigError, and nothing else for any text: the option file named must be readable, and the
 /// problem (and every stage's) must fit in this machine's memory.
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides);
+
+/// When setting up `c`'s NLP (recording, patterns, colouring) is expected to take more than a
+/// few seconds, a line saying so, for the user to read before a long silence; otherwise empty.
+/// The recording of an interval grows as the cube of the model's coordinates (chains of 40 and 80
+/// links: 0.034 and 0.31 s an interval here).
+std::string setup_notice(const problem::ProblemConfig& c);
 /// The same from YAML text; `name` stands for it in messages. Relative paths in the text
 /// (warm_start, solver.option_file) are resolved against config_path's directory when it is
 /// given, as load_run_config does for its file; --set's paths stay the current directory's.

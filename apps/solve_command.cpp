@@ -284,12 +284,12 @@ nlohmann::json race_json(const strategies::RaceResult& race) {
                         {"converged", e.result.converged()},
                         {"status", stages.empty() ? "none"
                                                   : std::string(backends::status_name(
-                                                        stages.back().result.status))},
+                                                        e.result.answer().result.status))},
                         {"stopped_by_race", e.stopped},
                         {"solves", stages.size()},
                         {"iterations", e.result.iterations()},
                         {"work", e.work},
-                        {"objective", stages.empty() ? 0.0 : stages.back().result.objective},
+                        {"objective", stages.empty() ? 0.0 : e.result.answer().result.objective},
                         {"wall_s", e.wall_s},
                         {"cpu_s", e.result.cpu_s()}});
   }
@@ -319,6 +319,10 @@ int run_solve(const SolveCommandOptions& o) {
     OutputDir::check(o.out);  // before any solving: a refusal comes at once
     if (!rc.warm_start.empty()) {
       warm = read_trajectory(rc.warm_start, rc.problem.model, rc.problem.T);
+    }
+    if (const std::string notice = setup_notice(rc.problem); !notice.empty()) {
+      std::printf("stride solve: %s\n", notice.c_str());
+      std::fflush(stdout);
     }
     nlp = std::make_unique<problem::CollocationNlp>(rc.problem);
   } catch (const ConfigError& e) {
@@ -397,7 +401,7 @@ int run_solve(const SolveCommandOptions& o) {
           ? strategies::run_auto(pc, *solver, mode, so, announce, start)
           : strategies::run_continuation(stages, *solver, mode, start, announce);
 
-  const backends::SolveResult& r = sr.stages.back().result;
+  const backends::SolveResult& r = sr.answer().result;
   if (r.status == backends::SolveStatus::kInvalidOption ||
       r.status == backends::SolveStatus::kRefused) {
     std::fprintf(stderr, "stride solve: %s\n", r.message.c_str());
@@ -454,10 +458,11 @@ int run_solve(const SolveCommandOptions& o) {
                                {"predicted", st.predicted},
                                {"dir", st.label}});
     }
-    // The final stage's result at the top, where a single solve writes its own: a user looks
-    // there first, not in stage11/ (summary.json stays the chain's).
-    const std::string& last = sr.stages.back().label;
+    // The answer's result at the top, where a single solve writes its own: a user looks there
+    // first, not in stage11/ (summary.json stays the chain's).
+    const std::string& last = sr.answer().label;
     top["final_stage"] = last;
+    if (!sr.answer_note.empty()) top["answer_note"] = sr.answer_note;
     for (const char* file :
          {"trajectory.csv", "skeleton.csv", "animation.html", "trajectory.png", "frames.png"}) {
       if (fs::exists(root / last / file)) {
@@ -496,6 +501,7 @@ int run_solve(const SolveCommandOptions& o) {
     std::printf("stride solve: %s strategy, %zu stages: %d iterations, %.2f s wall, %.2f s cpu\n",
                 rc.strategy.c_str(), sr.stages.size(), sr.iterations(), sr.wall_s(), sr.cpu_s());
   }
+  if (!sr.answer_note.empty()) std::printf("stride solve: %s\n", sr.answer_note.c_str());
   std::printf("  results in %s\n", o.out.c_str());
   if (r.status == backends::SolveStatus::kInterrupted) return 130;
   if (StopOnSigint::requested()) {  // after the solve: while its results were written

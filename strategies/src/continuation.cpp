@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <variant>
@@ -325,18 +326,17 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
   return stages;
 }
 
-StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
-                        WarmStartMode mode, const backends::SolveOptions& given_options,
-                        const std::function<void(const Stage&)>& on_stage_start,
-                        const StartPoint* first_start) {
-  // All of the run's chains share one cache: the fallback and the rescue meet the grids the
-  // first try did.
-  backends::SolveOptions options = given_options;
-  if (!options.analysis_cache) options.analysis_cache = backends::make_analysis_cache();
-  if (target.N > kAutoLargestContinuationN && !first_start) {
-    const std::vector<Stage> direct{Stage{"single", target, options}};
-    return run_continuation(direct, solver, mode, nullptr, on_stage_start);
-  }
+namespace {
+
+bool interrupted(const StrategyResult& r) {
+  return !r.stages.empty() && r.stages.back().result.status == backends::SolveStatus::kInterrupted;
+}
+
+/// run_auto's chains: the smooth try, the fallback, the rescue (continuation.hpp).
+StrategyResult run_auto_chains(const problem::ProblemConfig& target, backends::Solver& solver,
+                               WarmStartMode mode, const backends::SolveOptions& options,
+                               const std::function<void(const Stage&)>& on_stage_start,
+                               const StartPoint* first_start) {
   const std::vector<Stage> schedule = auto_schedule(target, options);
   const int coarse = schedule.front().config.N;
   if (coarse >= target.N || first_start)
@@ -367,10 +367,6 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     smooth.push_back(std::move(s));
   }
   StrategyResult out = run_continuation(smooth, solver, mode, nullptr, on_stage_start);
-  const auto interrupted = [](const StrategyResult& r) {
-    return !r.stages.empty() &&
-           r.stages.back().result.status == backends::SolveStatus::kInterrupted;
-  };
   if (interrupted(out)) return out;  // the user's stop: no fallback
   const StageResult smooth_end = out.stages.back();
   if (smooth_end.result.converged() &&
@@ -404,6 +400,99 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
   std::vector<Stage> rescue = auto_schedule(target, options, 4);
   for (Stage& st : rescue) st.label = "rescue-" + st.label;
   append(out, run_continuation(rescue, solver, mode, nullptr, on_stage_start));
+  return out;
+}
+
+/// How many times the objective of the chain's last run on the target grid rose, at its
+/// highest, above that of the coarse solve the run started from (0 when it did not start from a
+/// coarser grid): a fine stage far above it has left the coarse solution's branch, whether the
+/// later stages come back down or not.
+double objective_growth(const StrategyResult& chain, int target_N) {
+  std::size_t i = chain.stages.size();
+  while (i > 0 && chain.stages[i - 1].config.N == target_N) --i;
+  if (i == 0) return 0;
+  const StageResult& coarse = chain.stages[i - 1];
+  if (!coarse.result.converged() || !(coarse.result.objective > 0)) return 0;
+  double highest = 0;
+  for (std::size_t k = i; k < chain.stages.size(); ++k) {
+    const backends::SolveResult& r = chain.stages[k].result;
+    if (r.converged()) highest = std::max(highest, r.objective);
+  }
+  return highest / coarse.result.objective;
+}
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
+}
+
+}  // namespace
+
+StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
+                        WarmStartMode mode, const backends::SolveOptions& given_options,
+                        const std::function<void(const Stage&)>& on_stage_start,
+                        const StartPoint* first_start) {
+  // All of the run's chains share one cache: the fallback and the rescue meet the grids the
+  // first try did.
+  backends::SolveOptions options = given_options;
+  if (!options.analysis_cache) options.analysis_cache = backends::make_analysis_cache();
+  if (target.N > kAutoLargestContinuationN && !first_start) {
+    const std::vector<Stage> direct{Stage{"single", target, options}};
+    return run_continuation(direct, solver, mode, nullptr, on_stage_start);
+  }
+  StrategyResult out = run_auto_chains(target, solver, mode, options, on_stage_start, first_start);
+  if (first_start || out.stages.empty() || interrupted(out)) return out;
+  const double growth = objective_growth(out, target.N);
+  std::string why;
+  std::optional<std::int64_t> budget;
+  if (!out.converged()) {
+    why = "the chain did not reach the target";
+  } else if (growth > kAutoAstrayObjectiveGrowth) {
+    why = "the chain's objective rose " + number(growth) + "x above its coarse solve's";
+  } else if (target.N <= kAutoAlwaysDirectN) {
+    why = "N = " + std::to_string(target.N) + " is at most " + std::to_string(kAutoAlwaysDirectN);
+    budget = std::int64_t{kAutoDirectIterationBudget} * out.iterations();
+  } else {
+    return out;
+  }
+  // The direct solve is the single stage's: its own analysis cache, as a first solve has.
+  backends::SolveOptions direct_options = given_options;
+  direct_options.analysis_cache = nullptr;
+  if (budget) {
+    direct_options.iteration_cap =
+        direct_options.iteration_cap ? std::min(*direct_options.iteration_cap, *budget) : *budget;
+  }
+  const std::size_t chain_end = out.stages.size() - 1;
+  const StrategyResult direct = run_continuation({Stage{"direct", target, direct_options}}, solver,
+                                                 mode, nullptr, on_stage_start);
+  out.stages.insert(out.stages.end(), direct.stages.begin(), direct.stages.end());
+  if (interrupted(direct)) return out;  // the user's stop is the answer
+  const backends::SolveResult& kept = out.stages[chain_end].result;
+  const backends::SolveResult& cold = out.stages.back().result;
+  const bool direct_wins =
+      cold.converged() && (!kept.converged() || cold.objective < kept.objective);
+  if (!direct_wins) out.answer_index = chain_end;
+  std::string verdict;
+  if (direct_wins) {
+    verdict = "kept, objective " + number(cold.objective) +
+              (kept.converged() ? " against the chain's " + number(kept.objective)
+                                : std::string(" (the chain failed)"));
+  } else if (kept.converged()) {
+    verdict =
+        "the chain's " + out.stages[chain_end].label + " kept, objective " + number(kept.objective);
+    if (cold.converged()) {
+      verdict += " against " + number(cold.objective);
+    } else if (budget && cold.status == backends::SolveStatus::kMaxIterations) {
+      verdict +=
+          " (the direct solve stopped at its budget of " + std::to_string(*budget) + " iterations)";
+    } else {
+      verdict += " (the direct solve failed)";
+    }
+  } else {
+    verdict = "it failed too";
+  }
+  out.answer_note = "direct solve tried (" + why + "): " + verdict;
   return out;
 }
 

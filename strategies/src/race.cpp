@@ -50,7 +50,7 @@ std::size_t pick_winner(const RaceResult& r) {
     const StrategyResult& s = r.entrants[i].result;
     if (s.stages.empty() || user_stopped(s)) continue;
     const auto violation = [&](std::size_t k) {
-      return r.entrants[k].result.stages.back().result.constraint_violation;
+      return r.entrants[k].result.answer().result.constraint_violation;
     };
     if (!best || violation(i) < violation(*best)) best = i;
   }

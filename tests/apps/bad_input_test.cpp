@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -225,6 +226,42 @@ TEST(BadInput, AProblemTooLargeForThisMachinesMemoryIsRefusedBeforeAllocating) {
                        &out),
             2)
       << out;
+  EXPECT_NE(out.find("intervals on this machine"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(t / "out"));
+}
+
+/// A chain of `links` links on a cart, as a problem: section of a config file.
+std::string chain_config(int links, int N) {
+  std::string joints = "      - {type: prismatic, axis: [1, 0]}\n", bodies, q = "0", u = "40";
+  for (int i = 1; i < links; ++i) {
+    joints += "      - {type: revolute, offset: [0.1, 0], actuated: " +
+              std::string(i % 2 ? "true" : "false") + "}\n";
+    q += i == 1 ? ", -1.5" : ", 0";
+    if (i % 2) u += ", 40";
+  }
+  for (int i = 0; i < links; ++i) bodies += "      - {mass: 1.0, com: [0.05, 0], inertia: 0.001}\n";
+  return "problem:\n  N: " + std::to_string(N) + "\n  T: 4.0\n  distance: 1.0\n  model:\n" +
+         "    joints:\n" + joints + "    links:\n" + bodies +
+         "    contacts:\n      - {link: " + std::to_string(links - 1) +
+         ", point: [0.1, 0]}\n  q_initial: [" + q + "]\n  u_max: [" + u + "]\n";
+}
+
+TEST(BadInput, AThousandLinkChainIsRefusedAtOnceWhereItsMemoryWouldNotFit) {
+  // Its recording printed nothing for minutes (and would have needed ~100 GB): an interval's
+  // Hessian and Jacobian blocks grow as the square of the coordinates, and so does the guard.
+  const double bytes = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+  const long N = static_cast<long>(2 * bytes / 4e9) + 2;  // twice what fits at ~4 GB an interval
+  if (N > 2000) GTEST_SKIP() << "this machine holds a 1000-link chain on many intervals";
+  TempDir t("badinput");
+  write(t / "chain.yaml", chain_config(1000, static_cast<int>(N)));
+  std::string out;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(
+      run_stride("solve " + quote(t.str("chain.yaml")) + " --out " + quote(t.str("out")), &out), 2)
+      << out;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30);
+  EXPECT_NE(out.find("problem.N"), std::string::npos) << out;
+  EXPECT_NE(out.find("1000 coordinates"), std::string::npos) << out;
   EXPECT_NE(out.find("intervals on this machine"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(t / "out"));
 }

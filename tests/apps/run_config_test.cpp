@@ -126,5 +126,24 @@ TEST(RunConfig, BadInputNamesTheKey) {
   }
 }
 
+TEST(RunConfig, ALongSetUpIsAnnouncedAndAShortOneIsNot) {
+  // The recording grows as N times the cube of the coordinates: the reference problem (3) sets
+  // up in milliseconds, an 80-coordinate chain on 40 intervals in ~12 s.
+  problem::ProblemConfig c = load_run_config("", {}).problem;
+  EXPECT_EQ(setup_notice(c), "");
+  c.N = 20000;
+  EXPECT_EQ(setup_notice(c), "");
+  c.N = 40;
+  c.model.joints.resize(80, c.model.joints.back());
+  c.model.links.resize(80, c.model.links.back());
+  ASSERT_EQ(c.model.dof(), 80u);
+  const std::string notice = setup_notice(c);
+  EXPECT_NE(notice.find("40 intervals of a model of 80 coordinates"), std::string::npos) << notice;
+  EXPECT_NE(notice.find(" s before the first iteration"), std::string::npos) << notice;
+  c.model.joints.resize(1000, c.model.joints.back());
+  c.model.links.resize(1000, c.model.links.back());
+  EXPECT_NE(setup_notice(c).find(" h before"), std::string::npos) << setup_notice(c);
+}
+
 }  // namespace
 }  // namespace stride::apps

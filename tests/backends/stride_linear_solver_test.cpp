@@ -187,3 +187,31 @@ TEST(StrideLinearSolver, AnalysingAPatternAgainReleasesTheSolversItReplaces) {
 
 }  // namespace
 }  // namespace stride::backends
+
+namespace stride::backends {
+namespace {
+
+TEST(StrideLinearSolver, TheZeroPivotToleranceIsAnOptionAndReachesTheFactorization) {
+  // stride_zero_pivot_tolerance is stride's, not Ipopt's: read by the adapter, checked against
+  // its range, and used by every factorization of the solve. At 1e-2 pivots that are merely
+  // small count as zero, and Ipopt is told the matrix is singular.
+  problem::ProblemConfig c;
+  c.N = 12;
+  problem::CollocationNlp nlp(c);
+  SolveOptions o;
+  o.options["max_iter"] = std::int64_t{40};
+  const SolveResult plain = make_ipopt_solver()->solve(nlp, o);
+  o.options["stride_zero_pivot_tolerance"] = 1e-2;
+  const SolveResult coarse = make_ipopt_solver()->solve(nlp, o);
+  EXPECT_GT(coarse.linear_solver.singular, plain.linear_solver.singular);
+  for (const OptionValue& bad :
+       {OptionValue{0.5}, OptionValue{-1.0}, OptionValue{std::string("x")}}) {
+    o.options["stride_zero_pivot_tolerance"] = bad;
+    const SolveResult r = make_ipopt_solver()->solve(nlp, o);
+    EXPECT_EQ(r.status, SolveStatus::kInvalidOption);
+    EXPECT_NE(r.message.find("[0, 0.01]"), std::string::npos) << r.message;
+  }
+}
+
+}  // namespace
+}  // namespace stride::backends

@@ -297,18 +297,23 @@ TEST(Continuation, RunAutoTriesTheSmoothStartFirstAndAlwaysEndsOnTheTarget) {
   EXPECT_EQ(seen.front(), "smooth1");
   EXPECT_EQ(r.stages.front().config.N, 10);
   EXPECT_DOUBLE_EQ(r.stages.front().config.contact.kappa, t.contact.kappa / 32);
-  const StageResult& last = r.stages.back();
+  const StageResult& last = r.answer();
   EXPECT_EQ(last.config.N, 40);
   EXPECT_DOUBLE_EQ(last.config.contact.kappa, t.contact.kappa);
   EXPECT_DOUBLE_EQ(last.config.contact.vhat, t.contact.vhat);
   EXPECT_TRUE(r.converged()) << last.result.message;
   EXPECT_EQ(r.stages.size(), seen.size());  // every stage run is reported
   // One analysis cache for the whole run: every stage after the first on its grid, in any of
-  // the chains, takes its linear solver's symbolic phase from an earlier stage.
+  // the chains, takes its linear solver's symbolic phase from an earlier stage; a direct solve
+  // is the single stage's, with its own.
   std::set<int> grids;
   for (const StageResult& s : r.stages) {
     const backends::LinearSolverReport& ls = s.result.linear_solver;
     EXPECT_EQ(ls.name, "stride") << s.label;
+    if (s.label == "direct") {
+      EXPECT_EQ(ls.analyses_reused, 0);
+      continue;
+    }
     if (grids.count(s.config.N)) {
       EXPECT_GE(ls.analyses_reused, 1) << s.label;
     } else {

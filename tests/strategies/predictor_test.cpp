@@ -31,6 +31,7 @@ class ScriptedSolver : public backends::Solver {
   struct Answer {
     backends::SolveStatus status = backends::SolveStatus::kConverged;
     std::vector<double> x;  // empty: the start
+    double objective = 1;
   };
   std::deque<Answer> script;
 
@@ -71,6 +72,7 @@ class ScriptedSolver : public backends::Solver {
     r.backend = name_;
     r.status = a.status;
     r.x = a.x.empty() ? call.start : a.x;
+    r.objective = a.objective;
     r.iterations = 1;
     return r;
   }
@@ -218,7 +220,7 @@ TEST(Predictor, AnAbandonedPredictionInRunAutosGuardedChainIsNoReasonToFallBack)
   for (const auto& s : r.stages) labels.push_back(s.label);
   EXPECT_NE(std::find(labels.begin(), labels.end(), "try-stage4-predicted"), labels.end());
   EXPECT_EQ(std::find(labels.begin(), labels.end(), "stage1"), labels.end());  // no fallback
-  EXPECT_EQ(labels.back(), "try-stage11");
+  EXPECT_EQ(r.answer().label, "try-stage11");
 }
 
 TEST(Predictor, AFallbackThatGoesAstrayIsRescuedFromKappaOver4) {
@@ -245,9 +247,9 @@ TEST(Predictor, AFallbackThatGoesAstrayIsRescuedFromKappaOver4) {
   EXPECT_DOUBLE_EQ(solver.calls[6].kappa, t.contact.kappa / 4);
   EXPECT_FALSE(solver.calls[6].iteration_limit);    // a cold start keeps the spec's limit
   EXPECT_EQ(solver.calls[7].iteration_limit, 500);  // unguarded beyond the schedule's own
-  EXPECT_EQ(labels.back(), "rescue-stage8");
-  EXPECT_DOUBLE_EQ(r.stages.back().config.contact.kappa, t.contact.kappa);
-  EXPECT_EQ(r.stages.back().config.N, t.N);
+  EXPECT_EQ(r.answer().label, "rescue-stage8");
+  EXPECT_DOUBLE_EQ(r.answer().config.contact.kappa, t.contact.kappa);
+  EXPECT_EQ(r.answer().config.N, t.N);
   EXPECT_TRUE(r.converged());
   EXPECT_EQ(announced.size(), labels.size());  // every solve is announced and reported
 }
@@ -273,7 +275,99 @@ TEST(Predictor, AFallbackWhoseStepsStayShortIsNotRescued) {
   const StrategyResult r = run_auto(small(), solver, WarmStartMode::kPrimal);
   ASSERT_TRUE(r.converged());
   for (const auto& s : r.stages) EXPECT_FALSE(s.label.starts_with("rescue-")) << s.label;
-  EXPECT_EQ(r.stages.back().label, "stage11");
+  EXPECT_EQ(r.answer().label, "stage11");
+}
+
+TEST(Predictor, AutoOnASmallGridAlsoSolvesDirectlyAndKeepsTheLowerObjective) {
+  // At or below kAutoAlwaysDirectN intervals the chain (smooth1..5, the regrid, ten tightening
+  // steps) is followed by the target from the naive guess; the lower converged objective wins.
+  const problem::ProblemConfig t = small();
+  ASSERT_LE(t.N, kAutoAlwaysDirectN);
+  for (const double direct_objective : {0.5, 2.0}) {
+    ScriptedSolver solver("ipopt");
+    solver.script.resize(15);  // the chain's solves converge with objective 1
+    solver.script.push_back({backends::SolveStatus::kConverged, {}, direct_objective});
+    const StrategyResult r = run_auto(t, solver, WarmStartMode::kPrimal);
+    ASSERT_EQ(r.stages.size(), 16u);
+    EXPECT_EQ(r.stages.back().label, "direct");
+    EXPECT_EQ(solver.calls.back().start, problem::naive_guess(t));  // a cold start
+    EXPECT_FALSE(solver.calls.back().iteration_limit);              // under the spec's limit,
+    // capped at a budget: kAutoDirectIterationBudget times the chain's 15 iterations
+    EXPECT_EQ(solver.calls.back().iteration_cap, kAutoDirectIterationBudget * 15);
+    EXPECT_TRUE(r.converged());
+    if (direct_objective < 1) {
+      EXPECT_EQ(r.answer().label, "direct");
+      EXPECT_FALSE(r.answer_index);
+    } else {
+      EXPECT_EQ(r.answer().label, "try-stage11");
+      EXPECT_EQ(r.answer_index, 14u);
+    }
+    EXPECT_NE(r.answer_note.find("at most"), std::string::npos) << r.answer_note;
+  }
+}
+
+TEST(Predictor, AutoSolvesDirectlyWhereItsChainsObjectiveGrewOrItFailed) {
+  problem::ProblemConfig t;
+  t.N = kAutoAlwaysDirectN + 20;  // no direct solve unless the chain calls for one
+  ASSERT_GT(t.N, kAutoAlwaysDirectN);
+  const backends::SolveStatus ok = backends::SolveStatus::kConverged;
+  {  // J at most 3x that of the coarse end (smooth5): no direct solve
+    ScriptedSolver solver("ipopt");
+    solver.script.resize(15);
+    solver.script[14].objective = kAutoAstrayObjectiveGrowth;  // the target, 3x smooth5's
+    const StrategyResult r = run_auto(t, solver, WarmStartMode::kPrimal);
+    EXPECT_EQ(r.stages.size(), 15u);
+    EXPECT_EQ(r.answer().label, "try-stage11");
+    EXPECT_TRUE(r.answer_note.empty());
+  }
+  {  // grown past it: the direct solve, lower, is the answer
+    ScriptedSolver solver("ipopt");
+    solver.script.resize(15);
+    solver.script[14].objective = 3.5;
+    solver.script.push_back({ok, {}, 0.9});
+    const StrategyResult r = run_auto(t, solver, WarmStartMode::kPrimal);
+    ASSERT_EQ(r.stages.size(), 16u);
+    EXPECT_EQ(r.answer().label, "direct");
+    EXPECT_NE(r.answer_note.find("rose 3.5x"), std::string::npos) << r.answer_note;
+    EXPECT_FALSE(solver.calls.back().iteration_cap);  // a chain gone astray: no budget
+  }
+  {  // past it at the regrid only, back down at the target: the branch was left all the same
+    ScriptedSolver solver("ipopt");
+    solver.script.resize(15);
+    solver.script[5].objective = 3.5;  // try-stage2, the first on the target grid
+    solver.script.push_back({ok, {}, 2.0});
+    const StrategyResult r = run_auto(t, solver, WarmStartMode::kPrimal);
+    ASSERT_EQ(r.stages.size(), 16u);
+    EXPECT_EQ(r.stages[5].label, "try-stage2");
+    EXPECT_EQ(r.answer().label, "try-stage11");  // 1 against the direct solve's 2
+    EXPECT_EQ(r.answer_index, 14u);
+  }
+  {  // grown past it, the direct solve fails: the chain's target stays the answer
+    ScriptedSolver solver("ipopt");
+    solver.script.resize(15);
+    solver.script[14].objective = 3.5;
+    solver.script.push_back({backends::SolveStatus::kMaxIterations, {}, 0.1});
+    const StrategyResult r = run_auto(t, solver, WarmStartMode::kPrimal);
+    ASSERT_EQ(r.stages.size(), 16u);
+    EXPECT_EQ(r.answer().label, "try-stage11");
+    EXPECT_TRUE(r.converged());
+  }
+  {  // no chain reaches the target: smooth1 fails, then the fallback's target, from its
+     // prediction and from the plain start; the direct solve converges and is the answer
+    ScriptedSolver solver("ipopt");
+    const backends::SolveStatus max_it = backends::SolveStatus::kMaxIterations;
+    solver.script = {{max_it, {}}};         // smooth1
+    solver.script.resize(11);               // the fallback's stage1..10
+    solver.script.push_back({max_it, {}});  // stage11-predicted
+    solver.script.push_back({max_it, {}});  // stage11
+    solver.script.push_back({ok, {}, 0.7});
+    const StrategyResult r = run_auto(t, solver, WarmStartMode::kPrimal);
+    ASSERT_EQ(r.stages.size(), 14u);
+    EXPECT_EQ(r.stages[12].label, "stage11");
+    EXPECT_EQ(r.answer().label, "direct");
+    EXPECT_TRUE(r.converged());
+    EXPECT_NE(r.answer_note.find("did not reach the target"), std::string::npos) << r.answer_note;
+  }
 }
 
 TEST(Predictor, AutoOnALargeGridSolvesTheTargetDirectly) {

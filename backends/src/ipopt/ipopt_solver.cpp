@@ -241,18 +241,42 @@ class NlpAdapter final : public Ipopt::TNLP {
   bool guard_tripped_ = false;  // SolveOptions::progress_guard stopped the solve
 };
 
+/// What stride reads itself among the Ipopt options: the linear solver, and stride's LDLᵀ's
+/// zero-pivot tolerance (no Ipopt option carries it).
+struct StrideSide {
+  std::string linear_solver = kDefaultLinearSolver;
+  double zero_pivot_tolerance = kStrideZeroPivotTolerance;
+};
+
+/// The option stride_zero_pivot_tolerance's range (stride's LDLᵀ refuses 1 and above).
+constexpr double kLargestZeroPivotTolerance = 1e-2;
+
 /// Sets one option; an integer may stand for a real, and text for either. linear_solver is
 /// ours to read: "stride" reaches Ipopt as "ma57" (the hook's name, see stride_linear_solver.hpp);
 /// "ma57" itself is refused, since it could only mean stride's solver under another name.
+/// stride_zero_pivot_tolerance never reaches Ipopt.
 bool set_option(Ipopt::OptionsList& list, const std::string& key, const OptionValue& v,
-                std::string& linear_solver) {
+                StrideSide& side) {
   if (key == "linear_solver") {
     const auto* text = std::get_if<std::string>(&v);
     // The only two this Ipopt has (Debian's has no HSL or Pardiso): refused here, before
     // Ipopt prints its whole option table.
     if (!text || (*text != "stride" && *text != "mumps")) return false;
-    linear_solver = *text;
+    side.linear_solver = *text;
     return list.SetStringValue(key, *text == "stride" ? "ma57" : *text);
+  }
+  if (key == "stride_zero_pivot_tolerance") {
+    double d = 0;
+    if (const auto* i = std::get_if<std::int64_t>(&v)) {
+      d = static_cast<double>(*i);
+    } else if (const auto* x = std::get_if<double>(&v)) {
+      d = *x;
+    } else {
+      return false;
+    }
+    if (!(d >= 0 && d <= kLargestZeroPivotTolerance)) return false;
+    side.zero_pivot_tolerance = d;
+    return true;
   }
   if (const auto* i = std::get_if<std::int64_t>(&v)) {
     // Ipopt's integers are an Index (int): a larger value would wrap (2^32 + 1 to 1), so it is
@@ -264,6 +288,16 @@ bool set_option(Ipopt::OptionsList& list, const std::string& key, const OptionVa
   }
   if (const auto* d = std::get_if<double>(&v)) return list.SetNumericValue(key, *d);
   return list.SetStringValue(key, std::get<std::string>(v));
+}
+
+/// What a rejected option of `key` may be, for the message.
+std::string allowed_values(const std::string& key) {
+  if (key == "linear_solver") return ": allowed: stride (stride's own sparse LDLᵀ), mumps";
+  if (key == "stride_zero_pivot_tolerance") {
+    return ": allowed: a number in [0, 0.01] (stride's LDLᵀ: a pivot at most this times its "
+           "equilibrated column is zero)";
+  }
+  return ": Ipopt rejected it (unknown name, wrong type or out of range)";
 }
 
 SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
@@ -382,8 +416,9 @@ class IpoptSolver final : public Solver {
     // The spec's settings, stride's defaults, the option file's, then `options`: each later
     // one wins.
     opts.SetStringValue("hessian_approximation", "exact");
-    std::string linear_solver = kDefaultLinearSolver;
-    opts.SetStringValue("linear_solver", linear_solver == "stride" ? "ma57" : linear_solver);
+    StrideSide side;
+    opts.SetStringValue("linear_solver",
+                        side.linear_solver == "stride" ? "ma57" : side.linear_solver);
     opts.SetNumericValue("tol", 1e-8);
     // Ipopt tests tol on its scaled problem, and the unscaled violation only against
     // constr_viol_tol (1e-4; acceptable_constr_viol_tol 1e-2): with rows scaled down by its
@@ -414,7 +449,7 @@ class IpoptSolver final : public Solver {
       opts.SetNumericValue("mu_init", 1e-4);
     }
     for (const auto& [key, value] : options.defaults) {
-      if (!set_option(opts, key, value, linear_solver)) {
+      if (!set_option(opts, key, value, side)) {
         result.status = SolveStatus::kInvalidOption;
         result.message = "Ipopt rejected stride's own option " + key + " = " + option_text(value);
         return result;
@@ -429,7 +464,7 @@ class IpoptSolver final : public Solver {
         return result;
       }
       for (const FileOption& o : from_file) {
-        if (!set_option(opts, o.name, o.value, linear_solver)) {
+        if (!set_option(opts, o.name, o.value, side)) {
           result.status = SolveStatus::kInvalidOption;
           result.message = "solver.option_file = " + options.option_file + ":" +
                            std::to_string(o.line) + ": Ipopt rejected option " + o.name + " = " +
@@ -439,12 +474,9 @@ class IpoptSolver final : public Solver {
       }
     }
     for (const auto& [key, value] : options.options) {
-      if (!set_option(opts, key, value, linear_solver)) {
+      if (!set_option(opts, key, value, side)) {
         result.status = SolveStatus::kInvalidOption;
-        result.message = "solver.ipopt." + key + " = " + option_text(value) +
-                         (key == "linear_solver"
-                              ? ": allowed: stride (stride's own sparse LDLᵀ), mumps"
-                              : ": Ipopt rejected it (unknown name, wrong type or out of range)");
+        result.message = "solver.ipopt." + key + " = " + option_text(value) + allowed_values(key);
         return result;
       }
     }
@@ -463,12 +495,12 @@ class IpoptSolver final : public Solver {
       return result;
     }
 
-    if (linear_solver == "mumps") mumps_lock.lock();
+    if (side.linear_solver == "mumps") mumps_lock.lock();
     std::optional<ipopt_linear_solver::Session> session;
-    if (linear_solver == "stride") {
+    if (side.linear_solver == "stride") {
       ipopt_linear_solver::register_with_ipopt();
       linalg::LdltOptions ldlt;
-      ldlt.zero_pivot_tolerance = kStrideZeroPivotTolerance;
+      ldlt.zero_pivot_tolerance = side.zero_pivot_tolerance;
       session.emplace(ldlt, options.on_kkt_matrix, options.analysis_cache);
       // Ipopt's own banner below names the MA57 interface it calls through.
       if (options.solver_log) {
@@ -486,7 +518,7 @@ class IpoptSolver final : public Solver {
       result.linear_solver = session->report();
       result.linear_solver.inertia_corrections = corrections;
     } else {
-      result.linear_solver.name = linear_solver;
+      result.linear_solver.name = side.linear_solver;
       result.linear_solver.factorizations = -1;
       result.linear_solver.solves = -1;
       result.linear_solver.delayed_pivots = -1;

@@ -85,7 +85,14 @@ struct StartPoint {
 
 struct StrategyResult {
   std::vector<StageResult> stages;
-  bool converged() const { return !stages.empty() && stages.back().result.converged(); }
+  /// The stage whose result is the strategy's answer; none: the last one. run_auto() may end
+  /// with a direct solve that lost to its chain, whose target then stays the answer.
+  std::optional<std::size_t> answer_index;
+  /// Why the answer is not simply the last solve, in a sentence for the user (empty otherwise).
+  std::string answer_note;
+  /// The answer's stage; stages must not be empty.
+  const StageResult& answer() const { return stages[answer_index.value_or(stages.size() - 1)]; }
+  bool converged() const { return !stages.empty() && answer().result.converged(); }
   /// Sums over the stages that ran, set-up included (cpu: the solving thread's clock).
   double wall_s() const;
   double cpu_s() const;
@@ -141,6 +148,24 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
 /// limits, then the rescue's do); N = 2000, 1.6x (one instance).
 inline constexpr int kAutoLargestContinuationN = 800;
 
+/// run_auto() also solves the target directly, from the naive guess, and keeps the better
+/// converged answer, when a converged stage of its chain's last run on the target grid has an
+/// objective more than this many times that of the coarse solve the run refined (the chain left
+/// that solution's branch), or no chain reached the target. Over 192 auto runs (N = 10-200, the
+/// spec slopes) the chains that found a better minimum than the direct solve rose at most 2.6x,
+/// 9 of the 11 that rose more were worse (docs/experiments.md, auto on small grids).
+inline constexpr double kAutoAstrayObjectiveGrowth = 3;
+/// At or below this many intervals run_auto() always adds the direct solve (under a budget):
+/// there a cold solve costs at most a few seconds, and the chain and the direct solve find
+/// different minima, each the better one on some instances (docs/experiments.md, auto on small
+/// grids).
+inline constexpr int kAutoAlwaysDirectN = 100;
+/// That direct solve, a second opinion on a chain that looked sound, may take at most this many
+/// times the chain's iterations (SolveOptions::iteration_cap): the direct solves that found the
+/// lower minimum took at most 2.6 times the chain's iterations but one (5.0), while those that
+/// did not took up to 5000 (docs/experiments.md, auto on small grids).
+inline constexpr int kAutoDirectIterationBudget = 3;
+
 /// `--strategy auto`. Above kAutoLargestContinuationN intervals, the target from the naive guess
 /// (one stage, labelled "single"). Otherwise first a smoother coarse chain on N/4 (kappa/32 from
 /// the naive guess, at most 140 iterations, abandoned at the 70th when its primal infeasibility
@@ -155,7 +180,10 @@ inline constexpr int kAutoLargestContinuationN = 800;
 /// start leads onto a branch that never reaches the target, where a kappa/4 start does (docs/
 /// experiments.md). Backends without iteration limits (Solver::capabilities) run unguarded.
 /// Every solve is reported and counted. With a `first_start` (a user's warm start) there is no
-/// smooth chain to try: auto_schedule runs from it.
+/// smooth chain to try: auto_schedule runs from it. Without one, up to kAutoLargestContinuationN,
+/// the direct solve (labelled "direct") at or below kAutoAlwaysDirectN intervals, or where the
+/// chain went astray (kAutoAstrayObjectiveGrowth) or failed; the answer is the converged one of
+/// lower objective (StrategyResult::answer_index, answer_note).
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
                         WarmStartMode mode, const backends::SolveOptions& options = {},
                         const std::function<void(const Stage&)>& on_stage_start = {},

@@ -90,7 +90,8 @@ std::vector<ConfigKey> make_keys() {
        "(none)"},
       {"strategy.type", "single, two-stage, continuation, auto or race",
        "how the problem is solved: directly, after a coarse stage, after listed stages, by "
-       "stride's schedule (directly above N = 800, where continuation was measured not to pay), "
+       "stride's schedule (directly above N = 800, where continuation was measured not to pay; "
+       "also directly, the lower J kept, at N <= 40 or where the chain leaves its branch), "
        "or by a race of that schedule and the kappa/4 one on two threads (the wall time's tail "
        "cut, about twice the CPU time)",
        ""},

@@ -822,3 +822,47 @@ TEST(SparseLdlt, AMatrixNearTheBottomOfTheDoubleRangeFactorizesWithoutEquilibrat
     expect_same_inertia(big.inertia(), want, "random 40 scaled");
   }
 }
+
+TEST(SparseLdlt, TheBackendsZeroToleranceCountsRoundoffPivotsOfARankDeficientJacobianAsNonzero) {
+  // What the choice of 1e-20 under Ipopt means (backends/solver.hpp, kStrideZeroPivotTolerance;
+  // docs/experiments.md): J of full row rank but for one row, 0.7 times another. The pivot that
+  // should be zero is roundoff, ~1e-16 of its column: at 1e-20 it counts with its sign, so the
+  // matrix comes back kOk, regular to Ipopt (no constraint perturbation), with the inertia of a
+  // full-rank J (nx, m, 0) or one positive too many (which Ipopt corrects); at 1e-13 it is the
+  // zero it is, with the dense inertia. Never anything else: no lost positive eigenvalue.
+  int regular = 0, positive_extra = 0;
+  for (int seed = 0; seed < 40; ++seed) {
+    std::mt19937 rng(100 + seed);
+    const int nx = 20 + seed % 30, m = 5 + seed % 10;
+    const Sym s = random_kkt(nx, m, rng);
+    Sym t;
+    t.n = s.n;
+    for (std::size_t k = 0; k < s.rows.size(); ++k) {
+      if (s.rows[k] == nx + m - 1) continue;
+      t.add(s.rows[k], s.cols[k], s.values[k]);
+      if (s.rows[k] == nx + m - 2) t.add(nx + m - 1, s.cols[k], 0.7 * s.values[k]);
+    }
+    const std::string what = "seed " + std::to_string(seed);
+    ASSERT_EQ(dense_inertia(t.dense()).zero, 1) << what;
+    for (const double zero_tolerance : {1e-20, 1e-13}) {
+      SparseLdlt ldlt({.pivot_tolerance = 1e-6, .zero_pivot_tolerance = zero_tolerance});
+      ASSERT_EQ(ldlt.analyse(t.n, t.rows, t.cols), LdltStatus::kOk) << what;
+      const LdltStatus st = ldlt.factorize(t.values);
+      const Inertia in = ldlt.inertia();
+      if (zero_tolerance == 1e-13) {
+        EXPECT_EQ(st, LdltStatus::kSingular) << what;
+        expect_same_inertia(in, {nx, m - 1, 1}, what);
+      } else if (st == LdltStatus::kOk) {
+        ASSERT_EQ(in.zero, 0) << what;
+        ASSERT_TRUE((in.positive == nx && in.negative == m) ||
+                    (in.positive == nx + 1 && in.negative == m - 1))
+            << what << ": " << in.positive << " " << in.negative;
+        (in.positive == nx ? regular : positive_extra) += 1;
+      } else {
+        EXPECT_EQ(st, LdltStatus::kSingular) << what;  // an exact zero now and then
+        expect_same_inertia(in, {nx, m - 1, 1}, what);
+      }
+    }
+  }
+  EXPECT_GE(regular + positive_extra, 30);  // at 1e-20 most come back kOk
+}

@@ -212,9 +212,11 @@ class Solver {
 /// 1e-6 and 15 of 16 with 1e-8, auto 14 and 13 of 16, in comparable time.
 inline constexpr double kStridePivotTolerance = 1e-6;
 /// Only a pivot this small against its (equilibrated) column is zero, making the matrix
-/// "singular" to Ipopt, which then perturbs the constraint block. The library's 1e-13 made
-/// Ipopt perturb on nearly every rank-deficient step: over the reference problem at 18 grids
-/// (N = 10..80) 2 solves failed with 1e-13, none with 1e-20 (MUMPS: 1).
+/// "singular" to Ipopt, which then perturbs the constraint block; a roundoff pivot of a
+/// rank-deficient Jacobian (~1e-16) counts with its sign instead. Kept after measuring 1e-16
+/// and 1e-13 over single-stage and auto ensembles: neither converged more often nor was better
+/// throughout; solver.ipopt.stride_zero_pivot_tolerance selects another (docs/experiments.md,
+/// the zero-pivot tolerance under Ipopt).
 inline constexpr double kStrideZeroPivotTolerance = 1e-20;
 
 /// Ipopt (interior point), exact Hessian. Defaults: tol 1e-8, constr_viol_tol and

@@ -159,7 +159,7 @@ inline constexpr double kAutoAstrayObjectiveGrowth = 3;
 /// there a cold solve costs at most a few seconds, and the chain and the direct solve find
 /// different minima, each the better one on some instances (docs/experiments.md, auto on small
 /// grids).
-inline constexpr int kAutoAlwaysDirectN = 100;
+inline constexpr int kAutoAlwaysDirectN = 40;
 /// That direct solve, a second opinion on a chain that looked sound, may take at most this many
 /// times the chain's iterations (SolveOptions::iteration_cap): the direct solves that found the
 /// lower minimum took at most 2.6 times the chain's iterations but one (5.0), while those that

@@ -362,10 +362,9 @@ void set_path(YAML::Node root, const std::string& assignment) {
   chain.back()[parts.back()] = value;
 }
 
-/// What a solve of `c` needs in memory per interval: the Hessian and Jacobian blocks of an
-/// interval grow as the square of the model's coordinates (measured: ~27 KB an interval for the
-/// PRR's 3 at N = 20000, tapes, patterns and MUMPS's factors together; 6.5 and 23.5 MB for
-/// chains of 40 and 80 links), with a margin.
+/// What a solve of `c` needs in memory per interval, with a margin: an interval's Hessian and
+/// Jacobian blocks grow as the square of the model's coordinates (docs/experiments.md, set-up and
+/// memory of large models).
 constexpr double kBytesPerIntervalAndCoordinateSquared = 5e3;
 
 double bytes_per_interval(const ProblemConfig& c) {
@@ -401,7 +400,8 @@ void check_memory(const ProblemConfig& c, const std::string& key) {
   }
 }
 
-/// Set-up seconds per interval and cubed coordinate, measured on chains of 40 and 80 links.
+/// Set-up seconds per interval and cubed coordinate on this kind of machine (docs/experiments.md,
+/// as above); only for the announcement below.
 constexpr double kSetupSecondsPerIntervalAndCoordinateCubed = 6e-7;
 /// A set-up expected to take longer is announced.
 constexpr double kAnnouncedSetupSeconds = 10;

@@ -65,8 +65,7 @@ RunConfig load_run_config(const std::string& path, const std::vector<std::string
 
 /// When setting up `c`'s NLP (recording, patterns, colouring) is expected to take more than a
 /// few seconds, a line saying so, for the user to read before a long silence; otherwise empty.
-/// The recording of an interval grows as the cube of the model's coordinates (chains of 40 and 80
-/// links: 0.034 and 0.31 s an interval here).
+/// The recording of an interval grows as the cube of the model's coordinates.
 std::string setup_notice(const problem::ProblemConfig& c);
 /// The same from YAML text; `name` stands for it in messages. Relative paths in the text
 /// (warm_start, solver.option_file) are resolved against config_path's directory when it is

@@ -148,22 +148,17 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
 /// limits, then the rescue's do); N = 2000, 1.6x (one instance).
 inline constexpr int kAutoLargestContinuationN = 800;
 
-/// run_auto() also solves the target directly, from the naive guess, and keeps the better
-/// converged answer, when a converged stage of its chain's last run on the target grid has an
-/// objective more than this many times that of the coarse solve the run refined (the chain left
-/// that solution's branch), or no chain reached the target. Over 192 auto runs (N = 10-200, the
-/// spec slopes) the chains that found a better minimum than the direct solve rose at most 2.6x,
-/// 9 of the 11 that rose more were worse (docs/experiments.md, auto on small grids).
+/// A converged target-grid stage whose objective is more than this many times that of the coarse
+/// solve its run refined has left that solution's branch: run_auto() then also solves directly
+/// (docs/experiments.md, auto on grids it was not tuned on).
 inline constexpr double kAutoAstrayObjectiveGrowth = 3;
-/// At or below this many intervals run_auto() always adds the direct solve (under a budget):
-/// there a cold solve costs at most a few seconds, and the chain and the direct solve find
-/// different minima, each the better one on some instances (docs/experiments.md, auto on small
-/// grids).
+/// At or below this many intervals run_auto() always adds the direct solve: a cold solve costs at
+/// most a few seconds there, and the chain and the direct solve each find the lower minimum on
+/// some instances (docs/experiments.md, as above).
 inline constexpr int kAutoAlwaysDirectN = 40;
 /// That direct solve, a second opinion on a chain that looked sound, may take at most this many
-/// times the chain's iterations (SolveOptions::iteration_cap): the direct solves that found the
-/// lower minimum took at most 2.6 times the chain's iterations but one (5.0), while those that
-/// did not took up to 5000 (docs/experiments.md, auto on small grids).
+/// times the chain's iterations (SolveOptions::iteration_cap): those that found the lower minimum
+/// rarely needed more (docs/experiments.md, as above).
 inline constexpr int kAutoDirectIterationBudget = 3;
 
 /// `--strategy auto`. Above kAutoLargestContinuationN intervals, the target from the naive guess

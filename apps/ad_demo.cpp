@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "output_dir.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/fd_check.hpp"
@@ -41,7 +42,7 @@ int run_ad_demo(const AdDemoOptions& o) {
     OutputDir::check(o.out);
   } catch (const problem::ConfigError& e) {
     std::fprintf(stderr, "stride ad-demo: %s\n", e.what());
-    return 2;
+    return exit_status(ExitCode::kBadInput);
   }
   problem::ProblemConfig config;  // the spec's reference problem
   config.N = o.stages;
@@ -68,7 +69,7 @@ int run_ad_demo(const AdDemoOptions& o) {
   for (const auto& s : statuses) {
     if (!s.ok) {
       std::fprintf(stderr, "stride ad-demo: evaluation failed: %s\n", nlp.describe(s).c_str());
-      return 1;
+      return exit_status(ExitCode::kFailed);
     }
   }
 
@@ -89,7 +90,7 @@ int run_ad_demo(const AdDemoOptions& o) {
       time_per_call(o.repeat, [&](int r) { nlp.hessian(at(r), sigma, lambda, hess); });
 
   std::printf(
-      "stride ad-demo: the PRR benchmark NLP (shared/spec/prr-benchmark.md), N = %d, %d "
+      "stride ad-demo: the PRR benchmark NLP (docs/problem.md), N = %d, %d "
       "thread(s)\n",
       o.stages, o.threads);
   std::printf("  variables %zu, constraints %zu\n", n, m);
@@ -138,9 +139,9 @@ int run_ad_demo(const AdDemoOptions& o) {
   std::printf("  wrote %s/ad_demo.json\n", o.out.c_str());
   if (!ok) {
     std::fprintf(stderr, "stride ad-demo: derivatives disagree with finite differences\n");
-    return 1;
+    return exit_status(ExitCode::kFailed);
   }
-  return 0;
+  return exit_status(ExitCode::kDone);
 }
 
 }  // namespace stride::apps

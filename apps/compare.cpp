@@ -10,6 +10,7 @@
 #include "compare_report.hpp"
 #include "compare_starts.hpp"
 #include "compare_suite.hpp"
+#include "exit_codes.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "plot_script.hpp"
@@ -121,7 +122,7 @@ int run_compare(const CompareOptions& o) {
     OutputDir::check(o.out);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride compare: %s\n", e.what());
-    return 2;
+    return exit_status(ExitCode::kBadInput);
   }
 
   StopOnSigint stop_on_sigint;
@@ -142,7 +143,7 @@ int run_compare(const CompareOptions& o) {
         if (r.status == backends::SolveStatus::kInvalidOption) {
           std::fprintf(stderr, "stride compare: solver %s (solver.%s): %s\n", entrant.name.c_str(),
                        entrant.backend.c_str(), r.message.c_str());
-          return 2;
+          return exit_status(ExitCode::kBadInput);
         }
         if (r.status == backends::SolveStatus::kInterrupted) break;
         rows.push_back(make_row(instance, start, made, entrant, nlp, r));
@@ -170,14 +171,14 @@ int run_compare(const CompareOptions& o) {
   if (StopOnSigint::requested()) {
     std::fprintf(stderr, "stride compare: interrupted after %zu of %zu solves; %s not written\n",
                  rows.size(), total, o.out.c_str());
-    return 130;
+    return exit_status(ExitCode::kInterrupted);
   }
   write_compare_report(out.root(), suite, rows);
   const std::string skipped = run_plot_script(kComparePlotScript, out.root());
   if (StopOnSigint::requested()) {
     std::fprintf(stderr, "stride compare: interrupted while writing its report; %s not written\n",
                  o.out.c_str());
-    return 130;
+    return exit_status(ExitCode::kInterrupted);
   }
   out.commit();
   if (!skipped.empty()) {
@@ -185,7 +186,7 @@ int run_compare(const CompareOptions& o) {
   }
   std::printf("stride compare: wrote %s/compare.md, compare.csv, compare.json, profile.csv%s\n",
               o.out.c_str(), skipped.empty() ? ", profile.png, convergence.png" : "");
-  return 0;
+  return exit_status(ExitCode::kDone);
 }
 
 }  // namespace stride::apps

@@ -12,16 +12,16 @@ int run_guarded(const std::function<int()>& command) {
     return command();
   } catch (const stride::problem::ConfigError& e) {
     std::fprintf(stderr, "stride: %s\n", e.what());
-    return kExitBadInput;
+    return exit_status(ExitCode::kBadInput);
   } catch (const std::exception& e) {
     std::fprintf(stderr,
                  "stride: internal error: %s\nThis is a bug in stride, not in your input: please "
                  "report it with the command line that led here.\n",
                  e.what());
-    return kExitInternalError;
+    return exit_status(ExitCode::kInternalError);
   } catch (...) {
     std::fprintf(stderr, "stride: internal error (an unknown exception): a bug in stride\n");
-    return kExitInternalError;
+    return exit_status(ExitCode::kInternalError);
   }
 }
 

@@ -6,15 +6,18 @@
 
 namespace stride::apps {
 
-// 0 done (converged), 1 a solver did not converge (results written), 2 bad input,
-// 3 an internal error (a bug in stride), 130 interrupted.
-enum ExitCode : int {
-  kExitDone = 0,
-  kExitNotConverged = 1,
-  kExitBadInput = 2,
-  kExitInternalError = 3,
-  kExitInterrupted = 130,
+/// What a command returns to the shell.
+enum class ExitCode : int {
+  kDone = 0,           // done (converged, checked)
+  kFailed = 1,         // the work ran and did not succeed: a solve did not converge, a check
+                       // failed (results written)
+  kBadInput = 2,       // bad input: a message names the key, the file or the directory
+  kInternalError = 3,  // a bug in stride
+  kInterrupted = 130,  // Ctrl-C or SIGTERM: what was done is written whole
 };
+
+/// `code` as the process's exit status.
+constexpr int exit_status(ExitCode code) { return static_cast<int>(code); }
 
 // Runs `command` and returns its code; a ConfigError (bad input that reached past the
 // command's own checks) exits 2 with its message, and any other exception exits 3 with a

@@ -39,7 +39,8 @@ struct RunConfig {
   problem::ProblemConfig problem;
   /// strategy.type: single | two-stage | continuation | auto; the stages before the problem itself.
   std::string strategy = "single";
-  // strategy.warm_start_mode; "ipopt" won on the paper's best cell (README, issue D notes).
+  // strategy.warm_start_mode; "ipopt" is the fastest (docs/experiments.md, two-stage warm-start
+  // modes).
   std::string warm_start_mode = "ipopt";
   bool physical_transfer = false;  // strategy.physical_transfer (continuation stages)
   bool predict = false;            // strategy.predict (continuation stages)

@@ -18,6 +18,7 @@
 #include <optional>
 #include <random>
 
+#include "exit_codes.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "plot_script.hpp"
@@ -122,10 +123,10 @@ std::string run_plot_script(const char* script_text, const fs::path& dir) {
   // traceback), and stride, which has the signal too, says what was not written.
   std::ofstream(script) << "import signal\nsignal.signal(signal.SIGINT, signal.SIG_DFL)\n"
                         << script_text;
-  const int rc = run_program({python, script.string(), dir.string()}, false);
+  const int exit_code = run_program({python, script.string(), dir.string()}, false);
   fs::remove(script);
   if (StopOnSigint::requested()) return "interrupted while plotting";
-  if (rc != 0) return "the plotting script failed (exit " + std::to_string(rc) + ")";
+  if (exit_code != 0) return "the plotting script failed (exit " + std::to_string(exit_code) + ")";
   return {};
 }
 
@@ -314,7 +315,7 @@ int run_solve(const SolveCommandOptions& o) {
     rc = load_run_config(o.config, sets);
     if (o.print_config) {
       std::fputs(to_yaml(rc).c_str(), stdout);
-      return 0;
+      return exit_status(ExitCode::kDone);
     }
     OutputDir::check(o.out);  // before any solving: a refusal comes at once
     if (!rc.warm_start.empty()) {
@@ -327,7 +328,7 @@ int run_solve(const SolveCommandOptions& o) {
     nlp = std::make_unique<problem::CollocationNlp>(rc.problem);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride solve: %s\n", e.what());
-    return 2;
+    return exit_status(ExitCode::kBadInput);
   }
   const problem::ProblemConfig& pc = rc.problem;
 
@@ -405,7 +406,7 @@ int run_solve(const SolveCommandOptions& o) {
   if (r.status == backends::SolveStatus::kInvalidOption ||
       r.status == backends::SolveStatus::kRefused) {
     std::fprintf(stderr, "stride solve: %s\n", r.message.c_str());
-    return 2;
+    return exit_status(ExitCode::kBadInput);
   }
 
   std::unique_ptr<OutputDir> made;
@@ -413,7 +414,7 @@ int run_solve(const SolveCommandOptions& o) {
     made = std::make_unique<OutputDir>(o.out);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride solve: %s\n", e.what());
-    return 2;
+    return exit_status(ExitCode::kBadInput);
   }
   OutputDir& out = *made;
   const fs::path root = out.file("");
@@ -503,12 +504,12 @@ int run_solve(const SolveCommandOptions& o) {
   }
   if (!sr.answer_note.empty()) std::printf("stride solve: %s\n", sr.answer_note.c_str());
   std::printf("  results in %s\n", o.out.c_str());
-  if (r.status == backends::SolveStatus::kInterrupted) return 130;
+  if (r.status == backends::SolveStatus::kInterrupted) return exit_status(ExitCode::kInterrupted);
   if (StopOnSigint::requested()) {  // after the solve: while its results were written
     std::printf("stride solve: interrupted while writing the pictures; the data files are whole\n");
-    return 130;
+    return exit_status(ExitCode::kInterrupted);
   }
-  return sr.converged() ? 0 : 1;
+  return exit_status(sr.converged() ? ExitCode::kDone : ExitCode::kFailed);
 }
 
 int run_check_derivatives(const SolveCommandOptions& o) {
@@ -519,7 +520,7 @@ int run_check_derivatives(const SolveCommandOptions& o) {
     nlp = std::make_unique<problem::CollocationNlp>(rc.problem);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride check-derivatives: %s\n", e.what());
-    return 2;
+    return exit_status(ExitCode::kBadInput);
   }
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> d(-1, 1);
@@ -550,7 +551,7 @@ int run_check_derivatives(const SolveCommandOptions& o) {
     all_ok = all_ok && r.ok();
   }
   std::printf("%s\n", all_ok ? "derivatives OK" : "DERIVATIVES DISAGREE with finite differences");
-  return all_ok ? 0 : 1;
+  return exit_status(all_ok ? ExitCode::kDone : ExitCode::kFailed);
 }
 
 }  // namespace stride::apps

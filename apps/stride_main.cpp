@@ -208,7 +208,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return stride::apps::exit_status(code == 0 ? stride::apps::ExitCode::kDone
+                                               : stride::apps::ExitCode::kBadInput);
   }
   solve.pictures = !no_pictures;
   compare.time_limit_given = compare_time_limit->count() > 0;
@@ -216,13 +217,13 @@ int main(int argc, char** argv) {
     if (*ad_demo) return stride::apps::run_ad_demo(demo);
     if (*reference_cmd) {
       std::fputs(stride::apps::config_reference_markdown().c_str(), stdout);
-      return 0;
+      return stride::apps::exit_status(stride::apps::ExitCode::kDone);
     }
     if (*solve_cmd) return stride::apps::run_solve(solve);
     if (*check_cmd) return stride::apps::run_check_derivatives(check);
     if (*compare_cmd) return stride::apps::run_compare(compare);
     if (*merge_cmd) return stride::apps::run_study_merge(merge_dirs, merge_out);
     if (*study_cmd) return stride::apps::run_study(study);
-    return 0;
+    return stride::apps::exit_status(stride::apps::ExitCode::kDone);
   });
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "exit_codes.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "plot_script.hpp"
@@ -40,7 +41,7 @@ int run_study(const StudyOptions& o) {
     OutputDir::check(o.out);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride study: %s\n", e.what());
-    return 2;
+    return exit_status(ExitCode::kBadInput);
   }
   const int jobs =
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -89,13 +90,13 @@ int run_study(const StudyOptions& o) {
   const fs::path cells_dir = out / "cells";
   const PoolResult pool =
       run_cells(exe, cells, grid, base, repeat, jobs, cells_dir, o.cell_pictures);
-  if (pool.outcome == PoolResult::kSpawnFailed) return 1;
+  if (pool.outcome == PoolResult::kSpawnFailed) return exit_status(ExitCode::kFailed);
   if (StopOnSigint::requested()) {
     std::fprintf(stderr,
                  "stride study: interrupted: %zu of %zu solves finished, %zu stopped mid-solve; "
                  "%s not written\n",
                  pool.done, pool.total, pool.stopped, o.out.c_str());
-    return 130;
+    return exit_status(ExitCode::kInterrupted);
   }
   std::vector<json> results;
   for (const auto& c : cells) {
@@ -106,19 +107,19 @@ int run_study(const StudyOptions& o) {
   if (StopOnSigint::requested()) {
     std::fprintf(stderr, "stride study: interrupted while writing its report; %s not written\n",
                  o.out.c_str());
-    return 130;
+    return exit_status(ExitCode::kInterrupted);
   }
   try {
     output.commit();
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride study: %s\n", e.what());
-    return 2;
+    return exit_status(ExitCode::kBadInput);
   }
   if (!skipped.empty())
     std::fprintf(stderr, "stride study: skipped study.png: %s\n", skipped.c_str());
   std::printf("stride study: wrote %s/study.md, study.csv, study.json%s\n", o.out.c_str(),
               skipped.empty() ? ", study.png" : "");
-  return 0;
+  return exit_status(ExitCode::kDone);
 }
 
 namespace {
@@ -244,7 +245,7 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
     }
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride study merge: %s\n", e.what());
-    return 2;
+    return exit_status(ExitCode::kBadInput);
   }
   std::vector<json> results;
   for (const auto& c : grid.cells) {
@@ -264,12 +265,12 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
     output.commit();
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride study merge: %s\n", e.what());
-    return 2;
+    return exit_status(ExitCode::kBadInput);
   }
   if (!skipped.empty())
     std::fprintf(stderr, "stride study: skipped study.png: %s\n", skipped.c_str());
   std::printf("stride study merge: %zu cells into %s/study.md\n", results.size(), out.c_str());
-  return 0;
+  return exit_status(ExitCode::kDone);
 }
 
 }  // namespace stride::apps

@@ -56,7 +56,7 @@ double ratio(const json& a, const json& b) {
 
 std::string ratio_text(double x) { return std::isfinite(x) ? num(x, 3) : "-"; }
 
-/// What an auto cell misses of issue I's targets ("met" when nothing).
+/// What an auto cell misses of its targets (kAutoMedianTarget ...; "met" when nothing).
 std::string auto_verdict(const json& e, double median, double p90, double worst, const json& j,
                          const json& single_j) {
   std::string missed;
@@ -145,7 +145,7 @@ void write_ensemble_section(std::ostream& md, const std::vector<json>& results, 
   if (table.str().empty()) return;
   md << "\n### Against the single stage's median\n\nEach cell's median, 90th percentile and worst "
         "CPU time over the median CPU time of the single stage of the same slope, and its median "
-        "J beside the single stage's. The targets for `--strategy auto` (issue I): every "
+        "J beside the single stage's. The targets for `--strategy auto`: every "
         "instance converged, median <= "
      << kAutoMedianTarget << ", p90 <= " << kAutoP90Target << ", worst <= " << kAutoWorstTarget
      << ", median J no worse.\n\n| cell | single stage | converged (single) | median / single "

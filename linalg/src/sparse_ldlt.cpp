@@ -309,8 +309,8 @@ void grow(std::vector<double>& v, std::size_t size) {
 
 /// Ruiz's iteration: D <- D / sqrt(row norms of D A D), until every row norm is within a factor
 /// 2 of 1 or max_sweeps are done, from D = 1 (or, `warm_start`, from the previous
-/// factorization's D: fewer sweeps, but see LdltOptions::equilibration_warm_start for why that
-/// is off). Rows that are entirely zero keep their factor.
+/// factorization's D: fewer sweeps, on by default, guarded as LdltOptions::
+/// equilibration_warm_start says). Rows that are entirely zero keep their factor.
 void SparseLdlt::Impl::equilibrate(int max_sweeps, double tolerance, bool warm_start) {
   const detail::AssemblyTree& t = tree;
   const int n = t.n;

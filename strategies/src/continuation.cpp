@@ -54,25 +54,17 @@ int StrategyResult::iterations() const {
 namespace {
 
 /// run_auto's fallback: a same-grid tightening step that needs more iterations than this has
-/// left the path. Measured over 16 instances per slope at pi/60, pi/30 and pi/15: the steps
-/// after the first take 4-35 on the paths that reach the target, 41-104 and then more on those
-/// that do not (docs/experiments.md, the auto strategy).
+/// left the path (docs/experiments.md, the auto strategy).
 constexpr std::int64_t kAstrayIterations = 60;
 
 /// run_auto's smooth start (kappa/32 on the coarse grid, from the naive guess): one that needs
-/// more iterations has found a branch its chain rarely follows to the target. Measured at
-/// 1de6a8f over the 48 spec-slope and 52 slope-sweep instances: of the 42 smooth starts whose
-/// chain reached the target 40 took at most 132 iterations (the others 144 and 155), while 14 of
-/// the 36 whose chain later went astray took 141-178. It was 180: 140 gives up those two smooth
-/// paths and saves 40 coarse iterations wherever the start fails (docs/experiments.md).
+/// more iterations has found a branch its chain rarely follows to the target
+/// (docs/experiments.md, the smooth start's guard at 140 iterations).
 constexpr std::int64_t kSmoothStartIterations = 140;
 
-/// run_auto's smooth start, watched: one whose primal infeasibility has not once been at most
-/// 1 by its 70th iteration is abandoned there (docs/experiments.md). Measured at d62ff00 from
-/// the iterations of every smooth start of the 48 spec-slope and 52 slope-sweep instances: by
-/// iteration 70 the least infeasibility of the 40 whose chain reached the target was at most
-/// 0.18, while 41 of the 60 whose chain went astray (15 of the 16 at pi/15) had never been below
-/// 1.6; at iteration 60 one good start (slope 0.0952, instance 2) had not been below 2.4.
+/// run_auto's smooth start, watched: one whose primal infeasibility has not once been at most 1
+/// by its 70th iteration has found such a branch too, and is abandoned there
+/// (docs/experiments.md, the least primal infeasibility by iteration K).
 constexpr backends::ProgressGuard kSmoothStartProgress{70, 1.0};
 
 // The coordinate the secant predictor extrapolates in.

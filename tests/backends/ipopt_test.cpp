@@ -110,7 +110,7 @@ TEST(Ipopt, ReadsAnOptionFile) {
 }
 
 TEST(Ipopt, TheReferenceProblemConvergesFromTheNaiveGuessAtTheThreeSlopes) {
-  // shared/spec/prr-benchmark.md: N = 200, the paper's slopes, the spec's solver settings.
+  // docs/problem.md: N = 200, the paper's slopes, the spec's solver settings.
   for (double slope : {M_PI / 30, M_PI / 60, M_PI / 15}) {
     problem::ProblemConfig c;
     c.slope = slope;

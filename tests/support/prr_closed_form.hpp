@@ -1,5 +1,5 @@
 #pragma once
-// The PRR's equations of motion derived by hand (Euler-Lagrange) from shared/spec/prr-benchmark.md,
+// The PRR's equations of motion derived by hand (Euler-Lagrange) from docs/problem.md,
 // independent of stride's recursive Newton-Euler: the reference the problem/ tests compare with.
 
 #include <cmath>

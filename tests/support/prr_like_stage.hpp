@@ -1,6 +1,6 @@
 #pragma once
 // A stage function with the structure of the PRR midpoint-collocation defects of
-// shared/spec/prr-benchmark.md (trigonometry of the mid-point configuration, the inertia
+// docs/problem.md (trigonometry of the mid-point configuration, the inertia
 // matrix and Coriolis terms, softplus normal contact, tanh friction, the stage objective).
 // Used by the ad/ tests and benchmarks as a realistic ~300-operation tape; the real model lives
 // in problem/.

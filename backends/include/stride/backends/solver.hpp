@@ -207,9 +207,8 @@ class Solver {
 
 /// stride's LDLᵀ under Ipopt (linear_solver = stride), its two tolerances; the KKT benchmark
 /// factorizes with them too. The pivot tolerance is where Ipopt starts (its option
-/// ma57_pivtol; Ipopt's MA57 default is 1e-8; Ipopt raises it when a solve is inaccurate).
-/// Measured over 8-instance ensembles at pi/30 and pi/15: two-stage converged 16 of 16 with
-/// 1e-6 and 15 of 16 with 1e-8, auto 14 and 13 of 16, in comparable time.
+/// ma57_pivtol; Ipopt's MA57 default is 1e-8; Ipopt raises it when a solve is inaccurate); 1e-6
+/// converged more often than 1e-8 over ensembles (docs/experiments.md, the linear solver).
 inline constexpr double kStridePivotTolerance = 1e-6;
 /// Only a pivot this small against its (equilibrated) column is zero, making the matrix
 /// "singular" to Ipopt, which then perturbs the constraint block; a roundoff pivot of a

@@ -71,15 +71,11 @@ struct LdltOptions {
   /// Sweeps stop once every row norm of D A D is within this factor of 1.
   double equilibration_tolerance = 2;
   /// Start each factorization's sweeps from the last one's D (fewer sweeps) instead of from
-  /// D = 1. A warm D balances the row norms just as well, but along a solve's matrices it can
-  /// drift to a scaling under which the 2x2 pivots fail the threshold test: on a cold N = 250
-  /// PRR solve the delayed pivots reached 18000-22224 per factorization (204 Mflop where D = 1
-  /// needs 8.9) for 350 of 733 factorizations. So a warm pass whose delays pass
-  /// cold_restart_delays n stops and
-  /// the factorization is redone from D = 1 (LdltStats::cold_restarts). Kept on because over
-  /// 16-instance ensembles of the N = 200 reference problem D = 1 everywhere was no better: it
-  /// cut the delays (at N = 50 from 186 to 11 per factorization) but moved the paths, and auto
-  /// failed on one pi/15 instance more (docs/experiments.md).
+  /// D = 1. Along a solve's matrices a warm D can drift to a scaling under which the 2x2 pivots
+  /// fail the threshold test and the delays explode, so a warm pass delaying more than
+  /// cold_restart_delays n pivots stops and is redone from D = 1 (LdltStats::cold_restarts).
+  /// On, because D = 1 everywhere was no better over ensembles (docs/experiments.md, the linear
+  /// solver).
   bool equilibration_warm_start = true;
   /// The warm start's guard: a pass delaying more than this fraction of n pivots (and more
   /// than 16) is redone from D = 1.

@@ -1,5 +1,5 @@
 #pragma once
-// Every parameter of the problem, with shared/spec/prr-benchmark.md as the defaults.
+// Every parameter of the problem, with docs/problem.md as the defaults.
 
 #include <limits>
 #include <numbers>

@@ -1,6 +1,6 @@
 #pragma once
 // The objective of the transcription as a sum of squares, J = 1/2 |r|^2, for least-squares
-// solvers (the Ceres backend). Every term of shared/spec/prr-benchmark.md is non-negative and
+// solvers (the Ceres backend). Every term of docs/problem.md is non-negative and
 // becomes one residual, its square root times sqrt(2):
 //
 //   stage k:  sqrt(2 h w_u) u_j / umax_j,   sqrt(2 w_a / h) (qd_i[k+1] - qd_i[k]),

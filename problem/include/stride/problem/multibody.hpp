@@ -63,7 +63,7 @@ struct PlanarChain {
   bool operator==(const PlanarChain&) const = default;
 };
 
-/// The PRR robot of shared/spec/prr-benchmark.md: carriage on a track at height `track_height`,
+/// The PRR robot of docs/problem.md: carriage on a track at height `track_height`,
 /// thigh and shank, a contact point at the foot.
 PlanarChain prr_chain(double track_height = std::sqrt(2.0) / 2, double carriage_mass = 5,
                       double link_mass = 3, double link_length = 0.5);

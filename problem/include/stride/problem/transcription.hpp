@@ -1,5 +1,5 @@
 #pragma once
-// The implicit-midpoint transcription of shared/spec/prr-benchmark.md, eqs. (5)-(6) plus the two
+// The implicit-midpoint transcription of docs/problem.md, eqs. (5)-(6) plus the two
 // contact-model constraints, for any planar chain.
 //
 // Decision vector, stage by stage (k = 0..N-1), then the final node:

@@ -141,11 +141,8 @@ std::vector<Stage> auto_schedule(const problem::ProblemConfig& target,
                                  double start_relaxation = 8);
 
 /// Above this many intervals run_auto() solves the target directly, as the single stage does:
-/// there the refinement onto the fine grid costs as much as a cold solve. Measured at pi/30 with
-/// the single stage and auto over ensembles (docs/experiments.md, the auto strategy): N = 400,
-/// 600 and 800, auto's median 0.34x, 0.81x and 0.70x the single stage's (4 instances each);
-/// N = 1000, 1.4x and 6.8x (2 instances: the regrid and its next step stop at their 500-iteration
-/// limits, then the rescue's do); N = 2000, 1.6x (one instance).
+/// there the refinement onto the fine grid costs as much as a cold solve (docs/experiments.md,
+/// where continuation stops paying).
 inline constexpr int kAutoLargestContinuationN = 800;
 
 /// A converged target-grid stage whose objective is more than this many times that of the coarse

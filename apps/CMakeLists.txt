@@ -24,6 +24,7 @@ add_library(stride_app STATIC
   performance_profile.cpp
   run_config.cpp
   solve_command.cpp
+  strategy_registry.cpp
   study.cpp
   study_grid.cpp
   study_ensemble.cpp

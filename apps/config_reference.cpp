@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "run_config.hpp"
+#include "strategy_registry.hpp"
 
 namespace stride::apps {
 namespace {
@@ -88,13 +89,7 @@ std::vector<ConfigKey> make_keys() {
        "constraint_tol 1e-8, schedule lancelot, rho_init 10, rho_factor 100, rho_max 1e12"},
       {"warm_start", "path", "start from an earlier trajectory.csv instead of the naive guess",
        "(none)"},
-      {"strategy.type", "single, two-stage, continuation, auto or race",
-       "how the problem is solved: directly, after a coarse stage, after listed stages, by "
-       "stride's schedule (directly above N = 800, where continuation was measured not to pay; "
-       "also directly, the lower J kept, at N <= 40 or where the chain leaves its branch), "
-       "or by a race of that schedule and the kappa/4 one on two threads (the wall time's tail "
-       "cut, about twice the CPU time)",
-       ""},
+      {"strategy.type", strategy_names_text(), strategy_how_text(), ""},
       {"strategy.warm_start_mode", "primal, primal-dual or ipopt", "what a stage hands the next",
        ""},
       {"strategy.physical_transfer", "true or false",

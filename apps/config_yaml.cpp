@@ -8,6 +8,7 @@
 #include <string>
 
 #include "run_config.hpp"
+#include "strategy_registry.hpp"
 
 namespace stride::apps {
 namespace {
@@ -166,10 +167,10 @@ std::string to_yaml(const RunConfig& r) {
   e << YAML::Key << "physical_transfer" << YAML::Value << (r.physical_transfer ? "true" : "false");
   e << YAML::Key << "predict" << YAML::Value << (r.predict ? "true" : "false");
   // The stages in full: read back over the problem, they give the same stages.
-  if (r.strategy == "two-stage" && r.preliminary.size() == 1) {
+  if (strategy_kind(r.strategy) == StrategyKind::kTwoStage && r.preliminary.size() == 1) {
     e << YAML::Key << "stage1" << YAML::Value;
     problem_map(e, r.preliminary[0], r.model_name);
-  } else if (r.strategy == "continuation") {
+  } else if (strategy_kind(r.strategy) == StrategyKind::kContinuation) {
     e << YAML::Key << "stages" << YAML::Value << YAML::BeginSeq;
     for (const ProblemConfig& stage : r.preliminary) problem_map(e, stage, r.model_name);
     e << YAML::EndSeq;

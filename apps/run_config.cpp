@@ -12,6 +12,8 @@
 #include <set>
 #include <sstream>
 
+#include "strategy_registry.hpp"
+
 namespace stride::apps {
 namespace {
 
@@ -300,10 +302,7 @@ void read_strategy(const YAML::Node& n, RunConfig& r) {
   flag("predict", r.predict);
   if (n["type"]) {
     r.strategy = as_string(n["type"], "strategy.type");
-    if (r.strategy != "single" && r.strategy != "two-stage" && r.strategy != "continuation" &&
-        r.strategy != "auto" && r.strategy != "race") {
-      bad("strategy.type", n["type"], "single, two-stage, continuation, auto or race");
-    }
+    if (!find_strategy(r.strategy)) bad("strategy.type", n["type"], strategy_names_text());
   }
   if (n["warm_start_mode"]) {
     r.warm_start_mode = as_string(n["warm_start_mode"], "strategy.warm_start_mode");
@@ -312,13 +311,14 @@ void read_strategy(const YAML::Node& n, RunConfig& r) {
       bad("strategy.warm_start_mode", n["warm_start_mode"], "primal, primal-dual or ipopt");
     }
   }
-  if (r.strategy == "two-stage") {
+  const StrategyKind kind = strategy_kind(r.strategy);
+  if (kind == StrategyKind::kTwoStage) {
     problem::ProblemConfig first = r.problem;  // the paper's best cell by default
     first.N = std::max(2, r.problem.N / 2);
     first.contact.kappa = r.problem.contact.kappa / 2;
     first.contact.vhat = 2 * r.problem.contact.vhat;
     r.preliminary = {n["stage1"] ? stage_problem(first, n["stage1"], "strategy.stage1") : first};
-  } else if (r.strategy == "continuation") {
+  } else if (kind == StrategyKind::kContinuation) {
     if (!n["stages"] || !n["stages"].IsSequence() || n["stages"].size() == 0) {
       bad("strategy.stages", n["stages"], "a non-empty list of problem overrides");
     }
@@ -456,7 +456,7 @@ RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& over
   }
   check_memory(r.problem, "problem.N");
   for (std::size_t i = 0; i < r.preliminary.size(); ++i) {
-    check_memory(r.preliminary[i], r.strategy == "two-stage"
+    check_memory(r.preliminary[i], strategy_kind(r.strategy) == StrategyKind::kTwoStage
                                        ? "strategy.stage1.N"
                                        : "strategy.stages[" + std::to_string(i) + "].N");
   }

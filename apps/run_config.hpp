@@ -37,7 +37,7 @@ using problem::ConfigError;
 
 struct RunConfig {
   problem::ProblemConfig problem;
-  /// strategy.type: single | two-stage | continuation | auto; the stages before the problem itself.
+  /// strategy.type, a name of strategy_table(); `preliminary`: the stages before the problem.
   std::string strategy = "single";
   // strategy.warm_start_mode; "ipopt" is the fastest (docs/experiments.md, two-stage warm-start
   // modes).

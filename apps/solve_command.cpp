@@ -23,6 +23,7 @@
 #include "output_dir.hpp"
 #include "plot_script.hpp"
 #include "run_config.hpp"
+#include "strategy_registry.hpp"
 #include "stride/problem/fd_check.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "stride/strategies/race.hpp"
@@ -346,8 +347,9 @@ int run_solve(const SolveCommandOptions& o) {
   auto solver = backends::make_solver(rc.backend);
 
   // The stages: the preliminary ones of the strategy, then the problem itself.
+  const StrategyKind kind = strategy_kind(rc.strategy);
   std::vector<strategies::Stage> stages;
-  if (rc.strategy == "auto") {
+  if (kind == StrategyKind::kAuto) {
     stages = strategies::auto_schedule(pc, so);
   } else {
     for (std::size_t i = 0; i < rc.preliminary.size(); ++i) {
@@ -379,7 +381,7 @@ int run_solve(const SolveCommandOptions& o) {
   };
   const strategies::StartPoint* start = warm ? &*warm : nullptr;
   std::optional<strategies::RaceResult> race;
-  if (rc.strategy == "race") {
+  if (kind == StrategyKind::kRace) {
     // Two threads at once: their iteration tables would interleave, so each says only which
     // stage it starts and, when one runs long, where it is.
     std::vector<LongRunReport> long_runs(2, long_run);
@@ -398,7 +400,7 @@ int run_solve(const SolveCommandOptions& o) {
   }
   const strategies::StrategyResult sr =
       race ? race->won().result
-      : rc.strategy == "auto"
+      : kind == StrategyKind::kAuto
           ? strategies::run_auto(pc, *solver, mode, so, announce, start)
           : strategies::run_continuation(stages, *solver, mode, start, announce);
 

@@ -14,6 +14,7 @@
 #include "config_reference.hpp"
 #include "exit_codes.hpp"
 #include "solve_command.hpp"
+#include "strategy_registry.hpp"
 #include "study.hpp"
 
 namespace {
@@ -86,14 +87,8 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--print-config", solve.print_config,
                       "print the effective configuration (the file and every --set applied) as "
                       "YAML and exit; every key is in docs/config.md");
-  solve_cmd
-      ->add_option(
-          "--strategy", solve.strategy,
-          "single, two-stage (default stage 1: N/2, kappa/2, 2 vhat), "
-          "continuation (strategy.stages in the config), auto (stride's schedule) or race (auto "
-          "against the kappa/4 schedule on two threads: the first to converge by work "
-          "wins)")
-      ->check(CLI::IsMember({"single", "two-stage", "continuation", "auto", "race"}));
+  solve_cmd->add_option("--strategy", solve.strategy, stride::apps::strategy_help_text())
+      ->check(CLI::IsMember(stride::apps::strategy_names()));
 
   stride::apps::SolveCommandOptions check;
   check.out.clear();

@@ -127,7 +127,8 @@ void write_ensemble_section(std::ostream& md, const std::vector<json>& results, 
       ++auto_cells;
       auto_met += verdict == "met";
     }
-    if (r.value("strategy", "") == "race" && e.contains("wall_s") && s.contains("wall_s")) {
+    if (r.value("strategy", "") == strategy_info(StrategyKind::kRace).name &&
+        e.contains("wall_s") && s.contains("wall_s")) {
       // Two threads: the wall time is what a race buys, its CPU time what it costs.
       const json& single_wall = s["wall_s"]["median"];
       race_table << "| " << r["id"].get<std::string>() << " | "

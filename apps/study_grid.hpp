@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "run_config.hpp"
+#include "strategy_registry.hpp"
 
 namespace YAML {
 class Node;
@@ -36,6 +37,14 @@ struct Cell {
   bool race = false;
   /// The ensemble's parameter as this cell solves it (instance 0's value).
   double nominal_value = 0;
+
+  /// The strategy the flags above stand for.
+  StrategyKind strategy() const {
+    return race        ? StrategyKind::kRace
+           : automatic ? StrategyKind::kAuto
+           : two_stage ? StrategyKind::kTwoStage
+                       : StrategyKind::kSingle;
+  }
 };
 
 /// K deterministic instances of every cell: instance k (0-based) solves the cell with

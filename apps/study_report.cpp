@@ -44,7 +44,10 @@ std::string cell_text(const json& r) {
 /// "single", "two-stage", "auto" or "race" (rows written before the field: from the flags).
 std::string strategy_of(const json& r) {
   if (r.contains("strategy")) return r["strategy"].get<std::string>();
-  return r.value("automatic", false) ? "auto" : r["two_stage"].get<bool>() ? "two-stage" : "single";
+  const StrategyKind kind = r.value("automatic", false)  ? StrategyKind::kAuto
+                            : r["two_stage"].get<bool>() ? StrategyKind::kTwoStage
+                                                         : StrategyKind::kSingle;
+  return std::string(strategy_info(kind).name);
 }
 
 /// An auto cell against the single-stage cell it names in `against`.
@@ -116,9 +119,10 @@ void write_custom_auto_section(std::ostream& md, const std::vector<json>& result
       fast += c.ratio <= 0.25;
       better += c.dj <= 0;
     }
-    table << "| " << num(a["slope"].get<double>(), 5) << (strategy_of(a) == "race" ? " (race)" : "")
-          << " | " << c.single << " | " << cell_text(a) << " | " << c.ratio_text() << " | "
-          << c.dj_text() << " |\n";
+    table << "| " << num(a["slope"].get<double>(), 5)
+          << (strategy_of(a) == strategy_info(StrategyKind::kRace).name ? " (race)" : "") << " | "
+          << c.single << " | " << cell_text(a) << " | " << c.ratio_text() << " | " << c.dj_text()
+          << " |\n";
   }
   if (!rows) return;
   md << "\n## `--strategy auto` against the single stage of each slope\n\n| slope | single stage "

@@ -22,10 +22,7 @@ json cell_fields(const Cell& c) {
           {"kappa_factor", c.kappa_factor},
           {"vhat_factor", c.vhat_factor},
           {"automatic", c.automatic},
-          {"strategy", c.race        ? "race"
-                       : c.automatic ? "auto"
-                       : c.two_stage ? "two-stage"
-                                     : "single"},
+          {"strategy", std::string(strategy_info(c.strategy()).name)},
           {"against", c.against}};
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "strategy_registry.hpp"
 #include "temp_dir.hpp"
 
 namespace stride::apps {
@@ -143,6 +144,37 @@ TEST(RunConfig, ALongSetUpIsAnnouncedAndAShortOneIsNot) {
   c.model.joints.resize(1000, c.model.joints.back());
   c.model.links.resize(1000, c.model.links.back());
   EXPECT_NE(setup_notice(c).find(" h before"), std::string::npos) << setup_notice(c);
+}
+
+TEST(StrategyRegistry, EveryStrategyIsAcceptedByNameAndTheListsComeFromTheTable) {
+  EXPECT_EQ(strategy_names_text(), "single, two-stage, continuation, auto or race");
+  ASSERT_EQ(strategy_names().size(), strategy_table().size());
+  for (const StrategyInfo& s : strategy_table()) {
+    EXPECT_EQ(find_strategy(s.name), &s);
+    EXPECT_EQ(&strategy_info(s.kind), &s);
+    EXPECT_NE(strategy_help_text().find(s.help), std::string::npos) << s.name;
+    EXPECT_NE(strategy_how_text().find(s.how), std::string::npos) << s.name;
+    const std::string set = "strategy.type=" + std::string(s.name);
+    if (s.kind == StrategyKind::kContinuation) {  // needs its stages
+      try {
+        load_run_config("", {set});
+        FAIL() << "continuation without stages";
+      } catch (const ConfigError& e) {
+        EXPECT_EQ(e.key(), "strategy.stages");
+      }
+      continue;
+    }
+    EXPECT_EQ(load_run_config("", {set}).strategy, s.name);
+  }
+  try {
+    load_run_config("", {"strategy.type=fastest"});
+    FAIL() << "an unknown strategy";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "strategy.type");
+    EXPECT_NE(std::string(e.what()).find(strategy_names_text()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(find_strategy("fastest"), nullptr);
+  EXPECT_THROW(strategy_kind("fastest"), std::invalid_argument);
 }
 
 }  // namespace

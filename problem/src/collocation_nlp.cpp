@@ -33,20 +33,20 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
   params_ = parameter_vector(config_);
   const PlanarChain& chain = config_.model;
   const std::size_t n = layout_.dof(), m = layout_.actuated(), c = layout_.contacts();
-  const std::size_t N = layout_.intervals(), stride = layout_.stage_stride();
+  const std::size_t N = layout_.intervals();
   const std::size_t cps = layout_.constraints_per_stage(), np = params_.size();
 
-  auto stage = std::make_shared<ad::Tape>(
-      ad::record(stride + 2 * n, np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
+  auto stage = std::make_shared<ad::Tape>(ad::record(
+      layout_.stage_window(), np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
         return stage_function<Var>(chain, z, p);
       }));
   std::vector<std::uint32_t> all_params(np);
   std::iota(all_params.begin(), all_params.end(), 0u);
   ad::StageBlock stages{stage, N, {}, {}, all_params};
-  stages.input_map.reserve(N * (stride + 2 * n));
+  stages.input_map.reserve(N * layout_.stage_window());
   for (std::size_t k = 0; k < N; ++k) {
-    for (std::size_t i = 0; i < stride + 2 * n; ++i) {
-      stages.input_map.push_back(static_cast<std::uint32_t>(k * stride + i));
+    for (std::size_t i = 0; i < layout_.stage_window(); ++i) {
+      stages.input_map.push_back(static_cast<std::uint32_t>(layout_.q(k, 0) + i));
     }
     for (std::size_t r = 0; r < cps; ++r) {
       stages.output_map.push_back(static_cast<std::int64_t>(1 + k * cps + r));

@@ -19,19 +19,19 @@ class CollocationLeastSquares final : public LeastSquaresObjective {
       : params_(params.begin(), params.end()) {
     const PlanarChain& chain = config.model;
     const std::size_t n = layout.dof(), m = layout.actuated(), c = layout.contacts();
-    const std::size_t N = layout.intervals(), stride = layout.stage_stride(), np = params_.size();
+    const std::size_t N = layout.intervals(), np = params_.size();
     const std::size_t per_stage = m + n + c, w = m + 2 * c;
     std::vector<std::uint32_t> all_params(np);
     std::iota(all_params.begin(), all_params.end(), 0u);
 
-    auto stage = std::make_shared<ad::Tape>(
-        ad::record(stride + 2 * n, np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
+    auto stage = std::make_shared<ad::Tape>(ad::record(
+        layout.stage_window(), np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
           return stage_residuals<Var>(chain, z, p);
         }));
     ad::StageBlock stages{stage, N, {}, {}, all_params};
     for (std::size_t k = 0; k < N; ++k) {
-      for (std::size_t i = 0; i < stride + 2 * n; ++i) {
-        stages.input_map.push_back(static_cast<std::uint32_t>(k * stride + i));
+      for (std::size_t i = 0; i < layout.stage_window(); ++i) {
+        stages.input_map.push_back(static_cast<std::uint32_t>(layout.q(k, 0) + i));
       }
       for (std::size_t r = 0; r < per_stage; ++r) {
         stages.output_map.push_back(static_cast<std::int64_t>(k * per_stage + r));

@@ -6,7 +6,7 @@
 namespace stride::problem {
 
 std::vector<double> parameter_vector(const ProblemConfig& c) {
-  std::vector<double> p(kUMax0 + c.u_max.size());
+  std::vector<double> p(u_max_parameter(c.u_max.size()));
   p[kStep] = c.step();
   p[kGravity] = c.gravity;
   p[kSlope] = c.slope;
@@ -19,7 +19,7 @@ std::vector<double> parameter_vector(const ProblemConfig& c) {
   p[kWeightSliding] = c.weights.sliding;
   p[kWeightControlRate] = c.weights.control_rate;
   p[kWeightForceRate] = c.weights.force_rate;
-  for (std::size_t j = 0; j < c.u_max.size(); ++j) p[kUMax0 + j] = c.u_max[j];
+  for (std::size_t j = 0; j < c.u_max.size(); ++j) p[u_max_parameter(j)] = c.u_max[j];
   return p;
 }
 

@@ -37,18 +37,19 @@ std::vector<T> stage_residuals(const PlanarChain& chain, std::span<const T> z,
   using stride::ad::if_else;
   const std::size_t n = chain.dof(), c = chain.contacts.size();
   const std::size_t m = chain.actuated_joints().size();
-  const std::size_t stride = 2 * n + m + 2 * c;
+  const Layout L(n, m, c, 1);  // the window z, as stage_function's
   const T& h = P[kStep];
   std::vector<T> out;
   out.reserve(m + n + c);
   const T control_scale = sqrt(2.0 * h * P[kWeightControl]);
-  for (std::size_t j = 0; j < m; ++j) out.push_back(control_scale * z[2 * n + j] / P[kUMax0 + j]);
+  for (std::size_t j = 0; j < m; ++j)
+    out.push_back(control_scale * z[L.u(0, j)] / P[u_max_parameter(j)]);
   const T accel_scale = sqrt(2.0 * P[kWeightAcceleration] / h);
-  for (std::size_t i = 0; i < n; ++i) out.push_back(accel_scale * (z[stride + n + i] - z[n + i]));
+  for (std::size_t i = 0; i < n; ++i) out.push_back(accel_scale * (z[L.qd(1, i)] - z[L.qd(0, i)]));
   std::vector<T> qbar(n), qdbar(n);
   for (std::size_t i = 0; i < n; ++i) {
-    qbar[i] = 0.5 * (z[i] + z[stride + i]);
-    qdbar[i] = 0.5 * (z[n + i] + z[stride + n + i]);
+    qbar[i] = 0.5 * (z[L.q(0, i)] + z[L.q(1, i)]);
+    qdbar[i] = 0.5 * (z[L.qd(0, i)] + z[L.qd(1, i)]);
   }
   const ChainPose<T> pose = chain_pose<T>(chain, qbar);
   for (std::size_t k = 0; k < c; ++k) {
@@ -79,7 +80,7 @@ std::vector<T> coupling_residuals(std::size_t actuated, std::size_t contacts, st
   out.reserve(w);
   const T du_scale = sqrt(2.0 * P[kWeightControlRate] / h);
   for (std::size_t j = 0; j < actuated; ++j) {
-    out.push_back(du_scale * (z[w + j] - z[j]) / P[kUMax0 + j]);
+    out.push_back(du_scale * (z[w + j] - z[j]) / P[u_max_parameter(j)]);
   }
   const T df_scale = sqrt(2.0 * P[kWeightForceRate] / h) / P[kF0];
   for (std::size_t j = actuated; j < w; ++j) out.push_back(df_scale * (z[w + j] - z[j]));

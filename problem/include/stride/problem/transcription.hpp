@@ -36,6 +36,9 @@ class Layout {
   std::size_t contacts() const { return c_; }
   std::size_t intervals() const { return N_; }
   std::size_t stage_stride() const { return 2 * n_ + m_ + 2 * c_; }
+  /// The inputs of a stage function: stage k's variables and the node (q, qd) after them,
+  /// contiguous from q(k, 0).
+  std::size_t stage_window() const { return stage_stride() + 2 * n_; }
   std::size_t num_variables() const { return stage_stride() * N_ + 2 * n_; }
   std::size_t constraints_per_stage() const { return 2 * n_ + 2 * c_; }
   std::size_t num_constraints() const { return constraints_per_stage() * N_; }
@@ -82,6 +85,9 @@ enum Param : std::size_t {
   kUMax0,  // u_max of the actuated joints follow, one each
 };
 
+/// The position of actuated joint j's u_max in the parameter vector.
+constexpr std::size_t u_max_parameter(std::size_t j) { return kUMax0 + j; }
+
 std::vector<double> parameter_vector(const ProblemConfig& config);
 
 /// A contact point at a pose: its gap to the ground (y), its slip velocity along the ground
@@ -116,20 +122,22 @@ std::vector<T> stage_function(const PlanarChain& chain, std::span<const T> z,
   const std::size_t n = chain.dof(), c = chain.contacts.size();
   const std::vector<std::size_t> act = chain.actuated_joints();
   const std::size_t m = act.size();
-  const std::size_t stride = 2 * n + m + 2 * c;
+  // The window z: stage 0 of a one-interval layout and the first node of its stage 1; the
+  // outputs: that layout's constraint rows, then the objective.
+  const Layout L(n, m, c, 1);
   const T& h = P[kStep];
   std::vector<T> qbar(n), qdbar(n), dqd(n), qd_scaled(n);
   for (std::size_t i = 0; i < n; ++i) {
-    qbar[i] = 0.5 * (z[i] + z[stride + i]);
-    qdbar[i] = 0.5 * (z[n + i] + z[stride + n + i]);
-    dqd[i] = z[stride + n + i] - z[n + i];
+    qbar[i] = 0.5 * (z[L.q(0, i)] + z[L.q(1, i)]);
+    qdbar[i] = 0.5 * (z[L.qd(0, i)] + z[L.qd(1, i)]);
+    dqd[i] = z[L.qd(1, i)] - z[L.qd(0, i)];
   }
   // B dqd + h (C qdbar + G) = RNEA(qbar, sqrt(h) qdbar, dqd, h gravity): C qd is quadratic in qd.
   const T sqrt_h = sqrt(h);
   for (std::size_t i = 0; i < n; ++i) qd_scaled[i] = sqrt_h * qdbar[i];
   const T gs = P[kGravity] * sin(P[kSlope]), gc = P[kGravity] * cos(P[kSlope]);
   const Vec2<T> hg{-(h * gs), -(h * gc)};
-  std::vector<T> out(2 * n + 2 * c + 1);
+  std::vector<T> out(L.constraints_per_stage() + 1);
   const std::vector<T> tau = inverse_dynamics<T>(chain, qbar, qd_scaled, dqd, hg);
 
   const ChainPose<T> pose = chain_pose<T>(chain, qbar);
@@ -137,29 +145,30 @@ std::vector<T> stage_function(const PlanarChain& chain, std::span<const T> z,
   T sliding_power = T(0.0);
   for (std::size_t k = 0; k < c; ++k) {
     const ContactPoint& cp = chain.contacts[k];
-    const T& ft = z[2 * n + m + 2 * k];
-    const T& fn = z[2 * n + m + 2 * k + 1];
+    const T& ft = z[L.ft(0, k)];
+    const T& fn = z[L.fn(0, k)];
     const ContactState<T> cs = contact_state(chain, pose, cp, qdbar);
     const T& vt = cs.slip_velocity;
     add_point_force<T>(chain, pose, cs.offsets, {ft, fn}, Q);
-    out[2 * n + 2 * k] = fn - normal_force(cs.gap, P[kF0], P[kKappa]);
-    out[2 * n + 2 * k + 1] = ft - friction_force(fn, vt, P[kMu], P[kVhat]);
+    out[L.normal_contact_row(0, k)] = fn - normal_force(cs.gap, P[kF0], P[kKappa]);
+    out[L.tangential_contact_row(0, k)] = ft - friction_force(fn, vt, P[kMu], P[kVhat]);
     sliding_power = sliding_power - ft * vt;
   }
   T control = T(0.0);
   for (std::size_t j = 0; j < m; ++j) {
-    Q[act[j]] = Q[act[j]] + z[2 * n + j];
-    const T r = z[2 * n + j] / P[kUMax0 + j];
+    Q[act[j]] = Q[act[j]] + z[L.u(0, j)];
+    const T r = z[L.u(0, j)] / P[u_max_parameter(j)];
     control = control + r * r;
   }
   T accel = T(0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    out[i] = z[stride + i] - z[i] - h * qdbar[i];
-    out[n + i] = tau[i] - h * Q[i];
+    out[L.kinematic_row(0, i)] = z[L.q(1, i)] - z[L.q(0, i)] - h * qdbar[i];
+    out[L.dynamic_row(0, i)] = tau[i] - h * Q[i];
     accel = accel + dqd[i] * dqd[i];
   }
-  out[2 * n + 2 * c] = h * (P[kWeightControl] * control + P[kWeightSliding] * sliding_power) +
-                       P[kWeightAcceleration] * accel / h;
+  out[L.constraints_per_stage()] =
+      h * (P[kWeightControl] * control + P[kWeightSliding] * sliding_power) +
+      P[kWeightAcceleration] * accel / h;
   return out;
 }
 
@@ -172,7 +181,7 @@ T coupling_function(std::size_t actuated, std::size_t contacts, std::span<const 
   const T& h = P[kStep];
   T du = T(0.0), df = T(0.0);
   for (std::size_t j = 0; j < actuated; ++j) {
-    const T d = (z[w + j] - z[j]) / P[kUMax0 + j];
+    const T d = (z[w + j] - z[j]) / P[u_max_parameter(j)];
     du = du + d * d;
   }
   for (std::size_t j = actuated; j < w; ++j) {

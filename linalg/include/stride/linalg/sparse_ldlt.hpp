@@ -46,22 +46,17 @@ struct LdltOptions {
   bool pair_zero_diagonals = true;
   /// The partner of a zero diagonal: 0, the neighbour of largest coupling; r in (0, 1], among
   /// the neighbours whose coupling is at least r times the largest, the one that adds the
-  /// fewest neighbours to the couple (less fill: on the N = 50 PRR KKT matrix with zero
-  /// constraint diagonals 0.87 against 1.33 Mflop at r = 0.1; docs/experiments.md).
+  /// fewest neighbours to the couple (less fill; docs/experiments.md, the linear solver, item 8).
   double pairing_fill_ratio = 0;
   /// Also order the pairings of the rules 0 (largest coupling), 0.05, 0.1, 0.3 and 1, and
   /// keep the tree of fewest predicted flops if it predicts less than pairing_search_gain times
-  /// pairing_fill_ratio's own. Which rule is cheapest depends on the matrix: on the N = 50 PRR
-  /// KKT matrix with zero constraint diagonals 0.05 predicts 0.59 Mflop against 1.33 for the
-  /// largest coupling, and in N = 50 solves a factorization took ~40 % less time. Costs one
-  /// ordering and tree per distinct pairing, once per pattern.
+  /// pairing_fill_ratio's own: which rule is cheapest depends on the matrix. Costs one ordering
+  /// and tree per distinct pairing, once per pattern (docs/experiments.md, the linear solver,
+  /// item 10).
   bool pairing_search = true;
-  /// Why a bar and not simply the cheapest tree: any other tree moves a solve's path, and over
-  /// 432 single-stage solves at N = 10..80 (8 instances per grid, three ensembles), taking the
-  /// cheapest tree whatever its gain failed 12 to 18 times against 4 for the largest coupling,
-  /// the failures at N <= 20, where the gains are 10-35 %. At 0.6 only trees that save more than
-  /// 40 % are taken: at N = 50 (55 %), not at N = 10-40 or 200 (3 %), whose paths stay those of
-  /// the largest coupling (docs/experiments.md, the linear solver, item 10).
+  /// Why a bar and not simply the cheapest tree: any other tree moves a solve's path, and where
+  /// the gains were small (10-35 %) the moved paths failed more often; at 0.6 only trees that
+  /// save more than 40 % are taken (docs/experiments.md, as above).
   double pairing_search_gain = 0.6;
   /// Factorize D A D with a symmetric equilibration D (Ruiz's iteration, every row's largest
   /// entry brought near 1), so the pivot and zero tests compare like with like. The inertia is

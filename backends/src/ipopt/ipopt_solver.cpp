@@ -294,8 +294,8 @@ bool set_option(Ipopt::OptionsList& list, const std::string& key, const OptionVa
 std::string allowed_values(const std::string& key) {
   if (key == "linear_solver") return ": allowed: stride (stride's own sparse LDLᵀ), mumps";
   if (key == "stride_zero_pivot_tolerance") {
-    return ": allowed: a number in [0, 0.01] (stride's LDLᵀ: a pivot at most this times its "
-           "equilibrated column is zero)";
+    return ": allowed: a number in [0, " + option_text(OptionValue{kLargestZeroPivotTolerance}) +
+           "] (stride's LDLᵀ: a pivot at most this times its equilibrated column is zero)";
   }
   return ": Ipopt rejected it (unknown name, wrong type or out of range)";
 }

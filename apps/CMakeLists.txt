@@ -20,9 +20,11 @@ add_library(stride_app STATIC
   config_yaml.cpp
   exit_codes.cpp
   interrupt.cpp
+  key_yaml.cpp
   output_dir.cpp
   performance_profile.cpp
   run_config.cpp
+  run_keys.cpp
   solve_command.cpp
   strategy_registry.cpp
   study.cpp

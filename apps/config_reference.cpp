@@ -2,105 +2,79 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <optional>
+#include <memory>
 #include <set>
 #include <sstream>
 
+#include "key_yaml.hpp"
 #include "run_config.hpp"
-#include "strategy_registry.hpp"
+#include "run_keys.hpp"
+#include "stride/problem/config_keys.hpp"
 
 namespace stride::apps {
 namespace {
 
+std::string default_text(const KeySpec& k, const KeyValue& v) {
+  return k.default_note.empty() ? problem::value_text(v) : k.default_note;
+}
+
+/// The rows of a key table below `prefix`, each key's default its value in `defaults`.
+template <class Owner>
+void add_rows(std::vector<ConfigKey>& rows, const std::string& prefix,
+              const std::vector<problem::Key<Owner>>& keys, const Owner& defaults,
+              const std::string& group = "") {
+  for (const auto& k : keys) {
+    if (k.name.compare(0, group.size(), group) != 0) continue;
+    rows.push_back({prefix + k.name, k.allowed(), k.meaning, default_text(k, k.get(defaults))});
+  }
+}
+
+/// solver.<backend>.*: the options the backend defines; for Ipopt first a row for all of its
+/// own, with stride's defaults for them.
+void add_backend_rows(std::vector<ConfigKey>& rows, const std::string& backend) {
+  const std::unique_ptr<backends::Solver> solver = backends::make_solver(backend);
+  const std::string prefix = "solver." + backend + ".";
+  if (const backends::OptionMap own = solver->default_options(); !own.empty()) {
+    std::string defaults;
+    for (const auto& [name, value] : own) {
+      const problem::KeyValue v =
+          std::visit([](const auto& x) { return problem::KeyValue{x}; }, value);
+      defaults += (defaults.empty() ? "" : ", ") + name + " " + problem::value_text(v);
+    }
+    rows.push_back({prefix + "<option>", "number or text, as Ipopt defines the option",
+                    "any Ipopt option (Ipopt's documentation), e.g. max_iter, tol, mu_strategy",
+                    defaults});
+  }
+  for (const backends::BackendOption& o : solver->options()) {
+    rows.push_back({prefix + o.spec.name, o.spec.allowed(), o.spec.meaning,
+                    default_text(o.spec, o.default_value)});
+  }
+}
+
 std::vector<ConfigKey> make_keys() {
-  const std::string number = "number", integer = "integer", numbers = "list of numbers";
-  const std::string per_dof = "list of numbers, one per coordinate";
-  return {
+  std::vector<ConfigKey> rows{
       {"problem.model", "prr, cart_double_pendulum, or a chain map (below)",
-       "the robot: the spec's PRR, a cart with a double pendulum, or a planar chain as data", ""},
-      {"problem.model.base.x", number, "world x of the chain's base frame (m)", ""},
-      {"problem.model.base.y", number, "world y of the base frame (m)", ""},
-      {"problem.model.base.angle", number, "angle of the base frame (rad)", ""},
-      {"problem.model.joints[].coordinate", "string", "name of the joint's coordinate",
-       "q1, q2, ..."},
-      {"problem.model.joints[].type", "revolute or prismatic", "joint i moves link i", ""},
-      {"problem.model.joints[].offset", "[x, y]", "joint position in the parent frame (m)", ""},
-      {"problem.model.joints[].angle_offset", number, "added to the link angle (rad)", ""},
-      {"problem.model.joints[].axis", "[x, y]", "prismatic: unit axis in the parent frame", ""},
-      {"problem.model.joints[].actuated", "true or false", "whether a control drives it", ""},
-      {"problem.model.links[].name", "string", "the link's name", "link1, link2, ..."},
-      {"problem.model.links[].mass", number, "kg", ""},
-      {"problem.model.links[].length", number, "m (drawing only)", ""},
-      {"problem.model.links[].com", "[x, y]", "centre of mass in the link frame (m)", ""},
-      {"problem.model.links[].inertia", number, "about the centre of mass (kg m^2)", ""},
-      {"problem.model.contacts[].name", "string", "the contact point's name",
-       "contact0, contact1, ..."},
-      {"problem.model.contacts[].link", integer, "index of the link that carries it", ""},
-      {"problem.model.contacts[].point", "[x, y]", "position in the link frame (m)", ""},
-      {"problem.N", integer, "collocation intervals", ""},
-      {"problem.T", number, "horizon (s)", ""},
-      {"problem.slope", number, "ground slope (rad); the world frame is aligned with it", ""},
-      {"problem.gravity", number, "m/s^2", ""},
-      {"problem.distance", number, "how far travel_joint moves from start to end (m or rad)", ""},
-      {"problem.travel_joint", integer, "index of the coordinate that travels `distance`", ""},
-      {"problem.contact.f0", number, "normal force at zero gap (N)", ""},
-      {"problem.contact.kappa", number, "contact stiffness as penetration grows (N/m)", ""},
-      {"problem.contact.mu", number, "friction coefficient", ""},
-      {"problem.contact.vhat", number,
-       "sliding speed at which friction reaches 76 % of mu fn (m/s)", ""},
-      {"problem.weights.control", number, "objective weight of |u/u_max|^2", ""},
-      {"problem.weights.acceleration", number, "objective weight of the accelerations", ""},
-      {"problem.weights.sliding", number, "objective weight of the power lost to sliding", ""},
-      {"problem.weights.control_rate", number, "objective weight of the control rate", ""},
-      {"problem.weights.force_rate", number, "objective weight of the contact-force rate", ""},
-      {"problem.q_initial", per_dof, "configuration at t = 0", ""},
-      {"problem.qd_initial", per_dof, "velocities at t = 0", ""},
-      {"problem.q_final", per_dof, "configuration at t = T",
-       "q_initial, travel_joint moved by distance"},
-      {"problem.qd_final", per_dof, "velocities at t = T", ""},
-      {"problem.q_lower", per_dof, "lower bounds of q (-.inf: none)", ""},
-      {"problem.q_upper", per_dof, "upper bounds of q (.inf: none)", ""},
-      {"problem.qd_max", per_dof, "|qd_i| <= qd_max_i", ""},
-      {"problem.u_max", "list of numbers, one per actuated joint", "|u_j| <= u_max_j", ""},
-      {"problem.fn_min", number, "lower bound of the normal-force variables (N)", ""},
-      {"solver.backend", "ipopt, slsqp or ceres", "the NLP solver", ""},
-      {"solver.log", "progress or solver", "stride's progress lines, or the solver's own log", ""},
-      {"solver.option_file", "path",
-       "an Ipopt option file (ipopt.opt format), read before "
-       "solver.ipopt",
-       "(none)"},
-      {"solver.ipopt.<option>", "number or string",
-       "any Ipopt option, e.g. max_iter, tol; linear_solver stride (ours) or mumps; "
-       "stride_zero_pivot_tolerance in [0, 0.01] (stride's LDLT: a pivot at most this times its "
-       "equilibrated column is zero)",
-       "tol 1e-8, constr_viol_tol 1e-6, max_iter 5000, linear_solver stride, ma57_pivtol 1e-6, "
-       "stride_zero_pivot_tolerance 1e-20"},
-      {"solver.slsqp.<option>", "number or word",
-       "NLopt SLSQP: constraint_tol, ftol_rel, xtol_rel, stop_rule (restart, no_tolerances, "
-       "nlopt), max_restarts, restart_objective_factor, variable_scaling (hessian, none), "
-       "scaling_max_gradient, "
-       "obj_scaling_factor, fixed_variables (remove, keep), max_eval, max_time, memory_limit_mb",
-       "constraint_tol 1e-8, stop_rule restart, variable_scaling hessian, max_eval 5000"},
-      {"solver.ceres.<option>", "number or word",
-       "Ceres augmented Lagrangian: constraint_tol, optimality_tol, schedule (lancelot, "
-       "classic), rho_init, rho_factor, rho_max, max_outer, max_inner_iterations, "
-       "scaling_max_gradient, trust_region (levenberg_marquardt, dogleg), linear_solver "
-       "(sparse_normal_cholesky, dense_qr), objective_offset, max_time, threads",
-       "constraint_tol 1e-8, schedule lancelot, rho_init 10, rho_factor 100, rho_max 1e12"},
-      {"warm_start", "path", "start from an earlier trajectory.csv instead of the naive guess",
-       "(none)"},
-      {"strategy.type", strategy_names_text(), strategy_how_text(), ""},
-      {"strategy.warm_start_mode", "primal, primal-dual or ipopt", "what a stage hands the next",
-       ""},
-      {"strategy.physical_transfer", "true or false",
-       "continuation: recompute contact forces and scale multipliers when the grid changes", ""},
-      {"strategy.predict", "true or false",
-       "continuation: start a stage from the secant of the two before it", ""},
-      {"strategy.stage1", "map of problem keys",
-       "two-stage: the first stage, as overrides of the problem", "N/2, kappa/2, 2 vhat"},
-      {"strategy.stages[]", "list of maps of problem keys",
-       "continuation: the stages solved before the problem, as overrides of it", "(required)"},
-  };
+       "the robot: the spec's PRR, a cart with a double pendulum, or a planar chain as data",
+       "prr"}};
+  const problem::PlanarChain chain{};
+  add_rows(rows, "problem.model.", problem::chain_keys(), chain);
+  add_rows(rows, "problem.model.joints[].", problem::joint_keys(), problem::Joint{});
+  add_rows(rows, "problem.model.links[].", problem::link_keys(), problem::Link{});
+  add_rows(rows, "problem.model.contacts[].", problem::contact_point_keys(),
+           problem::ContactPoint{});
+  add_rows(rows, "problem.", problem::problem_keys(), problem::ProblemConfig{});
+  const RunConfig defaults;
+  add_rows(rows, "", run_keys(), defaults, "solver.");
+  for (const std::string& backend : backends::backend_names()) add_backend_rows(rows, backend);
+  add_rows(rows, "", run_keys(), defaults, "warm_start");
+  add_rows(rows, "", run_keys(), defaults, "strategy.");
+  rows.push_back({"strategy.stage1", "a map of problem keys",
+                  "two-stage: the first stage, as overrides of the problem",
+                  "N/2, kappa/2, 2 vhat"});
+  rows.push_back({"strategy.stages[]", "a list of maps of problem keys",
+                  "continuation: the stages solved before the problem, as overrides of it",
+                  "(required)"});
+  return rows;
 }
 
 /// Text for a Markdown table cell: a `|` would end the cell.
@@ -113,29 +87,12 @@ std::string cell(const std::string& text) {
   return out;
 }
 
-std::string flow(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
-
-/// The node at a dotted key of config_keys(), `[]` taking a list's first element; nothing when
-/// the configuration has no such key.
-std::optional<YAML::Node> find(const YAML::Node& root, const std::string& key) {
-  std::stringstream ss(key);
-  YAML::Node n = YAML::Clone(root);
-  // reset(), not assignment: assigning a yaml-cpp Node writes into the node it refers to.
-  for (std::string part; std::getline(ss, part, '.');) {
-    const bool element = part.size() > 2 && part.compare(part.size() - 2, 2, "[]") == 0;
-    if (element) part.resize(part.size() - 2);
-    if (!n.IsMap() || !n[part]) return std::nullopt;
-    n.reset(n[part]);
-    if (element) {
-      if (!n.IsSequence() || n.size() == 0) return std::nullopt;
-      n.reset(n[0]);
-    }
+/// Whether docs/config.md has a row of its own for `option` of `backend`.
+bool is_listed_option(const std::string& backend, const std::string& option) {
+  for (const backends::BackendOption& o : backends::make_solver(backend)->options()) {
+    if (o.spec.name == option) return true;
   }
-  return n;
+  return false;
 }
 
 void collect(const YAML::Node& n, const std::string& prefix, std::set<std::string>& out) {
@@ -149,12 +106,12 @@ void collect(const YAML::Node& n, const std::string& prefix, std::set<std::strin
     return;
   }
   if (n.IsMap()) {
-    const bool options =
-        prefix == "solver.ipopt" || prefix == "solver.slsqp" || prefix == "solver.ceres";
+    const bool options = prefix.rfind("solver.", 0) == 0;
     for (const auto& kv : n) {
       const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
       if (options) {
-        out.insert(prefix + ".<option>");
+        out.insert(is_listed_option(prefix.substr(7), kv.first.Scalar()) ? key
+                                                                         : prefix + ".<option>");
       } else {
         collect(kv.second, key, out);
       }
@@ -180,35 +137,20 @@ std::vector<std::string> leaf_keys(const std::string& yaml_text) {
 }
 
 std::string config_reference_markdown() {
-  RunConfig defaults;
-  // A chain with one default joint, link and contact: the defaults of the chain-map keys.
-  RunConfig chain = defaults;
-  chain.problem.model = {};
-  chain.problem.model.joints.resize(1);
-  chain.problem.model.links.resize(1);
-  chain.problem.model.contacts.resize(1);
-  chain.model_name = "custom";
-  const YAML::Node d = YAML::Load(to_yaml(defaults)), c = YAML::Load(to_yaml(chain));
-
   std::ostringstream os;
   os << "# stride's configuration keys\n\n"
-     << "Generated by `stride config-reference` from the code's own table (apps/"
-        "config_reference.cpp);\na test fails when this file, that table and the reader "
-        "disagree. A configuration is a YAML\nfile given to `stride solve`, and any key can be "
-        "set on the command line:\n`--set problem.N=100`. `stride solve --print-config` prints "
-        "the effective configuration, and\nevery output directory has the one its run used "
-        "(`config.yaml`). Unknown keys, wrong types and\nvalues out of range are errors that "
-        "name the key.\n\n"
-     << "| key | type | default | meaning |\n|---|---|---|---|\n";
+     << "Generated by `stride config-reference` from the code's own key tables\n"
+        "(problem/src/config_keys.cpp, apps/run_keys.cpp and each backend's option table), from "
+        "which the\nreader, its range checks and the writer are derived too; a test fails when "
+        "this file is stale.\nA configuration is a YAML file given to `stride solve`, and any "
+        "key can be set on the command\nline: `--set problem.N=100`. `stride solve "
+        "--print-config` prints the effective configuration,\nand every output directory has "
+        "the one its run used (`config.yaml`). Unknown keys, wrong types\nand values out of "
+        "range are errors that name the key, whichever backend runs.\n\n"
+     << "| key | allowed | default | meaning |\n|---|---|---|---|\n";
   for (const ConfigKey& k : config_keys()) {
-    std::string value = k.default_text;
-    if (value.empty()) {
-      std::optional<YAML::Node> n = find(d, k.key);
-      if (!n) n = find(c, k.key);
-      value = n ? flow(*n) : "(none)";
-    }
-    os << "| `" << k.key << "` | " << cell(k.type) << " | `" << value << "` | " << cell(k.meaning)
-       << " |\n";
+    os << "| `" << k.key << "` | " << cell(k.type) << " | `" << k.default_text << "` | "
+       << cell(k.meaning) << " |\n";
   }
   return os.str();
 }

@@ -1,8 +1,8 @@
 #pragma once
-// Every configuration key `stride solve` reads, with its type and meaning: the table behind
-// docs/config.md (`stride config-reference` prints it). The defaults are not written here but
-// taken from to_yaml of a default RunConfig, and a test holds the table and the reader to the
-// same keys, so the reference cannot drift from the code.
+// Every configuration key `stride solve` reads, with what it allows, its default and meaning:
+// docs/config.md (`stride config-reference` prints it), made from the key tables the reader and
+// writer use (problem/config_keys.hpp, run_keys.hpp, each backend's options()), plus the rows of
+// the map-valued keys read by hand.
 
 #include <string>
 #include <vector>
@@ -10,10 +10,10 @@
 namespace stride::apps {
 
 struct ConfigKey {
-  std::string key;           // dotted; `[]` marks a list element, `<option>` any backend option
-  std::string type;          // what a value may be
-  std::string meaning;       // one line
-  std::string default_text;  // when the default is not a value of the default configuration
+  std::string key;      // dotted; `[]` marks a list element, `<option>` any backend option
+  std::string type;     // what a value may be
+  std::string meaning;  // one line
+  std::string default_text;
 };
 
 const std::vector<ConfigKey>& config_keys();

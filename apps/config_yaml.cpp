@@ -3,83 +3,35 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
-#include <cstdio>
 #include <string>
 
+#include "key_yaml.hpp"
 #include "run_config.hpp"
+#include "run_keys.hpp"
 #include "strategy_registry.hpp"
+#include "stride/problem/config_keys.hpp"
 
 namespace stride::apps {
 namespace {
 
 using problem::ProblemConfig;
 
-/// The shortest text that reads back as exactly x, always recognisable as a real number (a
-/// solver option 1.0 written "1" would come back an integer): 0.1, 1.0, 1e-08, -.inf.
-std::string number_text(double x) {
-  if (std::isnan(x)) return ".nan";
-  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
-  char buf[40];
-  for (int precision = 15; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, x);
-    if (std::strtod(buf, nullptr) == x) break;
-  }
-  std::string s = buf;
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s;
-}
-
-void number(YAML::Emitter& e, const char* key, double x) {
-  e << YAML::Key << key << YAML::Value << number_text(x);
-}
-
-void numbers(YAML::Emitter& e, const char* key, const std::vector<double>& v) {
-  e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const double x : v) e << number_text(x);
-  e << YAML::EndSeq;
-}
-
+/// The chain as data: its own keys, then each joint, link and contact point as a flow map.
 void chain(YAML::Emitter& e, const problem::PlanarChain& c) {
   e << YAML::BeginMap;
-  e << YAML::Key << "base" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  number(e, "x", c.base_x);
-  number(e, "y", c.base_y);
-  number(e, "angle", c.base_angle);
-  e << YAML::EndMap;
-  e << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
-  for (const problem::Joint& j : c.joints) {
-    e << YAML::Flow << YAML::BeginMap;
-    e << YAML::Key << "coordinate" << YAML::Value << j.coordinate;
-    e << YAML::Key << "type" << YAML::Value
-      << (j.type == problem::JointType::kPrismatic ? "prismatic" : "revolute");
-    numbers(e, "offset", {j.offset_x, j.offset_y});
-    number(e, "angle_offset", j.angle_offset);
-    numbers(e, "axis", {j.axis_x, j.axis_y});
-    e << YAML::Key << "actuated" << YAML::Value << (j.actuated ? "true" : "false");
-    e << YAML::EndMap;
-  }
-  e << YAML::EndSeq;
-  e << YAML::Key << "links" << YAML::Value << YAML::BeginSeq;
-  for (const problem::Link& l : c.links) {
-    e << YAML::Flow << YAML::BeginMap;
-    e << YAML::Key << "name" << YAML::Value << l.name;
-    number(e, "mass", l.mass);
-    number(e, "length", l.length);
-    numbers(e, "com", {l.com_x, l.com_y});
-    number(e, "inertia", l.inertia);
-    e << YAML::EndMap;
-  }
-  e << YAML::EndSeq;
-  e << YAML::Key << "contacts" << YAML::Value << YAML::BeginSeq;
-  for (const problem::ContactPoint& p : c.contacts) {
-    e << YAML::Flow << YAML::BeginMap;
-    e << YAML::Key << "name" << YAML::Value << p.name;
-    e << YAML::Key << "link" << YAML::Value << p.link;
-    numbers(e, "point", {p.x, p.y});
-    e << YAML::EndMap;
-  }
-  e << YAML::EndSeq;
+  write_keys(e, problem::chain_keys(), c);
+  const auto elements = [&](const char* name, const auto& list, const auto& keys) {
+    e << YAML::Key << name << YAML::Value << YAML::BeginSeq;
+    for (const auto& element : list) {
+      e << YAML::Flow << YAML::BeginMap;
+      write_keys(e, keys, element);
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  };
+  elements("joints", c.joints, problem::joint_keys());
+  elements("links", c.links, problem::link_keys());
+  elements("contacts", c.contacts, problem::contact_point_keys());
   e << YAML::EndMap;
 }
 
@@ -95,34 +47,7 @@ void problem_map(YAML::Emitter& e, const ProblemConfig& c, const std::string& mo
   } else {
     chain(e, c.model);
   }
-  e << YAML::Key << "N" << YAML::Value << c.N;
-  number(e, "T", c.T);
-  number(e, "slope", c.slope);
-  number(e, "gravity", c.gravity);
-  number(e, "distance", c.distance);
-  e << YAML::Key << "travel_joint" << YAML::Value << c.travel_joint;
-  e << YAML::Key << "contact" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  number(e, "f0", c.contact.f0);
-  number(e, "kappa", c.contact.kappa);
-  number(e, "mu", c.contact.mu);
-  number(e, "vhat", c.contact.vhat);
-  e << YAML::EndMap;
-  e << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  number(e, "control", c.weights.control);
-  number(e, "acceleration", c.weights.acceleration);
-  number(e, "sliding", c.weights.sliding);
-  number(e, "control_rate", c.weights.control_rate);
-  number(e, "force_rate", c.weights.force_rate);
-  e << YAML::EndMap;
-  numbers(e, "q_initial", c.q_initial);
-  numbers(e, "qd_initial", c.qd_initial);
-  if (c.q_final) numbers(e, "q_final", *c.q_final);  // absent: q_initial + distance
-  numbers(e, "qd_final", c.qd_final);
-  numbers(e, "q_lower", c.q_lower);
-  numbers(e, "q_upper", c.q_upper);
-  numbers(e, "qd_max", c.qd_max);
-  numbers(e, "u_max", c.u_max);
-  number(e, "fn_min", c.fn_min);
+  write_keys(e, problem::problem_keys(), c);
   e << YAML::EndMap;
 }
 
@@ -132,7 +57,7 @@ void options_map(YAML::Emitter& e, const char* name, const backends::OptionMap& 
   for (const auto& [key, value] : m) {
     e << YAML::Key << key << YAML::Value;
     if (const auto* d = std::get_if<double>(&value)) {
-      e << number_text(*d);
+      e << problem::number_text(*d);
     } else if (const auto* i = std::get_if<std::int64_t>(&value)) {
       e << *i;
     } else {
@@ -151,21 +76,18 @@ std::string to_yaml(const RunConfig& r) {
   problem_map(e, r.problem, r.model_name);
 
   e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "backend" << YAML::Value << r.backend;
-  e << YAML::Key << "log" << YAML::Value << (r.solver_log ? "solver" : "progress");
-  if (!r.option_file.empty()) e << YAML::Key << "option_file" << YAML::Value << r.option_file;
+  write_keys(e, run_keys(), r, "solver.");
   options_map(e, "ipopt", r.ipopt);
   options_map(e, "slsqp", r.slsqp);
   options_map(e, "ceres", r.ceres);
   e << YAML::EndMap;
 
-  if (!r.warm_start.empty()) e << YAML::Key << "warm_start" << YAML::Value << r.warm_start;
+  for (const auto& k : run_keys()) {
+    if (k.name.find('.') == std::string::npos) write_key(e, k, r);  // warm_start
+  }
 
   e << YAML::Key << "strategy" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "type" << YAML::Value << r.strategy;
-  e << YAML::Key << "warm_start_mode" << YAML::Value << r.warm_start_mode;
-  e << YAML::Key << "physical_transfer" << YAML::Value << (r.physical_transfer ? "true" : "false");
-  e << YAML::Key << "predict" << YAML::Value << (r.predict ? "true" : "false");
+  write_keys(e, run_keys(), r, "strategy.");
   // The stages in full: read back over the problem, they give the same stages.
   if (strategy_kind(r.strategy) == StrategyKind::kTwoStage && r.preliminary.size() == 1) {
     e << YAML::Key << "stage1" << YAML::Value;

@@ -12,74 +12,41 @@
 #include <set>
 #include <sstream>
 
+#include "key_yaml.hpp"
+#include "run_keys.hpp"
 #include "strategy_registry.hpp"
+#include "stride/problem/config_keys.hpp"
 
 namespace stride::apps {
 namespace {
 
 using problem::ProblemConfig;
 
-std::string dump(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
-
 [[noreturn]] void bad(const std::string& key, const YAML::Node& n, const std::string& allowed) {
-  throw ConfigError(key, n.IsDefined() ? dump(n) : "(missing)", allowed);
+  throw ConfigError(key, n.IsDefined() ? yaml_text(n) : "(missing)", allowed);
 }
 
-double as_double(const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) bad(key, n, "a number");
-  try {
-    return n.as<double>();
-  } catch (const YAML::Exception&) {
-    bad(key, n, "a number");
+template <class T>
+std::vector<std::string> with(std::vector<std::string> names, const std::vector<T>& more) {
+  names.insert(names.end(), more.begin(), more.end());
+  return names;
+}
+
+/// The elements of a chain's list (joints, links, contacts): each a map of `keys`, starting from
+/// fresh(i).
+template <class T>
+std::vector<T> read_elements(const YAML::Node& list, const std::string& where,
+                             const std::vector<problem::Key<T>>& keys, T (*fresh)(std::size_t)) {
+  if (!list || !list.IsSequence()) bad(where, list, "a list");
+  std::vector<T> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string k = where + "[" + std::to_string(i) + "]";
+    check_known(list[i], k, key_names(keys));
+    T element = fresh(i);
+    read_keys(list[i], k + ".", keys, element);
+    out.push_back(element);
   }
-}
-
-int as_int(const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) bad(key, n, "an integer");
-  try {
-    return n.as<int>();
-  } catch (const YAML::Exception&) {
-    bad(key, n, "an integer");
-  }
-}
-
-std::string as_string(const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) bad(key, n, "a string");
-  return n.as<std::string>();
-}
-
-std::vector<double> as_doubles(const YAML::Node& n, const std::string& key) {
-  if (!n.IsSequence()) bad(key, n, "a list of numbers, e.g. [0, 0.785, -1.571]");
-  std::vector<double> v;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    v.push_back(as_double(n[i], key + "[" + std::to_string(i) + "]"));
-  }
-  return v;
-}
-
-/// Fails on any key of `n` not in `known`.
-void only(const YAML::Node& n, const std::string& where, std::set<std::string> known) {
-  if (!n.IsMap()) bad(where, n, "a map");
-  std::set<std::string> seen;
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    // YAML allows a repeated key to be read as either value; yaml-cpp keeps the first silently.
-    if (!seen.insert(k).second) {
-      throw ConfigError(where.empty() ? k : where + "." + k, dump(kv.second),
-                        "each key once (it is given twice in this map)");
-    }
-    if (!known.count(k)) {
-      std::string list;
-      for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
-      throw ConfigError(
-          where.empty() ? k : where + "." + k, dump(kv.second),
-          "a known key; " + (where.empty() ? std::string("top level") : where) + " has: " + list);
-    }
-  }
+  return out;
 }
 
 problem::PlanarChain read_model(const YAML::Node& n) {
@@ -90,103 +57,24 @@ problem::PlanarChain read_model(const YAML::Node& n) {
     if (name == "cart_double_pendulum") return problem::cart_double_pendulum();
     bad(key, n, "prr, cart_double_pendulum, or a map with base, joints, links, contacts");
   }
-  only(n, key, {"base", "joints", "links", "contacts"});
+  check_known(n, key,
+              with(key_names(problem::chain_keys()),
+                   std::vector<std::string>{"joints", "links", "contacts"}));
   problem::PlanarChain c;
-  if (n["base"]) {
-    only(n["base"], key + ".base", {"x", "y", "angle"});
-    if (n["base"]["x"]) c.base_x = as_double(n["base"]["x"], key + ".base.x");
-    if (n["base"]["y"]) c.base_y = as_double(n["base"]["y"], key + ".base.y");
-    if (n["base"]["angle"]) c.base_angle = as_double(n["base"]["angle"], key + ".base.angle");
-  }
-  if (!n["joints"] || !n["joints"].IsSequence()) bad(key + ".joints", n["joints"], "a list");
-  if (!n["links"] || !n["links"].IsSequence()) bad(key + ".links", n["links"], "a list");
-  for (std::size_t i = 0; i < n["joints"].size(); ++i) {
-    const YAML::Node j = n["joints"][i];
-    const std::string k = key + ".joints[" + std::to_string(i) + "]";
-    only(j, k, {"coordinate", "type", "offset", "angle_offset", "axis", "actuated"});
-    problem::Joint joint;
-    joint.coordinate = j["coordinate"] ? as_string(j["coordinate"], k + ".coordinate")
-                                       : "q" + std::to_string(i + 1);
-    const std::string type = j["type"] ? as_string(j["type"], k + ".type") : "revolute";
-    if (type == "revolute") {
-      joint.type = problem::JointType::kRevolute;
-    } else if (type == "prismatic") {
-      joint.type = problem::JointType::kPrismatic;
-    } else {
-      bad(k + ".type", j["type"], "revolute or prismatic");
-    }
-    if (j["offset"]) {
-      const auto o = as_doubles(j["offset"], k + ".offset");
-      if (o.size() != 2) bad(k + ".offset", j["offset"], "[x, y] in the parent frame (m)");
-      joint.offset_x = o[0];
-      joint.offset_y = o[1];
-    }
-    if (j["angle_offset"]) joint.angle_offset = as_double(j["angle_offset"], k + ".angle_offset");
-    if (j["axis"]) {
-      const auto a = as_doubles(j["axis"], k + ".axis");
-      if (a.size() != 2) bad(k + ".axis", j["axis"], "[x, y], a unit vector");
-      joint.axis_x = a[0];
-      joint.axis_y = a[1];
-    }
-    if (j["actuated"]) {
-      try {
-        joint.actuated = j["actuated"].as<bool>();
-      } catch (const YAML::Exception&) {
-        bad(k + ".actuated", j["actuated"], "true or false");
-      }
-    }
-    c.joints.push_back(joint);
-  }
-  for (std::size_t i = 0; i < n["links"].size(); ++i) {
-    const YAML::Node l = n["links"][i];
-    const std::string k = key + ".links[" + std::to_string(i) + "]";
-    only(l, k, {"name", "mass", "length", "com", "inertia"});
-    problem::Link link;
-    link.name = l["name"] ? as_string(l["name"], k + ".name") : "link" + std::to_string(i + 1);
-    if (l["mass"]) link.mass = as_double(l["mass"], k + ".mass");
-    if (l["length"]) link.length = as_double(l["length"], k + ".length");
-    if (l["com"]) {
-      const auto v = as_doubles(l["com"], k + ".com");
-      if (v.size() != 2) bad(k + ".com", l["com"], "[x, y] in the link frame (m)");
-      link.com_x = v[0];
-      link.com_y = v[1];
-    }
-    if (l["inertia"]) link.inertia = as_double(l["inertia"], k + ".inertia");
-    c.links.push_back(link);
-  }
+  read_keys(n, key + ".", problem::chain_keys(), c);
+  c.joints =
+      read_elements(n["joints"], key + ".joints", problem::joint_keys(), &problem::default_joint);
+  c.links = read_elements(n["links"], key + ".links", problem::link_keys(), &problem::default_link);
   if (n["contacts"]) {
-    if (!n["contacts"].IsSequence()) bad(key + ".contacts", n["contacts"], "a list");
-    for (std::size_t i = 0; i < n["contacts"].size(); ++i) {
-      const YAML::Node p = n["contacts"][i];
-      const std::string k = key + ".contacts[" + std::to_string(i) + "]";
-      only(p, k, {"name", "link", "point"});
-      problem::ContactPoint cp;
-      cp.name = p["name"] ? as_string(p["name"], k + ".name") : "contact" + std::to_string(i);
-      const int link = as_int(p["link"], k + ".link");
-      // Checked here, while it is still signed: -1 would wrap to 1.8e19 as an index.
-      if (link < 0 || static_cast<std::size_t>(link) >= n["links"].size()) {
-        bad(k + ".link", p["link"],
-            "the index of one of the " + std::to_string(n["links"].size()) + " links (0-based)");
-      }
-      cp.link = static_cast<std::size_t>(link);
-      if (p["point"]) {
-        const auto v = as_doubles(p["point"], k + ".point");
-        if (v.size() != 2) bad(k + ".point", p["point"], "[x, y] in the link frame (m)");
-        cp.x = v[0];
-        cp.y = v[1];
-      }
-      c.contacts.push_back(cp);
-    }
+    c.contacts = read_elements(n["contacts"], key + ".contacts", problem::contact_point_keys(),
+                               &problem::default_contact_point);
   }
   return c;
 }
 
 void read_problem(const YAML::Node& n, ProblemConfig& c) {
-  const std::string w = "problem";
-  only(n, w,
-       {"model", "N", "T", "slope", "gravity", "distance", "travel_joint", "contact", "weights",
-        "q_initial", "qd_initial", "q_final", "qd_final", "q_lower", "q_upper", "qd_max", "u_max",
-        "fn_min"});
+  check_known(n, "problem",
+              with(std::vector<std::string>{"model"}, key_names(problem::problem_keys())));
   if (n["model"]) {
     c.model = read_model(n["model"]);
     // A new model: sizes of the per-coordinate defaults follow it unless given.
@@ -199,45 +87,7 @@ void read_problem(const YAML::Node& n, ProblemConfig& c) {
     if (c.qd_max.size() != dof) c.qd_max.assign(dof, 20.0);
     if (c.u_max.size() != m) c.u_max.assign(m, 50.0);
   }
-  if (n["N"]) c.N = as_int(n["N"], w + ".N");
-  if (n["T"]) c.T = as_double(n["T"], w + ".T");
-  if (n["slope"]) c.slope = as_double(n["slope"], w + ".slope");
-  if (n["gravity"]) c.gravity = as_double(n["gravity"], w + ".gravity");
-  if (n["distance"]) c.distance = as_double(n["distance"], w + ".distance");
-  if (n["travel_joint"]) {
-    const int j = as_int(n["travel_joint"], w + ".travel_joint");
-    if (j < 0) bad(w + ".travel_joint", n["travel_joint"], "an index >= 0");
-    c.travel_joint = static_cast<std::size_t>(j);
-  }
-  if (n["contact"]) {
-    const YAML::Node k = n["contact"];
-    only(k, w + ".contact", {"f0", "kappa", "mu", "vhat"});
-    if (k["f0"]) c.contact.f0 = as_double(k["f0"], w + ".contact.f0");
-    if (k["kappa"]) c.contact.kappa = as_double(k["kappa"], w + ".contact.kappa");
-    if (k["mu"]) c.contact.mu = as_double(k["mu"], w + ".contact.mu");
-    if (k["vhat"]) c.contact.vhat = as_double(k["vhat"], w + ".contact.vhat");
-  }
-  if (n["weights"]) {
-    const YAML::Node k = n["weights"];
-    only(k, w + ".weights", {"control", "acceleration", "sliding", "control_rate", "force_rate"});
-    auto& ws = c.weights;
-    if (k["control"]) ws.control = as_double(k["control"], w + ".weights.control");
-    if (k["acceleration"])
-      ws.acceleration = as_double(k["acceleration"], w + ".weights.acceleration");
-    if (k["sliding"]) ws.sliding = as_double(k["sliding"], w + ".weights.sliding");
-    if (k["control_rate"])
-      ws.control_rate = as_double(k["control_rate"], w + ".weights.control_rate");
-    if (k["force_rate"]) ws.force_rate = as_double(k["force_rate"], w + ".weights.force_rate");
-  }
-  if (n["q_initial"]) c.q_initial = as_doubles(n["q_initial"], w + ".q_initial");
-  if (n["qd_initial"]) c.qd_initial = as_doubles(n["qd_initial"], w + ".qd_initial");
-  if (n["q_final"]) c.q_final = as_doubles(n["q_final"], w + ".q_final");
-  if (n["qd_final"]) c.qd_final = as_doubles(n["qd_final"], w + ".qd_final");
-  if (n["q_lower"]) c.q_lower = as_doubles(n["q_lower"], w + ".q_lower");
-  if (n["q_upper"]) c.q_upper = as_doubles(n["q_upper"], w + ".q_upper");
-  if (n["qd_max"]) c.qd_max = as_doubles(n["qd_max"], w + ".qd_max");
-  if (n["u_max"]) c.u_max = as_doubles(n["u_max"], w + ".u_max");
-  if (n["fn_min"]) c.fn_min = as_double(n["fn_min"], w + ".fn_min");
+  read_keys(n, "problem.", problem::problem_keys(), c);
 }
 
 backends::OptionValue option_value(const YAML::Node& n, const std::string& key) {
@@ -245,28 +95,22 @@ backends::OptionValue option_value(const YAML::Node& n, const std::string& key) 
   return backends::parse_option_value(n.Scalar());
 }
 
-void read_solver(const YAML::Node& n, RunConfig& r) {
-  only(n, "solver", {"backend", "log", "option_file", "ipopt", "slsqp", "ceres"});
-  if (n["backend"]) {
-    r.backend = as_string(n["backend"], "solver.backend");
-    if (r.backend != "ipopt" && r.backend != "slsqp" && r.backend != "ceres") {
-      bad("solver.backend", n["backend"], "ipopt, slsqp or ceres");
-    }
-  }
-  if (n["log"]) {
-    const std::string log = as_string(n["log"], "solver.log");
-    if (log != "progress" && log != "solver") bad("solver.log", n["log"], "progress or solver");
-    r.solver_log = log == "solver";
-  }
-  if (n["option_file"]) r.option_file = as_string(n["option_file"], "solver.option_file");
-  for (const auto& [name, map] :
-       {std::pair{"ipopt", &r.ipopt}, std::pair{"slsqp", &r.slsqp}, std::pair{"ceres", &r.ceres}}) {
-    const std::string key = std::string("solver.") + name;
+/// solver.<backend>: the options of every backend given, each checked by its backend whichever
+/// one runs.
+void read_backend_options(const YAML::Node& n, RunConfig& r) {
+  for (const std::string& name : backends::backend_names()) {
+    const std::string key = "solver." + name;
     if (!n[name]) continue;
-    if (!n[name].IsMap()) bad(key, n[name], std::string("a map of ") + name + " options");
+    if (!n[name].IsMap()) bad(key, n[name], "a map of " + name + " options");
+    backends::OptionMap& map = name == "ipopt" ? r.ipopt : name == "slsqp" ? r.slsqp : r.ceres;
     for (const auto& kv : n[name]) {
       const std::string k = kv.first.as<std::string>();
-      (*map)[k] = option_value(kv.second, key + "." + k);
+      map[k] = option_value(kv.second, key + "." + k);
+    }
+    const std::vector<backends::OptionProblem> problems =
+        backends::make_solver(name)->check_options(map);
+    if (!problems.empty()) {
+      throw ConfigError(problems[0].key, problems[0].value, problems[0].allowed);
     }
   }
 }
@@ -288,29 +132,9 @@ problem::ProblemConfig stage_problem(const problem::ProblemConfig& base,
   return c;
 }
 
-void read_strategy(const YAML::Node& n, RunConfig& r) {
-  only(n, "strategy",
-       {"type", "warm_start_mode", "stage1", "stages", "physical_transfer", "predict"});
-  const auto flag = [&](const char* name, bool& into) {
-    if (!n[name]) return;
-    const std::string key = std::string("strategy.") + name;
-    const std::string v = as_string(n[name], key);
-    if (v != "true" && v != "false") bad(key, n[name], "true or false");
-    into = v == "true";
-  };
-  flag("physical_transfer", r.physical_transfer);
-  flag("predict", r.predict);
-  if (n["type"]) {
-    r.strategy = as_string(n["type"], "strategy.type");
-    if (!find_strategy(r.strategy)) bad("strategy.type", n["type"], strategy_names_text());
-  }
-  if (n["warm_start_mode"]) {
-    r.warm_start_mode = as_string(n["warm_start_mode"], "strategy.warm_start_mode");
-    if (r.warm_start_mode != "primal" && r.warm_start_mode != "primal-dual" &&
-        r.warm_start_mode != "ipopt") {
-      bad("strategy.warm_start_mode", n["warm_start_mode"], "primal, primal-dual or ipopt");
-    }
-  }
+/// The stages before the problem: two-stage's first (the paper's best cell unless
+/// strategy.stage1 overrides it), continuation's list.
+void read_stages(const YAML::Node& n, RunConfig& r) {
   const StrategyKind kind = strategy_kind(r.strategy);
   if (kind == StrategyKind::kTwoStage) {
     problem::ProblemConfig first = r.problem;  // the paper's best cell by default
@@ -427,7 +251,7 @@ RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& over
   if (!root.IsMap()) bad("config", root, "a map with problem, solver, warm_start, strategy");
   resolve_file_paths(root, config_path);
   for (const auto& o : overrides) set_path(root, o);
-  only(root, "", {"problem", "solver", "warm_start", "strategy"});
+  check_known(root, "", with(key_names(run_keys()), run_map_keys()));
   RunConfig r;
   if (root["problem"]) {
     if (!root["problem"].IsMap()) bad("problem", root["problem"], "a map of problem keys");
@@ -438,10 +262,10 @@ RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& over
     }
     read_problem(root["problem"], r.problem);
   }
-  if (root["solver"]) read_solver(root["solver"], r);
-  if (root["warm_start"]) r.warm_start = as_string(root["warm_start"], "warm_start");
+  read_keys(root, "", run_keys(), r);
+  if (root["solver"]) read_backend_options(root["solver"], r);
   r.problem.validate();
-  if (root["strategy"]) read_strategy(root["strategy"], r);
+  if (root["strategy"]) read_stages(root["strategy"], r);
   if (!r.option_file.empty()) {
     std::error_code ec;
     std::ifstream probe(r.option_file);

@@ -1,25 +1,9 @@
 #pragma once
 // What `stride solve` runs: the problem, the solver and its options, a warm start — read from a
 // YAML file and `--set key=value` overrides, checked strictly (unknown keys, wrong types and
-// out-of-range values are errors naming the key).
-//
-//   problem:   every ProblemConfig field (N, T, slope, gravity, distance, travel_joint,
-//              contact.{f0,kappa,mu,vhat}, weights.{control,acceleration,sliding,control_rate,
-//              force_rate}, q_initial, qd_initial, q_final, qd_final, q_lower, q_upper, qd_max,
-//              u_max, fn_min) and `model`: prr | cart_double_pendulum | {base, joints, links,
-//              contacts} (the chain as data)
-//   solver:    backend (ipopt | slsqp | ceres), log (progress | solver), option_file,
-//              ipopt: {any Ipopt option}, slsqp: {...}, ceres: {...} (backends/solver.hpp)
-//   warm_start: path to an earlier trajectory.csv
-//   strategy:  type (single | two-stage | continuation | auto), warm_start_mode (primal |
-//              primal-dual | ipopt), stage1 (two-stage: problem overrides of the first stage;
-//              default the paper's best N/2, kappa/2, 2 vhat), stages (continuation: a list of
-//              problem overrides, solved in order before the problem itself),
-//              physical_transfer (continuation: recompute contact forces and scale multipliers
-//              when the grid changes; strategies::Stage::physical_transfer), predict
-//              (continuation: start a stage from the secant of the two converged stages before
-//              it when the three differ only in kappa and vhat; strategies::Stage::predict;
-//              `auto` always predicts, two-stage never can)
+// out-of-range values are errors naming the key). The keys are registered once, in
+// problem/config_keys.hpp (problem.*), run_keys.hpp (solver.*, warm_start, strategy.*) and each
+// backend's Solver::options() (solver.<backend>.*); docs/config.md lists them all.
 
 #include <string>
 #include <vector>

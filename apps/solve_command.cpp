@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
+#include <type_traits>
 
 #include "exit_codes.hpp"
 #include "interrupt.hpp"
@@ -24,6 +25,7 @@
 #include "plot_script.hpp"
 #include "run_config.hpp"
 #include "strategy_registry.hpp"
+#include "stride/problem/config_keys.hpp"
 #include "stride/problem/fd_check.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "stride/strategies/race.hpp"
@@ -46,34 +48,33 @@ nlohmann::json option_json(const backends::OptionMap& m) {
   return j;
 }
 
+nlohmann::json json_value(const problem::KeyValue& v) {
+  return std::visit(
+      [](const auto& x) -> nlohmann::json {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::monostate>) {
+          return nullptr;
+        } else {
+          return x;
+        }
+      },
+      v);
+}
+
+/// Every problem key (problem_keys(): a dotted one nested), the effective q_final and the step h.
 nlohmann::json parameters_json(const problem::ProblemConfig& c) {
-  return {{"N", c.N},
-          {"T", c.T},
-          {"h", c.step()},
-          {"slope", c.slope},
-          {"gravity", c.gravity},
-          {"distance", c.distance},
-          {"travel_joint", c.travel_joint},
-          {"contact",
-           {{"f0", c.contact.f0},
-            {"kappa", c.contact.kappa},
-            {"mu", c.contact.mu},
-            {"vhat", c.contact.vhat}}},
-          {"weights",
-           {{"control", c.weights.control},
-            {"acceleration", c.weights.acceleration},
-            {"sliding", c.weights.sliding},
-            {"control_rate", c.weights.control_rate},
-            {"force_rate", c.weights.force_rate}}},
-          {"q_initial", c.q_initial},
-          {"qd_initial", c.qd_initial},
-          {"q_final", c.final_configuration()},
-          {"qd_final", c.qd_final},
-          {"q_lower", c.q_lower},
-          {"q_upper", c.q_upper},
-          {"qd_max", c.qd_max},
-          {"u_max", c.u_max},
-          {"fn_min", c.fn_min}};
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& k : problem::problem_keys()) {
+    nlohmann::json* at = &j;
+    std::string name = k.name;
+    for (auto dot = name.find('.'); dot != std::string::npos; dot = name.find('.')) {
+      at = &(*at)[name.substr(0, dot)];
+      name.erase(0, dot + 1);
+    }
+    (*at)[name] = json_value(k.get(c));
+  }
+  j["q_final"] = c.final_configuration();
+  j["h"] = c.step();
+  return j;
 }
 
 }  // namespace

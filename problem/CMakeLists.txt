@@ -1,6 +1,8 @@
 stride_library(problem
   src/collocation_nlp.cpp
   src/config.cpp
+  src/config_keys.cpp
+  src/key_table.cpp
   src/least_squares_objective.cpp
   src/fd_check.cpp
   src/multibody.cpp

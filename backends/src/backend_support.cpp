@@ -34,70 +34,29 @@ void record_timings(SolveResult& r, std::chrono::steady_clock::time_point wall0,
   r.timings.jac = evaluations.jac;
 }
 
-double OptionReader::number(const std::string& key, double fallback) {
-  known_.insert(key);
-  const auto it = options_.find(key);
-  if (it == options_.end()) return fallback;
-  if (const auto* d = std::get_if<double>(&it->second)) return *d;
-  if (const auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
-  error_ +=
-      "solver." + backend_ + "." + key + " = " + option_text(it->second) + ": expected a number. ";
-  return fallback;
-}
-
-std::int64_t OptionReader::integer(const std::string& key, std::int64_t fallback) {
-  known_.insert(key);
-  const auto it = options_.find(key);
-  if (it == options_.end()) return fallback;
-  // Every integer option is stored in an int: a larger one would wrap (2^32 + 1 to 1).
-  const auto* i = std::get_if<std::int64_t>(&it->second);
-  if (i && *i >= std::numeric_limits<int>::min() && *i <= std::numeric_limits<int>::max()) {
+problem::KeyValue option_key_value(const problem::KeySpec& k, const OptionValue& v) {
+  if (const auto* i = std::get_if<std::int64_t>(&v)) {
+    if (k.kind == problem::ValueKind::kNumber) return static_cast<double>(*i);
     return *i;
   }
-  error_ += "solver." + backend_ + "." + key + " = " + option_text(it->second) +
-            (i ? ": out of range; allowed: an integer of at most 2147483647. "
-               : ": expected an integer. ");
-  return fallback;
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  return std::get<std::string>(v);
 }
 
-std::string OptionReader::text(const std::string& key, const std::string& fallback,
-                               const std::set<std::string>& allowed) {
-  known_.insert(key);
-  const auto it = options_.find(key);
-  if (it == options_.end()) return fallback;
-  const auto* s = std::get_if<std::string>(&it->second);
-  if (s && allowed.count(*s)) return *s;
+OptionProblem unknown_option(const std::string& backend, const std::string& name,
+                             const OptionValue& v, const std::vector<std::string>& known) {
   std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  error_ += "solver." + backend_ + "." + key + " = " + option_text(it->second) +
-            ": allowed: " + list + ". ";
-  return fallback;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  return {"solver." + backend + "." + name, option_text(v),
+          "a known option; solver." + backend + " has: " + list};
 }
 
-void OptionReader::require(bool ok, const std::string& key, const std::string& allowed) {
-  if (ok) return;
-  const auto it = options_.find(key);
-  error_ += "solver." + backend_ + "." + key + " = " +
-            (it == options_.end() ? std::string("(default)") : option_text(it->second)) +
-            ": allowed: " + allowed + ". ";
-}
-
-std::string OptionReader::error(const std::string& option_file) const {
-  std::string e = error_;
-  if (!option_file.empty()) {
-    e += "solver.option_file = " + option_file + ": only the ipopt backend reads an option file (" +
-         backend_ + " takes its options from solver." + backend_ + "). ";
-  }
-  for (const auto& [key, value] : options_) {
-    if (!known_.count(key)) {
-      std::string list;
-      for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
-      e += "solver." + backend_ + "." + key + " = " + option_text(value) +
-           ": unknown option (known: " + list + "). ";
-    }
-  }
-  if (!e.empty()) e.pop_back();
-  return e;
+std::vector<OptionProblem> option_file_problem(const std::string& backend,
+                                               const std::string& option_file) {
+  if (option_file.empty()) return {};
+  return {{"solver.option_file", option_file,
+           "only with the ipopt backend (" + backend + " takes its options from solver." + backend +
+               ")"}};
 }
 
 void check_warm_start(const problem::Nlp& nlp, const WarmStart* w, const std::string& backend) {

@@ -1,11 +1,12 @@
 #pragma once
-// What every backend adapter needs besides its solver: the thread's CPU clock, typed reading of
-// the option map with a clear error for anything unknown, and the result's bookkeeping at the
-// returned point (objective and violations recomputed there).
+// What every backend adapter needs besides its solver: the thread's CPU clock, reading the option
+// map through the backend's option table with a clear error for anything unknown, and the result's
+// bookkeeping at the returned point (objective and violations recomputed there).
 
 #include <chrono>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "stride/backends/solver.hpp"
 
@@ -19,29 +20,56 @@ std::string option_text(const OptionValue& v);
 void record_timings(SolveResult& r, std::chrono::steady_clock::time_point wall0, double cpu0,
                     const Timings& evaluations);
 
-/// Reads a backend's options by name; `error()` lists what went wrong (unknown names, wrong
-/// types), naming the backend, the key, the value and what is allowed.
-class OptionReader {
- public:
-  OptionReader(std::string backend, const OptionMap& options)
-      : backend_(std::move(backend)), options_(options) {}
+/// An option's value as a key of `k`'s kind takes it: an integer stands for a number; any
+/// other mismatch is kept as it is, for k.accepts() to refuse.
+problem::KeyValue option_key_value(const problem::KeySpec& k, const OptionValue& v);
 
-  double number(const std::string& key, double fallback);
-  std::int64_t integer(const std::string& key, std::int64_t fallback);
-  std::string text(const std::string& key, const std::string& fallback,
-                   const std::set<std::string>& allowed);
-  /// A range check: unless `ok`, error() names the key, the value given and `allowed`.
-  void require(bool ok, const std::string& key, const std::string& allowed);
-  /// Empty when every option was known, well-typed and in range, and no option file was given
-  /// (only Ipopt reads one).
-  std::string error(const std::string& option_file = "") const;
+/// The problem of an option no table entry names, listing the known ones.
+OptionProblem unknown_option(const std::string& backend, const std::string& name,
+                             const OptionValue& v, const std::vector<std::string>& known);
 
- private:
-  std::string backend_;
-  const OptionMap& options_;
-  std::set<std::string> known_;
-  std::string error_;
-};
+/// Only Ipopt reads an option file: another backend given one says so.
+std::vector<OptionProblem> option_file_problem(const std::string& backend,
+                                               const std::string& option_file);
+
+/// Reads `options` through a backend's option table into `o`. An option the table does not
+/// name, of another type or out of its range is a problem (named solver.<backend>.<option>);
+/// the others are set, in the map's order.
+template <class O>
+std::vector<OptionProblem> read_option_table(const std::string& backend,
+                                             const std::vector<problem::Key<O>>& table,
+                                             const OptionMap& options, O& o) {
+  std::vector<OptionProblem> problems;
+  for (const auto& [name, value] : options) {
+    const problem::Key<O>* k = nullptr;
+    for (const auto& entry : table) {
+      if (entry.name == name) k = &entry;
+    }
+    if (!k) {
+      std::vector<std::string> known;
+      for (const auto& entry : table) known.push_back(entry.name);
+      problems.push_back(unknown_option(backend, name, value, known));
+      continue;
+    }
+    const problem::KeyValue v = option_key_value(*k, value);
+    if (!k->accepts(v)) {
+      problems.push_back({"solver." + backend + "." + name, option_text(value), k->allowed()});
+      continue;
+    }
+    k->set(o, v);
+  }
+  return problems;
+}
+
+/// A backend's table as Solver::options() reports it: each entry and its value in a
+/// default-constructed O.
+template <class O>
+std::vector<BackendOption> describe_options(const std::vector<problem::Key<O>>& table) {
+  const O defaults{};
+  std::vector<BackendOption> out;
+  for (const auto& k : table) out.push_back({k, k.get(defaults)});
+  return out;
+}
 
 /// Throws std::invalid_argument naming `backend` and the vector when a warm start does not fit
 /// `nlp` (x: num_variables, lambda: num_constraints, z_lower/z_upper: num_variables; an empty

@@ -36,6 +36,14 @@ std::string_view status_name(SolveStatus s) {
   return "failed";
 }
 
+std::string option_problems_text(const std::vector<OptionProblem>& problems) {
+  std::string text;
+  for (const OptionProblem& p : problems) {
+    text += (text.empty() ? "" : ". ") + p.key + " = " + p.value + ": allowed: " + p.allowed;
+  }
+  return text;
+}
+
 OptionValue parse_option_value(const std::string& s) {
   try {
     std::size_t used = 0;

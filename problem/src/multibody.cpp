@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "stride/problem/config_error.hpp"
+#include "stride/problem/config_keys.hpp"
 
 namespace stride::problem {
 namespace {
@@ -29,32 +30,18 @@ std::vector<std::size_t> PlanarChain::actuated_joints() const {
 }
 
 void PlanarChain::validate() const {
-  const auto finite = [](const std::string& field, double v, const char* unit) {
-    if (!std::isfinite(v)) bad(field, v, std::string("a finite number (") + unit + ")");
+  check_ranges(chain_keys(), *this, "problem.model.");
+  const auto element = [](const char* list, std::size_t i) {
+    return "problem.model." + std::string(list) + "[" + std::to_string(i) + "].";
   };
-  finite("base.x", base_x, "m");
-  finite("base.y", base_y, "m");
-  finite("base.angle", base_angle, "rad");
   for (std::size_t i = 0; i < joints.size(); ++i) {
-    const std::string j = "joints[" + std::to_string(i) + "]";
-    finite(j + ".offset[0]", joints[i].offset_x, "m");
-    finite(j + ".offset[1]", joints[i].offset_y, "m");
-    finite(j + ".angle_offset", joints[i].angle_offset, "rad");
-    finite(j + ".axis[0]", joints[i].axis_x, "unit vector");
-    finite(j + ".axis[1]", joints[i].axis_y, "unit vector");
+    check_ranges(joint_keys(), joints[i], element("joints", i));
   }
   for (std::size_t i = 0; i < links.size(); ++i) {
-    const std::string l = "links[" + std::to_string(i) + "]";
-    finite(l + ".mass", links[i].mass, "kg");
-    finite(l + ".length", links[i].length, "m");
-    finite(l + ".com[0]", links[i].com_x, "m");
-    finite(l + ".com[1]", links[i].com_y, "m");
-    finite(l + ".inertia", links[i].inertia, "kg m^2");
+    check_ranges(link_keys(), links[i], element("links", i));
   }
-  for (std::size_t c = 0; c < contacts.size(); ++c) {
-    const std::string k = "contacts[" + std::to_string(c) + "]";
-    finite(k + ".point[0]", contacts[c].x, "m");
-    finite(k + ".point[1]", contacts[c].y, "m");
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    check_ranges(contact_point_keys(), contacts[i], element("contacts", i));
   }
   if (joints.empty()) {
     throw ConfigError("problem.model.joints", "[]", "at least one joint");
@@ -64,17 +51,6 @@ void PlanarChain::validate() const {
                       std::to_string(joints.size()) + " links, one per joint");
   }
   for (std::size_t i = 0; i < links.size(); ++i) {
-    const std::string l = "links[" + std::to_string(i) + "]";
-    // Bounded far beyond any robot: larger finite values overflow the dynamics' products.
-    if (!(links[i].mass > 0 && links[i].mass <= 1e9)) {
-      bad(l + ".mass", links[i].mass, "a number in (0, 1e9] (kg)");
-    }
-    if (!(links[i].length >= 0 && links[i].length <= 1e6)) {
-      bad(l + ".length", links[i].length, "a number in [0, 1e6] (m)");
-    }
-    if (!(links[i].inertia >= 0 && links[i].inertia <= 1e12)) {
-      bad(l + ".inertia", links[i].inertia, "a number in [0, 1e12] (kg m^2)");
-    }
     const Joint& j = joints[i];
     if (j.type == JointType::kPrismatic) {
       const double norm = std::hypot(j.axis_x, j.axis_y);

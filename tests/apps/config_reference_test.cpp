@@ -11,6 +11,8 @@
 #include <set>
 
 #include "run_config.hpp"
+#include "stride/backends/solver.hpp"
+#include "stride/problem/config_keys.hpp"
 #include "temp_dir.hpp"
 
 namespace stride::apps {
@@ -45,7 +47,7 @@ std::vector<RunConfig> samples() {
       {"problem.N=37", "problem.slope=0.1234567890123", "problem.q_final=[3, 0.7, -1.5]",
        "problem.weights.sliding=0.5", "problem.fn_min=0.25", "solver.ipopt.tol=1e-9",
        "solver.ipopt.max_iter=77", "solver.ipopt.mu_strategy=adaptive",
-       "solver.ipopt.bound_push=1.0", "solver.slsqp.max_iter=5", "solver.ceres.penalty=10",
+       "solver.ipopt.bound_push=1.0", "solver.slsqp.max_eval=5", "solver.ceres.rho_init=20",
        "solver.log=solver", "solver.option_file=" + option_file,
        "warm_start=earlier/trajectory.csv", "strategy.type=two-stage",
        "strategy.warm_start_mode=primal-dual", "strategy.physical_transfer=true",
@@ -54,6 +56,15 @@ std::vector<RunConfig> samples() {
       "strategy: {type: continuation, stages: [{N: 20, contact: {kappa: 1000}}, {N: 40}]}",
       "continuation", {"problem.model=cart_double_pendulum", "problem.distance=1"}));
   out.push_back(parse_run_config_text(kChain, "chain", {}));
+  // Every option a backend defines, at its default (which the reader must accept).
+  std::vector<std::string> options;
+  for (const std::string& b : backends::backend_names()) {
+    for (const backends::BackendOption& o : backends::make_solver(b)->options()) {
+      options.push_back("solver." + b + "." + o.spec.name + "=" +
+                        problem::value_text(o.default_value));
+    }
+  }
+  out.push_back(parse_run_config_text("", "every backend option", options));
   return out;
 }
 
@@ -126,8 +137,72 @@ TEST(ConfigReference, EveryKeyHasADefaultOrSaysWhy) {
   for (const ConfigKey& k : config_keys()) {
     EXPECT_NE(md.find("| `" + k.key + "` |"), std::string::npos) << k.key;
   }
-  EXPECT_NE(md.find("| `problem.N` | integer | `200` |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| `problem.model.links[].mass` | number | `1.0` |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `problem.N` | an integer in [2, 1000000] | `200` |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| `problem.model.links[].mass` | a number in (0, 1e9] (kg) | `1.0` |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| `solver.slsqp.max_eval` | an integer in [1, 2147483647] | `5000` |"),
+            std::string::npos)
+      << md;
+}
+
+TEST(ConfigYaml, PrintsQFinalAsTheDefaultWhenNotGiven) {
+  const std::string text = to_yaml(parse_run_config_text("", "defaults", {}));
+  EXPECT_NE(text.find("q_final: ~  # default: q_initial, travel_joint moved by distance"),
+            std::string::npos)
+      << text;
+  const RunConfig given = parse_run_config_text("", "given", {"problem.q_final=[3, 0.7, -1.5]"});
+  EXPECT_NE(to_yaml(given).find("q_final: [3.0, 0.7, -1.5]"), std::string::npos);
+  // ~ is the default again, also over a value given earlier.
+  EXPECT_FALSE(
+      parse_run_config_text("problem: {q_final: [3, 0.7, -1.5]}", "reset", {"problem.q_final=~"})
+          .problem.q_final);
+}
+
+/// Each key of the problem's table, set by --set to its default's text, gives the default
+/// configuration: the reader takes every key by the table's name and kind.
+TEST(ConfigReference, EveryProblemKeyIsReadByItsTableEntry) {
+  const RunConfig defaults = parse_run_config_text("", "defaults", {});
+  for (const auto& k : problem::problem_keys()) {
+    const RunConfig r = parse_run_config_text(
+        "", "one key", {"problem." + k.name + "=" + problem::value_text(k.get(defaults.problem))});
+    EXPECT_EQ(r.problem, defaults.problem) << k.name;
+  }
+}
+
+/// The option maps of every backend are checked whichever backend runs: the reference's
+/// drift (solver.slsqp.max_iter listed, refused by SLSQP, accepted unread under Ipopt) is gone.
+TEST(ConfigReference, EveryBackendsOptionsAreCheckedWhicheverRuns) {
+  const auto key_of = [](const std::vector<std::string>& sets) {
+    try {
+      parse_run_config_text("", "options", sets);
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(key_of({"solver.slsqp.max_iter=5"}), "solver.slsqp.max_iter");
+  EXPECT_EQ(key_of({"solver.ceres.penalty=10"}), "solver.ceres.penalty");
+  EXPECT_EQ(key_of({"solver.ceres.rho_init=-1"}), "solver.ceres.rho_init");
+  EXPECT_EQ(key_of({"solver.ceres.rho_init=100", "solver.ceres.rho_max=10"}),
+            "solver.ceres.rho_max");
+  EXPECT_EQ(key_of({"solver.slsqp.stop_rule=never"}), "solver.slsqp.stop_rule");
+  EXPECT_EQ(key_of({"solver.slsqp.max_eval=1.5"}), "solver.slsqp.max_eval");
+  EXPECT_EQ(key_of({"solver.ipopt.no_such_option=1"}), "solver.ipopt.no_such_option");
+  EXPECT_EQ(key_of({"solver.ipopt.linear_solver=ma27"}), "solver.ipopt.linear_solver");
+  EXPECT_EQ(key_of({"solver.ipopt.stride_zero_pivot_tolerance=0.5"}),
+            "solver.ipopt.stride_zero_pivot_tolerance");
+  EXPECT_EQ(key_of({"solver.ipopt.max_iter=abc"}), "solver.ipopt.max_iter");
+  EXPECT_EQ(key_of({"solver.backend=slsqp", "solver.ipopt.nonsense=1"}), "solver.ipopt.nonsense");
+  EXPECT_EQ(key_of({"solver.ipopt.mu_strategy=adaptive", "solver.ipopt.tol=1e-9",
+                    "solver.slsqp.max_eval=10", "solver.ceres.schedule=classic"}),
+            "(no error)");
+  try {
+    parse_run_config_text("", "options", {"solver.slsqp.stop_rule=never"});
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.allowed(), "restart, no_tolerances or nlopt");
+  }
 }
 
 }  // namespace

@@ -247,39 +247,122 @@ struct AlOptions {
   std::int64_t threads = 1;
 };
 
-/// The options, or the message naming the first bad one.
+/// The largest integer option: Ceres counts in an int.
+constexpr double kLargestCount = std::numeric_limits<int>::max();
+
+/// solver.ceres.*: each option once, with its range and meaning (docs/config.md lists them).
+const std::vector<problem::Key<AlOptions>>& ceres_table() {
+  using O = AlOptions;
+  using problem::key;
+  using problem::ValueKind;
+  const auto count = [](std::string name, std::string meaning, auto field) {
+    return key<O>({.name = std::move(name),
+                   .kind = ValueKind::kInteger,
+                   .meaning = std::move(meaning),
+                   .range = problem::closed(1, kLargestCount)},
+                  field);
+  };
+  static const std::vector<problem::Key<O>> table{
+      key<O>(
+          {.name = "constraint_tol",
+           .meaning = "max |violation| of each constraint and bound, in the problem's units",
+           .range = problem::above(0)},
+          [](auto& o) -> auto& { return o.tol; }),
+      key<O>(
+          {.name = "optimality_tol",
+           .meaning = "the last subproblem's projected gradient (scaled)",
+           .range = problem::above(0)},
+          [](auto& o) -> auto& { return o.optimality_tol; }),
+      key<O>(
+          {.name = "schedule",
+           .kind = ValueKind::kWord,
+           .meaning = "the outer loop: LANCELOT's (multipliers updated when the violation "
+                      "meets eta_k, else rho raised) or stride's earlier rule",
+           .words = {"lancelot", "classic"}},
+          [](auto& o) -> auto& { return o.schedule; }),
+      key<O>(
+          {.name = "rho_init", .meaning = "the first penalty", .range = problem::above(0)},
+          [](auto& o) -> auto& { return o.rho_init; }),
+      key<O>(
+          {.name = "rho_factor",
+           .meaning = "the penalty's growth when raised",
+           .range = problem::above(1),
+           .default_note = "100 (schedule classic: 10)"},
+          [](auto& o) -> auto& { return o.rho_factor; }),
+      key<O>(
+          {.name = "rho_max",
+           .meaning = "the largest penalty (at least rho_init)",
+           .range = problem::above(0)},
+          [](auto& o) -> auto& { return o.rho_max; }),
+      count(
+          "max_outer", "outer iterations", [](auto& o) -> auto& { return o.max_outer; }),
+      count(
+          "max_inner_iterations", "Ceres iterations per subproblem",
+          [](auto& o) -> auto& { return o.max_inner; }),
+      key<O>(
+          {.name = "scaling_max_gradient",
+           .meaning = "rows scaled down to this gradient, as Ipopt's "
+                      "nlp_scaling_max_gradient (0: none)",
+           .range = problem::at_least(0)},
+          [](auto& o) -> auto& { return o.scaling_max_gradient; }),
+      key<O>(
+          {.name = "bound_handling",
+           .kind = ValueKind::kWord,
+           .meaning = "lagrangian: each finite bound a hinge in the augmented Lagrangian; "
+                      "ceres: Ceres's own projection (stalls where a step pushes a variable "
+                      "into its bound)",
+           .words = {"lagrangian", "ceres"}},
+          [](auto& o) -> auto& { return o.bound_handling; }),
+      key<O>(
+          {.name = "trust_region",
+           .kind = ValueKind::kWord,
+           .meaning = "Ceres's trust-region strategy",
+           .words = {"levenberg_marquardt", "dogleg"}},
+          [](auto& o) -> auto& { return o.trust_region; }),
+      key<O>(
+          {.name = "linear_solver",
+           .kind = ValueKind::kWord,
+           .meaning = "Ceres's linear solver",
+           .words = {"sparse_normal_cholesky", "dense_qr"}},
+          [](auto& o) -> auto& { return o.linear; }),
+      key<O>(
+          {.name = "objective_offset",
+           .meaning = "added to f before its square root, where the NLP has no least-squares "
+                      "form",
+           .range = problem::finite()},
+          [](auto& o) -> auto& { return o.offset; }),
+      key<O>(
+          {.name = "max_time",
+           .meaning = "time limit (0: none)",
+           .range = problem::at_least(0, "s")},
+          [](auto& o) -> auto& { return o.max_time; }),
+      count(
+          "threads", "Ceres's threads", [](auto& o) -> auto& { return o.threads; }),
+  };
+  return table;
+}
+
+std::vector<OptionProblem> read_options(const OptionMap& options, AlOptions& o) {
+  std::vector<OptionProblem> problems = read_option_table("ceres", ceres_table(), options, o);
+  // The classic rule raised rho tenfold; LANCELOT's tau is 100.
+  if (o.schedule == "classic" && !options.count("rho_factor")) o.rho_factor = 10;
+  if (!(o.rho_max >= o.rho_init)) {
+    const auto it = options.find("rho_max");
+    problems.push_back(
+        {"solver.ceres.rho_max",
+         it == options.end() ? problem::number_text(o.rho_max) : option_text(it->second),
+         "a number >= rho_init = " + problem::number_text(o.rho_init)});
+  }
+  return problems;
+}
+
+/// The options, or the message naming every bad one.
 std::string read_options(const SolveOptions& options, AlOptions& o) {
   OptionMap merged = options.defaults;  // then the user's, which win
   for (const auto& [key, value] : options.options) merged[key] = value;
-  OptionReader read("ceres", merged);
-  o.tol = read.number("constraint_tol", o.tol);
-  o.optimality_tol = read.number("optimality_tol", o.optimality_tol);
-  o.schedule = read.text("schedule", o.schedule, {"lancelot", "classic"});
-  o.max_outer = read.integer("max_outer", o.max_outer);
-  o.rho_init = read.number("rho_init", o.rho_init);
-  // The classic rule raised rho tenfold; LANCELOT's tau is 100.
-  o.rho_factor = read.number("rho_factor", o.schedule == "classic" ? 10 : o.rho_factor);
-  o.rho_max = read.number("rho_max", o.rho_max);
-  o.max_inner = read.integer("max_inner_iterations", o.max_inner);
-  o.max_time = read.number("max_time", o.max_time);
-  read.require(o.max_time >= 0, "max_time", "seconds >= 0 (0: no limit)");
-  o.offset = read.number("objective_offset", o.offset);
-  o.scaling_max_gradient = read.number("scaling_max_gradient", o.scaling_max_gradient);
-  o.trust_region = read.text("trust_region", o.trust_region, {"levenberg_marquardt", "dogleg"});
-  o.bound_handling = read.text("bound_handling", o.bound_handling, {"lagrangian", "ceres"});
-  o.linear = read.text("linear_solver", o.linear, {"sparse_normal_cholesky", "dense_qr"});
-  o.threads = read.integer("threads", o.threads);
-  read.require(o.tol > 0, "constraint_tol", "a number > 0");
-  read.require(o.optimality_tol > 0, "optimality_tol", "a number > 0");
-  read.require(o.rho_init > 0, "rho_init", "a number > 0");
-  read.require(o.rho_factor > 1, "rho_factor", "a number > 1");
-  read.require(o.rho_max >= o.rho_init, "rho_max", "a number >= rho_init");
-  read.require(o.max_outer >= 1, "max_outer", "an integer >= 1");
-  read.require(o.max_inner >= 1, "max_inner_iterations", "an integer >= 1");
-  read.require(o.scaling_max_gradient >= 0, "scaling_max_gradient", "a number >= 0 (0: none)");
-  read.require(o.threads >= 1, "threads", "an integer >= 1");
-  const std::string e = read.error(options.option_file);
-  return e;
+  std::vector<OptionProblem> problems = read_options(merged, o);
+  for (auto& p : option_file_problem("ceres", options.option_file)) problems.push_back(p);
+  return option_problems_text(problems);
 }
 
 /// The start (the warm start's x clamped into the bounds), the scaling there, each constraint
@@ -578,6 +661,11 @@ void report(const OuterLoop& l, const Shared& s, const AlOptions& o, SolveResult
 
 class CeresSolver final : public Solver {
  public:
+  std::vector<BackendOption> options() const override { return describe_options(ceres_table()); }
+  std::vector<OptionProblem> check_options(const OptionMap& options) const override {
+    AlOptions o;
+    return read_options(options, o);
+  }
   // The augmented Lagrangian starts from WarmStart::lambda; it has no barrier, and its
   // iterations are inner Levenberg-Marquardt steps, not the ones a strategy's guard counts.
   SolverCapabilities capabilities() const override { return {.multiplier_warm_start = true}; }

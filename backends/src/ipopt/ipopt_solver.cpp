@@ -251,32 +251,66 @@ struct StrideSide {
 /// The option stride_zero_pivot_tolerance's range (stride's LDLᵀ refuses 1 and above).
 constexpr double kLargestZeroPivotTolerance = 1e-2;
 
-/// Sets one option; an integer may stand for a real, and text for either. linear_solver is
-/// ours to read: "stride" reaches Ipopt as "ma57" (the hook's name, see stride_linear_solver.hpp);
-/// "ma57" itself is refused, since it could only mean stride's solver under another name.
-/// stride_zero_pivot_tolerance never reaches Ipopt.
+/// The Ipopt options stride reads itself, each once with its range and meaning.
+const std::vector<problem::Key<StrideSide>>& stride_side_table() {
+  using problem::key;
+  static const std::vector<problem::Key<StrideSide>> table{
+      key<StrideSide>(
+          {.name = "linear_solver",
+           .kind = problem::ValueKind::kWord,
+           .meaning = "stride: stride's own sparse LDLT (linalg/); mumps: Ipopt's own "
+                      "default (Debian's Ipopt has no HSL or Pardiso)",
+           .words = {"stride", "mumps"}},
+          [](auto& side) -> auto& { return side.linear_solver; }),
+      key<StrideSide>(
+          {.name = "stride_zero_pivot_tolerance",
+           .meaning = "stride's LDLT: a pivot at most this times its equilibrated "
+                      "column is zero (the matrix singular to Ipopt)",
+           .range = problem::closed(0, kLargestZeroPivotTolerance)},
+          [](auto& side) -> auto& { return side.zero_pivot_tolerance; }),
+  };
+  return table;
+}
+
+const problem::Key<StrideSide>* stride_side_key(const std::string& name) {
+  for (const auto& k : stride_side_table()) {
+    if (k.name == name) return &k;
+  }
+  return nullptr;
+}
+
+/// stride's defaults for Ipopt's own options, before the option file's and the user's.
+OptionMap stride_ipopt_defaults() {
+  return {
+      {"tol", 1e-8},
+      // Ipopt tests tol on its scaled problem, and the unscaled violation only against
+      // constr_viol_tol (1e-4; acceptable_constr_viol_tol 1e-2): with rows scaled down by its
+      // gradient-based scaling it called points violated by 1e-5 solved. stride calls nothing
+      // converged above kConvergedViolation, so Ipopt is asked for that too.
+      {"constr_viol_tol", kConvergedViolation},
+      {"acceptable_constr_viol_tol", kConvergedViolation},
+      // Ipopt solves on bounds relaxed by bound_relax_factor (1e-8) and would move its answer
+      // back inside the original ones, which leaves stiff rows violated (1e-5 where 1e-8 of a
+      // variable meets a contact stiffness of 1e4): the point it converged at is returned
+      // instead, its bound violation (at most ~1e-8) recomputed and reported.
+      {"honor_original_bounds", std::string("no")},
+      {"max_iter", std::int64_t{5000}},
+      {"ma57_pivtol", kStridePivotTolerance},  // read only by stride's solver
+  };
+}
+
+/// Sets one option; an integer may stand for a real, and text for either. The options of
+/// stride_side_table() are ours to read: linear_solver "stride" reaches Ipopt as "ma57" (the
+/// hook's name, see stride_linear_solver.hpp; "ma57" itself is refused, since it could only mean
+/// stride's solver under another name), stride_zero_pivot_tolerance never reaches Ipopt.
 bool set_option(Ipopt::OptionsList& list, const std::string& key, const OptionValue& v,
                 StrideSide& side) {
-  if (key == "linear_solver") {
-    const auto* text = std::get_if<std::string>(&v);
-    // The only two this Ipopt has (Debian's has no HSL or Pardiso): refused here, before
-    // Ipopt prints its whole option table.
-    if (!text || (*text != "stride" && *text != "mumps")) return false;
-    side.linear_solver = *text;
-    return list.SetStringValue(key, *text == "stride" ? "ma57" : *text);
-  }
-  if (key == "stride_zero_pivot_tolerance") {
-    double d = 0;
-    if (const auto* i = std::get_if<std::int64_t>(&v)) {
-      d = static_cast<double>(*i);
-    } else if (const auto* x = std::get_if<double>(&v)) {
-      d = *x;
-    } else {
-      return false;
-    }
-    if (!(d >= 0 && d <= kLargestZeroPivotTolerance)) return false;
-    side.zero_pivot_tolerance = d;
-    return true;
+  if (const problem::Key<StrideSide>* k = stride_side_key(key)) {
+    const problem::KeyValue value = option_key_value(*k, v);
+    if (!k->accepts(value)) return false;
+    k->set(side, value);
+    if (key != "linear_solver") return true;
+    return list.SetStringValue(key, side.linear_solver == "stride" ? "ma57" : side.linear_solver);
   }
   if (const auto* i = std::get_if<std::int64_t>(&v)) {
     // Ipopt's integers are an Index (int): a larger value would wrap (2^32 + 1 to 1), so it is
@@ -292,12 +326,9 @@ bool set_option(Ipopt::OptionsList& list, const std::string& key, const OptionVa
 
 /// What a rejected option of `key` may be, for the message.
 std::string allowed_values(const std::string& key) {
-  if (key == "linear_solver") return ": allowed: stride (stride's own sparse LDLᵀ), mumps";
-  if (key == "stride_zero_pivot_tolerance") {
-    return ": allowed: a number in [0, " + option_text(OptionValue{kLargestZeroPivotTolerance}) +
-           "] (stride's LDLᵀ: a pivot at most this times its equilibrated column is zero)";
-  }
-  return ": Ipopt rejected it (unknown name, wrong type or out of range)";
+  if (const problem::Key<StrideSide>* k = stride_side_key(key)) return k->allowed();
+  return "an Ipopt option of Ipopt's type and range (Ipopt rejected it: unknown name, wrong type "
+         "or out of range)";
 }
 
 SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
@@ -392,6 +423,22 @@ std::string linear_solver_of(const SolveOptions& options) {
 
 class IpoptSolver final : public Solver {
  public:
+  std::vector<BackendOption> options() const override {
+    return describe_options(stride_side_table());
+  }
+  OptionMap default_options() const override { return stride_ipopt_defaults(); }
+  std::vector<OptionProblem> check_options(const OptionMap& options) const override {
+    // An application without a console: Ipopt's complaints about a name go to the problem list.
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+    StrideSide side;
+    std::vector<OptionProblem> problems;
+    for (const auto& [key, value] : options) {
+      if (!set_option(*app->Options(), key, value, side)) {
+        problems.push_back({"solver.ipopt." + key, option_text(value), allowed_values(key)});
+      }
+    }
+    return problems;
+  }
   std::string name() const override { return "ipopt"; }
 
   SolverCapabilities capabilities() const override {
@@ -419,20 +466,7 @@ class IpoptSolver final : public Solver {
     StrideSide side;
     opts.SetStringValue("linear_solver",
                         side.linear_solver == "stride" ? "ma57" : side.linear_solver);
-    opts.SetNumericValue("tol", 1e-8);
-    // Ipopt tests tol on its scaled problem, and the unscaled violation only against
-    // constr_viol_tol (1e-4; acceptable_constr_viol_tol 1e-2): with rows scaled down by its
-    // gradient-based scaling it called points violated by 1e-5 solved. stride calls nothing
-    // converged above kConvergedViolation, so Ipopt is asked for that too.
-    opts.SetNumericValue("constr_viol_tol", kConvergedViolation);
-    opts.SetNumericValue("acceptable_constr_viol_tol", kConvergedViolation);
-    // Ipopt solves on bounds relaxed by bound_relax_factor (1e-8) and would move its answer back
-    // inside the original ones, which leaves stiff rows violated (1e-5 where 1e-8 of a variable
-    // meets a contact stiffness of 1e4): the point it converged at is returned instead, its
-    // bound violation (at most ~1e-8) recomputed and reported.
-    opts.SetStringValue("honor_original_bounds", "no");
-    opts.SetIntegerValue("max_iter", 5000);
-    opts.SetNumericValue("ma57_pivtol", kStridePivotTolerance);  // read only by stride's solver
+    for (const auto& [key, value] : stride_ipopt_defaults()) set_option(opts, key, value, side);
     opts.SetStringValue("sb", "yes");
     opts.SetIntegerValue("print_level", options.solver_log ? 5 : 0);
     const WarmStart* w = options.warm_start;
@@ -476,7 +510,8 @@ class IpoptSolver final : public Solver {
     for (const auto& [key, value] : options.options) {
       if (!set_option(opts, key, value, side)) {
         result.status = SolveStatus::kInvalidOption;
-        result.message = "solver.ipopt." + key + " = " + option_text(value) + allowed_values(key);
+        result.message = "solver.ipopt." + key + " = " + option_text(value) +
+                         ": allowed: " + allowed_values(key);
         return result;
       }
     }

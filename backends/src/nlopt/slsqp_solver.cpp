@@ -26,6 +26,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -204,33 +205,103 @@ struct SlsqpOptions {
   double restart_objective_factor = 0.01;  // the objective's weight in every run after the first
 };
 
+/// The largest integer option: NLopt and the restart loop count in an int.
+constexpr double kLargestCount = std::numeric_limits<int>::max();
+
+/// solver.slsqp.*: each option once, with its range and meaning (docs/config.md lists them).
+const std::vector<problem::Key<SlsqpOptions>>& slsqp_table() {
+  using O = SlsqpOptions;
+  using problem::key;
+  using problem::ValueKind;
+  static const std::vector<problem::Key<O>> table{
+      key<O>(
+          {.name = "constraint_tol",
+           .meaning = "max |violation| of each constraint, in the problem's units",
+           .range = problem::above(0)},
+          [](auto& o) -> auto& { return o.constraint_tol; }),
+      key<O>(
+          {.name = "ftol_rel",
+           .meaning = "NLopt's relative objective tolerance",
+           .range = problem::at_least(0)},
+          [](auto& o) -> auto& { return o.ftol_rel; }),
+      key<O>(
+          {.name = "xtol_rel",
+           .meaning = "NLopt's relative step tolerance",
+           .range = problem::at_least(0)},
+          [](auto& o) -> auto& { return o.xtol_rel; }),
+      key<O>(
+          {.name = "stop_rule",
+           .kind = ValueKind::kWord,
+           .meaning = "what ends it on ftol/xtol (or round-off) while violated: restart starts "
+                      "it again from where it stopped (max_restarts; three restarts in a row "
+                      "that do not lower the violation by a tenth end it), no_tolerances turns "
+                      "ftol/xtol off, nlopt accepts NLopt's stop as it is",
+           .words = {"restart", "no_tolerances", "nlopt"}},
+          [](auto& o) -> auto& { return o.stop_rule; }),
+      key<O>(
+          {.name = "max_restarts",
+           .kind = ValueKind::kInteger,
+           .meaning = "restarts of stop_rule restart",
+           .range = problem::closed(0, kLargestCount)},
+          [](auto& o) -> auto& { return o.max_restarts; }),
+      key<O>(
+          {.name = "restart_objective_factor",
+           .meaning = "the objective's weight in every run after the first (the same KKT "
+                      "points, a merit function that lets it step toward feasibility)",
+           .range = problem::left_open(0, 1)},
+          [](auto& o) -> auto& { return o.restart_objective_factor; }),
+      key<O>(
+          {.name = "variable_scaling",
+           .kind = ValueKind::kWord,
+           .meaning = "hessian: units where the identity, its first quasi-Newton matrix, "
+                      "matches the Lagrangian's curvature at the start",
+           .words = {"hessian", "none"}},
+          [](auto& o) -> auto& { return o.variable_scaling; }),
+      key<O>(
+          {.name = "scaling_max_gradient",
+           .meaning = "rows scaled down to this gradient, as Ipopt's "
+                      "nlp_scaling_max_gradient (0: no row scaling)",
+           .range = problem::at_least(0)},
+          [](auto& o) -> auto& { return o.scaling_max_gradient; }),
+      key<O>(
+          {.name = "obj_scaling_factor",
+           .meaning = "times the objective's gradient-based factor, as Ipopt's option",
+           .range = problem::above(0)},
+          [](auto& o) -> auto& { return o.obj_scaling_factor; }),
+      key<O>(
+          {.name = "fixed_variables",
+           .kind = ValueKind::kWord,
+           .meaning = "remove: SLSQP sees the free variables only",
+           .words = {"remove", "keep"}},
+          [](auto& o) -> auto& { return o.fixed_variables; }),
+      key<O>(
+          {.name = "max_eval",
+           .kind = ValueKind::kInteger,
+           .meaning = "objective evaluations over all restarts (one per iteration, plus line "
+                      "searches)",
+           .range = problem::closed(1, kLargestCount)},
+          [](auto& o) -> auto& { return o.max_eval; }),
+      key<O>(
+          {.name = "max_time",
+           .meaning = "time limit (0: none)",
+           .range = problem::at_least(0, "s")},
+          [](auto& o) -> auto& { return o.max_time; }),
+      key<O>(
+          {.name = "memory_limit_mb",
+           .meaning = "a problem whose dense workspace would need more is refused before "
+                      "starting (status refused, the estimate in the message)",
+           .range = problem::above(0, "MB")},
+          [](auto& o) -> auto& { return o.memory_limit_mb; }),
+  };
+  return table;
+}
+
 std::string read_options(const SolveOptions& options, SlsqpOptions& o) {
   OptionMap merged = options.defaults;  // then the user's, which win
   for (const auto& [key, value] : options.options) merged[key] = value;
-  OptionReader read("slsqp", merged);
-  o.constraint_tol = read.number("constraint_tol", o.constraint_tol);
-  o.ftol_rel = read.number("ftol_rel", o.ftol_rel);
-  o.xtol_rel = read.number("xtol_rel", o.xtol_rel);
-  o.max_eval = read.integer("max_eval", o.max_eval);
-  o.max_time = read.number("max_time", o.max_time);
-  read.require(o.max_time >= 0, "max_time", "seconds >= 0 (0: no limit)");
-  o.memory_limit_mb = read.number("memory_limit_mb", o.memory_limit_mb);
-  o.scaling_max_gradient = read.number("scaling_max_gradient", o.scaling_max_gradient);
-  o.stop_rule = read.text("stop_rule", o.stop_rule, {"restart", "no_tolerances", "nlopt"});
-  o.max_restarts = read.integer("max_restarts", o.max_restarts);
-  o.obj_scaling_factor = read.number("obj_scaling_factor", o.obj_scaling_factor);
-  o.variable_scaling = read.text("variable_scaling", o.variable_scaling, {"none", "hessian"});
-  o.restart_objective_factor = read.number("restart_objective_factor", o.restart_objective_factor);
-  o.fixed_variables = read.text("fixed_variables", o.fixed_variables, {"remove", "keep"});
-  read.require(o.constraint_tol > 0, "constraint_tol", "a number > 0");
-  read.require(o.max_eval >= 1, "max_eval", "an integer >= 1");
-  read.require(o.max_restarts >= 0, "max_restarts", "an integer >= 0");
-  read.require(o.scaling_max_gradient >= 0, "scaling_max_gradient", "a number >= 0 (0: none)");
-  read.require(o.obj_scaling_factor > 0, "obj_scaling_factor", "a number > 0");
-  read.require(o.restart_objective_factor > 0 && o.restart_objective_factor <= 1,
-               "restart_objective_factor", "a number in (0, 1]");
-  const std::string e = read.error(options.option_file);
-  return e;
+  std::vector<OptionProblem> problems = read_option_table("slsqp", slsqp_table(), merged, o);
+  for (auto& p : option_file_problem("slsqp", options.option_file)) problems.push_back(p);
+  return option_problems_text(problems);
 }
 
 /// Each constraint side as SLSQP wants it (g = b, or sign (g - b) <= 0), with its row's scale.
@@ -418,6 +489,11 @@ void label(const Runs& runs, const Context& c, const SlsqpOptions& o, SolveResul
 
 class SlsqpSolver final : public Solver {
  public:
+  std::vector<BackendOption> options() const override { return describe_options(slsqp_table()); }
+  std::vector<OptionProblem> check_options(const OptionMap& options) const override {
+    SlsqpOptions o;
+    return read_option_table("slsqp", slsqp_table(), options, o);
+  }
   std::string name() const override { return "slsqp"; }
 
   SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) override {

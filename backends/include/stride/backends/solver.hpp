@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "stride/problem/key_table.hpp"
 #include "stride/problem/nlp.hpp"
 
 namespace stride::backends {
@@ -53,6 +54,22 @@ using OptionMap = std::map<std::string, OptionValue>;
 /// An option's value from text: an integer if all of it reads as one, else a number, else the
 /// text itself ("100" -> 100, "1e-8" -> 1e-8, "adaptive" -> "adaptive").
 OptionValue parse_option_value(const std::string& text);
+
+/// An option a backend defines (solver.<backend>.<name>): registered once with its type, range
+/// and meaning (stride/problem/key_table.hpp), and its default. The backend reads its options
+/// through the same table, and docs/config.md lists it.
+struct BackendOption {
+  problem::KeySpec spec;
+  problem::KeyValue default_value;
+};
+
+/// An option a backend refuses: solver.<backend>.<option> (or solver.option_file), the value as
+/// given, and what is allowed.
+struct OptionProblem {
+  std::string key, value, allowed;
+};
+/// "key = value: allowed: ..." for each, joined by ". ".
+std::string option_problems_text(const std::vector<OptionProblem>& problems);
 
 /// Starting point; multipliers optional (empty vectors: none).
 /// Every backend checks the sizes (std::invalid_argument when one does not fit the NLP, never a
@@ -196,6 +213,18 @@ class Solver {
   /// Strategies ask this instead of the backend's name. Default: none of the requests.
   virtual SolverCapabilities capabilities() const { return {}; }
   virtual SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) = 0;
+  /// The options this backend defines, in the order docs/config.md lists them. Ipopt: the ones
+  /// stride reads itself (its own hundreds are Ipopt's to document). Default: none.
+  virtual std::vector<BackendOption> options() const { return {}; }
+  /// stride's defaults for options the solver itself defines (Ipopt's tol...), which a solve
+  /// applies before the user's; for the reference. Default: none.
+  virtual OptionMap default_options() const { return {}; }
+  /// Every option of `options` (as a user gives them under solver.<backend>) that a solve would
+  /// refuse, without solving: unknown names, wrong types, values out of range. Default: none.
+  virtual std::vector<OptionProblem> check_options(const OptionMap& options) const {
+    (void)options;
+    return {};
+  }
   /// Whether solves with these options may run on two threads at once, each with a solver of
   /// its own (strategies::race asks). Default: yes. Ipopt with MUMPS: no (MUMPS as Ipopt 3.11
   /// drives it keeps global state; such solves are serialized in a process anyway).
@@ -218,35 +247,18 @@ inline constexpr double kStridePivotTolerance = 1e-6;
 /// the zero-pivot tolerance under Ipopt).
 inline constexpr double kStrideZeroPivotTolerance = 1e-20;
 
-/// Ipopt (interior point), exact Hessian. Defaults: tol 1e-8, constr_viol_tol and
-/// acceptable_constr_viol_tol kConvergedViolation (its unscaled feasibility), max_iter 5000. Its
-/// linear solver (option linear_solver): "stride" (the default), stride's own sparse LDLᵀ
-/// (linalg/), or "mumps", Ipopt's own default.
+/// Ipopt (interior point), exact Hessian, with stride's defaults for some of its options and two
+/// options of stride's own, linear_solver "stride" (the default: stride's sparse LDLᵀ, linalg/)
+/// and stride_zero_pivot_tolerance (Solver::options() and default_options(); docs/config.md).
 std::unique_ptr<Solver> make_ipopt_solver();
 
 /// NLopt's SLSQP (sequential quadratic programming with a dense quasi-Newton matrix). It sees
 /// the free variables only (fixed_variables = keep: all), in units where the identity, its first
 /// quasi-Newton matrix, matches the Lagrangian's curvature at the start, and the objective and
 /// constraint rows scaled down the way Ipopt's gradient-based scaling does; it is converged only
-/// when it stopped on ftol or xtol with every constraint within constraint_tol. Options
-/// (SolveOptions::options):
-///   constraint_tol (1e-8)   max |violation| of each constraint, in the problem's units;
-///   ftol_rel (1e-12), xtol_rel (1e-10)  its stopping tolerances;
-///   stop_rule ("restart")   what ends it on ftol/xtol (or round-off) while violated: "restart"
-///                           starts it again from where it stopped (max_restarts, 20; three
-///                           restarts in a row that do not lower the violation by a tenth end
-///                           it), its objective weighted by restart_objective_factor (0.01: the
-///                           same KKT points, but a merit function that lets it take the steps
-///                           toward feasibility its line search refused), "no_tolerances" turns
-///                           ftol/xtol off, "nlopt" accepts NLopt 2.7.1's stop as it is;
-///   variable_scaling ("hessian" | "none"), scaling_max_gradient (100; 0: no row scaling),
-///   obj_scaling_factor (1), fixed_variables ("remove" | "keep");
-///   max_eval (5000)         objective evaluations over all restarts (one per SLSQP iteration,
-///                           plus line searches);
-///   max_time (0: none)      seconds;
-///   memory_limit_mb (2048)  the dense workspace SLSQP would need is estimated before starting
-///                           and a larger problem is refused (status kRefused, the estimate in
-///                           the message).
+/// when it stopped on ftol or xtol with every constraint within constraint_tol, and restarts
+/// where it stopped violated (stop_rule). Its options, with their ranges and defaults, are its
+/// Solver::options() (docs/config.md, solver.slsqp.*).
 std::unique_ptr<Solver> make_slsqp_solver();
 
 /// Ceres on an augmented Lagrangian: Levenberg-Marquardt (or dogleg) on the least-squares
@@ -258,12 +270,8 @@ std::unique_ptr<Solver> make_slsqp_solver();
 /// updated when the violation meets eta_k, else rho raised; converged when the constraints and
 /// bounds hold to constraint_tol and the last subproblem was solved to optimality_tol (or
 /// Ceres could make no more progress on it). Its returned point may violate a bound by up to
-/// constraint_tol, as it may a constraint. Options:
-///   constraint_tol (1e-8), optimality_tol (1e-6), schedule ("lancelot" | "classic": stride's
-///   earlier rule), rho_init (10), rho_factor (100; classic 10), rho_max (1e12), max_outer (50),
-///   max_inner_iterations (1000), scaling_max_gradient (100; 0: none), bound_handling,
-///   trust_region ("levenberg_marquardt" | "dogleg"), linear_solver ("sparse_normal_cholesky" |
-///   "dense_qr"), max_time (0: none), objective_offset (0), threads (1).
+/// constraint_tol, as it may a constraint. Its options, with their ranges and defaults, are its
+/// Solver::options() (docs/config.md, solver.ceres.*).
 std::unique_ptr<Solver> make_ceres_solver();
 
 /// "ipopt", "slsqp" or "ceres"; std::invalid_argument otherwise.

@@ -1,0 +1,90 @@
+#include "run_keys.hpp"
+
+#include "strategy_registry.hpp"
+
+namespace stride::apps {
+namespace {
+
+using problem::Key;
+using problem::KeyValue;
+using problem::ValueKind;
+
+/// Empty text is how RunConfig says "none" for a path; the writer leaves an absent one out.
+KeyValue path_value(const std::string& path) { return path.empty() ? KeyValue{} : KeyValue{path}; }
+void set_path(std::string& path, const KeyValue& v) {
+  path = std::holds_alternative<std::string>(v) ? std::get<std::string>(v) : std::string();
+}
+
+std::vector<Key<RunConfig>> make_run_keys() {
+  using R = RunConfig;
+  return {
+      problem::key<R>(
+          {.name = "solver.backend",
+           .kind = ValueKind::kWord,
+           .meaning = "the NLP solver",
+           .words = backends::backend_names()},
+          [](auto& r) -> auto& { return r.backend; }),
+      problem::key<R>(
+          {.name = "solver.log",
+           .kind = ValueKind::kWord,
+           .meaning = "stride's progress lines, or the solver's own log",
+           .words = {"progress", "solver"}},
+          [](const R& r) -> KeyValue { return std::string(r.solver_log ? "solver" : "progress"); },
+          [](R& r, const KeyValue& v) { r.solver_log = std::get<std::string>(v) == "solver"; }),
+      problem::key<R>(
+          {.name = "solver.option_file",
+           .kind = ValueKind::kPath,
+           .meaning = "an Ipopt option file (ipopt.opt format), read before solver.ipopt; "
+                      "relative: beside the configuration file",
+           .default_note = "(none)"},
+          [](const R& r) { return path_value(r.option_file); },
+          [](R& r, const KeyValue& v) { set_path(r.option_file, v); }),
+      problem::key<R>(
+          {.name = "warm_start",
+           .kind = ValueKind::kPath,
+           .meaning = "start from an earlier trajectory.csv instead of the naive guess; "
+                      "relative: beside the configuration file",
+           .default_note = "(none)"},
+          [](const R& r) { return path_value(r.warm_start); },
+          [](R& r, const KeyValue& v) { set_path(r.warm_start, v); }),
+      problem::key<R>(
+          {.name = "strategy.type",
+           .kind = ValueKind::kWord,
+           .meaning = strategy_how_text(),
+           .words = strategy_names()},
+          [](auto& r) -> auto& { return r.strategy; }),
+      problem::key<R>(
+          {.name = "strategy.warm_start_mode",
+           .kind = ValueKind::kWord,
+           .meaning = "what a stage hands the next",
+           .words = {"primal", "primal-dual", "ipopt"}},
+          [](auto& r) -> auto& { return r.warm_start_mode; }),
+      problem::key<R>(
+          {.name = "strategy.physical_transfer",
+           .kind = ValueKind::kFlag,
+           .meaning = "continuation: recompute contact forces and scale multipliers "
+                      "when the grid changes"},
+          [](auto& r) -> auto& { return r.physical_transfer; }),
+      problem::key<R>(
+          {.name = "strategy.predict",
+           .kind = ValueKind::kFlag,
+           .meaning = "continuation: start a stage from the secant of the two "
+                      "before it"},
+          [](auto& r) -> auto& { return r.predict; }),
+  };
+}
+
+}  // namespace
+
+const std::vector<Key<RunConfig>>& run_keys() {
+  static const std::vector<Key<RunConfig>> keys = make_run_keys();
+  return keys;
+}
+
+const std::vector<std::string>& run_map_keys() {
+  static const std::vector<std::string> keys{"problem",      "solver.ipopt",    "solver.slsqp",
+                                             "solver.ceres", "strategy.stage1", "strategy.stages"};
+  return keys;
+}
+
+}  // namespace stride::apps

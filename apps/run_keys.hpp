@@ -1,0 +1,20 @@
+#pragma once
+// The run's own configuration keys (solver.*, warm_start, strategy.*), each registered once like
+// the problem's (stride/problem/config_keys.hpp): the reader, the writer and docs/config.md
+// read this table. The keys whose values are maps (problem, solver.<backend>, strategy.stage1,
+// strategy.stages) are read by hand in run_config.cpp.
+
+#include <string>
+#include <vector>
+
+#include "run_config.hpp"
+#include "stride/problem/key_table.hpp"
+
+namespace stride::apps {
+
+const std::vector<problem::Key<RunConfig>>& run_keys();
+
+/// The top-level sections and map-valued keys the reader takes besides run_keys(), dotted.
+const std::vector<std::string>& run_map_keys();
+
+}  // namespace stride::apps

@@ -27,6 +27,7 @@
 #include "strategy_registry.hpp"
 #include "stride/problem/config_keys.hpp"
 #include "stride/problem/fd_check.hpp"
+#include "stride/strategies/auto_strategy.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "stride/strategies/race.hpp"
 #include "trajectory_io.hpp"

@@ -1,4 +1,6 @@
 stride_library(strategies
+  src/auto_strategy.cpp
+  src/chain.cpp
   src/continuation.cpp
   src/grid_transfer.cpp
   src/race.cpp

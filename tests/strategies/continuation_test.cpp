@@ -10,6 +10,7 @@
 #include <set>
 
 #include "stride/problem/transcription.hpp"
+#include "stride/strategies/auto_strategy.hpp"
 #include "stride/strategies/grid_transfer.hpp"
 
 namespace stride::strategies {
@@ -265,7 +266,7 @@ TEST(Continuation, TheAutoScheduleGoesFromCoarseAndSmoothToTheTarget) {
   for (std::size_t i = 0; i < stages.size(); ++i) {
     EXPECT_TRUE(stages[i].physical_transfer);
     EXPECT_EQ(stages[i].may_fail, i + 1 < stages.size());
-    EXPECT_EQ(stages[i].warm_iteration_limit.has_value(), i + 1 < stages.size());
+    EXPECT_EQ(stages[i].warm.iteration_limit.has_value(), i + 1 < stages.size());
     // Predicted: the tightening steps from the second on (the first one's two predecessors,
     // the coarse stage and the regrid, are on different grids).
     EXPECT_EQ(stages[i].predict, i >= 3) << i;

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "stride/problem/transcription.hpp"
+#include "stride/strategies/auto_strategy.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "stride/strategies/grid_transfer.hpp"
 

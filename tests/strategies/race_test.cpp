@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "stride/strategies/auto_strategy.hpp"
+
 namespace stride::strategies {
 namespace {
 

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "stride/strategies/auto_strategy.hpp"
 #include "stride/strategies/continuation.hpp"
 
 namespace stride::strategies {

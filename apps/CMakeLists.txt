@@ -12,6 +12,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py 
 
 add_library(stride_app STATIC
   ad_demo.cpp
+  check_derivatives_command.cpp
   compare.cpp
   compare_report.cpp
   compare_starts.cpp
@@ -23,9 +24,12 @@ add_library(stride_app STATIC
   key_yaml.cpp
   output_dir.cpp
   performance_profile.cpp
+  plot_runner.cpp
   run_config.cpp
   run_keys.cpp
   solve_command.cpp
+  solve_progress.cpp
+  solve_summary.cpp
   strategy_registry.cpp
   study.cpp
   study_grid.cpp

@@ -1,7 +1,6 @@
 #pragma once
 // `stride solve` and `stride check-derivatives`.
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -22,9 +21,8 @@ struct SolveCommandOptions {
 /// Exit codes: 0 converged, 1 solver did not converge (results written), 2 bad input,
 /// 130 interrupted (last iterate written); main adds 3 for an internal error (a bug).
 int run_solve(const SolveCommandOptions& options);
-/// Runs an embedded plotting script on `dir` with Debian's python3 and matplotlib (STRIDE_PYTHON
-/// overrides the interpreter). Empty on success, else why nothing was drawn.
-std::string run_plot_script(const char* script_text, const std::filesystem::path& dir);
+/// `stride check-derivatives` (check_derivatives_command.cpp): the configuration's NLP against
+/// finite differences; 0 when every derivative agrees.
 int run_check_derivatives(const SolveCommandOptions& options);
 
 }  // namespace stride::apps

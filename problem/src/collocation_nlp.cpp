@@ -138,14 +138,14 @@ void CollocationNlp::reconfigure(ProblemConfig config) {
   least_squares_.reset();  // it holds a copy of the parameters
 }
 
-CollocationNlp& reuse_recording(std::unique_ptr<CollocationNlp>& slot,
-                                const ProblemConfig& config) {
-  if (slot && CollocationNlp::same_recording(slot->config(), config)) {
-    slot->reconfigure(config);
-  } else {
-    slot = std::make_unique<CollocationNlp>(config);
+CollocationNlp& RecordingPool::get(const ProblemConfig& config) {
+  for (const auto& nlp : nlps_) {
+    if (!CollocationNlp::same_recording(nlp->config(), config)) continue;
+    nlp->reconfigure(config);
+    return *nlp;
   }
-  return *slot;
+  nlps_.push_back(std::make_unique<CollocationNlp>(config));
+  return *nlps_.back();
 }
 
 void CollocationNlp::apply_configuration() {

@@ -202,10 +202,10 @@ std::vector<Stage> smooth_chain(const Stage& coarse, const problem::ProblemConfi
 StrategyResult run_auto_chains(const problem::ProblemConfig& target, backends::Solver& solver,
                                WarmStartMode mode, const backends::SolveOptions& options,
                                const std::function<void(const Stage&)>& on_stage_start,
-                               const StartPoint* first_start) {
+                               const StartPoint* first_start, problem::RecordingPool* pool) {
   const Schedule plain = schedule_parts(target, options, kAttempts[0].start_relaxation);
   if (!plain.coarse || first_start) {
-    return run_continuation(flatten(plain), solver, mode, first_start, on_stage_start);
+    return run_continuation(flatten(plain), solver, mode, first_start, on_stage_start, pool);
   }
   StrategyResult out;
   for (const Attempt& a : kAttempts) {
@@ -213,7 +213,7 @@ StrategyResult run_auto_chains(const problem::ProblemConfig& target, backends::S
     StrategyResult ran;
     if (a.after_smooth) {
       const StrategyResult smooth = run_continuation(smooth_chain(*plain.coarse, target), solver,
-                                                     mode, nullptr, on_stage_start);
+                                                     mode, nullptr, on_stage_start, pool);
       append(out, smooth);
       if (interrupted(smooth)) return out;  // the user's stop: no other attempt
       const StageResult smooth_end = smooth.stages.back();
@@ -222,9 +222,10 @@ StrategyResult run_auto_chains(const problem::ProblemConfig& target, backends::S
           smooth_end.config.contact.kappa != first.config.contact.kappa) {
         continue;
       }
-      ran = continue_from(&smooth_end, flatten(std::move(s), false), solver, mode, on_stage_start);
+      ran = continue_from(&smooth_end, flatten(std::move(s), false), solver, mode, on_stage_start,
+                          pool);
     } else {
-      ran = run_continuation(flatten(std::move(s)), solver, mode, nullptr, on_stage_start);
+      ran = run_continuation(flatten(std::move(s)), solver, mode, nullptr, on_stage_start, pool);
     }
     append(out, ran);
     if (ran.converged() || interrupted(ran)) return out;
@@ -262,16 +263,19 @@ std::string number(double x) {
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
                         WarmStartMode mode, const backends::SolveOptions& given_options,
                         const std::function<void(const Stage&)>& on_stage_start,
-                        const StartPoint* first_start) {
+                        const StartPoint* first_start, problem::RecordingPool* recordings) {
+  problem::RecordingPool own;
+  problem::RecordingPool* pool = recordings ? recordings : &own;
   // All of the run's chains share one cache: the fallback and the rescue meet the grids the
   // first try did.
   backends::SolveOptions options = given_options;
   if (!options.analysis_cache) options.analysis_cache = backends::make_analysis_cache();
   if (target.N > kAutoLargestContinuationN && !first_start) {
     const std::vector<Stage> direct{Stage{"single", target, options}};
-    return run_continuation(direct, solver, mode, nullptr, on_stage_start);
+    return run_continuation(direct, solver, mode, nullptr, on_stage_start, pool);
   }
-  StrategyResult out = run_auto_chains(target, solver, mode, options, on_stage_start, first_start);
+  StrategyResult out =
+      run_auto_chains(target, solver, mode, options, on_stage_start, first_start, pool);
   if (first_start || out.stages.empty() || interrupted(out)) return out;
   const double growth = objective_growth(out, target.N);
   std::string why;
@@ -286,7 +290,8 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
   } else {
     return out;
   }
-  // The direct solve is the single stage's: its own analysis cache, as a first solve has.
+  // The direct solve is the single stage's: its own analysis cache, as a first solve has; the
+  // target grid's recording is the chain's.
   backends::SolveOptions direct_options = given_options;
   direct_options.analysis_cache = nullptr;
   if (budget) {
@@ -295,7 +300,7 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
   }
   const std::size_t chain_end = out.stages.size() - 1;
   const StrategyResult direct = run_continuation({Stage{"direct", target, direct_options}}, solver,
-                                                 mode, nullptr, on_stage_start);
+                                                 mode, nullptr, on_stage_start, pool);
   out.stages.insert(out.stages.end(), direct.stages.begin(), direct.stages.end());
   if (interrupted(direct)) return out;  // the user's stop is the answer
   const backends::SolveResult& kept = out.stages[chain_end].result;

@@ -180,7 +180,8 @@ void solve_predicted(const Stage& st, problem::CollocationNlp& nlp, backends::So
 StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stages,
                          backends::Solver& solver, WarmStartMode mode,
                          const StartPoint* first_start,
-                         const std::function<void(const Stage&)>& on_stage_start) {
+                         const std::function<void(const Stage&)>& on_stage_start,
+                         problem::RecordingPool* recordings) {
   StrategyResult out;
   // One cache for the chain's solves unless the caller gave one: stages on one grid share the
   // linear solver's symbolic analysis (backends::AnalysisCache).
@@ -188,14 +189,16 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
   ChainState state;
   state.seed = seed;
   if (seed) state.source_layout.emplace(seed->config);
-  // One recording per grid: a stage that differs from the last only in parameters (contact,
-  // slope, weights, bounds) reconfigures its NLP instead of recording and colouring it again.
-  std::unique_ptr<problem::CollocationNlp> recorded;
+  // One recording per grid: a stage on a grid recorded before (it differs only in parameters:
+  // contact, slope, weights, bounds) reconfigures that NLP instead of recording and colouring
+  // it again.
+  problem::RecordingPool own;
+  problem::RecordingPool& pool = recordings ? *recordings : own;
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const Stage& st = stages[i];
     const auto setup_wall0 = std::chrono::steady_clock::now();
     const double setup_cpu0 = backends::thread_cpu_seconds();
-    problem::CollocationNlp& nlp = problem::reuse_recording(recorded, st.config);
+    problem::CollocationNlp& nlp = pool.get(st.config);
     const SetupTime setup{
         std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_wall0).count(),
         backends::thread_cpu_seconds() - setup_cpu0};
@@ -250,14 +253,16 @@ StrategyResult run_chain(const StageResult* seed, const std::vector<Stage>& stag
 
 StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solver& solver,
                                 WarmStartMode mode, const StartPoint* first_start,
-                                const std::function<void(const Stage&)>& on_stage_start) {
-  return run_chain(nullptr, stages, solver, mode, first_start, on_stage_start);
+                                const std::function<void(const Stage&)>& on_stage_start,
+                                problem::RecordingPool* recordings) {
+  return run_chain(nullptr, stages, solver, mode, first_start, on_stage_start, recordings);
 }
 
 StrategyResult continue_from(const StageResult* from, const std::vector<Stage>& stages,
                              backends::Solver& solver, WarmStartMode mode,
-                             const std::function<void(const Stage&)>& on_stage_start) {
-  return run_chain(from, stages, solver, mode, nullptr, on_stage_start);
+                             const std::function<void(const Stage&)>& on_stage_start,
+                             problem::RecordingPool* recordings) {
+  return run_chain(from, stages, solver, mode, nullptr, on_stage_start, recordings);
 }
 
 }  // namespace stride::strategies

@@ -10,6 +10,7 @@
 #include <deque>
 #include <numbers>
 #include <optional>
+#include <set>
 
 #include "stride/problem/transcription.hpp"
 #include "stride/strategies/auto_strategy.hpp"
@@ -395,6 +396,27 @@ TEST(Predictor, AutoOnALargeGridSolvesTheTargetDirectly) {
   run_auto(bound, scheduled, WarmStartMode::kPrimal);
   ASSERT_GT(scheduled.calls.size(), 1u);
   EXPECT_EQ(scheduled.calls[0].N, bound.N / 4);
+}
+
+/// Record once: all of auto's chains (the smooth try, the fallback, the rescue) and its direct
+/// solve run on one recording per grid, and the caller's pool holds them afterwards (the app
+/// writes the stages' outputs from it).
+TEST(Predictor, AutoRecordsEachGridOnceAcrossItsChainsAndItsDirectSolve) {
+  const problem::ProblemConfig t = small();  // N = 12 <= kAutoAlwaysDirectN: a direct solve too
+  ScriptedSolver solver("ipopt");
+  const backends::SolveStatus max_it = backends::SolveStatus::kMaxIterations;
+  // As in the rescue test: smooth1 fails, the fallback goes astray, the rescue converges.
+  solver.script = {{max_it, {}}, {}, {}, {}, {max_it, {}}, {max_it, {}}};
+  problem::RecordingPool pool;
+  const StrategyResult r = run_auto(t, solver, WarmStartMode::kPrimal, {}, {}, nullptr, &pool);
+  ASSERT_TRUE(r.converged());
+  ASSERT_EQ(r.stages.back().label, "direct");
+  EXPECT_EQ(pool.size(), 2u);  // N = 10 and N = 12
+  std::set<const problem::Nlp*> nlps;
+  for (const auto& call : solver.calls) nlps.insert(call.nlp);
+  EXPECT_EQ(nlps.size(), 2u);
+  EXPECT_EQ(solver.calls.back().nlp, &pool.get(t));  // the direct solve: the chain's recording
+  EXPECT_EQ(&pool.get(t), &pool.get(t));
 }
 
 TEST(Predictor, StagesOnOneGridRunOnOneRecordingAndItsSetUpIsCounted) {

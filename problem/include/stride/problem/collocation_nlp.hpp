@@ -84,8 +84,20 @@ class CollocationNlp final : public Nlp {
   std::unique_ptr<LeastSquaresObjective> least_squares_;
 };
 
-/// `slot` made the transcription of `config`: the NLP it holds reconfigured when it was recorded
-/// for the same model and grid (CollocationNlp::same_recording), a new recording otherwise.
-CollocationNlp& reuse_recording(std::unique_ptr<CollocationNlp>& slot, const ProblemConfig& config);
+/// The recordings of a run, one per model and grid: each stage of a strategy, and the app that
+/// writes the stages' outputs, reconfigures the recording of its grid
+/// (CollocationNlp::same_recording) instead of recording it again. A reference from get() is
+/// valid while the pool lives, and holds the configuration of the last get() on that grid. Not
+/// for two threads at once.
+class RecordingPool {
+ public:
+  /// The transcription of `config`: its grid's recording reconfigured to it, or a new one.
+  CollocationNlp& get(const ProblemConfig& config);
+  /// How many grids have been recorded.
+  std::size_t size() const { return nlps_.size(); }
+
+ private:
+  std::vector<std::unique_ptr<CollocationNlp>> nlps_;
+};
 
 }  // namespace stride::problem

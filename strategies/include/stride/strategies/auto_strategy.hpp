@@ -64,10 +64,13 @@ inline constexpr int kAutoDirectIterationBudget = 3;
 /// smooth chain to try: auto_schedule runs from it. Without one, up to kAutoLargestContinuationN,
 /// the direct solve (labelled "direct") at or below kAutoAlwaysDirectN intervals, or where the
 /// chain went astray (kAutoAstrayObjectiveGrowth) or failed; the answer is the converged one of
-/// lower objective (StrategyResult::answer_index, answer_note).
+/// lower objective (StrategyResult::answer_index, answer_note). All of its chains and the direct
+/// solve take their NLPs from one pool (`recordings`, or the run's own): each grid is recorded
+/// once.
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
                         WarmStartMode mode, const backends::SolveOptions& options = {},
                         const std::function<void(const Stage&)>& on_stage_start = {},
-                        const StartPoint* first_start = nullptr);
+                        const StartPoint* first_start = nullptr,
+                        problem::RecordingPool* recordings = nullptr);
 
 }  // namespace stride::strategies

@@ -111,15 +111,18 @@ struct StrategyResult {
 /// of the same model (null: its naive guess); std::invalid_argument when it is of another model
 /// or its size does not match its layout. `on_stage_start` is told of each solve before it runs:
 /// a stage whose predicted start is abandoned is announced twice, first labelled
-/// `<label>-predicted`.
+/// `<label>-predicted`. Each stage's NLP comes from `recordings` (one recording per grid; null:
+/// a pool of the chain's own), where the caller finds them afterwards.
 StrategyResult run_continuation(const std::vector<Stage>& stages, backends::Solver& solver,
                                 WarmStartMode mode, const StartPoint* first_start = nullptr,
-                                const std::function<void(const Stage&)>& on_stage_start = {});
+                                const std::function<void(const Stage&)>& on_stage_start = {},
+                                problem::RecordingPool* recordings = nullptr);
 /// The same, the first stage starting from an earlier stage's result (moved onto its grid, with
 /// its multipliers, as between stages of one chain); `from` null: the naive guess.
 StrategyResult continue_from(const StageResult* from, const std::vector<Stage>& stages,
                              backends::Solver& solver, WarmStartMode mode,
-                             const std::function<void(const Stage&)>& on_stage_start = {});
+                             const std::function<void(const Stage&)>& on_stage_start = {},
+                             problem::RecordingPool* recordings = nullptr);
 
 /// The paper's two-stage strategy: stage 1 on N', kappa', vhat' (everything else as `target`),
 /// from the naive guess; stage 2 the target problem, warm-started from stage 1.

@@ -46,7 +46,7 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
   stages.input_map.reserve(N * layout_.stage_window());
   for (std::size_t k = 0; k < N; ++k) {
     for (std::size_t i = 0; i < layout_.stage_window(); ++i) {
-      stages.input_map.push_back(static_cast<std::uint32_t>(layout_.q(k, 0) + i));
+      stages.input_map.push_back(static_cast<std::uint32_t>(layout_.stage_input(k, i)));
     }
     for (std::size_t r = 0; r < cps; ++r) {
       stages.output_map.push_back(static_cast<std::int64_t>(1 + k * cps + r));
@@ -54,19 +54,16 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
     stages.output_map.push_back(0);  // the stage's objective terms
   }
   std::vector<ad::StageBlock> blocks{stages};
-  const std::size_t w = m + 2 * c;
-  if (w > 0) {
+  const CouplingWindow window(m, c);
+  if (window.side_size() > 0) {
     auto coupling = std::make_shared<ad::Tape>(
-        ad::record(2 * w, np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
+        ad::record(window.size(), np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
           return std::vector<Var>{coupling_function<Var>(m, c, z, p)};
         }));
     ad::StageBlock pairs{coupling, N - 1, {}, {}, all_params};
     for (std::size_t k = 0; k + 1 < N; ++k) {
-      for (std::size_t j = 0; j < w; ++j)
-        pairs.input_map.push_back(static_cast<std::uint32_t>(layout_.u(k, j)));
-      for (std::size_t j = 0; j < w; ++j) {
-        pairs.input_map.push_back(static_cast<std::uint32_t>(layout_.u(k + 1, j)));
-      }
+      const std::vector<std::uint32_t> inputs = coupling_inputs(layout_, k);
+      pairs.input_map.insert(pairs.input_map.end(), inputs.begin(), inputs.end());
       pairs.output_map.push_back(0);
     }
     blocks.push_back(std::move(pairs));

@@ -20,7 +20,9 @@ class CollocationLeastSquares final : public LeastSquaresObjective {
     const PlanarChain& chain = config.model;
     const std::size_t n = layout.dof(), m = layout.actuated(), c = layout.contacts();
     const std::size_t N = layout.intervals(), np = params_.size();
-    const std::size_t per_stage = m + n + c, w = m + 2 * c;
+    const std::size_t per_stage = m + n + c;
+    const CouplingWindow window(m, c);
+    const std::size_t w = window.side_size();  // coupling_residuals: one per control and force
     std::vector<std::uint32_t> all_params(np);
     std::iota(all_params.begin(), all_params.end(), 0u);
 
@@ -31,7 +33,7 @@ class CollocationLeastSquares final : public LeastSquaresObjective {
     ad::StageBlock stages{stage, N, {}, {}, all_params};
     for (std::size_t k = 0; k < N; ++k) {
       for (std::size_t i = 0; i < layout.stage_window(); ++i) {
-        stages.input_map.push_back(static_cast<std::uint32_t>(layout.q(k, 0) + i));
+        stages.input_map.push_back(static_cast<std::uint32_t>(layout.stage_input(k, i)));
       }
       for (std::size_t r = 0; r < per_stage; ++r) {
         stages.output_map.push_back(static_cast<std::int64_t>(k * per_stage + r));
@@ -41,17 +43,13 @@ class CollocationLeastSquares final : public LeastSquaresObjective {
     num_residuals_ = N * per_stage;
     if (w > 0 && N > 1) {
       auto coupling = std::make_shared<ad::Tape>(
-          ad::record(2 * w, np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
+          ad::record(window.size(), np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
             return coupling_residuals<Var>(m, c, z, p);
           }));
       ad::StageBlock pairs{coupling, N - 1, {}, {}, all_params};
       for (std::size_t k = 0; k + 1 < N; ++k) {
-        for (std::size_t j = 0; j < w; ++j) {
-          pairs.input_map.push_back(static_cast<std::uint32_t>(layout.u(k, j)));
-        }
-        for (std::size_t j = 0; j < w; ++j) {
-          pairs.input_map.push_back(static_cast<std::uint32_t>(layout.u(k + 1, j)));
-        }
+        const std::vector<std::uint32_t> inputs = coupling_inputs(layout, k);
+        pairs.input_map.insert(pairs.input_map.end(), inputs.begin(), inputs.end());
         for (std::size_t j = 0; j < w; ++j) {
           pairs.output_map.push_back(static_cast<std::int64_t>(num_residuals_ + k * w + j));
         }

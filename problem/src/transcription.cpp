@@ -7,20 +7,36 @@ namespace stride::problem {
 
 std::vector<double> parameter_vector(const ProblemConfig& c) {
   std::vector<double> p(u_max_parameter(c.u_max.size()));
-  p[kStep] = c.step();
-  p[kGravity] = c.gravity;
-  p[kSlope] = c.slope;
-  p[kF0] = c.contact.f0;
-  p[kKappa] = c.contact.kappa;
-  p[kMu] = c.contact.mu;
-  p[kVhat] = c.contact.vhat;
-  p[kWeightControl] = c.weights.control;
-  p[kWeightAcceleration] = c.weights.acceleration;
-  p[kWeightSliding] = c.weights.sliding;
-  p[kWeightControlRate] = c.weights.control_rate;
-  p[kWeightForceRate] = c.weights.force_rate;
+  const auto set = [&](Param which, double value) { p[parameter_index(which)] = value; };
+  set(Param::kStep, c.step());
+  set(Param::kGravity, c.gravity);
+  set(Param::kSlope, c.slope);
+  set(Param::kF0, c.contact.f0);
+  set(Param::kKappa, c.contact.kappa);
+  set(Param::kMu, c.contact.mu);
+  set(Param::kVhat, c.contact.vhat);
+  set(Param::kWeightControl, c.weights.control);
+  set(Param::kWeightAcceleration, c.weights.acceleration);
+  set(Param::kWeightSliding, c.weights.sliding);
+  set(Param::kWeightControlRate, c.weights.control_rate);
+  set(Param::kWeightForceRate, c.weights.force_rate);
   for (std::size_t j = 0; j < c.u_max.size(); ++j) p[u_max_parameter(j)] = c.u_max[j];
   return p;
+}
+
+std::vector<std::uint32_t> coupling_inputs(const Layout& layout, std::size_t k) {
+  const CouplingWindow w(layout.actuated(), layout.contacts());
+  std::vector<std::uint32_t> inputs(w.size());
+  for (std::size_t side = 0; side < 2; ++side) {
+    for (std::size_t j = 0; j < layout.actuated(); ++j) {
+      inputs[w.u(side, j)] = static_cast<std::uint32_t>(layout.u(k + side, j));
+    }
+    for (std::size_t c = 0; c < layout.contacts(); ++c) {
+      inputs[w.ft(side, c)] = static_cast<std::uint32_t>(layout.ft(k + side, c));
+      inputs[w.fn(side, c)] = static_cast<std::uint32_t>(layout.fn(k + side, c));
+    }
+  }
+  return inputs;
 }
 
 std::vector<double> naive_guess(const ProblemConfig& config) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "prr_closed_form.hpp"
 #include "stride/problem/collocation_nlp.hpp"
@@ -89,6 +90,41 @@ TEST(Transcription, SizesAndNonzerosAtN200) {
   EXPECT_LT(nlp.hessian_pattern().nnz(), 136u * 200 + 36u * 200);
   for (const auto& [i, j] : nlp.hessian_pattern().entries()) {
     EXPECT_LE(i - j, 2 * nlp.layout().stage_stride());
+  }
+}
+
+/// The parameter vector and the coupling window are laid out in one place each: every named
+/// parameter holds its configuration value, and every window entry is the variable its name says.
+TEST(Transcription, ParametersAndTheCouplingWindowAreFoundByName) {
+  ProblemConfig c;
+  c.model.contacts.push_back({"heel", 2, 0.1, 0.0});  // two contacts, two controls
+  c.u_max.back() = 7.0;
+  c.contact.kappa = 1234;
+  c.weights.force_rate = 0.5;
+  const std::vector<double> p = parameter_vector(c);
+  const std::size_t m = c.model.num_actuated(), contacts = c.model.contacts.size();
+  ASSERT_EQ(p.size(), parameter_index(Param::kCount) + m);
+  const Parameters<double> P(p);
+  EXPECT_EQ(P[Param::kKappa], 1234);
+  EXPECT_EQ(P[Param::kWeightForceRate], 0.5);
+  EXPECT_EQ(P[Param::kStep], c.step());
+  EXPECT_EQ(P.u_max(m - 1), 7.0);
+
+  const Layout L(c);
+  const CouplingWindow W(m, contacts);
+  ASSERT_GE(contacts, 2u);
+  for (std::size_t k : {std::size_t{0}, std::size_t{5}}) {
+    const std::vector<std::uint32_t> in = coupling_inputs(L, k);
+    ASSERT_EQ(in.size(), W.size());
+    std::set<std::uint32_t> distinct(in.begin(), in.end());
+    EXPECT_EQ(distinct.size(), in.size());
+    for (std::size_t side = 0; side < 2; ++side) {
+      for (std::size_t j = 0; j < m; ++j) EXPECT_EQ(in[W.u(side, j)], L.u(k + side, j));
+      for (std::size_t a = 0; a < contacts; ++a) {
+        EXPECT_EQ(in[W.ft(side, a)], L.ft(k + side, a));
+        EXPECT_EQ(in[W.fn(side, a)], L.fn(k + side, a));
+      }
+    }
   }
 }
 

@@ -28,7 +28,8 @@ namespace stride::problem {
 /// residuals.
 template <class T>
 std::vector<T> stage_residuals(const PlanarChain& chain, std::span<const T> z,
-                               std::span<const T> P) {
+                               std::span<const T> parameters) {
+  const Parameters<T> P(parameters);
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -38,13 +39,12 @@ std::vector<T> stage_residuals(const PlanarChain& chain, std::span<const T> z,
   const std::size_t n = chain.dof(), c = chain.contacts.size();
   const std::size_t m = chain.actuated_joints().size();
   const Layout L(n, m, c, 1);  // the window z, as stage_function's
-  const T& h = P[kStep];
+  const T& h = P[Param::kStep];
   std::vector<T> out;
   out.reserve(m + n + c);
-  const T control_scale = sqrt(2.0 * h * P[kWeightControl]);
-  for (std::size_t j = 0; j < m; ++j)
-    out.push_back(control_scale * z[L.u(0, j)] / P[u_max_parameter(j)]);
-  const T accel_scale = sqrt(2.0 * P[kWeightAcceleration] / h);
+  const T control_scale = sqrt(2.0 * h * P[Param::kWeightControl]);
+  for (std::size_t j = 0; j < m; ++j) out.push_back(control_scale * z[L.u(0, j)] / P.u_max(j));
+  const T accel_scale = sqrt(2.0 * P[Param::kWeightAcceleration] / h);
   for (std::size_t i = 0; i < n; ++i) out.push_back(accel_scale * (z[L.qd(1, i)] - z[L.qd(0, i)]));
   std::vector<T> qbar(n), qdbar(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -56,14 +56,15 @@ std::vector<T> stage_residuals(const PlanarChain& chain, std::span<const T> z,
     const ContactPoint& cp = chain.contacts[k];
     const ContactState<T> cs = contact_state(chain, pose, cp, qdbar);
     const T& vt = cs.slip_velocity;
-    const T fn = normal_force(cs.gap, P[kF0], P[kKappa]);
-    const T x = vt / P[kVhat];
+    const T fn = normal_force(cs.gap, P[Param::kF0], P[Param::kKappa]);
+    const T x = vt / P[Param::kVhat];
     // sqrt(tanh(x)/x): the quotient away from 0, its Taylor series (error < 1e-17) near it; the
     // guarded denominator keeps the branch not taken finite, derivatives included.
     const T x2 = x * x;
     const T safe = if_else(greater(x2, T(1e-8)), x, T(1.0));
     const T g = if_else(greater(x2, T(1e-8)), sqrt(tanh(safe) / safe), 1.0 - x2 / 6.0);
-    out.push_back(sqrt(2.0 * h * P[kWeightSliding] * P[kMu] * fn / P[kVhat]) * vt * g);
+    out.push_back(sqrt(2.0 * h * P[Param::kWeightSliding] * P[Param::kMu] * fn / P[Param::kVhat]) *
+                  vt * g);
   }
   return out;
 }
@@ -72,18 +73,22 @@ std::vector<T> stage_residuals(const PlanarChain& chain, std::span<const T> z,
 /// force-rate residuals.
 template <class T>
 std::vector<T> coupling_residuals(std::size_t actuated, std::size_t contacts, std::span<const T> z,
-                                  std::span<const T> P) {
+                                  std::span<const T> parameters) {
   using std::sqrt;
-  const std::size_t w = actuated + 2 * contacts;
-  const T& h = P[kStep];
+  const Parameters<T> P(parameters);
+  const CouplingWindow W(actuated, contacts);
+  const T& h = P[Param::kStep];
   std::vector<T> out;
-  out.reserve(w);
-  const T du_scale = sqrt(2.0 * P[kWeightControlRate] / h);
+  out.reserve(W.side_size());
+  const T du_scale = sqrt(2.0 * P[Param::kWeightControlRate] / h);
   for (std::size_t j = 0; j < actuated; ++j) {
-    out.push_back(du_scale * (z[w + j] - z[j]) / P[u_max_parameter(j)]);
+    out.push_back(du_scale * (z[W.u(1, j)] - z[W.u(0, j)]) / P.u_max(j));
   }
-  const T df_scale = sqrt(2.0 * P[kWeightForceRate] / h) / P[kF0];
-  for (std::size_t j = actuated; j < w; ++j) out.push_back(df_scale * (z[w + j] - z[j]));
+  const T df_scale = sqrt(2.0 * P[Param::kWeightForceRate] / h) / P[Param::kF0];
+  for (std::size_t c = 0; c < contacts; ++c) {
+    out.push_back(df_scale * (z[W.ft(1, c)] - z[W.ft(0, c)]));
+    out.push_back(df_scale * (z[W.fn(1, c)] - z[W.fn(0, c)]));
+  }
   return out;
 }
 

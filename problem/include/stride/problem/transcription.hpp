@@ -12,6 +12,7 @@
 // stages are a second, small stage function over N-1 pairs.
 
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -37,8 +38,10 @@ class Layout {
   std::size_t intervals() const { return N_; }
   std::size_t stage_stride() const { return 2 * n_ + m_ + 2 * c_; }
   /// The inputs of a stage function: stage k's variables and the node (q, qd) after them,
-  /// contiguous from q(k, 0).
+  /// contiguous from q(k, 0); the window is a one-interval layout's variables.
   std::size_t stage_window() const { return stage_stride() + 2 * n_; }
+  /// The variable of entry i of stage k's window.
+  std::size_t stage_input(std::size_t k, std::size_t i) const { return q(k, 0) + i; }
   std::size_t num_variables() const { return stage_stride() * N_ + 2 * n_; }
   std::size_t constraints_per_stage() const { return 2 * n_ + 2 * c_; }
   std::size_t num_constraints() const { return constraints_per_stage() * N_; }
@@ -68,13 +71,34 @@ class Layout {
   std::size_t n_, m_, c_, N_;
 };
 
-/// Positions in the parameter vector shared by every stage tape.
-enum Param : std::size_t {
-  kStep = 0,  // h = T / N (s)
-  kGravity,   // g (m/s^2)
-  kSlope,     // rad
-  kF0,        // N
-  kKappa,     // N/m
+/// The inputs of a coupling function: the controls and contact forces of interval k (side 0),
+/// then of interval k+1 (side 1); on each side the m controls, then ft and fn of each contact.
+class CouplingWindow {
+ public:
+  CouplingWindow(std::size_t actuated, std::size_t contacts) : m_(actuated), c_(contacts) {}
+  std::size_t side_size() const { return m_ + 2 * c_; }
+  std::size_t size() const { return 2 * side_size(); }
+  std::size_t u(std::size_t side, std::size_t j) const { return side * side_size() + j; }
+  std::size_t ft(std::size_t side, std::size_t c) const { return side * side_size() + m_ + 2 * c; }
+  std::size_t fn(std::size_t side, std::size_t c) const { return ft(side, c) + 1; }
+
+ private:
+  std::size_t m_, c_;
+};
+
+/// Where the entries of the coupling window of intervals k, k+1 sit in `layout`'s decision
+/// vector, in the window's order.
+std::vector<std::uint32_t> coupling_inputs(const Layout& layout, std::size_t k);
+
+/// The scalars of the parameter vector shared by every stage tape, in its order; the u_max of
+/// each actuated joint follow them (u_max_parameter). A new parameter is an entry here and its
+/// value in parameter_vector().
+enum class Param : std::size_t {
+  kStep,     // h = T / N (s)
+  kGravity,  // g (m/s^2)
+  kSlope,    // rad
+  kF0,       // N
+  kKappa,    // N/m
   kMu,
   kVhat,  // m/s
   kWeightControl,
@@ -82,11 +106,24 @@ enum Param : std::size_t {
   kWeightSliding,
   kWeightControlRate,
   kWeightForceRate,
-  kUMax0,  // u_max of the actuated joints follow, one each
+  kCount,  // not a parameter: how many there are
 };
 
+constexpr std::size_t parameter_index(Param p) { return static_cast<std::size_t>(p); }
 /// The position of actuated joint j's u_max in the parameter vector.
-constexpr std::size_t u_max_parameter(std::size_t j) { return kUMax0 + j; }
+constexpr std::size_t u_max_parameter(std::size_t j) { return parameter_index(Param::kCount) + j; }
+
+/// A parameter vector read by name: P[Param::kKappa], P.u_max(j).
+template <class T>
+class Parameters {
+ public:
+  explicit Parameters(std::span<const T> values) : values_(values) {}
+  const T& operator[](Param p) const { return values_[parameter_index(p)]; }
+  const T& u_max(std::size_t j) const { return values_[u_max_parameter(j)]; }
+
+ private:
+  std::span<const T> values_;
+};
 
 std::vector<double> parameter_vector(const ProblemConfig& config);
 
@@ -115,7 +152,8 @@ ContactState<T> contact_state(const PlanarChain& chain, const ChainPose<T>& pose
 /// contact and the stage's objective terms (last output).
 template <class T>
 std::vector<T> stage_function(const PlanarChain& chain, std::span<const T> z,
-                              std::span<const T> P) {
+                              std::span<const T> parameters) {
+  const Parameters<T> P(parameters);
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -125,7 +163,7 @@ std::vector<T> stage_function(const PlanarChain& chain, std::span<const T> z,
   // The window z: stage 0 of a one-interval layout and the first node of its stage 1; the
   // outputs: that layout's constraint rows, then the objective.
   const Layout L(n, m, c, 1);
-  const T& h = P[kStep];
+  const T& h = P[Param::kStep];
   std::vector<T> qbar(n), qdbar(n), dqd(n), qd_scaled(n);
   for (std::size_t i = 0; i < n; ++i) {
     qbar[i] = 0.5 * (z[L.q(0, i)] + z[L.q(1, i)]);
@@ -135,7 +173,8 @@ std::vector<T> stage_function(const PlanarChain& chain, std::span<const T> z,
   // B dqd + h (C qdbar + G) = RNEA(qbar, sqrt(h) qdbar, dqd, h gravity): C qd is quadratic in qd.
   const T sqrt_h = sqrt(h);
   for (std::size_t i = 0; i < n; ++i) qd_scaled[i] = sqrt_h * qdbar[i];
-  const T gs = P[kGravity] * sin(P[kSlope]), gc = P[kGravity] * cos(P[kSlope]);
+  const T gs = P[Param::kGravity] * sin(P[Param::kSlope]),
+          gc = P[Param::kGravity] * cos(P[Param::kSlope]);
   const Vec2<T> hg{-(h * gs), -(h * gc)};
   std::vector<T> out(L.constraints_per_stage() + 1);
   const std::vector<T> tau = inverse_dynamics<T>(chain, qbar, qd_scaled, dqd, hg);
@@ -150,14 +189,15 @@ std::vector<T> stage_function(const PlanarChain& chain, std::span<const T> z,
     const ContactState<T> cs = contact_state(chain, pose, cp, qdbar);
     const T& vt = cs.slip_velocity;
     add_point_force<T>(chain, pose, cs.offsets, {ft, fn}, Q);
-    out[L.normal_contact_row(0, k)] = fn - normal_force(cs.gap, P[kF0], P[kKappa]);
-    out[L.tangential_contact_row(0, k)] = ft - friction_force(fn, vt, P[kMu], P[kVhat]);
+    out[L.normal_contact_row(0, k)] = fn - normal_force(cs.gap, P[Param::kF0], P[Param::kKappa]);
+    out[L.tangential_contact_row(0, k)] =
+        ft - friction_force(fn, vt, P[Param::kMu], P[Param::kVhat]);
     sliding_power = sliding_power - ft * vt;
   }
   T control = T(0.0);
   for (std::size_t j = 0; j < m; ++j) {
     Q[act[j]] = Q[act[j]] + z[L.u(0, j)];
-    const T r = z[L.u(0, j)] / P[u_max_parameter(j)];
+    const T r = z[L.u(0, j)] / P.u_max(j);
     control = control + r * r;
   }
   T accel = T(0.0);
@@ -167,28 +207,35 @@ std::vector<T> stage_function(const PlanarChain& chain, std::span<const T> z,
     accel = accel + dqd[i] * dqd[i];
   }
   out[L.constraints_per_stage()] =
-      h * (P[kWeightControl] * control + P[kWeightSliding] * sliding_power) +
-      P[kWeightAcceleration] * accel / h;
+      h * (P[Param::kWeightControl] * control + P[Param::kWeightSliding] * sliding_power) +
+      P[Param::kWeightAcceleration] * accel / h;
   return out;
 }
 
-/// Neighbouring stages k, k+1: inputs (u[k], fC[k], u[k+1], fC[k+1]); output the variation
-/// terms h [w_du |du/h/umax|^2 + w_df |dfC/h|^2 / f0^2].
+/// Neighbouring stages k, k+1: inputs the CouplingWindow (u[k], fC[k], u[k+1], fC[k+1]); output the
+/// variation terms h [w_du |du/h/umax|^2 + w_df |dfC/h|^2 / f0^2].
 template <class T>
 T coupling_function(std::size_t actuated, std::size_t contacts, std::span<const T> z,
-                    std::span<const T> P) {
-  const std::size_t w = actuated + 2 * contacts;
-  const T& h = P[kStep];
+                    std::span<const T> parameters) {
+  const Parameters<T> P(parameters);
+  const CouplingWindow W(actuated, contacts);
+  const T& h = P[Param::kStep];
   T du = T(0.0), df = T(0.0);
   for (std::size_t j = 0; j < actuated; ++j) {
-    const T d = (z[w + j] - z[j]) / P[u_max_parameter(j)];
+    const T d = (z[W.u(1, j)] - z[W.u(0, j)]) / P.u_max(j);
     du = du + d * d;
   }
-  for (std::size_t j = actuated; j < w; ++j) {
-    const T d = z[w + j] - z[j];
+  const auto add_force_rate = [&](std::size_t now, std::size_t next) {
+    const T d = z[next] - z[now];
     df = df + d * d;
+  };
+  for (std::size_t c = 0; c < contacts; ++c) {
+    add_force_rate(W.ft(0, c), W.ft(1, c));
+    add_force_rate(W.fn(0, c), W.fn(1, c));
   }
-  return (P[kWeightControlRate] * du + P[kWeightForceRate] * df / (P[kF0] * P[kF0])) / h;
+  return (P[Param::kWeightControlRate] * du +
+          P[Param::kWeightForceRate] * df / (P[Param::kF0] * P[Param::kF0])) /
+         h;
 }
 
 /// The paper's naive guess (sec. 5.1): every variable zero except q, which moves from its

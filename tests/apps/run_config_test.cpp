@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "strategy_registry.hpp"
+#include "stride/strategies/auto_strategy.hpp"
 #include "temp_dir.hpp"
 
 namespace stride::apps {
@@ -144,6 +145,16 @@ TEST(RunConfig, ALongSetUpIsAnnouncedAndAShortOneIsNot) {
   c.model.joints.resize(1000, c.model.joints.back());
   c.model.links.resize(1000, c.model.links.back());
   EXPECT_NE(setup_notice(c).find(" h before"), std::string::npos) << setup_notice(c);
+}
+
+/// The registry's phrase for auto quotes auto's own bounds; it must move when they do.
+TEST(StrategyRegistry, AutosPhraseQuotesItsBounds) {
+  const std::string how(strategy_info(StrategyKind::kAuto).how);
+  EXPECT_NE(how.find("above N = " + std::to_string(strategies::kAutoLargestContinuationN)),
+            std::string::npos)
+      << how;
+  EXPECT_NE(how.find("N <= " + std::to_string(strategies::kAutoAlwaysDirectN)), std::string::npos)
+      << how;
 }
 
 TEST(StrategyRegistry, EveryStrategyIsAcceptedByNameAndTheListsComeFromTheTable) {

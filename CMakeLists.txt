@@ -79,6 +79,7 @@ add_subdirectory(linalg)
 add_subdirectory(problem)
 add_subdirectory(backends)
 add_subdirectory(strategies)
+add_subdirectory(mpc)
 add_subdirectory(apps)
 
 if(STRIDE_BUILD_TESTS)

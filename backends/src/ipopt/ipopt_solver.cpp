@@ -482,6 +482,7 @@ class IpoptSolver final : public Solver {
       opts.SetNumericValue("warm_start_mult_bound_push", 1e-9);
       opts.SetNumericValue("mu_init", 1e-4);
     }
+    if (options.initial_barrier) opts.SetNumericValue("mu_init", *options.initial_barrier);
     for (const auto& [key, value] : options.defaults) {
       if (!set_option(opts, key, value, side)) {
         result.status = SolveStatus::kInvalidOption;

@@ -131,6 +131,11 @@ struct SolveOptions {
   /// Barrier methods: the warm start is close to the solution, so keep it close. Use tiny
   /// pushes away from the bounds and a small initial barrier parameter.
   bool warm_start_near_solution = false;
+  /// Barrier methods: the barrier parameter to start from (Ipopt's mu_init; with
+  /// warm_start_near_solution it replaces that request's). A re-solve of a problem that moved
+  /// little since its last solution starts near the end of that solution's path, not back at
+  /// 1e-4 (measured for MPC steps: docs/experiments.md, MPC).
+  std::optional<double> initial_barrier;
 
   OptionMap options;  // passed through to the backend
   /// Ipopt's option file (ipopt.opt format), read before `options`, which win over it; empty:

@@ -1,0 +1,7 @@
+stride_library(mpc
+  src/controller.cpp
+  src/horizon_shift.cpp
+  src/plant.cpp
+)
+# Eigen is header-only and used inside the sources alone: nothing for users to find.
+target_link_libraries(stride_mpc PUBLIC stride::strategies PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)

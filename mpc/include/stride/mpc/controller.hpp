@@ -1,0 +1,110 @@
+#pragma once
+// MPC of a task (reach q_final and stop at T) on a simulated plant. The offline optimum (the
+// task solved on its own grid) is the reference. Every control period the plant's state is
+// measured (with noise) and a horizon [t, t + H] of a fixed number of intervals is solved from
+// it: ending on the reference's state at t + H (a receding horizon tracking the optimum), or,
+// once t + H reaches T (and always when H >= T), on the task's own final state (a shrinking
+// horizon). Each solve is warm-started from the last plan moved onto its horizon (primal and
+// dual, horizon_shift.hpp), under an iteration cap and a time cap, and the new plan's control is
+// applied from the moment it is ready: a solve's wall time is charged against the control
+// period, and one that overruns delays its plan and the next measurement, as on a robot. One
+// recording serves every step (the horizon's length, initial and final states are parameters and
+// bounds of the same NLP) and one analysis cache the linear solver.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "stride/backends/solver.hpp"
+#include "stride/mpc/plant.hpp"
+#include "stride/problem/config.hpp"
+
+namespace stride::mpc {
+
+enum class Delay {
+  kMeasured,  // a plan applies from its measurement time plus the solve's wall time
+  kNone,      // from its measurement time: the ideal controller (deterministic, for tests)
+};
+
+struct MpcOptions {
+  double control_period = 0.02;  // s
+  /// The horizon (s); at least the task's T: always to the end (shrinking).
+  double horizon = 1.5;
+  /// Intervals of every horizon: 150 over 1.5 s is a 10 ms step, near enough to the plant's
+  /// motion through contact that a step re-solves in a few iterations (at 30 ms the model's
+  /// contact timing is so far from the plant's that 20 iterations a step did not keep up:
+  /// docs/experiments.md, MPC).
+  int intervals = 150;
+  /// Below this much of the task left, the last plan is kept: a horizon this short has steps
+  /// of a few milliseconds, stiffer than the plan needs.
+  double min_horizon = 0.2;  // s
+  /// Per step (SolveOptions::iteration_cap): a capped step's iterate is used (real-time
+  /// iteration), so the cap bounds the step's time.
+  std::int64_t max_iterations = 8;
+  /// Where each step's barrier starts (SolveOptions::initial_barrier): the last plan is nearly
+  /// optimal, and a barrier restarted at 1e-4 leaves it (median 38 iterations a step against 5 at
+  /// 1e-6 with the plant as the model; 1e-8 and 1e-9 lost steps: docs/experiments.md, MPC).
+  double initial_barrier = 1e-6;
+  double max_step_seconds = 0;  // the solver's time limit per step; 0: the control period
+  double plant_step = 1e-3;     // s
+  Mismatch mismatch{};
+  std::vector<Push> pushes{};
+  double noise_q = 0, noise_qd = 0;  // standard deviations of the measurement noise
+  std::uint64_t seed = 1;
+  Delay delay = Delay::kMeasured;
+};
+
+/// One replanning step.
+struct StepLog {
+  double time = 0;  // of the measurement (s)
+  double horizon = 0;
+  int iterations = 0;
+  backends::SolveStatus status = backends::SolveStatus::kConverged;
+  bool used = false;  // its plan replaced the last one
+  double wall_s = 0;  // the step's compute time: shift, reconfigure, solve
+  /// Where it went: the solve (of which derivative evaluations and the linear solver's
+  /// factorizations and solves); the rest of wall_s is the step's own set-up.
+  double solve_s = 0, eval_s = 0, linear_solver_s = 0;
+  double applied_at = 0;  // when its plan took over (time + wall_s, or time without delay)
+  bool overrun = false;   // wall_s above the control period
+  double objective = 0;
+};
+
+/// The plant at one instant, with the control it was given.
+struct Sample {
+  double time = 0;
+  std::vector<double> q, qd, u, forces;
+};
+
+struct ClosedLoopResult {
+  std::vector<StepLog> steps;
+  std::vector<Sample> trajectory;  // every control period, and at T
+  bool plant_ok = true;
+  std::string failure;  // the plant's, when it failed
+  /// The offline plan the loop started from (also what open-loop replay applies).
+  backends::SolveResult plan;
+  double compute_wall_s = 0;  // all steps' wall time
+  /// The task's error at T: distance of every coordinate from q_final, and the velocities.
+  std::vector<double> final_error, final_velocity;
+  /// The plant's worst excursion beyond its bounds (q_lower/q_upper, qd_max) over the run.
+  double max_bound_violation = 0;
+};
+
+/// The offline plan: the task solved on its own grid (task.N over [0, T]) by `--strategy auto`:
+/// the controller's reference and first plan, and what open-loop replay applies.
+backends::SolveResult offline_plan(const problem::ProblemConfig& task, const MpcOptions& o,
+                                   backends::Solver& solver, const backends::SolveOptions& base);
+
+/// The closed loop from `plan` (offline_plan's). `on_step` is told of each step as it ends.
+ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o,
+                         backends::Solver& solver, const backends::SolveOptions& base,
+                         const backends::SolveResult& plan,
+                         const std::function<void(const StepLog&)>& on_step = {});
+
+/// The plan's controls applied to the plant with no feedback (the same plant, mismatch, pushes;
+/// no measurement, so no noise).
+ClosedLoopResult replay_open_loop(const problem::ProblemConfig& task, const MpcOptions& o,
+                                  const backends::SolveResult& plan);
+
+}  // namespace stride::mpc

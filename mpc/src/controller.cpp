@@ -1,0 +1,314 @@
+#include "stride/mpc/controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <random>
+#include <stdexcept>
+
+#include "stride/mpc/horizon_shift.hpp"
+#include "stride/problem/collocation_nlp.hpp"
+#include "stride/strategies/auto_strategy.hpp"
+#include "stride/strategies/grid_transfer.hpp"
+
+namespace stride::mpc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Times closer than this (s) are the same instant.
+constexpr double kSameTime = 1e-9;
+
+/// A plan: a solution, its grid and the horizon it spans.
+struct Plan {
+  problem::Layout layout;
+  std::vector<double> x, lambda, z_lower, z_upper;
+  Horizon horizon;
+  Trajectory trajectory() const { return {layout, x, horizon}; }
+};
+
+/// Step k's problem: the task from `start` over `length` on `intervals`, from the measured state
+/// (kept inside the bounds, which the transcription fixes it to), to the task's final state when
+/// the horizon reaches T, else to the reference's state at its end.
+problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, int intervals,
+                                      const Horizon& h, std::span<const double> q,
+                                      std::span<const double> qd, const Plan& reference) {
+  problem::ProblemConfig c = task;
+  c.N = intervals;
+  c.T = h.length;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    c.q_initial[i] = std::clamp(q[i], task.q_lower[i], task.q_upper[i]);
+    c.qd_initial[i] = std::clamp(qd[i], -task.qd_max[i], task.qd_max[i]);
+  }
+  if (h.start + h.length >= task.T - kSameTime) {
+    c.q_final = task.final_configuration();
+  } else {
+    std::vector<double> qf, qdf;
+    state_at(reference.trajectory(), h.start + h.length, qf, qdf);
+    c.q_final = qf;
+    c.qd_final = qdf;
+  }
+  return c;
+}
+
+bool finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+/// The plant driven by a plan, with a plan that takes over at a given time and pushes at theirs.
+class Simulation {
+ public:
+  Simulation(const problem::ProblemConfig& task, const MpcOptions& o, Plan first)
+      : task_(task),
+        plant_(plant_config(task, o.mismatch), o.plant_step),
+        state_(plant_.at_rest(task.q_initial)),
+        current_(std::move(first)),
+        pushes_(o.pushes) {
+    state_.qd = task.qd_initial;
+    std::sort(pushes_.begin(), pushes_.end(),
+              [](const Push& a, const Push& b) { return a.time < b.time; });
+  }
+
+  double time() const { return t_; }
+  const PlantState& state() const { return state_; }
+  const Plan& plan() const { return current_; }
+  bool ok() const { return failure_.empty(); }
+  const std::string& failure() const { return failure_; }
+
+  /// `next` takes over at time `at` (at or after now).
+  void take_over(Plan next, double at) {
+    pending_ = std::move(next);
+    pending_at_ = at;
+    if (pending_at_ <= t_ + kSameTime) switch_plan();
+  }
+
+  std::vector<double> control() const { return control_at(current_.trajectory(), t_ + kSameTime); }
+
+  /// Integrates up to `until`, the control piecewise constant between the plan's interval
+  /// boundaries, the plan switched and pushes applied at their times. False when the plant
+  /// failed (failure()).
+  bool run_to(double until) {
+    while (ok() && until - t_ > kSameTime) {
+      double next = until;
+      if (pending_) next = std::min(next, pending_at_);
+      if (push_ < pushes_.size()) next = std::min(next, std::max(pushes_[push_].time, t_));
+      const Horizon& h = current_.horizon;
+      const double step = h.step(current_.layout);
+      const double k = std::floor((t_ + kSameTime - h.start) / step);
+      if (k >= 0 && k + 1 < static_cast<double>(current_.layout.intervals())) {
+        next = std::min(next, h.start + (k + 1) * step);
+      }
+      if (next - t_ > kSameTime) {
+        const AdvanceReport r = plant_.advance(state_, control(), next - t_);
+        if (!r.ok) {
+          failure_ = r.failure + " (t = " + std::to_string(t_) + " s)";
+          return false;
+        }
+      }
+      t_ = std::max(t_, next);
+      while (push_ < pushes_.size() && pushes_[push_].time <= t_ + kSameTime) {
+        plant_.push(state_, pushes_[push_++]);
+      }
+      if (pending_ && pending_at_ <= t_ + kSameTime) switch_plan();
+    }
+    return ok();
+  }
+
+  Sample sample() const { return {t_, state_.q, state_.qd, control(), state_.forces}; }
+
+  /// How far the plant is beyond the task's bounds.
+  double bound_violation() const {
+    double worst = 0;
+    for (std::size_t i = 0; i < state_.q.size(); ++i) {
+      worst = std::max({worst, task_.q_lower[i] - state_.q[i], state_.q[i] - task_.q_upper[i],
+                        std::fabs(state_.qd[i]) - task_.qd_max[i]});
+    }
+    return worst;
+  }
+
+ private:
+  void switch_plan() {
+    current_ = std::move(*pending_);
+    pending_.reset();
+  }
+
+  const problem::ProblemConfig& task_;
+  Plant plant_;
+  PlantState state_;
+  Plan current_;
+  std::optional<Plan> pending_;
+  double pending_at_ = 0;
+  std::vector<Push> pushes_;
+  std::size_t push_ = 0;
+  double t_ = 0;
+  std::string failure_;
+};
+
+void check(const problem::ProblemConfig& task, const MpcOptions& o) {
+  const auto bad = [](const std::string& what) {
+    throw std::invalid_argument("stride::mpc: " + what);
+  };
+  if (!(o.control_period > 0 && o.control_period < task.T)) {
+    bad("control_period must be in (0, T)");
+  }
+  if (o.intervals < 2) bad("intervals must be at least 2");
+  if (!(o.horizon > 0)) bad("horizon must be positive");
+  if (!(o.plant_step > 0 && o.plant_step <= o.control_period)) {
+    bad("plant_step must be in (0, control_period]");
+  }
+  if (o.max_iterations < 1) bad("max_iterations must be at least 1");
+}
+
+void finish(const problem::ProblemConfig& task, Simulation& sim, ClosedLoopResult& out) {
+  out.plant_ok = sim.ok();
+  out.failure = sim.failure();
+  out.trajectory.push_back(sim.sample());
+  const std::vector<double> qf = task.final_configuration();
+  for (std::size_t i = 0; i < qf.size(); ++i) {
+    out.final_error.push_back(sim.state().q[i] - qf[i]);
+    out.final_velocity.push_back(sim.state().qd[i]);
+  }
+}
+
+}  // namespace
+
+backends::SolveResult offline_plan(const problem::ProblemConfig& task, const MpcOptions& o,
+                                   backends::Solver& solver, const backends::SolveOptions& base) {
+  check(task, o);
+  const strategies::StrategyResult r =
+      strategies::run_auto(task, solver, strategies::WarmStartMode::kIpopt, base);
+  return r.answer().result;
+}
+
+ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o,
+                         backends::Solver& solver, const backends::SolveOptions& base,
+                         const backends::SolveResult& plan,
+                         const std::function<void(const StepLog&)>& on_step) {
+  check(task, o);
+  ClosedLoopResult out;
+  out.plan = plan;
+  const Plan reference{problem::Layout(task), plan.x,       plan.lambda,
+                       plan.z_lower,          plan.z_upper, {0, task.T}};
+  if (plan.x.size() != reference.layout.num_variables()) {
+    throw std::invalid_argument("stride::mpc::run_mpc: the plan is not on the task's grid");
+  }
+  Simulation sim(task, o, reference);
+  const auto horizon_at = [&](double t) { return Horizon{t, std::min(o.horizon, task.T - t)}; };
+  // One recording for every step: the horizon's length, its initial and final states are
+  // parameters and bounds.
+  problem::CollocationNlp nlp(
+      horizon_config(task, o.intervals, horizon_at(0), task.q_initial, task.qd_initial, reference));
+  const problem::Layout& layout = nlp.layout();
+  const std::shared_ptr<backends::AnalysisCache> cache = backends::make_analysis_cache();
+  std::mt19937_64 rng(o.seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double dt = o.control_period;
+  const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : dt;
+  const std::string time_limit = backends::time_limit_option(solver.name());
+
+  long measurement = 1;  // the next measurement is at measurement * dt
+  out.trajectory.push_back(sim.sample());
+  while (sim.ok() && task.T - sim.time() > kSameTime) {
+    if (!sim.run_to(std::min(static_cast<double>(measurement) * dt, task.T))) break;
+    const double t = sim.time();
+    if (task.T - t <= kSameTime) break;
+    out.trajectory.push_back(sim.sample());
+    out.max_bound_violation = std::max(out.max_bound_violation, sim.bound_violation());
+    if (task.T - t < o.min_horizon) {
+      ++measurement;
+      continue;
+    }
+    std::vector<double> q = sim.state().q, qd = sim.state().qd;
+    for (double& v : q) v += o.noise_q * unit(rng);
+    for (double& v : qd) v += o.noise_qd * unit(rng);
+
+    const auto wall0 = Clock::now();
+    const Horizon to = horizon_at(t);
+    const problem::ProblemConfig config = horizon_config(task, o.intervals, to, q, qd, reference);
+    nlp.reconfigure(config);
+    const Plan& last = sim.plan();
+    backends::WarmStart start;
+    // Past the last plan's end (a receding horizon moved on), the reference fills in.
+    const Trajectory ref = reference.trajectory();
+    const Trajectory ref_lambda{reference.layout, reference.lambda, reference.horizon};
+    const Trajectory ref_zl{reference.layout, reference.z_lower, reference.horizon};
+    const Trajectory ref_zu{reference.layout, reference.z_upper, reference.horizon};
+    const bool ref_duals = reference.lambda.size() == reference.layout.num_constraints() &&
+                           reference.z_lower.size() == reference.layout.num_variables() &&
+                           reference.z_upper.size() == reference.layout.num_variables();
+    start.x = shift_variables(last.trajectory(), layout, to, &ref);
+    strategies::project_contact_forces(config, start.x);
+    if (last.lambda.size() == last.layout.num_constraints()) {
+      start.lambda = shift_constraints({last.layout, last.lambda, last.horizon}, layout, to,
+                                       ref_duals ? &ref_lambda : nullptr);
+    }
+    if (last.z_lower.size() == last.layout.num_variables() &&
+        last.z_upper.size() == last.layout.num_variables()) {
+      start.z_lower = shift_variables({last.layout, last.z_lower, last.horizon}, layout, to,
+                                      ref_duals ? &ref_zl : nullptr);
+      start.z_upper = shift_variables({last.layout, last.z_upper, last.horizon}, layout, to,
+                                      ref_duals ? &ref_zu : nullptr);
+    }
+    backends::SolveOptions so = base;
+    so.warm_start = &start;
+    so.warm_start_near_solution = true;
+    so.initial_barrier = o.initial_barrier;
+    so.iteration_cap = o.max_iterations;
+    so.analysis_cache = cache;
+    if (!so.options.count(time_limit)) so.options[time_limit] = time_cap;
+    const backends::SolveResult r = solver.solve(nlp, so);
+    const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+    StepLog log;
+    log.time = t;
+    log.horizon = to.length;
+    log.iterations = r.iterations;
+    log.status = r.status;
+    log.wall_s = wall;
+    log.solve_s = r.timings.wall_s;
+    log.eval_s = r.timings.eval_wall_s();
+    log.linear_solver_s = r.linear_solver.factorization_wall_s + r.linear_solver.backsolve_wall_s;
+    log.overrun = wall > dt;
+    log.objective = r.objective;
+    // A capped solve's iterate is the real-time iteration's answer; a failed one is not used.
+    const bool capped = r.status == backends::SolveStatus::kMaxIterations ||
+                        r.status == backends::SolveStatus::kTimeLimit;
+    log.used = (r.converged() || capped) && r.x.size() == layout.num_variables() && finite(r.x);
+    const double delay = o.delay == Delay::kMeasured ? wall : 0.0;
+    log.applied_at = t + delay;
+    if (log.used) {
+      sim.take_over({layout, r.x, r.lambda, r.z_lower, r.z_upper, to}, t + delay);
+    }
+    out.compute_wall_s += wall;
+    out.steps.push_back(log);
+    if (on_step) on_step(log);
+    // The next measurement: the first period boundary after this step's compute.
+    measurement =
+        std::max(measurement + 1, static_cast<long>(std::floor((t + delay) / dt + kSameTime)) + 1);
+    if (r.status == backends::SolveStatus::kInterrupted) break;
+  }
+  if (sim.ok()) sim.run_to(task.T);
+  finish(task, sim, out);
+  out.max_bound_violation = std::max(out.max_bound_violation, sim.bound_violation());
+  return out;
+}
+
+ClosedLoopResult replay_open_loop(const problem::ProblemConfig& task, const MpcOptions& o,
+                                  const backends::SolveResult& plan) {
+  check(task, o);
+  ClosedLoopResult out;
+  out.plan = plan;
+  Simulation sim(task, o, {problem::Layout(task), plan.x, {}, {}, {}, {0, task.T}});
+  out.trajectory.push_back(sim.sample());
+  for (long k = 1; sim.ok() && task.T - sim.time() > kSameTime; ++k) {
+    if (!sim.run_to(std::min(static_cast<double>(k) * o.control_period, task.T))) break;
+    out.max_bound_violation = std::max(out.max_bound_violation, sim.bound_violation());
+    if (task.T - sim.time() > kSameTime) out.trajectory.push_back(sim.sample());
+  }
+  finish(task, sim, out);
+  return out;
+}
+
+}  // namespace stride::mpc

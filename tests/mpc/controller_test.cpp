@@ -1,0 +1,204 @@
+// The MPC controller on the simulated plant: the horizon shift, the closed loop (with the plant
+// as its own model it re-solves in a few iterations and meets the task; under a mass mismatch it
+// meets it where the open-loop replay does not), determinism with a seed, and overrun
+// accounting. A short task keeps the tests fast: 1 m in 2 s.
+
+#include "stride/mpc/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "stride/mpc/horizon_shift.hpp"
+
+namespace stride::mpc {
+namespace {
+
+problem::ProblemConfig short_task() {
+  problem::ProblemConfig c;
+  c.N = 80;
+  c.T = 2;
+  c.distance = 1;
+  return c;
+}
+
+MpcOptions short_options() {
+  MpcOptions o;
+  o.control_period = 0.025;
+  o.horizon = 0.5;
+  o.intervals = 20;      // h = 25 ms, the task's own step
+  o.plant_step = 0.025;  // the plant is the model
+  o.delay = Delay::kNone;
+  o.max_iterations = 100;
+  o.max_step_seconds = 10;
+  return o;
+}
+
+const backends::SolveResult& short_plan() {
+  static const backends::SolveResult plan = [] {
+    auto solver = backends::make_solver("ipopt");
+    return offline_plan(short_task(), short_options(), *solver, {});
+  }();
+  return plan;
+}
+
+TEST(HorizonShift, MovesATrajectoryInTimeAndFillsPastItsEndFromTheReference) {
+  const problem::Layout from(3, 2, 1, 10), to(3, 2, 1, 4);
+  const Horizon old_h{1.0, 2.0}, new_h{1.5, 2.0};  // the new one runs 0.5 s past the old
+  // States linear in time (q_i = i + t), controls and forces the interval's index.
+  const auto fill = [](const problem::Layout& l, const Horizon& h, double offset) {
+    std::vector<double> x(l.num_variables());
+    for (std::size_t k = 0; k <= l.intervals(); ++k) {
+      const double t = h.start + static_cast<double>(k) * h.step(l);
+      for (std::size_t i = 0; i < 3; ++i) {
+        x[l.q(k, i)] = static_cast<double>(i) + t + offset;
+        x[l.qd(k, i)] = 2 * t + offset;
+      }
+      if (k == l.intervals()) break;
+      for (std::size_t j = 0; j < 2; ++j) x[l.u(k, j)] = static_cast<double>(k) + offset;
+      x[l.ft(k, 0)] = x[l.fn(k, 0)] = static_cast<double>(k) + offset;
+    }
+    return x;
+  };
+  const std::vector<double> x = fill(from, old_h, 0);
+  const problem::Layout ref_layout(3, 2, 1, 40);
+  const Horizon ref_h{0.0, 4.0};
+  const std::vector<double> ref = fill(ref_layout, ref_h, 100);
+  const std::vector<double> y = shift_variables({from, x, old_h}, to, new_h, nullptr);
+  for (std::size_t k = 0; k <= 4; ++k) {
+    const double t = std::min(1.5 + 0.5 * static_cast<double>(k), 3.0);  // held past the end
+    EXPECT_NEAR(y[to.q(k, 1)], 1 + t, 1e-12) << k;
+    EXPECT_NEAR(y[to.qd(k, 1)], 2 * t, 1e-12) << k;
+  }
+  // New interval 0 spans [1.5, 2.0], midpoint 1.75: old interval 3 ([1.6, 1.8]).
+  EXPECT_EQ(y[to.u(0, 0)], 3);
+  EXPECT_EQ(y[to.u(2, 1)], 8);  // midpoint 2.75: old interval 8, [2.6, 2.8]
+  const Trajectory reference{ref_layout, ref, ref_h};
+  const std::vector<double> z = shift_variables({from, x, old_h}, to, new_h, &reference);
+  EXPECT_NEAR(z[to.q(4, 0)], 100 + 3.5, 1e-12);  // t = 3.5, past the old end: the reference
+  EXPECT_EQ(z[to.u(3, 0)], 100 + 32);            // midpoint 3.25: reference interval 32
+  EXPECT_NEAR(z[to.q(1, 0)], 2.0, 1e-12);        // inside: the old plan
+
+  std::vector<double> q, qd;
+  state_at({from, x, old_h}, 2.05, q, qd);
+  EXPECT_NEAR(q[2], 4.05, 1e-12);
+  EXPECT_EQ(control_at({from, x, old_h}, 1.95), (std::vector<double>{4, 4}));
+}
+
+TEST(Mpc, WithThePlantAsItsModelItReSolvesInAFewIterationsAndMeetsTheTask) {
+  const problem::ProblemConfig task = short_task();
+  ASSERT_TRUE(short_plan().converged());
+  auto solver = backends::make_solver("ipopt");
+  const ClosedLoopResult r = run_mpc(task, short_options(), *solver, {}, short_plan());
+  ASSERT_TRUE(r.plant_ok) << r.failure;
+  ASSERT_GT(r.steps.size(), 50u);
+  std::vector<int> iterations;
+  for (const StepLog& s : r.steps) {
+    EXPECT_TRUE(s.used) << s.time;
+    iterations.push_back(s.iterations);
+  }
+  std::sort(iterations.begin(), iterations.end());
+  EXPECT_LE(iterations[iterations.size() / 2], 6);
+  EXPECT_NEAR(r.final_error[0], 0, 1e-4);
+  EXPECT_NEAR(r.final_velocity[0], 0, 1e-4);
+  EXPECT_LT(r.max_bound_violation, 1e-6);
+}
+
+TEST(Mpc, UnderAMassMismatchItMeetsTheTaskWhereOpenLoopDoesNot) {
+  const problem::ProblemConfig task = short_task();
+  MpcOptions o = short_options();
+  o.mismatch.mass_scale = 1.2;
+  o.plant_step = 0.005;
+  auto solver = backends::make_solver("ipopt");
+  const ClosedLoopResult mpc = run_mpc(task, o, *solver, {}, short_plan());
+  const ClosedLoopResult open = replay_open_loop(task, o, short_plan());
+  ASSERT_TRUE(mpc.plant_ok) << mpc.failure;
+  EXPECT_LT(std::fabs(mpc.final_error[0]), 0.02);
+  EXPECT_LT(std::fabs(mpc.final_velocity[0]), 0.05);
+  EXPECT_GT(std::fabs(open.final_error[0]), 0.02);
+}
+
+TEST(Mpc, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
+  const problem::ProblemConfig task = short_task();
+  MpcOptions o = short_options();
+  o.noise_q = 1e-4;
+  o.noise_qd = 1e-3;
+  o.seed = 7;
+  auto solver = backends::make_solver("ipopt");
+  const ClosedLoopResult a = run_mpc(task, o, *solver, {}, short_plan());
+  const ClosedLoopResult b = run_mpc(task, o, *solver, {}, short_plan());
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t k = 0; k < a.trajectory.size(); ++k) {
+    EXPECT_EQ(a.trajectory[k].q, b.trajectory[k].q) << k;
+  }
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t k = 0; k < a.steps.size(); ++k) {
+    EXPECT_EQ(a.steps[k].iterations, b.steps[k].iterations) << k;
+  }
+  o.seed = 8;
+  const ClosedLoopResult c = run_mpc(task, o, *solver, {}, short_plan());
+  EXPECT_NE(a.trajectory.back().q, c.trajectory.back().q);
+}
+
+/// Solves as another solver does, a set time later.
+class SlowSolver : public backends::Solver {
+ public:
+  SlowSolver(std::unique_ptr<backends::Solver> inner, double seconds)
+      : inner_(std::move(inner)), seconds_(seconds) {}
+  std::string name() const override { return inner_->name(); }
+  backends::SolverCapabilities capabilities() const override { return inner_->capabilities(); }
+  backends::SolveResult solve(problem::Nlp& nlp, const backends::SolveOptions& o) override {
+    backends::SolveResult r = inner_->solve(nlp, o);
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds_));
+    return r;
+  }
+
+ private:
+  std::unique_ptr<backends::Solver> inner_;
+  double seconds_;
+};
+
+TEST(Mpc, ASolveThatOverrunsDelaysItsPlanAndTheNextMeasurement) {
+  const problem::ProblemConfig task = short_task();
+  MpcOptions o = short_options();
+  o.delay = Delay::kMeasured;
+  SlowSolver solver(backends::make_solver("ipopt"), 0.03);  // longer than the 25 ms period
+  const ClosedLoopResult r = run_mpc(task, o, solver, {}, short_plan());
+  ASSERT_GT(r.steps.size(), 3u);
+  for (std::size_t k = 0; k < r.steps.size(); ++k) {
+    const StepLog& s = r.steps[k];
+    EXPECT_TRUE(s.overrun) << k;
+    EXPECT_GE(s.wall_s, 0.03);
+    EXPECT_DOUBLE_EQ(s.applied_at, s.time + s.wall_s);
+    if (k + 1 < r.steps.size()) {
+      // The next measurement is the first period boundary after this plan was ready.
+      const double next = r.steps[k + 1].time;
+      EXPECT_GE(next, s.applied_at - 1e-9);
+      EXPECT_LT(next, s.applied_at + o.control_period + 1e-9);
+    }
+  }
+  // About every other period is measured: each solve takes more than one.
+  EXPECT_LT(r.steps.size(), static_cast<std::size_t>(task.T / o.control_period / 2 + 2));
+  double total = 0;
+  for (const StepLog& s : r.steps) total += s.wall_s;
+  EXPECT_DOUBLE_EQ(r.compute_wall_s, total);
+}
+
+TEST(Mpc, BadOptionsAreRefused) {
+  auto solver = backends::make_solver("ipopt");
+  MpcOptions o = short_options();
+  o.control_period = 0;
+  EXPECT_THROW(run_mpc(short_task(), o, *solver, {}, short_plan()), std::invalid_argument);
+  o = short_options();
+  o.plant_step = 0.05;  // above the control period
+  EXPECT_THROW(run_mpc(short_task(), o, *solver, {}, short_plan()), std::invalid_argument);
+  backends::SolveResult other = short_plan();
+  other.x.pop_back();
+  EXPECT_THROW(run_mpc(short_task(), short_options(), *solver, {}, other), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace stride::mpc

@@ -6,9 +6,10 @@ find_package(yaml-cpp REQUIRED CONFIG)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_solution.py PLOT_SCRIPT)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_study.py STUDY_PLOT_SCRIPT)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_compare.py COMPARE_PLOT_SCRIPT)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_mpc.py MPC_PLOT_SCRIPT)
 configure_file(plot_script.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py plot_study.py
-                                                  plot_compare.py)
+                                                  plot_compare.py plot_mpc.py)
 
 add_library(stride_app STATIC
   ad_demo.cpp
@@ -22,6 +23,7 @@ add_library(stride_app STATIC
   exit_codes.cpp
   interrupt.cpp
   key_yaml.cpp
+  mpc_command.cpp
   output_dir.cpp
   performance_profile.cpp
   plot_runner.cpp
@@ -40,7 +42,7 @@ add_library(stride_app STATIC
   trajectory_io.cpp
 )
 target_include_directories(stride_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(stride_app PUBLIC stride::strategies CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(stride_app PUBLIC stride::strategies stride::mpc CLI11::CLI11 nlohmann_json::nlohmann_json
                       yaml-cpp PRIVATE stride_warnings)
 target_compile_definitions(stride_app PUBLIC STRIDE_VERSION="${PROJECT_VERSION}")
 

@@ -74,6 +74,8 @@ std::vector<ConfigKey> make_keys() {
   rows.push_back({"strategy.stages[]", "a list of maps of problem keys",
                   "continuation: the stages solved before the problem, as overrides of it",
                   "(required)"});
+  add_rows(rows, "", run_keys(), defaults, "mpc.");
+  add_rows(rows, "mpc.pushes[].", push_keys(), mpc::Push{});
   return rows;
 }
 

@@ -98,6 +98,20 @@ std::string to_yaml(const RunConfig& r) {
     e << YAML::EndSeq;
   }
   e << YAML::EndMap;
+  if (r.mpc_given) {
+    e << YAML::Key << "mpc" << YAML::Value << YAML::BeginMap;
+    write_keys(e, run_keys(), r, "mpc.");
+    if (!r.mpc.pushes.empty()) {
+      e << YAML::Key << "pushes" << YAML::Value << YAML::BeginSeq;
+      for (const mpc::Push& p : r.mpc.pushes) {
+        e << YAML::Flow << YAML::BeginMap;
+        write_keys(e, push_keys(), p);
+        e << YAML::EndMap;
+      }
+      e << YAML::EndSeq;
+    }
+    e << YAML::EndMap;
+  }
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

@@ -153,6 +153,36 @@ void read_stages(const YAML::Node& n, RunConfig& r) {
   }
 }
 
+/// The mpc section's pushes, and what its keys must agree on with the problem.
+void read_mpc(const YAML::Node& n, RunConfig& r) {
+  r.mpc_given = true;
+  if (n["pushes"]) {
+    r.mpc.pushes = read_elements(n["pushes"], "mpc.pushes", push_keys(), &default_push);
+  }
+  const mpc::MpcOptions& m = r.mpc;
+  const problem::ProblemConfig& p = r.problem;
+  const auto number = [](double x) { return problem::number_text(x); };
+  if (!(m.control_period < p.T)) {
+    throw ConfigError("mpc.control_period", number(m.control_period),
+                      "less than problem.T = " + number(p.T));
+  }
+  if (!(m.plant_step <= m.control_period)) {
+    throw ConfigError("mpc.plant.step", number(m.plant_step),
+                      "at most mpc.control_period = " + number(m.control_period));
+  }
+  for (std::size_t i = 0; i < m.pushes.size(); ++i) {
+    const std::string key = "mpc.pushes[" + std::to_string(i) + "]";
+    if (m.pushes[i].link >= p.model.dof()) {
+      throw ConfigError(key + ".link", std::to_string(m.pushes[i].link),
+                        "the index of one of the " + std::to_string(p.model.dof()) + " links");
+    }
+    if (!(m.pushes[i].time <= p.T)) {
+      throw ConfigError(key + ".time", number(m.pushes[i].time),
+                        "at most problem.T = " + number(p.T));
+    }
+  }
+}
+
 /// Sets a dotted key in a YAML tree to the parsed value text.
 void set_path(YAML::Node root, const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -266,6 +296,7 @@ RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& over
   if (root["solver"]) read_backend_options(root["solver"], r);
   r.problem.validate();
   if (root["strategy"]) read_stages(root["strategy"], r);
+  if (root["mpc"]) read_mpc(root["mpc"], r);
   if (!r.option_file.empty()) {
     std::error_code ec;
     std::ifstream probe(r.option_file);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stride/backends/solver.hpp"
+#include "stride/mpc/controller.hpp"
 #include "stride/problem/config.hpp"
 
 namespace YAML {
@@ -41,6 +42,10 @@ struct RunConfig {
   std::string warm_start;  // path to a trajectory.csv, empty: the naive guess
   /// problem.model as given: prr (the default), cart_double_pendulum, or custom (a chain as data).
   std::string model_name = "prr";
+  /// The mpc section (`stride mpc`); written out only when given (or when an mpc run writes it).
+  mpc::MpcOptions mpc;
+  double mpc_tolerance = 1e-6;  // mpc.tolerance: each step's optimality tolerance (Ipopt's tol)
+  bool mpc_given = false;
 };
 
 /// Reads `path` (empty: the defaults) and applies the `key=value` overrides in order. Throws

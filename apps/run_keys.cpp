@@ -71,6 +71,106 @@ std::vector<Key<RunConfig>> make_run_keys() {
            .meaning = "continuation: start a stage from the secant of the two "
                       "before it"},
           [](auto& r) -> auto& { return r.predict; }),
+      // stride mpc (mpc/controller.hpp; docs/experiments.md, MPC).
+      problem::key<R>(
+          {.name = "mpc.control_period",
+           .meaning = "the controller's period: the plant is measured and a horizon "
+                      "solved this often",
+           .range = problem::left_open(0, 10, "s")},
+          [](auto& r) -> auto& { return r.mpc.control_period; }),
+      problem::key<R>(
+          {.name = "mpc.horizon",
+           .meaning = "each solve's horizon, ending on the offline optimum's state; "
+                      "at least problem.T: always to the task's end (shrinking)",
+           .range = problem::left_open(0, 1e6, "s")},
+          [](auto& r) -> auto& { return r.mpc.horizon; }),
+      problem::key<R>(
+          {.name = "mpc.intervals",
+           .kind = ValueKind::kInteger,
+           .meaning = "intervals of each horizon",
+           .range = problem::closed(2, 100000)},
+          [](auto& r) -> auto& { return r.mpc.intervals; }),
+      problem::key<R>(
+          {.name = "mpc.min_horizon",
+           .meaning = "below this much of the task left, the last plan is kept",
+           .range = problem::at_least(0, "s")},
+          [](auto& r) -> auto& { return r.mpc.min_horizon; }),
+      problem::key<R>(
+          {.name = "mpc.max_iterations",
+           .kind = ValueKind::kInteger,
+           .meaning = "each step's iteration cap; a capped step's iterate is used",
+           .range = problem::closed(1, 1000000)},
+          [](auto& r) -> auto& { return r.mpc.max_iterations; }),
+      problem::key<R>(
+          {.name = "mpc.max_step_seconds",
+           .meaning = "each step's time limit (the solver's); 0: the control period",
+           .range = problem::at_least(0, "s")},
+          [](auto& r) -> auto& { return r.mpc.max_step_seconds; }),
+      problem::key<R>(
+          {.name = "mpc.initial_barrier",
+           .meaning = "where each step's barrier starts (Ipopt's mu_init)",
+           .range = problem::left_open(0, 1)},
+          [](auto& r) -> auto& { return r.mpc.initial_barrier; }),
+      problem::key<R>(
+          {.name = "mpc.tolerance",
+           .meaning = "each step's optimality tolerance (Ipopt's tol, unless "
+                      "solver.ipopt.tol is given)",
+           .range = problem::left_open(0, 1)},
+          [](auto& r) -> auto& { return r.mpc_tolerance; }),
+      problem::key<R>(
+          {.name = "mpc.delay",
+           .kind = ValueKind::kWord,
+           .meaning = "measured: a plan applies when its solve is done (its wall time charged); "
+                      "none: at its measurement (the ideal controller)",
+           .words = {"measured", "none"}},
+          [](const R& r) -> KeyValue {
+            return std::string(r.mpc.delay == mpc::Delay::kNone ? "none" : "measured");
+          },
+          [](R& r, const KeyValue& v) {
+            r.mpc.delay =
+                std::get<std::string>(v) == "none" ? mpc::Delay::kNone : mpc::Delay::kMeasured;
+          }),
+      problem::key<R>(
+          {.name = "mpc.seed",
+           .kind = ValueKind::kInteger,
+           .meaning = "the measurement noise's seed",
+           .range = problem::closed(0, 9007199254740992.0)},
+          [](auto& r) -> auto& { return r.mpc.seed; }),
+      problem::key<R>(
+          {.name = "mpc.noise.q",
+           .meaning = "standard deviation of the measured coordinates' noise",
+           .range = problem::at_least(0, "m or rad")},
+          [](auto& r) -> auto& { return r.mpc.noise_q; }),
+      problem::key<R>(
+          {.name = "mpc.noise.qd",
+           .meaning = "standard deviation of the measured rates' noise",
+           .range = problem::at_least(0, "m/s or rad/s")},
+          [](auto& r) -> auto& { return r.mpc.noise_qd; }),
+      problem::key<R>(
+          {.name = "mpc.plant.step",
+           .meaning = "the plant's integration step (at most the control period)",
+           .range = problem::left_open(0, 10, "s")},
+          [](auto& r) -> auto& { return r.mpc.plant_step; }),
+      problem::key<R>(
+          {.name = "mpc.plant.mass_scale",
+           .meaning = "the plant's link masses and inertias, times the model's",
+           .range = problem::left_open(0, 1e3)},
+          [](auto& r) -> auto& { return r.mpc.mismatch.mass_scale; }),
+      problem::key<R>(
+          {.name = "mpc.plant.slope_offset",
+           .meaning = "the plant's slope minus the model's",
+           .range = problem::finite("rad")},
+          [](auto& r) -> auto& { return r.mpc.mismatch.slope_offset; }),
+      problem::key<R>(
+          {.name = "mpc.plant.mu_scale",
+           .meaning = "the plant's friction coefficient, times the model's",
+           .range = problem::closed(0, 1e3)},
+          [](auto& r) -> auto& { return r.mpc.mismatch.mu_scale; }),
+      problem::key<R>(
+          {.name = "mpc.plant.kappa_scale",
+           .meaning = "the plant's contact stiffness, times the model's",
+           .range = problem::left_open(0, 1e3)},
+          [](auto& r) -> auto& { return r.mpc.mismatch.kappa_scale; }),
   };
 }
 
@@ -83,8 +183,41 @@ const std::vector<Key<RunConfig>>& run_keys() {
 
 const std::vector<std::string>& run_map_keys() {
   static const std::vector<std::string> keys{"problem",      "solver.ipopt",    "solver.slsqp",
-                                             "solver.ceres", "strategy.stage1", "strategy.stages"};
+                                             "solver.ceres", "strategy.stage1", "strategy.stages",
+                                             "mpc.pushes"};
   return keys;
 }
+
+const std::vector<Key<mpc::Push>>& push_keys() {
+  using P = mpc::Push;
+  static const std::vector<Key<P>> keys{
+      problem::key<P>(
+          {.name = "time", .meaning = "when the push happens", .range = problem::at_least(0, "s")},
+          [](auto& p) -> auto& { return p.time; }),
+      problem::key<P>(
+          {.name = "link",
+           .kind = ValueKind::kInteger,
+           .meaning = "the link pushed, at its frame's origin (0-based)",
+           .range = problem::at_least(0)},
+          [](auto& p) -> auto& { return p.link; }),
+      problem::key<P>(
+          {.name = "impulse",
+           .kind = ValueKind::kNumbers,
+           .meaning = "the impulse in the world frame",
+           .range = problem::finite("N s"),
+           .sizing = problem::Sizing::kPair},
+          [](const P& p) -> KeyValue {
+            return std::vector<double>{p.impulse_x, p.impulse_y};
+          },
+          [](P& p, const KeyValue& v) {
+            const auto& xy = std::get<std::vector<double>>(v);
+            p.impulse_x = xy[0];
+            p.impulse_y = xy[1];
+          }),
+  };
+  return keys;
+}
+
+mpc::Push default_push(std::size_t) { return {}; }
 
 }  // namespace stride::apps

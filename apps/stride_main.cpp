@@ -1,5 +1,5 @@
 // The `stride` command: `solve` (the paper's reference problem by default), `study`, `compare`,
-// `check-derivatives`, `ad-demo`.
+// `mpc`, `check-derivatives`, `ad-demo`.
 
 #include <malloc.h>
 
@@ -13,6 +13,7 @@
 #include "compare.hpp"
 #include "config_reference.hpp"
 #include "exit_codes.hpp"
+#include "mpc_command.hpp"
 #include "solve_command.hpp"
 #include "strategy_registry.hpp"
 #include "study.hpp"
@@ -89,6 +90,24 @@ int main(int argc, char** argv) {
                       "YAML and exit; every key is in docs/config.md");
   solve_cmd->add_option("--strategy", solve.strategy, stride::apps::strategy_help_text())
       ->check(CLI::IsMember(stride::apps::strategy_names()));
+
+  stride::apps::MpcCommandOptions mpc;
+  CLI::App* mpc_cmd = app.add_subcommand(
+      "mpc",
+      "Drive the task on a simulated plant by model predictive control (the mpc section of the "
+      "configuration), against the offline optimum replayed open loop");
+  mpc_cmd->add_option("config", mpc.config, "YAML configuration file")->check(CLI::ExistingFile);
+  mpc_cmd
+      ->add_option("--set", mpc.sets,
+                   "override a key, e.g. --set mpc.plant.mass_scale=1.2 (keys: stride "
+                   "config-reference)")
+      ->type_name("KEY=VALUE");
+  mpc_cmd->add_option("--out", mpc.out, "output directory")->capture_default_str();
+  mpc_cmd->add_flag("--quiet", mpc.quiet, "no progress line per second of simulated time");
+  bool mpc_no_pictures = false;
+  mpc_cmd->add_flag("--no-pictures", mpc_no_pictures, "skip mpc.png");
+  mpc_cmd->add_flag("--print-config", mpc.print_config,
+                    "print the effective configuration, the mpc section included, and exit");
 
   stride::apps::SolveCommandOptions check;
   check.out.clear();
@@ -207,6 +226,7 @@ int main(int argc, char** argv) {
                                                : stride::apps::ExitCode::kBadInput);
   }
   solve.pictures = !no_pictures;
+  mpc.pictures = !mpc_no_pictures;
   compare.time_limit_given = compare_time_limit->count() > 0;
   return stride::apps::run_guarded([&] {
     if (*ad_demo) return stride::apps::run_ad_demo(demo);
@@ -216,6 +236,7 @@ int main(int argc, char** argv) {
     }
     if (*solve_cmd) return stride::apps::run_solve(solve);
     if (*check_cmd) return stride::apps::run_check_derivatives(check);
+    if (*mpc_cmd) return stride::apps::run_mpc_command(mpc);
     if (*compare_cmd) return stride::apps::run_compare(compare);
     if (*merge_cmd) return stride::apps::run_study_merge(merge_dirs, merge_out);
     if (*study_cmd) return stride::apps::run_study(study);

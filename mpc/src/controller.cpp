@@ -210,12 +210,15 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
 
   long measurement = 1;  // the next measurement is at measurement * dt
   out.trajectory.push_back(sim.sample());
-  while (sim.ok() && task.T - sim.time() > kSameTime) {
-    if (!sim.run_to(std::min(static_cast<double>(measurement) * dt, task.T))) break;
+  // Every period boundary is sampled; a measurement (and a step) is at those the controller is
+  // free for.
+  for (long period = 1; sim.ok() && task.T - sim.time() > kSameTime; ++period) {
+    if (!sim.run_to(std::min(static_cast<double>(period) * dt, task.T))) break;
     const double t = sim.time();
     if (task.T - t <= kSameTime) break;
     out.trajectory.push_back(sim.sample());
     out.max_bound_violation = std::max(out.max_bound_violation, sim.bound_violation());
+    if (period < measurement) continue;  // still solving the last step
     if (task.T - t < o.min_horizon) {
       ++measurement;
       continue;

@@ -154,6 +154,16 @@ const BadInput kCases[] = {
     {"SolveSetWithoutEquals", "solve --set noequals", "--set"},
     {"SolveSetWithoutKey", "solve --set =5", "--set"},
     {"SolveAutoOnATooCoarseGrid", "solve --strategy auto --set problem.N=1", "problem.N"},
+    // mpc: its section's keys and what they must agree on with the problem
+    {"MpcUnknownKey", "mpc --set mpc.colour=1", "mpc.colour"},
+    {"MpcPeriodPastT", "mpc --set mpc.control_period=7", "mpc.control_period"},
+    {"MpcPlantStepAbovePeriod", "mpc --set mpc.plant.step=0.05", "mpc.plant.step"},
+    {"MpcPushOnAMissingLink", "mpc --set 'mpc.pushes=[{time: 1, link: 5, impulse: [1, 0]}]'",
+     "mpc.pushes[0].link"},
+    {"MpcPushImpulseNotAPair", "mpc --set 'mpc.pushes=[{time: 1, link: 0, impulse: [1]}]'",
+     "mpc.pushes[0].impulse"},
+    {"MpcDelayUnknown", "mpc --set mpc.delay=sometimes", "measured or none"},
+    {"MpcNegativeNoise", "mpc --set mpc.noise.q=-1", "mpc.noise.q"},
     // solve: warm starts of the wrong shape, model or content; unreadable files
     {"WarmStartNan", "solve --set warm_start={dir}/nan.csv", "finite numbers"},
     {"WarmStartOfAnotherModel", "solve --set warm_start={dir}/pendulum.csv", "header column 2"},

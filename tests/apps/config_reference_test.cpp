@@ -65,6 +65,10 @@ std::vector<RunConfig> samples() {
     }
   }
   out.push_back(parse_run_config_text("", "every backend option", options));
+  out.push_back(
+      parse_run_config_text("mpc: {horizon: 1.0, delay: none, noise: {q: 0.001}, "
+                            "pushes: [{time: 2, link: 0, impulse: [15, 0]}]}",
+                            "mpc", {}));
   return out;
 }
 
@@ -83,6 +87,16 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(a.solver_log, b.solver_log);
   EXPECT_EQ(a.warm_start, b.warm_start);
   EXPECT_EQ(a.model_name, b.model_name);
+  EXPECT_EQ(a.mpc_given, b.mpc_given);
+  EXPECT_EQ(a.mpc_tolerance, b.mpc_tolerance);
+  EXPECT_EQ(a.mpc.horizon, b.mpc.horizon);
+  EXPECT_EQ(a.mpc.noise_q, b.mpc.noise_q);
+  EXPECT_EQ(a.mpc.delay, b.mpc.delay);
+  ASSERT_EQ(a.mpc.pushes.size(), b.mpc.pushes.size());
+  for (std::size_t i = 0; i < a.mpc.pushes.size(); ++i) {
+    EXPECT_EQ(a.mpc.pushes[i].time, b.mpc.pushes[i].time);
+    EXPECT_EQ(a.mpc.pushes[i].impulse_x, b.mpc.pushes[i].impulse_x);
+  }
 }
 
 TEST(ConfigYaml, ReadsBackAsTheSameConfiguration) {

@@ -92,6 +92,43 @@ TEST(SolveCommand, WritesCompleteParseableOutputs) {
   EXPECT_TRUE(s2["converged"].get<bool>());
 }
 
+/// `stride mpc` end to end on a short task (1 m in 2 s): the closed loop meets it under a mass
+/// mismatch, the open-loop replay does not, and every output is there and parseable.
+TEST(MpcCommand, WritesTheClosedLoopTheReplayAndTheStepLog) {
+  const fs::path out = scratch("mpc");
+  const CommandRun r =
+      run("mpc --quiet --no-pictures --set problem.T=2 --set problem.distance=1 --set problem.N=80 "
+          "--set mpc.horizon=0.5 --set mpc.intervals=50 --set mpc.delay=none "
+          "--set mpc.max_iterations=50 --set mpc.max_step_seconds=10 --set mpc.min_horizon=0.05 "
+          "--set mpc.plant.mass_scale=1.2 --set mpc.plant.step=0.005 --out " +
+          out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  EXPECT_TRUE(s["offline_plan"]["converged"].get<bool>());
+  EXPECT_TRUE(s["closed_loop"]["met"].get<bool>()) << s.dump(2);
+  EXPECT_FALSE(s["open_loop"]["met"].get<bool>()) << s.dump(2);
+  EXPECT_GT(s["steps"]["count"].get<int>(), 50);
+  EXPECT_GT(s["steps"]["real_time_factor"].get<double>(), 0);
+  for (const char* file : {"closed_loop.csv", "open_loop.csv", "steps.csv", "plan.csv",
+                           "config.yaml", "summary.json"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  // One row per control period (20 ms) and the end: 101 samples, the header first.
+  std::ifstream csv(out / "closed_loop.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "t,q1,q2,q3,qd1,qd2,qd3,u2,u3,ft,fn");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 101);
+  // The run's config.yaml runs it again.
+  EXPECT_NE(
+      std::string(std::istreambuf_iterator<char>(std::ifstream(out / "config.yaml").rdbuf()), {})
+          .find("mass_scale: 1.2"),
+      std::string::npos);
+}
+
 TEST(SolveCommand, WithoutAPlottingToolTheSolveSucceedsAndSaysWhatItSkipped) {
   const fs::path out = scratch("noplot");
   const CommandRun r = run_shell("STRIDE_PYTHON=/nonexistent/python3 " + std::string(STRIDE_EXE) +

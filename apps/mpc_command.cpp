@@ -1,0 +1,239 @@
+#include "mpc_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "exit_codes.hpp"
+#include "interrupt.hpp"
+#include "output_dir.hpp"
+#include "plot_runner.hpp"
+#include "plot_script.hpp"
+#include "run_config.hpp"
+#include "stride/mpc/controller.hpp"
+#include "stride/problem/collocation_nlp.hpp"
+#include "trajectory_io.hpp"
+
+namespace stride::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The task is met when the travelling coordinate ends within this of its target...
+constexpr double kTaskPositionTolerance = 0.02;  // m (or rad)
+/// ... moving at most this fast (issue M's test: 2 cm of 3 m, 0.05 m/s at T).
+constexpr double kTaskSpeedTolerance = 0.05;  // m/s (or rad/s)
+
+/// The plant's samples as CSV: t, the coordinates, their rates, the controls, the forces.
+void write_samples(const fs::path& path, const problem::PlanarChain& model,
+                   const std::vector<mpc::Sample>& samples) {
+  std::ofstream out(path);
+  const std::vector<std::string> columns = trajectory_columns(model);
+  for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
+  out << "\n";
+  char buf[32];
+  const auto put = [&](double x) {
+    std::snprintf(buf, sizeof buf, ",%.17g", x);
+    out << buf;
+  };
+  for (const mpc::Sample& s : samples) {
+    std::snprintf(buf, sizeof buf, "%.17g", s.time);
+    out << buf;
+    for (const double x : s.q) put(x);
+    for (const double x : s.qd) put(x);
+    for (const double x : s.u) put(x);
+    for (const double x : s.forces) put(x);
+    out << "\n";
+  }
+}
+
+void write_steps(const fs::path& path, const std::vector<mpc::StepLog>& steps) {
+  std::ofstream out(path);
+  out << "t,horizon,iterations,status,used,wall_ms,solve_ms,eval_ms,linear_solver_ms,"
+         "applied_at,overrun,objective\n";
+  char buf[256];
+  for (const mpc::StepLog& s : steps) {
+    std::snprintf(buf, sizeof buf, "%.6f,%.6f,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%.6f,%d,%.10g\n", s.time,
+                  s.horizon, s.iterations, std::string(backends::status_name(s.status)).c_str(),
+                  s.used ? 1 : 0, 1e3 * s.wall_s, 1e3 * s.solve_s, 1e3 * s.eval_s,
+                  1e3 * s.linear_solver_s, s.applied_at, s.overrun ? 1 : 0, s.objective);
+    out << buf;
+  }
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(
+      v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())) - 1));
+  return v[q <= 0 ? 0 : i];
+}
+
+/// What a run achieved at T, in summary.json.
+nlohmann::json task_json(const problem::ProblemConfig& task, const mpc::ClosedLoopResult& r) {
+  const std::size_t j = task.travel_joint;
+  const double speed = std::fabs(r.final_velocity[j]);
+  const bool met = r.plant_ok && std::fabs(r.final_error[j]) <= kTaskPositionTolerance &&
+                   speed <= kTaskSpeedTolerance;
+  return {{"met", met},
+          {"position_error", r.final_error[j]},
+          {"speed", speed},
+          {"final_error", r.final_error},
+          {"final_velocity", r.final_velocity},
+          {"max_bound_violation", r.max_bound_violation},
+          {"plant_ok", r.plant_ok},
+          {"plant_failure", r.failure},
+          {"criterion", "the travelling coordinate: |position error| <= " +
+                            problem::number_text(kTaskPositionTolerance) +
+                            ", |speed| <= " + problem::number_text(kTaskSpeedTolerance)}};
+}
+
+nlohmann::json steps_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {
+  std::vector<double> wall, iterations;
+  int overruns = 0, unused = 0;
+  for (const mpc::StepLog& s : r.steps) {
+    wall.push_back(1e3 * s.wall_s);
+    iterations.push_back(s.iterations);
+    overruns += s.overrun;
+    unused += !s.used;
+  }
+  const double covered = static_cast<double>(r.steps.size()) * rc.mpc.control_period;
+  return {
+      {"count", r.steps.size()},
+      {"wall_ms",
+       {{"median", quantile(wall, 0.5)},
+        {"p99", quantile(wall, 0.99)},
+        {"max", quantile(wall, 1.0)}}},
+      {"iterations", {{"median", quantile(iterations, 0.5)}, {"max", quantile(iterations, 1.0)}}},
+      {"overruns", overruns},
+      {"plans_not_used", unused},
+      {"compute_wall_s", r.compute_wall_s},
+      // Simulated time the steps served per second of their compute: >= 1 keeps up.
+      {"real_time_factor", r.compute_wall_s > 0 ? covered / r.compute_wall_s : 0.0}};
+}
+
+}  // namespace
+
+int run_mpc_command(const MpcCommandOptions& o) {
+  const StopOnSigint stop_on_sigint;
+  RunConfig rc;
+  try {
+    rc = load_run_config(o.config, o.sets);
+    rc.mpc_given = true;
+    if (o.print_config) {
+      std::fputs(to_yaml(rc).c_str(), stdout);
+      return exit_status(ExitCode::kDone);
+    }
+    // The mpc section's checks against the problem, also when it was not given.
+    parse_run_config_text(to_yaml(rc), "the effective configuration", {});
+    OutputDir::check(o.out);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "stride mpc: %s\n", e.what());
+    return exit_status(ExitCode::kBadInput);
+  }
+  const problem::ProblemConfig& task = rc.problem;
+  backends::SolveOptions base;
+  base.options = rc.backend_options();
+  base.option_file = rc.option_file;
+  base.solver_log = rc.solver_log;
+  base.stop = &StopOnSigint::flag();
+  auto solver = backends::make_solver(rc.backend);
+
+  if (!o.quiet) std::printf("stride mpc: the offline plan (N = %d, --strategy auto)\n", task.N);
+  const backends::SolveResult plan = mpc::offline_plan(task, rc.mpc, *solver, base);
+  if (plan.status == backends::SolveStatus::kInvalidOption) {
+    std::fprintf(stderr, "stride mpc: %s\n", plan.message.c_str());
+    return exit_status(ExitCode::kBadInput);
+  }
+  backends::SolveOptions step = base;
+  if (rc.backend == "ipopt" && !step.options.count("tol")) step.defaults["tol"] = rc.mpc_tolerance;
+  mpc::ClosedLoopResult closed;
+  if (plan.converged() && !StopOnSigint::requested()) {
+    double next_report = 1;
+    closed = mpc::run_mpc(task, rc.mpc, *solver, step, plan, [&](const mpc::StepLog& s) {
+      if (o.quiet || s.time < next_report) return;
+      next_report += 1;
+      std::printf("stride mpc: t = %.2f s: %d iterations, %s, %.2f ms%s\n", s.time, s.iterations,
+                  std::string(backends::status_name(s.status)).c_str(), 1e3 * s.wall_s,
+                  s.overrun ? " (overrun)" : "");
+      std::fflush(stdout);
+    });
+  }
+  const mpc::ClosedLoopResult open = mpc::replay_open_loop(task, rc.mpc, plan);
+
+  std::unique_ptr<OutputDir> made;
+  try {
+    made = std::make_unique<OutputDir>(o.out);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "stride mpc: %s\n", e.what());
+    return exit_status(ExitCode::kBadInput);
+  }
+  const fs::path root = made->file("");
+  std::ofstream((root / "config.yaml").string()) << to_yaml(rc);
+  problem::CollocationNlp nlp(task);
+  if (plan.x.size() == nlp.num_variables())
+    write_trajectory((root / "plan.csv").string(), nlp, plan.x);
+  write_samples(root / "closed_loop.csv", task.model, closed.trajectory);
+  write_samples(root / "open_loop.csv", task.model, open.trajectory);
+  write_steps(root / "steps.csv", closed.steps);
+
+  nlohmann::json s;
+  s["stride_version"] = STRIDE_VERSION;
+  s["offline_plan"] = {{"status", std::string(backends::status_name(plan.status))},
+                       {"converged", plan.converged()},
+                       {"objective", plan.objective},
+                       {"iterations", plan.iterations},
+                       {"N", task.N}};
+  s["mpc"] = {{"control_period", rc.mpc.control_period},
+              {"horizon", rc.mpc.horizon},
+              {"intervals", rc.mpc.intervals},
+              {"step", std::min(rc.mpc.horizon, task.T) / rc.mpc.intervals},
+              {"max_iterations", rc.mpc.max_iterations},
+              {"delay", rc.mpc.delay == mpc::Delay::kNone ? "none" : "measured"},
+              {"plant_step", rc.mpc.plant_step}};
+  s["closed_loop"] = task_json(task, closed.trajectory.empty() ? open : closed);
+  if (closed.trajectory.empty()) s["closed_loop"]["met"] = false;
+  s["steps"] = steps_json(rc, closed);
+  s["open_loop"] = task_json(task, open);
+  s["outputs"] = {"summary.json", "closed_loop.csv", "open_loop.csv",
+                  "steps.csv",    "plan.csv",        "config.yaml"};
+  std::ofstream((root / "summary.json").string()) << s.dump(2) << "\n";
+  const std::string skipped =
+      o.pictures ? run_plot_script(kMpcPlotScript, root) : "not asked for (--no-pictures)";
+  if (skipped.empty()) {
+    s["outputs"].push_back("mpc.png");
+  } else {
+    s["skipped_pictures"] = {"mpc.png"};
+    s["skipped_reason"] = skipped;
+    if (o.pictures) std::fprintf(stderr, "stride mpc: skipped mpc.png: %s\n", skipped.c_str());
+  }
+  std::ofstream((root / "summary.json").string()) << s.dump(2) << "\n";
+  made->commit();
+
+  const auto verdict = [&](const char* name, const nlohmann::json& t) {
+    std::printf("stride mpc: %s: task %s, position error %.4f, speed %.4f at T%s\n", name,
+                t["met"].get<bool>() ? "met" : "not met", t["position_error"].get<double>(),
+                t["speed"].get<double>(), t["plant_ok"].get<bool>() ? "" : " (the plant failed)");
+  };
+  if (!closed.trajectory.empty()) {
+    verdict("closed loop", s["closed_loop"]);
+    std::printf(
+        "stride mpc: %zu steps: wall median %.2f ms, p99 %.2f ms, max %.2f ms; %d overruns; "
+        "real-time factor %.2f\n",
+        closed.steps.size(), s["steps"]["wall_ms"]["median"].get<double>(),
+        s["steps"]["wall_ms"]["p99"].get<double>(), s["steps"]["wall_ms"]["max"].get<double>(),
+        s["steps"]["overruns"].get<int>(), s["steps"]["real_time_factor"].get<double>());
+  } else {
+    std::printf("stride mpc: the offline plan did not converge (%s): no closed loop\n",
+                std::string(backends::status_name(plan.status)).c_str());
+  }
+  verdict("open loop", s["open_loop"]);
+  std::printf("  results in %s\n", o.out.c_str());
+  if (StopOnSigint::requested()) return exit_status(ExitCode::kInterrupted);
+  const bool ran = plan.converged() && closed.plant_ok;
+  return exit_status(ran ? ExitCode::kDone : ExitCode::kFailed);
+}
+
+}  // namespace stride::apps

@@ -178,6 +178,18 @@ int run_mpc_command(const MpcCommandOptions& o) {
   write_samples(root / "closed_loop.csv", task.model, closed.trajectory);
   write_samples(root / "open_loop.csv", task.model, open.trajectory);
   write_steps(root / "steps.csv", closed.steps);
+  // The executed motion, on the plant's ground (its slope may be off the model's).
+  const auto poses = [](const std::vector<mpc::Sample>& samples) {
+    std::vector<std::vector<double>> q;
+    for (const mpc::Sample& s : samples) q.push_back(s.q);
+    return q;
+  };
+  const double plant_slope = task.slope + rc.mpc.mismatch.slope_offset;
+  write_animation((root / "animation.html").string(), task.model, plant_slope,
+                  rc.mpc.control_period,
+                  poses(closed.trajectory.empty() ? open.trajectory : closed.trajectory),
+                  closed.trajectory.empty() ? "open-loop replay on the plant"
+                                            : "MPC on the plant, executed motion");
 
   nlohmann::json s;
   s["stride_version"] = STRIDE_VERSION;

@@ -243,12 +243,21 @@ void write_skeleton(const std::string& path, const problem::CollocationNlp& nlp,
 void write_animation(const std::string& path, const problem::CollocationNlp& nlp,
                      std::span<const double> x) {
   const auto& L = nlp.layout();
-  const auto& chain = nlp.config().model;
+  std::vector<std::vector<double>> poses(L.intervals() + 1, std::vector<double>(L.dof()));
+  for (std::size_t k = 0; k <= L.intervals(); ++k) {
+    for (std::size_t i = 0; i < L.dof(); ++i) poses[k][i] = x[L.q(k, i)];
+  }
+  write_animation(path, nlp.config().model, nlp.config().slope, nlp.config().step(), poses,
+                  "optimal gait");
+}
+
+void write_animation(const std::string& path, const problem::PlanarChain& chain, double slope,
+                     double dt, const std::vector<std::vector<double>>& poses,
+                     const std::string& title) {
   std::ostringstream frames;
   frames << std::setprecision(6) << "[";
-  std::vector<double> q(L.dof());
-  for (std::size_t k = 0; k <= L.intervals(); ++k) {
-    for (std::size_t i = 0; i < L.dof(); ++i) q[i] = x[L.q(k, i)];
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const std::vector<double>& q = poses[k];
     frames << (k ? "," : "") << "[";
     const auto pts = skeleton(chain, q);
     for (std::size_t p = 0; p < pts.size(); ++p)
@@ -260,11 +269,12 @@ void write_animation(const std::string& path, const problem::CollocationNlp& nlp
   std::ofstream out(path);
   out << R"(<!doctype html><html><head><meta charset="utf-8"><title>stride: gait</title>
 <style>body{font-family:sans-serif;margin:1em}canvas{border:1px solid #ccc}</style></head><body>
-<h3>stride: optimal gait (animation)</h3><canvas id="c" width="900" height="380"></canvas>
+<h3>stride: )"
+      << title << R"( (animation)</h3><canvas id="c" width="900" height="380"></canvas>
 <div><button id="p">pause</button> <span id="t"></span></div><script>
 const F=)"
-      << frames.str() << ";\nconst SLOPE=" << nlp.config().slope << ", DT=" << nlp.config().step()
-      << ", CHAIN=" << chain_points << ";\n"
+      << frames.str() << ";\nconst SLOPE=" << slope << ", DT=" << dt << ", CHAIN=" << chain_points
+      << ";\n"
       << R"(const cv=document.getElementById('c'),g=cv.getContext('2d');
 let xs=[],ys=[];F.forEach(f=>{for(let i=0;i<f.length;i+=2){xs.push(f[i]);ys.push(f[i+1]);}});
 const rot=(x,y)=>[x*Math.cos(SLOPE)-y*Math.sin(SLOPE),x*Math.sin(SLOPE)+y*Math.cos(SLOPE)];

@@ -40,5 +40,10 @@ void write_skeleton(const std::string& path, const problem::CollocationNlp& nlp,
 /// A self-contained HTML page animating the skeleton.
 void write_animation(const std::string& path, const problem::CollocationNlp& nlp,
                      std::span<const double> x);
+/// The same for any sequence of configurations `poses`, `dt` seconds apart, on a ground of
+/// `slope` (e.g. a plant's executed motion); `title` heads the page ("optimal gait").
+void write_animation(const std::string& path, const problem::PlanarChain& chain, double slope,
+                     double dt, const std::vector<std::vector<double>>& poses,
+                     const std::string& title);
 
 }  // namespace stride::apps

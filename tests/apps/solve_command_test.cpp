@@ -111,7 +111,7 @@ TEST(MpcCommand, WritesTheClosedLoopTheReplayAndTheStepLog) {
   EXPECT_GT(s["steps"]["count"].get<int>(), 50);
   EXPECT_GT(s["steps"]["real_time_factor"].get<double>(), 0);
   for (const char* file : {"closed_loop.csv", "open_loop.csv", "steps.csv", "plan.csv",
-                           "config.yaml", "summary.json"}) {
+                           "config.yaml", "summary.json", "animation.html"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
   // One row per control period (20 ms) and the end: 101 samples, the header first.

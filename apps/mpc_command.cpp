@@ -126,8 +126,7 @@ int run_mpc_command(const MpcCommandOptions& o) {
       std::fputs(to_yaml(rc).c_str(), stdout);
       return exit_status(ExitCode::kDone);
     }
-    // The mpc section's checks against the problem, also when it was not given.
-    parse_run_config_text(to_yaml(rc), "the effective configuration", {});
+    check_mpc(rc);  // the section's defaults against the problem, also when it was not given
     OutputDir::check(o.out);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride mpc: %s\n", e.what());

@@ -153,34 +153,13 @@ void read_stages(const YAML::Node& n, RunConfig& r) {
   }
 }
 
-/// The mpc section's pushes, and what its keys must agree on with the problem.
+/// The mpc section's pushes, then check_mpc.
 void read_mpc(const YAML::Node& n, RunConfig& r) {
   r.mpc_given = true;
   if (n["pushes"]) {
     r.mpc.pushes = read_elements(n["pushes"], "mpc.pushes", push_keys(), &default_push);
   }
-  const mpc::MpcOptions& m = r.mpc;
-  const problem::ProblemConfig& p = r.problem;
-  const auto number = [](double x) { return problem::number_text(x); };
-  if (!(m.control_period < p.T)) {
-    throw ConfigError("mpc.control_period", number(m.control_period),
-                      "less than problem.T = " + number(p.T));
-  }
-  if (!(m.plant_step <= m.control_period)) {
-    throw ConfigError("mpc.plant.step", number(m.plant_step),
-                      "at most mpc.control_period = " + number(m.control_period));
-  }
-  for (std::size_t i = 0; i < m.pushes.size(); ++i) {
-    const std::string key = "mpc.pushes[" + std::to_string(i) + "]";
-    if (m.pushes[i].link >= p.model.dof()) {
-      throw ConfigError(key + ".link", std::to_string(m.pushes[i].link),
-                        "the index of one of the " + std::to_string(p.model.dof()) + " links");
-    }
-    if (!(m.pushes[i].time <= p.T)) {
-      throw ConfigError(key + ".time", number(m.pushes[i].time),
-                        "at most problem.T = " + number(p.T));
-    }
-  }
+  check_mpc(r);
 }
 
 /// Sets a dotted key in a YAML tree to the parsed value text.
@@ -319,6 +298,31 @@ RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& over
 }
 
 }  // namespace
+
+void check_mpc(const RunConfig& r) {
+  const mpc::MpcOptions& m = r.mpc;
+  const problem::ProblemConfig& p = r.problem;
+  const auto number = [](double x) { return problem::number_text(x); };
+  if (!(m.control_period < p.T)) {
+    throw ConfigError("mpc.control_period", number(m.control_period),
+                      "less than problem.T = " + number(p.T));
+  }
+  if (!(m.plant_step <= m.control_period)) {
+    throw ConfigError("mpc.plant.step", number(m.plant_step),
+                      "at most mpc.control_period = " + number(m.control_period));
+  }
+  for (std::size_t i = 0; i < m.pushes.size(); ++i) {
+    const std::string key = "mpc.pushes[" + std::to_string(i) + "]";
+    if (m.pushes[i].link >= p.model.dof()) {
+      throw ConfigError(key + ".link", std::to_string(m.pushes[i].link),
+                        "the index of one of the " + std::to_string(p.model.dof()) + " links");
+    }
+    if (!(m.pushes[i].time <= p.T)) {
+      throw ConfigError(key + ".time", number(m.pushes[i].time),
+                        "at most problem.T = " + number(p.T));
+    }
+  }
+}
 
 std::string setup_notice(const ProblemConfig& c) {
   const double dof = static_cast<double>(c.model.dof());

@@ -53,6 +53,11 @@ struct RunConfig {
 /// problem (and every stage's) must fit in this machine's memory.
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides);
 
+/// Throws ConfigError when the mpc section does not fit the problem (a period of at least T, a
+/// plant step above the period, a push on a link the model lacks or after T). The reader calls it
+/// when the section is given; `stride mpc` also when it is not (the defaults against the problem).
+void check_mpc(const RunConfig& r);
+
 /// When setting up `c`'s NLP (recording, patterns, colouring) is expected to take more than a
 /// few seconds, a line saying so, for the user to read before a long silence; otherwise empty.
 /// The recording of an interval grows as the cube of the model's coordinates.

@@ -68,6 +68,10 @@ Plant::Plant(const problem::ProblemConfig& config, double step)
     unknowns_.push_back(window_.ft(0, a));
     unknowns_.push_back(window_.fn(0, a));
   }
+  unknown_of_.assign(window_.stage_window(), -1);
+  for (std::size_t k = 0; k < unknowns_.size(); ++k)
+    unknown_of_[unknowns_[k]] = static_cast<int>(k);
+  params_ = problem::parameter_vector(config_);
 }
 
 Plant::~Plant() = default;
@@ -85,7 +89,7 @@ PlantState Plant::at_rest(std::span<const double> q) const {
 
 bool Plant::try_step(PlantState& s, std::span<const double> u, double h, int& iterations) {
   const std::size_t n = window_.dof(), m = window_.actuated(), c = window_.contacts();
-  std::vector<double> p = problem::parameter_vector(config_);
+  std::vector<double>& p = params_;
   p[problem::parameter_index(problem::Param::kStep)] = h;
   std::vector<double> z(window_.stage_window(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -100,8 +104,6 @@ bool Plant::try_step(PlantState& s, std::span<const double> u, double h, int& it
     z[window_.fn(0, a)] = s.forces[2 * a + 1];
   }
   const std::size_t rows = window_.constraints_per_stage();  // = unknowns_.size()
-  std::vector<int> unknown_of(z.size(), -1);
-  for (std::size_t k = 0; k < unknowns_.size(); ++k) unknown_of[unknowns_[k]] = static_cast<int>(k);
   const ad::SparsityPattern& pattern = jacobian_->pattern();
   std::vector<double> y(tape_.num_outputs()), values(pattern.nnz());
   Eigen::MatrixXd A(rows, rows);
@@ -116,7 +118,7 @@ bool Plant::try_step(PlantState& s, std::span<const double> u, double h, int& it
     for (std::size_t row = 0; row < rows; ++row) {
       r[static_cast<Eigen::Index>(row)] = -y[row];
       for (auto e = pattern.row_begin[row]; e < pattern.row_begin[row + 1]; ++e) {
-        if (const int k = unknown_of[pattern.col[e]]; k >= 0) {
+        if (const int k = unknown_of_[pattern.col[e]]; k >= 0) {
           A(static_cast<Eigen::Index>(row), k) = values[e];
         }
       }

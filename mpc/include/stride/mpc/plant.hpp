@@ -91,6 +91,8 @@ class Plant {
   ad::DerivativeWorkspace jacobian_ws_;
   ad::Workspace values_ws_;
   std::vector<std::size_t> unknowns_;  // window inputs Newton solves for: q1, qd1, ft, fn
+  std::vector<int> unknown_of_;        // window input -> its place in unknowns_, or -1
+  std::vector<double> params_;         // the parameter vector; its step set per step
 };
 
 }  // namespace stride::mpc

@@ -51,14 +51,17 @@ void write_samples(const fs::path& path, const problem::PlanarChain& model,
 
 void write_steps(const fs::path& path, const std::vector<mpc::StepLog>& steps) {
   std::ofstream out(path);
-  out << "t,horizon,iterations,status,used,wall_ms,solve_ms,eval_ms,linear_solver_ms,"
-         "applied_at,overrun,objective\n";
+  out << "t,horizon,intervals,iterations,status,used,wall_ms,solve_ms,eval_ms,linear_solver_ms,"
+         "factorizations,inertia_corrections,applied_at,overrun,objective\n";
   char buf[256];
   for (const mpc::StepLog& s : steps) {
-    std::snprintf(buf, sizeof buf, "%.6f,%.6f,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%.6f,%d,%.10g\n", s.time,
-                  s.horizon, s.iterations, std::string(backends::status_name(s.status)).c_str(),
-                  s.used ? 1 : 0, 1e3 * s.wall_s, 1e3 * s.solve_s, 1e3 * s.eval_s,
-                  1e3 * s.linear_solver_s, s.applied_at, s.overrun ? 1 : 0, s.objective);
+    std::snprintf(buf, sizeof buf,
+                  "%.6f,%.6f,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%lld,%d,%.6f,%d,%.10g\n", s.time,
+                  s.horizon, s.intervals, s.iterations,
+                  std::string(backends::status_name(s.status)).c_str(), s.used ? 1 : 0,
+                  1e3 * s.wall_s, 1e3 * s.solve_s, 1e3 * s.eval_s, 1e3 * s.linear_solver_s,
+                  static_cast<long long>(s.factorizations), s.inertia_corrections, s.applied_at,
+                  s.overrun ? 1 : 0, s.objective);
     out << buf;
   }
 }
@@ -110,6 +113,7 @@ nlohmann::json steps_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {
       {"overruns", overruns},
       {"plans_not_used", unused},
       {"compute_wall_s", r.compute_wall_s},
+      {"preparation_wall_s", r.preparation_wall_s},
       // Simulated time the steps served per second of their compute: >= 1 keeps up.
       {"real_time_factor", r.compute_wall_s > 0 ? covered / r.compute_wall_s : 0.0}};
 }
@@ -190,6 +194,13 @@ int run_mpc_command(const MpcCommandOptions& o) {
                   closed.trajectory.empty() ? "open-loop replay on the plant"
                                             : "MPC on the plant, executed motion");
 
+  // JSON has no infinity: a free coordinate's half-width is null.
+  const auto widths = [](const std::vector<double>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json());
+    return a;
+  };
+  const mpc::FinalBox box = mpc::final_box(task, rc.mpc);
   nlohmann::json s;
   s["stride_version"] = STRIDE_VERSION;
   s["offline_plan"] = {{"status", std::string(backends::status_name(plan.status))},
@@ -202,6 +213,8 @@ int run_mpc_command(const MpcCommandOptions& o) {
               {"intervals", rc.mpc.intervals},
               {"step", std::min(rc.mpc.horizon, task.T) / rc.mpc.intervals},
               {"max_iterations", rc.mpc.max_iterations},
+              {"shrinking", mpc::shrinking_name(rc.mpc.shrinking)},
+              {"final_tolerance", {{"q", widths(box.q)}, {"qd", widths(box.qd)}}},
               {"delay", rc.mpc.delay == mpc::Delay::kNone ? "none" : "measured"},
               {"plant_step", rc.mpc.plant_step}};
   s["closed_loop"] = task_json(task, closed.trajectory.empty() ? open : closed);

@@ -311,6 +311,14 @@ void check_mpc(const RunConfig& r) {
     throw ConfigError("mpc.plant.step", number(m.plant_step),
                       "at most mpc.control_period = " + number(m.control_period));
   }
+  const auto per_coordinate = [&](const char* key, const std::optional<std::vector<double>>& v) {
+    if (v && v->size() != p.model.dof()) {
+      throw ConfigError(key, std::to_string(v->size()) + " entries",
+                        std::to_string(p.model.dof()) + " entries (one per coordinate)");
+    }
+  };
+  per_coordinate("mpc.final_tolerance.q", m.final_tolerance_q);
+  per_coordinate("mpc.final_tolerance.qd", m.final_tolerance_qd);
   for (std::size_t i = 0; i < m.pushes.size(); ++i) {
     const std::string key = "mpc.pushes[" + std::to_string(i) + "]";
     if (m.pushes[i].link >= p.model.dof()) {

@@ -102,6 +102,38 @@ std::vector<Key<RunConfig>> make_run_keys() {
            .range = problem::closed(1, 1000000)},
           [](auto& r) -> auto& { return r.mpc.max_iterations; }),
       problem::key<R>(
+          {.name = "mpc.shrinking",
+           .kind = ValueKind::kWord,
+           .meaning = "once the horizon reaches T: fewer_intervals (each keeps its length) or "
+                      "shorter_intervals (as many, each shorter: the old default)",
+           .words = {"fewer_intervals", "shorter_intervals"}},
+          [](const R& r) -> KeyValue { return std::string(mpc::shrinking_name(r.mpc.shrinking)); },
+          [](R& r, const KeyValue& v) {
+            r.mpc.shrinking = std::get<std::string>(v) == "shorter_intervals"
+                                  ? mpc::Shrinking::kShorterIntervals
+                                  : mpc::Shrinking::kFewerIntervals;
+          }),
+      problem::key<R>(
+          {.name = "mpc.final_tolerance.q",
+           .kind = ValueKind::kNumbers,
+           .meaning = "the horizon that ends at T: half-widths of a box around the task's "
+                      "q_final (.inf: free; zeros: exactly on it)",
+           .range = problem::closed(0, problem::Range::kInf),
+           .sizing = problem::Sizing::kPerCoordinate,
+           .optional = true,
+           .default_note = "0.002 on problem.travel_joint, .inf on the others"},
+          [](auto& r) -> auto& { return r.mpc.final_tolerance_q; }),
+      problem::key<R>(
+          {.name = "mpc.final_tolerance.qd",
+           .kind = ValueKind::kNumbers,
+           .meaning = "the horizon that ends at T: half-widths of a box around the task's "
+                      "qd_final (.inf: free; zeros: exactly on it)",
+           .range = problem::closed(0, problem::Range::kInf),
+           .sizing = problem::Sizing::kPerCoordinate,
+           .optional = true,
+           .default_note = "0.01 on problem.travel_joint, .inf on the others"},
+          [](auto& r) -> auto& { return r.mpc.final_tolerance_qd; }),
+      problem::key<R>(
           {.name = "mpc.max_step_seconds",
            .meaning = "each step's time limit (the solver's); 0: the control period",
            .range = problem::at_least(0, "s")},

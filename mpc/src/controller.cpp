@@ -4,8 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
 #include <optional>
 #include <random>
+#include <set>
 #include <stdexcept>
 
 #include "stride/mpc/horizon_shift.hpp"
@@ -32,8 +35,8 @@ struct Plan {
 /// Step k's problem: the task from `start` over `length` on `intervals`, from the measured state
 /// (kept inside the bounds, which the transcription fixes it to), to the task's final state when
 /// the horizon reaches T, else to the reference's state at its end.
-problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, int intervals,
-                                      const Horizon& h, std::span<const double> q,
+problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, const MpcOptions& o,
+                                      int intervals, const Horizon& h, std::span<const double> q,
                                       std::span<const double> qd, const Plan& reference) {
   problem::ProblemConfig c = task;
   c.N = intervals;
@@ -44,6 +47,9 @@ problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, int in
   }
   if (h.start + h.length >= task.T - kSameTime) {
     c.q_final = task.final_configuration();
+    const FinalBox box = final_box(task, o);
+    c.q_final_tolerance = box.q;
+    c.qd_final_tolerance = box.qd;
   } else {
     std::vector<double> qf, qdf;
     state_at(reference.trajectory(), h.start + h.length, qf, qdf);
@@ -146,6 +152,100 @@ class Simulation {
   std::string failure_;
 };
 
+/// The horizons' transcriptions, one per number of intervals, recorded before the loop (as
+/// acados generates its solver before it runs): a step only reconfigures its grid's. Each has its
+/// own analysis cache, since a grid's KKT pattern is its own.
+class HorizonGrids {
+ public:
+  struct Grid {
+    int intervals = 0;
+    std::unique_ptr<problem::CollocationNlp> nlp;
+    std::shared_ptr<backends::AnalysisCache> cache;
+  };
+
+  HorizonGrids(const problem::ProblemConfig& task, const MpcOptions& o, const Plan& reference)
+      : task_(task),
+        o_(o),
+        reference_(reference),
+        step_(std::min(o.horizon, task.T) / o.intervals) {
+    // Measurements fall on the period's multiples: every horizon a step can meet.
+    std::set<std::pair<int, bool>> seen;
+    for (long m = 0; static_cast<double>(m) * o.control_period < task.T - kSameTime; ++m) {
+      const double t = static_cast<double>(m) * o.control_period;
+      if (m > 0 && task.T - t < o.min_horizon) break;
+      const Horizon h = horizon(t);
+      add(h);
+      if (seen.emplace(intervals(h), ends_at_T(h)).second) kinds_.push_back(h);
+    }
+  }
+
+  /// One horizon of each kind a step can meet: each grid, and of the one that both recedes and
+  /// reaches T, both ends (the final box frees variables a receding end fixes: another KKT
+  /// pattern).
+  const std::vector<Horizon>& kinds() const { return kinds_; }
+
+  /// Horizon from t: to the reference's state at t + H or to the task's end.
+  Horizon horizon(double t) const { return {t, std::min(o_.horizon, task_.T - t)}; }
+
+  /// The grid of horizon h (recorded now if no measurement time was expected to meet it).
+  Grid& at(const Horizon& h) {
+    const int n = intervals(h);
+    auto it = grids_.find(n);
+    return it != grids_.end() ? it->second : add(h);
+  }
+
+ private:
+  int intervals(const Horizon& h) const {
+    if (o_.shrinking == Shrinking::kShorterIntervals) return o_.intervals;
+    return std::clamp(static_cast<int>(std::lround(h.length / step_)), 2, o_.intervals);
+  }
+
+  Grid& add(const Horizon& h) {
+    const int n = intervals(h);
+    Grid& g = grids_[n];
+    if (!g.nlp) {
+      g.intervals = n;
+      g.nlp = std::make_unique<problem::CollocationNlp>(
+          horizon_config(task_, o_, n, h, task_.q_initial, task_.qd_initial, reference_));
+      g.cache = backends::make_analysis_cache();
+    }
+    return g;
+  }
+
+  bool ends_at_T(const Horizon& h) const { return h.start + h.length >= task_.T - kSameTime; }
+
+  const problem::ProblemConfig& task_;
+  const MpcOptions& o_;
+  const Plan& reference_;
+  double step_;
+  std::map<int, Grid> grids_;
+  std::vector<Horizon> kinds_;
+};
+
+/// One capped solve of horizon h from the reference, for its grid's analysis cache to hold the
+/// linear solver's symbolic analysis before the loop: a grid's first solve otherwise pays for it
+/// inside its step (8-10 ms at 120-150 intervals, docs/experiments.md, MPC).
+void prepare(const problem::ProblemConfig& task, const MpcOptions& o, HorizonGrids& grids,
+             const Horizon& h, const Plan& reference, backends::Solver& solver,
+             const backends::SolveOptions& base) {
+  HorizonGrids::Grid& grid = grids.at(h);
+  std::vector<double> q, qd;
+  state_at(reference.trajectory(), h.start, q, qd);
+  const problem::ProblemConfig config =
+      horizon_config(task, o, grid.intervals, h, q, qd, reference);
+  grid.nlp->reconfigure(config);
+  backends::WarmStart start;
+  start.x = shift_variables(reference.trajectory(), grid.nlp->layout(), h, nullptr);
+  strategies::project_contact_forces(config, start.x);
+  backends::SolveOptions so = base;
+  so.warm_start = &start;
+  so.warm_start_near_solution = true;
+  so.initial_barrier = o.initial_barrier;
+  so.iteration_cap = 1;
+  so.analysis_cache = grid.cache;
+  solver.solve(*grid.nlp, so);
+}
+
 void check(const problem::ProblemConfig& task, const MpcOptions& o) {
   const auto bad = [](const std::string& what) {
     throw std::invalid_argument("stride::mpc: " + what);
@@ -174,6 +274,22 @@ void finish(const problem::ProblemConfig& task, Simulation& sim, ClosedLoopResul
 
 }  // namespace
 
+FinalBox final_box(const problem::ProblemConfig& task, const MpcOptions& o) {
+  constexpr double kTravel = 0.002, kTravelSpeed = 0.01;  // the criterion's 1/10 and 1/5
+  const std::size_t n = task.q_initial.size();
+  FinalBox box{std::vector<double>(n, problem::ProblemConfig::kInf),
+               std::vector<double>(n, problem::ProblemConfig::kInf)};
+  if (task.travel_joint < n) box.q[task.travel_joint] = kTravel;
+  if (task.travel_joint < n) box.qd[task.travel_joint] = kTravelSpeed;
+  if (o.final_tolerance_q) box.q = *o.final_tolerance_q;
+  if (o.final_tolerance_qd) box.qd = *o.final_tolerance_qd;
+  return box;
+}
+
+const char* shrinking_name(Shrinking s) {
+  return s == Shrinking::kShorterIntervals ? "shorter_intervals" : "fewer_intervals";
+}
+
 backends::SolveResult offline_plan(const problem::ProblemConfig& task, const MpcOptions& o,
                                    backends::Solver& solver, const backends::SolveOptions& base) {
   check(task, o);
@@ -195,13 +311,10 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     throw std::invalid_argument("stride::mpc::run_mpc: the plan is not on the task's grid");
   }
   Simulation sim(task, o, reference);
-  const auto horizon_at = [&](double t) { return Horizon{t, std::min(o.horizon, task.T - t)}; };
-  // One recording for every step: the horizon's length, its initial and final states are
-  // parameters and bounds.
-  problem::CollocationNlp nlp(
-      horizon_config(task, o.intervals, horizon_at(0), task.q_initial, task.qd_initial, reference));
-  const problem::Layout& layout = nlp.layout();
-  const std::shared_ptr<backends::AnalysisCache> cache = backends::make_analysis_cache();
+  const auto prepare0 = Clock::now();
+  HorizonGrids grids(task, o, reference);
+  for (const Horizon& h : grids.kinds()) prepare(task, o, grids, h, reference, solver, base);
+  out.preparation_wall_s = std::chrono::duration<double>(Clock::now() - prepare0).count();
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   const double dt = o.control_period;
@@ -228,8 +341,12 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     for (double& v : qd) v += o.noise_qd * unit(rng);
 
     const auto wall0 = Clock::now();
-    const Horizon to = horizon_at(t);
-    const problem::ProblemConfig config = horizon_config(task, o.intervals, to, q, qd, reference);
+    const Horizon to = grids.horizon(t);
+    HorizonGrids::Grid& grid = grids.at(to);
+    problem::CollocationNlp& nlp = *grid.nlp;
+    const problem::Layout& layout = nlp.layout();
+    const problem::ProblemConfig config =
+        horizon_config(task, o, grid.intervals, to, q, qd, reference);
     nlp.reconfigure(config);
     const Plan& last = sim.plan();
     backends::WarmStart start;
@@ -259,7 +376,7 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     so.warm_start_near_solution = true;
     so.initial_barrier = o.initial_barrier;
     so.iteration_cap = o.max_iterations;
-    so.analysis_cache = cache;
+    so.analysis_cache = grid.cache;
     if (!so.options.count(time_limit)) so.options[time_limit] = time_cap;
     const backends::SolveResult r = solver.solve(nlp, so);
     const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
@@ -267,12 +384,15 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     StepLog log;
     log.time = t;
     log.horizon = to.length;
+    log.intervals = grid.intervals;
     log.iterations = r.iterations;
     log.status = r.status;
     log.wall_s = wall;
     log.solve_s = r.timings.wall_s;
     log.eval_s = r.timings.eval_wall_s();
     log.linear_solver_s = r.linear_solver.factorization_wall_s + r.linear_solver.backsolve_wall_s;
+    log.factorizations = r.linear_solver.factorizations;
+    log.inertia_corrections = r.linear_solver.inertia_corrections;
     log.overrun = wall > dt;
     log.objective = r.objective;
     // A capped solve's iterate is the real-time iteration's answer; a failed one is not used.

@@ -1,5 +1,6 @@
 #include "stride/problem/collocation_nlp.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -153,12 +154,19 @@ void CollocationNlp::apply_configuration() {
   x_lower_.assign(layout_.num_variables(), -inf);
   x_upper_.assign(layout_.num_variables(), inf);
   const std::vector<double> qf = config_.final_configuration();
+  const std::vector<double> exact(n, 0.0);
+  const std::vector<double>& q_tol = config_.q_final_tolerance.value_or(exact);
+  const std::vector<double>& qd_tol = config_.qd_final_tolerance.value_or(exact);
   for (std::size_t k = 0; k <= N; ++k) {
     for (std::size_t i = 0; i < n; ++i) {
       double ql = config_.q_lower[i], qu = config_.q_upper[i];
       double vl = -config_.qd_max[i], vu = config_.qd_max[i];
       if (k == 0) ql = qu = config_.q_initial[i], vl = vu = config_.qd_initial[i];
-      if (k == N) ql = qu = qf[i], vl = vu = config_.qd_final[i];
+      if (k == N) {
+        ql = std::max(ql, qf[i] - q_tol[i]), qu = std::min(qu, qf[i] + q_tol[i]);
+        vl = std::max(vl, config_.qd_final[i] - qd_tol[i]);
+        vu = std::min(vu, config_.qd_final[i] + qd_tol[i]);
+      }
       x_lower_[layout_.q(k, i)] = ql;
       x_upper_[layout_.q(k, i)] = qu;
       x_lower_[layout_.qd(k, i)] = vl;

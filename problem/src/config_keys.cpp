@@ -103,6 +103,24 @@ std::vector<Key<ProblemConfig>> make_problem_keys() {
           [](auto& c) -> auto& { return c.q_final; }),
       per_dof(
           "qd_final", "velocities at t = T", finite(), [](auto& c) -> auto& { return c.qd_final; }),
+      key<C>(
+          {.name = "q_final_tolerance",
+           .kind = K::kNumbers,
+           .meaning = "half-widths of a box around q_final in place of its equality (.inf: free)",
+           .range = closed(0, C::kInf),
+           .sizing = Sizing::kPerCoordinate,
+           .optional = true,
+           .default_note = "exact"},
+          [](auto& c) -> auto& { return c.q_final_tolerance; }),
+      key<C>(
+          {.name = "qd_final_tolerance",
+           .kind = K::kNumbers,
+           .meaning = "half-widths of a box around qd_final in place of its equality (.inf: free)",
+           .range = closed(0, C::kInf),
+           .sizing = Sizing::kPerCoordinate,
+           .optional = true,
+           .default_note = "exact"},
+          [](auto& c) -> auto& { return c.qd_final_tolerance; }),
       per_dof(
           "q_lower", "lower bounds of q (-.inf: none)", extended(),
           [](auto& c) -> auto& { return c.q_lower; }),

@@ -164,6 +164,13 @@ const BadInput kCases[] = {
      "mpc.pushes[0].impulse"},
     {"MpcDelayUnknown", "mpc --set mpc.delay=sometimes", "measured or none"},
     {"MpcNegativeNoise", "mpc --set mpc.noise.q=-1", "mpc.noise.q"},
+    {"MpcShrinkingUnknown", "mpc --set mpc.shrinking=sideways", "fewer_intervals"},
+    {"MpcFinalToleranceWrongSize", "mpc --set 'mpc.final_tolerance.q=[0.1, 0.1]'",
+     "mpc.final_tolerance.q"},
+    {"MpcFinalToleranceNegative", "mpc --set 'mpc.final_tolerance.qd=[0.1, -1, 0]'",
+     "mpc.final_tolerance.qd"},
+    {"ProblemFinalToleranceWrongSize", "solve --set 'problem.q_final_tolerance=[1]'",
+     "problem.q_final_tolerance"},
     // solve: warm starts of the wrong shape, model or content; unreadable files
     {"WarmStartNan", "solve --set warm_start={dir}/nan.csv", "finite numbers"},
     {"WarmStartOfAnotherModel", "solve --set warm_start={dir}/pendulum.csv", "header column 2"},

@@ -102,9 +102,51 @@ TEST(Mpc, WithThePlantAsItsModelItReSolvesInAFewIterationsAndMeetsTheTask) {
   }
   std::sort(iterations.begin(), iterations.end());
   EXPECT_LE(iterations[iterations.size() / 2], 6);
-  EXPECT_NEAR(r.final_error[0], 0, 1e-4);
-  EXPECT_NEAR(r.final_velocity[0], 0, 1e-4);
+  // Inside the final box (2 mm, 1 cm/s: final_box), to the plant's accuracy.
+  EXPECT_LE(std::fabs(r.final_error[0]), 0.002 + 1e-4);
+  EXPECT_LE(std::fabs(r.final_velocity[0]), 0.01 + 1e-4);
   EXPECT_LT(r.max_bound_violation, 1e-6);
+}
+
+TEST(Mpc, AShrinkingHorizonKeepsItsIntervalsLengthWithFewerOfThem) {
+  const problem::ProblemConfig task = short_task();
+  auto solver = backends::make_solver("ipopt");
+  MpcOptions o = short_options();
+  const double step = o.horizon / o.intervals;
+  const ClosedLoopResult fewer = run_mpc(task, o, *solver, {}, short_plan());
+  bool shrank = false;
+  for (const StepLog& s : fewer.steps) {
+    EXPECT_NEAR(s.horizon, std::min(o.horizon, task.T - s.time), 1e-12) << s.time;
+    EXPECT_EQ(s.intervals, std::lround(s.horizon / step)) << s.time;
+    EXPECT_TRUE(s.used) << s.time;
+    shrank = shrank || s.intervals < o.intervals;
+  }
+  EXPECT_TRUE(shrank);
+  o.shrinking = Shrinking::kShorterIntervals;
+  const ClosedLoopResult shorter = run_mpc(task, o, *solver, {}, short_plan());
+  for (const StepLog& s : shorter.steps) EXPECT_EQ(s.intervals, o.intervals) << s.time;
+  for (const ClosedLoopResult* r : {&fewer, &shorter}) {
+    EXPECT_LT(std::fabs(r->final_error[0]), 0.02);
+    EXPECT_LT(std::fabs(r->final_velocity[0]), 0.05);
+  }
+}
+
+TEST(Mpc, TheFinalBoxIsTheTravellingCoordinatesUnlessGiven) {
+  const problem::ProblemConfig task = short_task();
+  MpcOptions o = short_options();
+  const FinalBox box = final_box(task, o);
+  const double inf = problem::ProblemConfig::kInf;
+  EXPECT_EQ(box.q, (std::vector<double>{0.002, inf, inf}));
+  EXPECT_EQ(box.qd, (std::vector<double>{0.01, inf, inf}));
+  o.final_tolerance_q = std::vector<double>{0, 0, 0};
+  EXPECT_EQ(final_box(task, o).q, (std::vector<double>{0, 0, 0}));
+  EXPECT_EQ(final_box(task, o).qd, box.qd);
+  // Exactly on the final state, the old default: the loop still meets the task.
+  o.final_tolerance_qd = std::vector<double>{0, 0, 0};
+  auto solver = backends::make_solver("ipopt");
+  const ClosedLoopResult r = run_mpc(task, o, *solver, {}, short_plan());
+  EXPECT_NEAR(r.final_error[0], 0, 1e-3);
+  EXPECT_NEAR(r.final_velocity[0], 0, 1e-3);
 }
 
 TEST(Mpc, UnderAMassMismatchItMeetsTheTaskWhereOpenLoopDoesNot) {

@@ -173,6 +173,39 @@ TEST(Transcription, NaiveGuessIsThePapers) {
   EXPECT_TRUE(std::isinf(lo[L.q(50, 0)]));
 }
 
+TEST(Transcription, AFinalToleranceMakesABoxAroundTheFinalStateInsideTheBounds) {
+  ProblemConfig c;
+  c.N = 10;
+  c.q_final_tolerance = std::vector<double>{0.002, ProblemConfig::kInf, 0.1};
+  c.qd_final_tolerance = std::vector<double>{0.01, ProblemConfig::kInf, 0.0};
+  const CollocationNlp nlp{c};
+  const Layout& L = nlp.layout();
+  const auto lo = nlp.variable_lower(), hi = nlp.variable_upper();
+  EXPECT_DOUBLE_EQ(lo[L.q(10, 0)], 3.0 - 0.002);
+  EXPECT_DOUBLE_EQ(hi[L.q(10, 0)], 3.0 + 0.002);
+  EXPECT_EQ(lo[L.q(10, 1)], -M_PI / 2);  // free: the joint's own bounds
+  EXPECT_EQ(hi[L.q(10, 1)], M_PI / 2);
+  EXPECT_DOUBLE_EQ(lo[L.q(10, 2)], -M_PI / 2 - 0.1);
+  EXPECT_EQ(hi[L.q(10, 2)], -M_PI / 2 + 0.1);
+  EXPECT_DOUBLE_EQ(lo[L.qd(10, 0)], -0.01);
+  EXPECT_DOUBLE_EQ(hi[L.qd(10, 0)], 0.01);
+  EXPECT_EQ(lo[L.qd(10, 1)], -20.0);
+  EXPECT_EQ(hi[L.qd(10, 1)], 20.0);
+  EXPECT_EQ(lo[L.qd(10, 2)], 0.0);  // zero: exact
+  EXPECT_EQ(hi[L.qd(10, 2)], 0.0);
+  // The box clips at the joint's bounds: q3's upper bound is 0.
+  c.q_final_tolerance = std::vector<double>{0, 0, 10};
+  const CollocationNlp clipped{c};
+  EXPECT_EQ(clipped.variable_upper()[L.q(10, 2)], 0.0);
+  EXPECT_EQ(clipped.variable_lower()[L.q(10, 2)], -M_PI + 0.05);
+  // The initial state stays fixed whatever the final box.
+  EXPECT_EQ(clipped.variable_lower()[L.q(0, 2)], clipped.variable_upper()[L.q(0, 2)]);
+  c.q_final_tolerance = std::vector<double>{0.1, 0.1};
+  EXPECT_THROW(c.validate(), ConfigError);
+  c.q_final_tolerance = std::vector<double>{0.1, -0.1, 0.1};
+  EXPECT_THROW(c.validate(), ConfigError);
+}
+
 TEST(Transcription, ValuesAgreeWithAHandWrittenEvaluationOfTheSpec) {
   ProblemConfig c;
   CollocationNlp nlp{c};

@@ -7,12 +7,15 @@
 // horizon). Each solve is warm-started from the last plan moved onto its horizon (primal and
 // dual, horizon_shift.hpp), under an iteration cap and a time cap, and the new plan's control is
 // applied from the moment it is ready: a solve's wall time is charged against the control
-// period, and one that overruns delays its plan and the next measurement, as on a robot. One
-// recording serves every step (the horizon's length, initial and final states are parameters and
-// bounds of the same NLP) and one analysis cache the linear solver.
+// period, and one that overruns delays its plan and the next measurement, as on a robot. Once the
+// horizon shrinks, its intervals keep their length and become fewer (Shrinking). Every horizon's
+// transcription is recorded before the loop, one per number of intervals, each with its own
+// analysis cache: a step reconfigures one (the horizon's length, initial and final states are
+// parameters and bounds).
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +30,20 @@ enum class Delay {
   kNone,      // from its measurement time: the ideal controller (deterministic, for tests)
 };
 
+/// How a horizon that reaches T shrinks.
+enum class Shrinking {
+  /// Its intervals keep the receding horizon's length and become fewer: each step's model is the
+  /// last step's, and its warm start a solution of it moved in time.
+  kFewerIntervals,
+  /// It keeps `intervals`, each shorter every step: each step's model differs from the last's
+  /// (the contact's timing with it), so a step near T re-plans the contact (the old default,
+  /// kept for comparison: docs/experiments.md, MPC).
+  kShorterIntervals,
+};
+
+/// "fewer_intervals" or "shorter_intervals" (the configuration's words).
+const char* shrinking_name(Shrinking s);
+
 struct MpcOptions {
   double control_period = 0.02;  // s
   /// The horizon (s); at least the task's T: always to the end (shrinking).
@@ -36,12 +53,20 @@ struct MpcOptions {
   /// contact timing is so far from the plant's that 20 iterations a step did not keep up:
   /// docs/experiments.md, MPC).
   int intervals = 150;
-  /// Below this much of the task left, the last plan is kept: a horizon this short has steps
-  /// of a few milliseconds, stiffer than the plan needs.
-  double min_horizon = 0.2;  // s
+  /// Below this much of the task left, the last plan is kept. With fewer intervals as the horizon
+  /// shrinks a short horizon is cheap (0.06 s: 6 intervals), and re-planning that late is what
+  /// keeps a plant with other masses from drifting in the end (0.2 held: masses +20 % 1 of 4
+  /// met; 0.06: 4 of 4). With shorter intervals it was 0.2: a short horizon of 150 intervals had
+  /// steps of a fraction of a millisecond, stiffer than the plan needs.
+  double min_horizon = 0.06;  // s
   /// Per step (SolveOptions::iteration_cap): a capped step's iterate is used (real-time
   /// iteration), so the cap bounds the step's time.
   std::int64_t max_iterations = 8;
+  Shrinking shrinking = Shrinking::kFewerIntervals;
+  /// The horizon that ends at T ends in a box around the task's final state of these half-widths
+  /// per coordinate (ProblemConfig::q_final_tolerance; zeros: exactly on it, the old default).
+  /// Absent: final_box's default, the task's criterion (the travelling coordinate) and no more.
+  std::optional<std::vector<double>> final_tolerance_q, final_tolerance_qd;
   /// Where each step's barrier starts (SolveOptions::initial_barrier): the last plan is nearly
   /// optimal, and a barrier restarted at 1e-4 leaves it (median 38 iterations a step against 5 at
   /// 1e-6 with the plant as the model; 1e-8 and 1e-9 lost steps: docs/experiments.md, MPC).
@@ -55,10 +80,22 @@ struct MpcOptions {
   Delay delay = Delay::kMeasured;
 };
 
+/// The box the horizon that ends at T ends in: MpcOptions::final_tolerance_q/qd, or by default
+/// 2 mm and 1 cm/s on the task's travelling coordinate, the others free within their bounds. Why:
+/// the exact final pose made the steps near T re-plan the contact (hundreds of iterations under
+/// a mismatch, docs/experiments.md, MPC); the criterion asks for 2 cm and 5 cm/s on the
+/// travelling coordinate only, and the box is a tenth and a fifth of it so that the last held
+/// plan's drift stays inside.
+struct FinalBox {
+  std::vector<double> q, qd;
+};
+FinalBox final_box(const problem::ProblemConfig& task, const MpcOptions& o);
+
 /// One replanning step.
 struct StepLog {
   double time = 0;  // of the measurement (s)
   double horizon = 0;
+  int intervals = 0;  // of its horizon
   int iterations = 0;
   backends::SolveStatus status = backends::SolveStatus::kConverged;
   bool used = false;  // its plan replaced the last one
@@ -66,6 +103,10 @@ struct StepLog {
   /// Where it went: the solve (of which derivative evaluations and the linear solver's
   /// factorizations and solves); the rest of wall_s is the step's own set-up.
   double solve_s = 0, eval_s = 0, linear_solver_s = 0;
+  /// The linear solver's factorizations (-1: not counted) and the iterations that perturbed the
+  /// Hessian to correct the KKT matrix's inertia (each costs one more factorization at least).
+  std::int64_t factorizations = 0;
+  int inertia_corrections = 0;
   double applied_at = 0;  // when its plan took over (time + wall_s, or time without delay)
   bool overrun = false;   // wall_s above the control period
   double objective = 0;
@@ -85,6 +126,8 @@ struct ClosedLoopResult {
   /// The offline plan the loop started from (also what open-loop replay applies).
   backends::SolveResult plan;
   double compute_wall_s = 0;  // all steps' wall time
+  /// Before the loop: every horizon's grid recorded and its linear solver's analysis done (s).
+  double preparation_wall_s = 0;
   /// The task's error at T: distance of every coordinate from q_final, and the velocities.
   std::vector<double> final_error, final_velocity;
   /// The plant's worst excursion beyond its bounds (q_lower/q_upper, qd_max) over the run.

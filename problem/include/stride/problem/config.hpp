@@ -46,6 +46,11 @@ struct ProblemConfig {
   std::vector<double> qd_initial{0.0, 0.0, 0.0};
   std::optional<std::vector<double>> q_final;  // default: q_initial + distance on travel_joint
   std::vector<double> qd_final{0.0, 0.0, 0.0};
+  /// Half-widths of a box around the final state in place of its equality, per coordinate
+  /// (absent: exact; .inf: free within the bounds). Why: a controller re-planning to the task's
+  /// end (mpc/) needs the end its criterion asks for, not a whole pose to machine precision.
+  std::optional<std::vector<double>> q_final_tolerance;
+  std::optional<std::vector<double>> qd_final_tolerance;
   std::vector<double> q_lower{-kInf, -std::numbers::pi / 2, -std::numbers::pi + 0.05};
   std::vector<double> q_upper{kInf, std::numbers::pi / 2, 0.0};
   std::vector<double> qd_max{20.0, 20.0, 20.0};  // |qd_i| <= qd_max_i

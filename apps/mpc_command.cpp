@@ -52,16 +52,17 @@ void write_samples(const fs::path& path, const problem::PlanarChain& model,
 void write_steps(const fs::path& path, const std::vector<mpc::StepLog>& steps) {
   std::ofstream out(path);
   out << "t,horizon,intervals,iterations,status,used,wall_ms,solve_ms,eval_ms,linear_solver_ms,"
-         "factorizations,inertia_corrections,applied_at,overrun,objective\n";
+         "factorizations,inertia_corrections,applied_at,overrun,objective,violation,"
+         "start_violation\n";
   char buf[256];
   for (const mpc::StepLog& s : steps) {
     std::snprintf(buf, sizeof buf,
-                  "%.6f,%.6f,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%lld,%d,%.6f,%d,%.10g\n", s.time,
-                  s.horizon, s.intervals, s.iterations,
+                  "%.6f,%.6f,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%lld,%d,%.6f,%d,%.10g,%.3g,%.3g\n",
+                  s.time, s.horizon, s.intervals, s.iterations,
                   std::string(backends::status_name(s.status)).c_str(), s.used ? 1 : 0,
                   1e3 * s.wall_s, 1e3 * s.solve_s, 1e3 * s.eval_s, 1e3 * s.linear_solver_s,
                   static_cast<long long>(s.factorizations), s.inertia_corrections, s.applied_at,
-                  s.overrun ? 1 : 0, s.objective);
+                  s.overrun ? 1 : 0, s.objective, s.violation, s.start_violation);
     out << buf;
   }
 }

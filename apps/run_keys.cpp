@@ -135,7 +135,7 @@ std::vector<Key<RunConfig>> make_run_keys() {
           [](auto& r) -> auto& { return r.mpc.final_tolerance_qd; }),
       problem::key<R>(
           {.name = "mpc.max_step_seconds",
-           .meaning = "each step's time limit (the solver's); 0: the control period",
+           .meaning = "each step's time limit (the solver's); 0: 0.7 of the control period",
            .range = problem::at_least(0, "s")},
           [](auto& r) -> auto& { return r.mpc.max_step_seconds; }),
       problem::key<R>(
@@ -203,6 +203,12 @@ std::vector<Key<RunConfig>> make_run_keys() {
            .meaning = "the plant's contact stiffness, times the model's",
            .range = problem::left_open(0, 1e3)},
           [](auto& r) -> auto& { return r.mpc.mismatch.kappa_scale; }),
+      problem::key<R>(
+          {.name = "mpc.plant.vhat_scale",
+           .meaning = "the plant's friction smoothing speed (problem.contact.vhat), times the "
+                      "model's",
+           .range = problem::left_open(0, 1e3)},
+          [](auto& r) -> auto& { return r.mpc.mismatch.vhat_scale; }),
   };
 }
 

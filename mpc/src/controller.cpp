@@ -53,10 +53,30 @@ problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, const 
   } else {
     std::vector<double> qf, qdf;
     state_at(reference.trajectory(), h.start + h.length, qf, qdf);
+    // Inside the bounds, as the measured state: Ipopt's bound relaxation leaves the reference
+    // up to ~1e-8 outside (a joint at its limit), which the configuration refuses.
+    for (std::size_t i = 0; i < qf.size(); ++i) {
+      qf[i] = std::clamp(qf[i], task.q_lower[i], task.q_upper[i]);
+      qdf[i] = std::clamp(qdf[i], -task.qd_max[i], task.qd_max[i]);
+    }
     c.q_final = qf;
     c.qd_final = qdf;
   }
   return c;
+}
+
+/// The largest violation of the horizon's constraints at x moved inside the variable bounds,
+/// as Ipopt starts from it (the fixed initial state at the measurement); infinite when the
+/// evaluation fails.
+double start_violation(problem::Nlp& nlp, std::vector<double> x) {
+  const auto lo = nlp.variable_lower(), hi = nlp.variable_upper();
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
+  std::vector<double> g(nlp.num_constraints());
+  if (!nlp.constraints(x, g).ok) return std::numeric_limits<double>::infinity();
+  const auto gl = nlp.constraint_lower(), gu = nlp.constraint_upper();
+  double worst = 0;
+  for (std::size_t j = 0; j < g.size(); ++j) worst = std::max({worst, gl[j] - g[j], g[j] - gu[j]});
+  return worst;
 }
 
 bool finite(const std::vector<double>& v) {
@@ -318,7 +338,7 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   const double dt = o.control_period;
-  const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : dt;
+  const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : kStepTimeShare * dt;
   const std::string time_limit = backends::time_limit_option(solver.name());
 
   long measurement = 1;  // the next measurement is at measurement * dt
@@ -371,6 +391,8 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
       start.z_upper = shift_variables({last.layout, last.z_upper, last.horizon}, layout, to,
                                       ref_duals ? &ref_zu : nullptr);
     }
+    // What the step starts from, for the log: how far a capped iterate got.
+    const double violation0 = start_violation(nlp, start.x);
     backends::SolveOptions so = base;
     so.warm_start = &start;
     so.warm_start_near_solution = true;
@@ -395,9 +417,13 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     log.inertia_corrections = r.linear_solver.inertia_corrections;
     log.overrun = wall > dt;
     log.objective = r.objective;
+    log.violation = r.constraint_violation;
     // A capped solve's iterate is the real-time iteration's answer; a failed one is not used.
+    // (Only those that violate the dynamics no more than the step's start: fewer runs met the
+    // task, docs/experiments.md, MPC.)
     const bool capped = r.status == backends::SolveStatus::kMaxIterations ||
                         r.status == backends::SolveStatus::kTimeLimit;
+    log.start_violation = violation0;
     log.used = (r.converged() || capped) && r.x.size() == layout.num_variables() && finite(r.x);
     const double delay = o.delay == Delay::kMeasured ? wall : 0.0;
     log.applied_at = t + delay;

@@ -40,6 +40,7 @@ problem::ProblemConfig plant_config(const problem::ProblemConfig& model, const M
   c.slope += m.slope_offset;
   c.contact.mu *= m.mu_scale;
   c.contact.kappa *= m.kappa_scale;
+  c.contact.vhat *= m.vhat_scale;
   c.validate();
   return c;
 }

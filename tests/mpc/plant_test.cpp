@@ -123,6 +123,26 @@ TEST(Plant, APushChangesMomentumByTheImpulse) {
   EXPECT_NEAR(momentum, 15.0, 1e-12);
 }
 
+TEST(Plant, AMismatchScalesWhatItNamesAndNothingElse) {
+  const problem::ProblemConfig model;
+  const problem::ProblemConfig c = plant_config(model, {.mass_scale = 1.5,
+                                                        .slope_offset = 0.02,
+                                                        .mu_scale = 0.5,
+                                                        .kappa_scale = 2,
+                                                        .vhat_scale = 4});
+  for (std::size_t i = 0; i < c.model.links.size(); ++i) {
+    EXPECT_DOUBLE_EQ(c.model.links[i].mass, 1.5 * model.model.links[i].mass);
+    EXPECT_DOUBLE_EQ(c.model.links[i].inertia, 1.5 * model.model.links[i].inertia);
+    EXPECT_EQ(c.model.links[i].length, model.model.links[i].length);
+  }
+  EXPECT_DOUBLE_EQ(c.slope, model.slope + 0.02);
+  EXPECT_DOUBLE_EQ(c.contact.mu, 0.5 * model.contact.mu);
+  EXPECT_DOUBLE_EQ(c.contact.kappa, 2 * model.contact.kappa);
+  EXPECT_DOUBLE_EQ(c.contact.vhat, 4 * model.contact.vhat);
+  EXPECT_EQ(c.contact.f0, model.contact.f0);
+  EXPECT_EQ(plant_config(model, {}), model);
+}
+
 TEST(Plant, TheRobotsStepsConvergeInAFewNewtonIterationsAndRepeatExactly) {
   const problem::ProblemConfig c = plant_config(problem::ProblemConfig{}, {.mass_scale = 1.2});
   EXPECT_DOUBLE_EQ(c.model.links[0].mass, 6.0);

@@ -44,6 +44,13 @@ enum class Shrinking {
 /// "fewer_intervals" or "shorter_intervals" (the configuration's words).
 const char* shrinking_name(Shrinking s);
 
+/// The default time limit of a step, as a share of the control period. Ipopt checks its limit
+/// between iterations, so a step ends up to one iteration after it (one with inertia
+/// corrections: 3-5 ms at 150 intervals). At 50 Hz, 0.7 (14 ms): step p99 16.5-19.9 ms nominal,
+/// 33 of the 40 scenario runs met; the whole period (20 ms): p99 22-25 ms, 30 of 40
+/// (docs/experiments.md, MPC).
+inline constexpr double kStepTimeShare = 0.7;
+
 struct MpcOptions {
   double control_period = 0.02;  // s
   /// The horizon (s); at least the task's T: always to the end (shrinking).
@@ -71,8 +78,9 @@ struct MpcOptions {
   /// optimal, and a barrier restarted at 1e-4 leaves it (median 38 iterations a step against 5 at
   /// 1e-6 with the plant as the model; 1e-8 and 1e-9 lost steps: docs/experiments.md, MPC).
   double initial_barrier = 1e-6;
-  double max_step_seconds = 0;  // the solver's time limit per step; 0: the control period
-  double plant_step = 1e-3;     // s
+  /// The solver's time limit per step; 0: kStepTimeShare of the control period.
+  double max_step_seconds = 0;
+  double plant_step = 1e-3;  // s
   Mismatch mismatch{};
   std::vector<Push> pushes{};
   double noise_q = 0, noise_qd = 0;  // standard deviations of the measurement noise
@@ -110,6 +118,10 @@ struct StepLog {
   double applied_at = 0;  // when its plan took over (time + wall_s, or time without delay)
   bool overrun = false;   // wall_s above the control period
   double objective = 0;
+  /// Its plan's largest violation of the horizon's constraints (the dynamics): what a capped
+  /// step's iterate leaves unmet; and that of its start (the last plan moved onto the horizon,
+  /// from the measurement).
+  double violation = 0, start_violation = 0;
 };
 
 /// The plant at one instant, with the control it was given.

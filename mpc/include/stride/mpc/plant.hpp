@@ -31,6 +31,7 @@ struct Mismatch {
   double slope_offset = 0;  // rad, added to the ground slope
   double mu_scale = 1;      // friction coefficient
   double kappa_scale = 1;   // contact stiffness
+  double vhat_scale = 1;    // friction's smoothing speed
 };
 
 /// The controller's problem as the plant sees it.

@@ -218,17 +218,38 @@ std::string byte_text(double bytes) {
   return os.str();
 }
 
-void check_memory(const ProblemConfig& c, const std::string& key) {
+/// Throws ConfigError naming `key` = `value` when `intervals` intervals of c's model (`what`)
+/// need more memory than this machine has.
+/// This machine's memory (bytes); 0 when unknown.
+double machine_memory() {
   const double pages = static_cast<double>(sysconf(_SC_PHYS_PAGES));
   const double page = static_cast<double>(sysconf(_SC_PAGE_SIZE));
-  if (!(pages > 0 && page > 0)) return;  // unknown: nothing to judge by
+  return pages > 0 && page > 0 ? pages * page : 0;
+}
+
+void check_fits(const ProblemConfig& c, double intervals, const std::string& key,
+                const std::string& value, const std::string& what, const std::string& advice) {
+  const double memory = machine_memory();
+  if (!(memory > 0)) return;  // unknown: nothing to judge by
+  const double need = intervals * bytes_per_interval(c);
+  if (need > memory) {
+    std::ostringstream os;
+    os << "what fits in memory: " << what << " need about " << byte_text(need) << ", "
+       << byte_text(memory) << " here; " << advice;
+    throw ConfigError(key, value, os.str());
+  }
+}
+
+void check_memory(const ProblemConfig& c, const std::string& key) {
+  const double memory = machine_memory();
+  if (!(memory > 0)) return;  // unknown: nothing to judge by
   const double per = bytes_per_interval(c);
-  const double fits = std::floor(pages * page / per);
+  const double fits = std::floor(memory / per);
   if (static_cast<double>(c.N) > fits) {
     std::ostringstream os;
     os << "at most " << static_cast<long long>(fits) << " intervals on this machine (a solve "
        << "of this model, " << c.model.dof() << " coordinates, needs about " << byte_text(per)
-       << " per interval; " << byte_text(pages * page) << " of memory here)";
+       << " per interval; " << byte_text(memory) << " of memory here)";
     throw ConfigError(key, std::to_string(c.N), os.str());
   }
 }
@@ -317,6 +338,17 @@ void check_mpc(const RunConfig& r) {
                         std::to_string(p.model.dof()) + " entries (one per coordinate)");
     }
   };
+  // The horizons' grids are recorded before the loop: they must fit in memory together.
+  if (m.control_period > 0 && m.intervals >= 2 && m.horizon > 0) {
+    const std::vector<int> grids = mpc::grid_intervals(p, m);
+    double intervals = 0;
+    for (const int n : grids) intervals += n;
+    check_fits(p, intervals, "mpc.intervals", std::to_string(m.intervals),
+               "the horizons' " + std::to_string(grids.size()) + " grids (" +
+                   std::to_string(static_cast<long long>(intervals)) +
+                   " intervals in all, recorded before the loop)",
+               "fewer intervals, a shorter horizon or mpc.shrinking: shorter_intervals need less");
+  }
   per_coordinate("mpc.final_tolerance.q", m.final_tolerance_q);
   per_coordinate("mpc.final_tolerance.qd", m.final_tolerance_qd);
   for (std::size_t i = 0; i < m.pushes.size(); ++i) {

@@ -172,6 +172,28 @@ class Simulation {
   std::string failure_;
 };
 
+/// The horizon of a step at t: to the reference's state at t + H or to the task's end.
+Horizon horizon_from(const problem::ProblemConfig& task, const MpcOptions& o, double t) {
+  return {t, std::min(o.horizon, task.T - t)};
+}
+
+/// Every horizon a step can meet: measurements fall on the period's multiples.
+std::vector<Horizon> step_horizons(const problem::ProblemConfig& task, const MpcOptions& o) {
+  std::vector<Horizon> out;
+  for (long m = 0; static_cast<double>(m) * o.control_period < task.T - kSameTime; ++m) {
+    const double t = static_cast<double>(m) * o.control_period;
+    if (m > 0 && task.T - t < o.min_horizon) break;
+    out.push_back(horizon_from(task, o, t));
+  }
+  return out;
+}
+
+int horizon_intervals(const problem::ProblemConfig& task, const MpcOptions& o, const Horizon& h) {
+  if (o.shrinking == Shrinking::kShorterIntervals) return o.intervals;
+  const double step = std::min(o.horizon, task.T) / o.intervals;
+  return std::clamp(static_cast<int>(std::lround(h.length / step)), 2, o.intervals);
+}
+
 /// The horizons' transcriptions, one per number of intervals, recorded before the loop (as
 /// acados generates its solver before it runs): a step only reconfigures its grid's. Each has its
 /// own analysis cache, since a grid's KKT pattern is its own.
@@ -184,18 +206,11 @@ class HorizonGrids {
   };
 
   HorizonGrids(const problem::ProblemConfig& task, const MpcOptions& o, const Plan& reference)
-      : task_(task),
-        o_(o),
-        reference_(reference),
-        step_(std::min(o.horizon, task.T) / o.intervals) {
-    // Measurements fall on the period's multiples: every horizon a step can meet.
+      : task_(task), o_(o), reference_(reference) {
     std::set<std::pair<int, bool>> seen;
-    for (long m = 0; static_cast<double>(m) * o.control_period < task.T - kSameTime; ++m) {
-      const double t = static_cast<double>(m) * o.control_period;
-      if (m > 0 && task.T - t < o.min_horizon) break;
-      const Horizon h = horizon(t);
+    for (const Horizon& h : step_horizons(task, o)) {
       add(h);
-      if (seen.emplace(intervals(h), ends_at_T(h)).second) kinds_.push_back(h);
+      if (seen.emplace(horizon_intervals(task, o, h), ends_at_T(h)).second) kinds_.push_back(h);
     }
   }
 
@@ -204,24 +219,18 @@ class HorizonGrids {
   /// pattern).
   const std::vector<Horizon>& kinds() const { return kinds_; }
 
-  /// Horizon from t: to the reference's state at t + H or to the task's end.
-  Horizon horizon(double t) const { return {t, std::min(o_.horizon, task_.T - t)}; }
+  Horizon horizon(double t) const { return horizon_from(task_, o_, t); }
 
   /// The grid of horizon h (recorded now if no measurement time was expected to meet it).
   Grid& at(const Horizon& h) {
-    const int n = intervals(h);
+    const int n = horizon_intervals(task_, o_, h);
     auto it = grids_.find(n);
     return it != grids_.end() ? it->second : add(h);
   }
 
  private:
-  int intervals(const Horizon& h) const {
-    if (o_.shrinking == Shrinking::kShorterIntervals) return o_.intervals;
-    return std::clamp(static_cast<int>(std::lround(h.length / step_)), 2, o_.intervals);
-  }
-
   Grid& add(const Horizon& h) {
-    const int n = intervals(h);
+    const int n = horizon_intervals(task_, o_, h);
     Grid& g = grids_[n];
     if (!g.nlp) {
       g.intervals = n;
@@ -237,7 +246,6 @@ class HorizonGrids {
   const problem::ProblemConfig& task_;
   const MpcOptions& o_;
   const Plan& reference_;
-  double step_;
   std::map<int, Grid> grids_;
   std::vector<Horizon> kinds_;
 };
@@ -304,6 +312,12 @@ FinalBox final_box(const problem::ProblemConfig& task, const MpcOptions& o) {
   if (o.final_tolerance_q) box.q = *o.final_tolerance_q;
   if (o.final_tolerance_qd) box.qd = *o.final_tolerance_qd;
   return box;
+}
+
+std::vector<int> grid_intervals(const problem::ProblemConfig& task, const MpcOptions& o) {
+  std::set<int> n;
+  for (const Horizon& h : step_horizons(task, o)) n.insert(horizon_intervals(task, o, h));
+  return {n.begin(), n.end()};
 }
 
 const char* shrinking_name(Shrinking s) {

@@ -165,6 +165,8 @@ const BadInput kCases[] = {
     {"MpcDelayUnknown", "mpc --set mpc.delay=sometimes", "measured or none"},
     {"MpcNegativeNoise", "mpc --set mpc.noise.q=-1", "mpc.noise.q"},
     {"MpcShrinkingUnknown", "mpc --set mpc.shrinking=sideways", "fewer_intervals"},
+    {"MpcGridsBeyondMemory", "mpc --set mpc.horizon=6 --set mpc.intervals=100000",
+     "what fits in memory: the horizons'"},
     {"MpcFinalToleranceWrongSize", "mpc --set 'mpc.final_tolerance.q=[0.1, 0.1]'",
      "mpc.final_tolerance.q"},
     {"MpcFinalToleranceNegative", "mpc --set 'mpc.final_tolerance.qd=[0.1, -1, 0]'",

@@ -99,6 +99,11 @@ struct FinalBox {
 };
 FinalBox final_box(const problem::ProblemConfig& task, const MpcOptions& o);
 
+/// The number of intervals of each grid run_mpc records before its loop (one per horizon length
+/// a step can meet), for a caller to judge the memory they take (~2 MB per 150 intervals of the
+/// PRR, with their linear solvers' analyses).
+std::vector<int> grid_intervals(const problem::ProblemConfig& task, const MpcOptions& o);
+
 /// One replanning step.
 struct StepLog {
   double time = 0;  // of the measurement (s)

@@ -144,6 +144,12 @@ std::vector<Key<RunConfig>> make_run_keys() {
            .range = problem::left_open(0, 1)},
           [](auto& r) -> auto& { return r.mpc.initial_barrier; }),
       problem::key<R>(
+          {.name = "mpc.refinement_on_demand",
+           .kind = ValueKind::kFlag,
+           .meaning = "each step refines its linear solves only when their residual asks for it "
+                      "(Ipopt's min_refinement_steps 0; false: Ipopt's default, 1)"},
+          [](auto& r) -> auto& { return r.mpc.refinement_on_demand; }),
+      problem::key<R>(
           {.name = "mpc.tolerance",
            .meaning = "each step's optimality tolerance (Ipopt's tol, unless "
                       "solver.ipopt.tol is given)",

@@ -136,6 +136,11 @@ struct SolveOptions {
   /// little since its last solution starts near the end of that solution's path, not back at
   /// 1e-4 (measured for MPC steps: docs/experiments.md, MPC).
   std::optional<double> initial_barrier;
+  /// Iterative refinement of each linear solve only when its residual asks for it (Ipopt's
+  /// min_refinement_steps 0 instead of 1): one back-solve less per solve. Measured for MPC steps
+  /// (docs/experiments.md, MPC: 1.50 ms an iteration instead of 1.71); the offline solves keep
+  /// Ipopt's default.
+  bool refinement_on_demand = false;
 
   OptionMap options;  // passed through to the backend
   /// Ipopt's option file (ipopt.opt format), read before `options`, which win over it; empty:

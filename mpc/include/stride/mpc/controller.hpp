@@ -78,6 +78,9 @@ struct MpcOptions {
   /// optimal, and a barrier restarted at 1e-4 leaves it (median 38 iterations a step against 5 at
   /// 1e-6 with the plant as the model; 1e-8 and 1e-9 lost steps: docs/experiments.md, MPC).
   double initial_barrier = 1e-6;
+  /// SolveOptions::refinement_on_demand for every step: an iteration 1.50 ms instead of 1.71,
+  /// step p99 16.1-16.7 ms instead of 18.2-18.9 (nominal, 2 instances; docs/experiments.md, MPC).
+  bool refinement_on_demand = true;
   /// The solver's time limit per step; 0: kStepTimeShare of the control period.
   double max_step_seconds = 0;
   double plant_step = 1e-3;  // s

@@ -172,6 +172,36 @@ class Simulation {
   std::string failure_;
 };
 
+/// The warm start of horizon `to` (of `layout`, configured as `config`): the last plan moved onto
+/// it, primal and dual, the reference filling in past the last plan's end (a receding horizon
+/// moved on).
+backends::WarmStart moved_onto(const Plan& last, const Plan& reference,
+                               const problem::ProblemConfig& config, const problem::Layout& layout,
+                               const Horizon& to) {
+  backends::WarmStart start;
+  const Trajectory ref = reference.trajectory();
+  const Trajectory ref_lambda{reference.layout, reference.lambda, reference.horizon};
+  const Trajectory ref_zl{reference.layout, reference.z_lower, reference.horizon};
+  const Trajectory ref_zu{reference.layout, reference.z_upper, reference.horizon};
+  const bool ref_duals = reference.lambda.size() == reference.layout.num_constraints() &&
+                         reference.z_lower.size() == reference.layout.num_variables() &&
+                         reference.z_upper.size() == reference.layout.num_variables();
+  start.x = shift_variables(last.trajectory(), layout, to, &ref);
+  strategies::project_contact_forces(config, start.x);
+  if (last.lambda.size() == last.layout.num_constraints()) {
+    start.lambda = shift_constraints({last.layout, last.lambda, last.horizon}, layout, to,
+                                     ref_duals ? &ref_lambda : nullptr);
+  }
+  if (last.z_lower.size() == last.layout.num_variables() &&
+      last.z_upper.size() == last.layout.num_variables()) {
+    start.z_lower = shift_variables({last.layout, last.z_lower, last.horizon}, layout, to,
+                                    ref_duals ? &ref_zl : nullptr);
+    start.z_upper = shift_variables({last.layout, last.z_upper, last.horizon}, layout, to,
+                                    ref_duals ? &ref_zu : nullptr);
+  }
+  return start;
+}
+
 /// The horizon of a step at t: to the reference's state at t + H or to the task's end.
 Horizon horizon_from(const problem::ProblemConfig& task, const MpcOptions& o, double t) {
   return {t, std::min(o.horizon, task.T - t)};
@@ -262,9 +292,7 @@ void prepare(const problem::ProblemConfig& task, const MpcOptions& o, HorizonGri
   const problem::ProblemConfig config =
       horizon_config(task, o, grid.intervals, h, q, qd, reference);
   grid.nlp->reconfigure(config);
-  backends::WarmStart start;
-  start.x = shift_variables(reference.trajectory(), grid.nlp->layout(), h, nullptr);
-  strategies::project_contact_forces(config, start.x);
+  const backends::WarmStart start = moved_onto(reference, reference, config, grid.nlp->layout(), h);
   backends::SolveOptions so = base;
   so.warm_start = &start;
   so.warm_start_near_solution = true;
@@ -345,11 +373,11 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
   if (plan.x.size() != reference.layout.num_variables()) {
     throw std::invalid_argument("stride::mpc::run_mpc: the plan is not on the task's grid");
   }
-  Simulation sim(task, o, reference);
   const auto prepare0 = Clock::now();
   HorizonGrids grids(task, o, reference);
   for (const Horizon& h : grids.kinds()) prepare(task, o, grids, h, reference, solver, base);
   out.preparation_wall_s = std::chrono::duration<double>(Clock::now() - prepare0).count();
+  Simulation sim(task, o, reference);
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   const double dt = o.control_period;
@@ -383,29 +411,7 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     const problem::ProblemConfig config =
         horizon_config(task, o, grid.intervals, to, q, qd, reference);
     nlp.reconfigure(config);
-    const Plan& last = sim.plan();
-    backends::WarmStart start;
-    // Past the last plan's end (a receding horizon moved on), the reference fills in.
-    const Trajectory ref = reference.trajectory();
-    const Trajectory ref_lambda{reference.layout, reference.lambda, reference.horizon};
-    const Trajectory ref_zl{reference.layout, reference.z_lower, reference.horizon};
-    const Trajectory ref_zu{reference.layout, reference.z_upper, reference.horizon};
-    const bool ref_duals = reference.lambda.size() == reference.layout.num_constraints() &&
-                           reference.z_lower.size() == reference.layout.num_variables() &&
-                           reference.z_upper.size() == reference.layout.num_variables();
-    start.x = shift_variables(last.trajectory(), layout, to, &ref);
-    strategies::project_contact_forces(config, start.x);
-    if (last.lambda.size() == last.layout.num_constraints()) {
-      start.lambda = shift_constraints({last.layout, last.lambda, last.horizon}, layout, to,
-                                       ref_duals ? &ref_lambda : nullptr);
-    }
-    if (last.z_lower.size() == last.layout.num_variables() &&
-        last.z_upper.size() == last.layout.num_variables()) {
-      start.z_lower = shift_variables({last.layout, last.z_lower, last.horizon}, layout, to,
-                                      ref_duals ? &ref_zl : nullptr);
-      start.z_upper = shift_variables({last.layout, last.z_upper, last.horizon}, layout, to,
-                                      ref_duals ? &ref_zu : nullptr);
-    }
+    const backends::WarmStart start = moved_onto(sim.plan(), reference, config, layout, to);
     // What the step starts from, for the log: how far a capped iterate got.
     const double violation0 = start_violation(nlp, start.x);
     backends::SolveOptions so = base;

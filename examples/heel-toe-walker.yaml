@@ -4,6 +4,7 @@
 # of mass and contact points in the link's own frame (docs/config.md, problem.model.*).
 # At q = (0, pi/4, -pi/2, pi/4) the foot is flat with heel and toe on the ground.
 #   stride solve examples/heel-toe-walker.yaml --out out/walker
+#   stride mpc examples/heel-toe-walker.yaml --out out/walker-mpc   (its mpc section below)
 problem:
   model:
     joints:
@@ -26,3 +27,10 @@ problem:
   q_lower: [-.inf, -1.5707963267948966, -3.0915926535897933, -1.2]
   q_upper: [.inf, 1.5707963267948966, 0, 1.2]
   u_max: [50, 50, 20]
+# stride mpc: the settings the walker was measured with (docs/experiments.md, MPC): a 1.0 s
+# horizon of 100 intervals and a real-time-iteration cap of 3 a step (met 3 of 6 runs; the PRR's
+# cap of 8 met none here: the walker's iterations cost 2.8 ms).
+mpc:
+  horizon: 1.0
+  intervals: 100
+  max_iterations: 3

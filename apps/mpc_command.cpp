@@ -167,13 +167,8 @@ int run_mpc_command(const MpcCommandOptions& o) {
   }
   const mpc::ClosedLoopResult open = mpc::replay_open_loop(task, rc.mpc, plan);
 
-  std::unique_ptr<OutputDir> made;
-  try {
-    made = std::make_unique<OutputDir>(o.out);
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "stride mpc: %s\n", e.what());
-    return exit_status(ExitCode::kBadInput);
-  }
+  const std::unique_ptr<OutputDir> made = open_output_dir(o.out, "mpc");
+  if (!made) return exit_status(ExitCode::kBadInput);
   const fs::path root = made->file("");
   std::ofstream((root / "config.yaml").string()) << to_yaml(rc);
   problem::CollocationNlp nlp(task);

@@ -236,4 +236,14 @@ void OutputDir::commit() {
   committed_ = true;
 }
 
+std::unique_ptr<OutputDir> open_output_dir(const std::filesystem::path& target,
+                                           const char* command) {
+  try {
+    return std::make_unique<OutputDir>(target);
+  } catch (const problem::ConfigError& e) {
+    std::fprintf(stderr, "stride %s: %s\n", command, e.what());
+    return nullptr;
+  }
+}
+
 }  // namespace stride::apps

@@ -11,6 +11,7 @@
 // the same way.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace stride::apps {
@@ -46,5 +47,10 @@ class OutputDir {
   std::filesystem::path target_, temp_;
   bool committed_ = false;
 };
+
+/// An OutputDir for `command`'s results, or null after telling the user why not (on stderr,
+/// "stride <command>: ..."): the caller then exits with ExitCode::kBadInput.
+std::unique_ptr<OutputDir> open_output_dir(const std::filesystem::path& target,
+                                           const char* command);
 
 }  // namespace stride::apps

@@ -155,13 +155,8 @@ int run_solve(const SolveCommandOptions& o) {
     return exit_status(ExitCode::kBadInput);
   }
 
-  std::unique_ptr<OutputDir> made;
-  try {
-    made = std::make_unique<OutputDir>(o.out);
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "stride solve: %s\n", e.what());
-    return exit_status(ExitCode::kBadInput);
-  }
+  const std::unique_ptr<OutputDir> made = open_output_dir(o.out, "solve");
+  if (!made) return exit_status(ExitCode::kBadInput);
   OutputDir& out = *made;
   const std::filesystem::path root = out.file("");
   // What this run used, in full: `stride solve <dir>/config.yaml` runs it again.

@@ -412,8 +412,6 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
         horizon_config(task, o, grid.intervals, to, q, qd, reference);
     nlp.reconfigure(config);
     const backends::WarmStart start = moved_onto(sim.plan(), reference, config, layout, to);
-    // What the step starts from, for the log: how far a capped iterate got.
-    const double violation0 = start_violation(nlp, start.x);
     backends::SolveOptions so = base;
     so.warm_start = &start;
     so.warm_start_near_solution = true;
@@ -424,6 +422,9 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     if (!so.options.count(time_limit)) so.options[time_limit] = time_cap;
     const backends::SolveResult r = solver.solve(nlp, so);
     const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+    // What the step started from, for the log (how far a capped iterate got): measured after
+    // the step's clock stopped, since no control depends on it.
+    const double violation0 = start_violation(nlp, start.x);
 
     StepLog log;
     log.time = t;

@@ -53,16 +53,16 @@ void write_steps(const fs::path& path, const std::vector<mpc::StepLog>& steps) {
   std::ofstream out(path);
   out << "t,horizon,intervals,iterations,status,used,wall_ms,solve_ms,eval_ms,linear_solver_ms,"
          "factorizations,inertia_corrections,applied_at,overrun,objective,violation,"
-         "start_violation\n";
+         "start_violation,fixed_intervals\n";
   char buf[256];
   for (const mpc::StepLog& s : steps) {
-    std::snprintf(buf, sizeof buf,
-                  "%.6f,%.6f,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%lld,%d,%.6f,%d,%.10g,%.3g,%.3g\n",
-                  s.time, s.horizon, s.intervals, s.iterations,
-                  std::string(backends::status_name(s.status)).c_str(), s.used ? 1 : 0,
-                  1e3 * s.wall_s, 1e3 * s.solve_s, 1e3 * s.eval_s, 1e3 * s.linear_solver_s,
-                  static_cast<long long>(s.factorizations), s.inertia_corrections, s.applied_at,
-                  s.overrun ? 1 : 0, s.objective, s.violation, s.start_violation);
+    std::snprintf(
+        buf, sizeof buf,
+        "%.6f,%.6f,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%lld,%d,%.6f,%d,%.10g,%.3g,%.3g,%d\n", s.time,
+        s.horizon, s.intervals, s.iterations, std::string(backends::status_name(s.status)).c_str(),
+        s.used ? 1 : 0, 1e3 * s.wall_s, 1e3 * s.solve_s, 1e3 * s.eval_s, 1e3 * s.linear_solver_s,
+        static_cast<long long>(s.factorizations), s.inertia_corrections, s.applied_at,
+        s.overrun ? 1 : 0, s.objective, s.violation, s.start_violation, s.fixed_intervals);
     out << buf;
   }
 }
@@ -211,7 +211,7 @@ int run_mpc_command(const MpcCommandOptions& o) {
               {"max_iterations", rc.mpc.max_iterations},
               {"shrinking", mpc::shrinking_name(rc.mpc.shrinking)},
               {"final_tolerance", {{"q", widths(box.q)}, {"qd", widths(box.qd)}}},
-              {"delay", rc.mpc.delay == mpc::Delay::kNone ? "none" : "measured"},
+              {"delay", mpc::delay_name(rc.mpc.delay)},
               {"plant_step", rc.mpc.plant_step}};
   s["closed_loop"] = task_json(task, closed.trajectory.empty() ? open : closed);
   if (closed.trajectory.empty()) s["closed_loop"]["met"] = false;

@@ -158,15 +158,17 @@ std::vector<Key<RunConfig>> make_run_keys() {
       problem::key<R>(
           {.name = "mpc.delay",
            .kind = ValueKind::kWord,
-           .meaning = "measured: a plan applies when its solve is done (its wall time charged); "
-                      "none: at its measurement (the ideal controller)",
-           .words = {"measured", "none"}},
-          [](const R& r) -> KeyValue {
-            return std::string(r.mpc.delay == mpc::Delay::kNone ? "none" : "measured");
-          },
+           .meaning = "period: a plan applies one control period after its measurement (when its "
+                      "solve is done, if later), its controls until then fixed to those the plant "
+                      "is given; measured: when its solve is done (its first controls are ones "
+                      "the plant never gets); none: at its measurement (the ideal controller)",
+           .words = {"period", "measured", "none"}},
+          [](const R& r) -> KeyValue { return std::string(mpc::delay_name(r.mpc.delay)); },
           [](R& r, const KeyValue& v) {
-            r.mpc.delay =
-                std::get<std::string>(v) == "none" ? mpc::Delay::kNone : mpc::Delay::kMeasured;
+            const std::string& w = std::get<std::string>(v);
+            r.mpc.delay = w == "none"     ? mpc::Delay::kNone
+                          : w == "period" ? mpc::Delay::kPeriod
+                                          : mpc::Delay::kMeasured;
           }),
       problem::key<R>(
           {.name = "mpc.seed",

@@ -34,13 +34,16 @@ struct Plan {
 
 /// Step k's problem: the task from `start` over `length` on `intervals`, from the measured state
 /// (kept inside the bounds, which the transcription fixes it to), to the task's final state when
-/// the horizon reaches T, else to the reference's state at its end.
+/// the horizon reaches T, else to the reference's state at its end; its first controls fixed to
+/// `u_fixed` (fixed_controls).
 problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, const MpcOptions& o,
                                       int intervals, const Horizon& h, std::span<const double> q,
-                                      std::span<const double> qd, const Plan& reference) {
+                                      std::span<const double> qd, const Plan& reference,
+                                      std::vector<double> u_fixed) {
   problem::ProblemConfig c = task;
   c.N = intervals;
   c.T = h.length;
+  c.u_fixed = std::move(u_fixed);
   for (std::size_t i = 0; i < q.size(); ++i) {
     c.q_initial[i] = std::clamp(q[i], task.q_lower[i], task.q_upper[i]);
     c.qd_initial[i] = std::clamp(qd[i], -task.qd_max[i], task.qd_max[i]);
@@ -63,6 +66,30 @@ problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, const 
     c.qd_final = qdf;
   }
   return c;
+}
+
+/// When a step's plan takes over, after its measurement at t: at t under Delay::kNone, one control
+/// period later under kPeriod; under kMeasured it is known only when the solve is done (t then).
+double takeover_lead(const MpcOptions& o) {
+  return o.delay == Delay::kPeriod ? o.control_period : 0.0;
+}
+
+/// The controls the plant is given on those of horizon h's intervals (`intervals` of them) that
+/// end by h.start + lead: the applied plan's at each interval's start, within the limits; all
+/// intervals but the last at most, so that a step has a control to choose.
+std::vector<double> fixed_controls(const problem::ProblemConfig& task, const Plan& applied,
+                                   int intervals, const Horizon& h, double lead) {
+  const double step = h.length / intervals;
+  const int count =
+      std::min(intervals - 1, static_cast<int>(std::floor(lead / step + kSameTime / step)));
+  std::vector<double> u;
+  for (int k = 0; k < count; ++k) {
+    const std::vector<double> uk = control_at(applied.trajectory(), h.start + k * step + kSameTime);
+    for (std::size_t j = 0; j < uk.size(); ++j) {
+      u.push_back(std::clamp(uk[j], -task.u_max[j], task.u_max[j]));
+    }
+  }
+  return u;
 }
 
 /// The largest violation of the horizon's constraints at x moved inside the variable bounds,
@@ -265,7 +292,8 @@ class HorizonGrids {
     if (!g.nlp) {
       g.intervals = n;
       g.nlp = std::make_unique<problem::CollocationNlp>(
-          horizon_config(task_, o_, n, h, task_.q_initial, task_.qd_initial, reference_));
+          horizon_config(task_, o_, n, h, task_.q_initial, task_.qd_initial, reference_,
+                         fixed_controls(task_, reference_, n, h, takeover_lead(o_))));
       g.cache = backends::make_analysis_cache();
     }
     return g;
@@ -289,8 +317,10 @@ void prepare(const problem::ProblemConfig& task, const MpcOptions& o, HorizonGri
   HorizonGrids::Grid& grid = grids.at(h);
   std::vector<double> q, qd;
   state_at(reference.trajectory(), h.start, q, qd);
+  // Its first controls fixed as a step's are (the KKT matrix's pattern is the step's).
   const problem::ProblemConfig config =
-      horizon_config(task, o, grid.intervals, h, q, qd, reference);
+      horizon_config(task, o, grid.intervals, h, q, qd, reference,
+                     fixed_controls(task, reference, grid.intervals, h, takeover_lead(o)));
   grid.nlp->reconfigure(config);
   const backends::WarmStart start = moved_onto(reference, reference, config, grid.nlp->layout(), h);
   backends::SolveOptions so = base;
@@ -347,6 +377,18 @@ std::vector<int> grid_intervals(const problem::ProblemConfig& task, const MpcOpt
   std::set<int> n;
   for (const Horizon& h : step_horizons(task, o)) n.insert(horizon_intervals(task, o, h));
   return {n.begin(), n.end()};
+}
+
+const char* delay_name(Delay d) {
+  switch (d) {
+    case Delay::kNone:
+      return "none";
+    case Delay::kPeriod:
+      return "period";
+    case Delay::kMeasured:
+      break;
+  }
+  return "measured";
 }
 
 const char* shrinking_name(Shrinking s) {
@@ -409,7 +451,8 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     problem::CollocationNlp& nlp = *grid.nlp;
     const problem::Layout& layout = nlp.layout();
     const problem::ProblemConfig config =
-        horizon_config(task, o, grid.intervals, to, q, qd, reference);
+        horizon_config(task, o, grid.intervals, to, q, qd, reference,
+                       fixed_controls(task, sim.plan(), grid.intervals, to, takeover_lead(o)));
     nlp.reconfigure(config);
     const backends::WarmStart start = moved_onto(sim.plan(), reference, config, layout, to);
     backends::SolveOptions so = base;
@@ -430,6 +473,8 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     log.time = t;
     log.horizon = to.length;
     log.intervals = grid.intervals;
+    log.fixed_intervals =
+        static_cast<int>(config.u_fixed.size() / std::max<std::size_t>(layout.actuated(), 1));
     log.iterations = r.iterations;
     log.status = r.status;
     log.wall_s = wall;
@@ -448,7 +493,7 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
                         r.status == backends::SolveStatus::kTimeLimit;
     log.start_violation = violation0;
     log.used = (r.converged() || capped) && r.x.size() == layout.num_variables() && finite(r.x);
-    const double delay = o.delay == Delay::kMeasured ? wall : 0.0;
+    const double delay = o.delay == Delay::kNone ? 0.0 : std::max(wall, takeover_lead(o));
     log.applied_at = t + delay;
     if (log.used) {
       sim.take_over({layout, r.x, r.lambda, r.z_lower, r.z_upper, to}, t + delay);
@@ -457,8 +502,9 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     out.steps.push_back(log);
     if (on_step) on_step(log);
     // The next measurement: the first period boundary after this step's compute.
+    const double busy = o.delay == Delay::kNone ? 0.0 : wall;
     measurement =
-        std::max(measurement + 1, static_cast<long>(std::floor((t + delay) / dt + kSameTime)) + 1);
+        std::max(measurement + 1, static_cast<long>(std::floor((t + busy) / dt + kSameTime)) + 1);
     if (r.status == backends::SolveStatus::kInterrupted) break;
   }
   if (sim.ok()) sim.run_to(task.T);

@@ -149,7 +149,8 @@ CollocationNlp& RecordingPool::get(const ProblemConfig& config) {
 void CollocationNlp::apply_configuration() {
   const std::size_t n = layout_.dof(), m = layout_.actuated(), c = layout_.contacts();
   const std::size_t N = layout_.intervals();
-  // Bounds: joint, speed, torque limits; fixed initial and final states; fn >= fn_min.
+  // Bounds: joint, speed, torque limits; fixed initial and final states (or a box around the
+  // final one) and fixed first controls; fn >= fn_min.
   const double inf = ProblemConfig::kInf;
   x_lower_.assign(layout_.num_variables(), -inf);
   x_upper_.assign(layout_.num_variables(), inf);
@@ -173,9 +174,10 @@ void CollocationNlp::apply_configuration() {
       x_upper_[layout_.qd(k, i)] = vu;
     }
     if (k == N) break;
+    const bool fixed = (k + 1) * m <= config_.u_fixed.size();
     for (std::size_t j = 0; j < m; ++j) {
-      x_lower_[layout_.u(k, j)] = -config_.u_max[j];
-      x_upper_[layout_.u(k, j)] = config_.u_max[j];
+      x_lower_[layout_.u(k, j)] = fixed ? config_.u_fixed[k * m + j] : -config_.u_max[j];
+      x_upper_[layout_.u(k, j)] = fixed ? config_.u_fixed[k * m + j] : config_.u_max[j];
     }
     for (std::size_t a = 0; a < c; ++a) x_lower_[layout_.fn(k, a)] = config_.fn_min;
   }

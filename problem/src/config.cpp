@@ -57,6 +57,16 @@ void ProblemConfig::validate() const {
   }
   require(travel_joint < n, "problem.travel_joint", static_cast<double>(travel_joint),
           "the index of one of the " + std::to_string(n) + " coordinates (0-based)");
+  require(u_fixed.size() % std::max<std::size_t>(m, 1) == 0 &&
+              u_fixed.size() <= m * static_cast<std::size_t>(std::max(N, 0)),
+          "problem.u_fixed", static_cast<double>(u_fixed.size()),
+          "a list of whole intervals' controls (a multiple of the " + std::to_string(m) +
+              " actuated joints), at most problem.N = " + std::to_string(N) + " of them");
+  for (std::size_t e = 0; e < u_fixed.size(); ++e) {
+    const std::size_t j = e % m;
+    require(std::fabs(u_fixed[e]) <= u_max[j], "problem.u_fixed[" + std::to_string(e) + "]",
+            u_fixed[e], "|value| <= problem.u_max[" + std::to_string(j) + "] = " + str(u_max[j]));
+  }
   const std::vector<double> qf = final_configuration();
   for (std::size_t i = 0; i < n; ++i) {
     const std::string idx = "[" + std::to_string(i) + "]";

@@ -141,6 +141,13 @@ std::vector<Key<ProblemConfig>> make_problem_keys() {
            .meaning = "lower bound of the normal-force variables",
            .range = at_least(0, "N")},
           [](auto& c) -> auto& { return c.fn_min; }),
+      key<C>(
+          {.name = "u_fixed",
+           .kind = K::kNumbers,
+           .meaning = "the controls of the first intervals, fixed: interval 0's u, then "
+                      "interval 1's, ... (each within u_max)",
+           .range = finite()},
+          [](auto& c) -> auto& { return c.u_fixed; }),
   };
 }
 

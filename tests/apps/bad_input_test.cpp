@@ -173,6 +173,10 @@ const BadInput kCases[] = {
      "mpc.final_tolerance.qd"},
     {"ProblemFinalToleranceWrongSize", "solve --set 'problem.q_final_tolerance=[1]'",
      "problem.q_final_tolerance"},
+    {"ProblemFixedControlsNotWholeIntervals", "solve --set 'problem.u_fixed=[1, 2, 3]'",
+     "problem.u_fixed = 3: allowed: a list of whole intervals' controls"},
+    {"ProblemFixedControlBeyondItsLimit", "solve --set 'problem.u_fixed=[1, 60]'",
+     "problem.u_fixed[1] = 60"},
     // solve: warm starts of the wrong shape, model or content; unreadable files
     {"WarmStartNan", "solve --set warm_start={dir}/nan.csv", "finite numbers"},
     {"WarmStartOfAnotherModel", "solve --set warm_start={dir}/pendulum.csv", "header column 2"},

@@ -229,6 +229,37 @@ TEST(Mpc, ASolveThatOverrunsDelaysItsPlanAndTheNextMeasurement) {
   EXPECT_DOUBLE_EQ(r.compute_wall_s, total);
 }
 
+TEST(Mpc, UnderThePeriodDelayAPlanTakesOverAPeriodLaterAndPlansWhatThePlantIsGiven) {
+  const problem::ProblemConfig task = short_task();
+  MpcOptions o = short_options();
+  auto solver = backends::make_solver("ipopt");
+  o.delay = Delay::kPeriod;
+  const ClosedLoopResult period = run_mpc(task, o, *solver, {}, short_plan());
+  ASSERT_TRUE(period.plant_ok) << period.failure;
+  ASSERT_GT(period.steps.size(), 10u);
+  for (std::size_t k = 0; k < period.steps.size(); ++k) {
+    const StepLog& s = period.steps[k];
+    EXPECT_EQ(s.fixed_intervals, 1) << k;  // 25 ms of 25 ms intervals
+    // One period after its measurement, or when its solve is done if later (a slow machine).
+    EXPECT_DOUBLE_EQ(s.applied_at, s.time + std::max(o.control_period, s.wall_s)) << k;
+  }
+  EXPECT_LT(std::fabs(period.final_error[0]), 0.02);
+  EXPECT_LT(std::fabs(period.final_velocity[0]), 0.05);
+  // With the plant as its model, a step starts where the last plan said the plant would be, as
+  // the ideal controller's do: its first control is the one the plant was given.
+  o.delay = Delay::kNone;
+  const ClosedLoopResult ideal = run_mpc(task, o, *solver, {}, short_plan());
+  const auto worst_start = [](const ClosedLoopResult& r) {
+    double worst = 0;
+    for (std::size_t k = 1; k < r.steps.size(); ++k) {
+      worst = std::max(worst, r.steps[k].start_violation);
+    }
+    return worst;
+  };
+  EXPECT_LT(worst_start(period), 10 * worst_start(ideal) + 1e-6);
+  for (const StepLog& s : ideal.steps) EXPECT_EQ(s.fixed_intervals, 0);
+}
+
 TEST(Mpc, BadOptionsAreRefused) {
   auto solver = backends::make_solver("ipopt");
   MpcOptions o = short_options();

@@ -206,6 +206,43 @@ TEST(Transcription, AFinalToleranceMakesABoxAroundTheFinalStateInsideTheBounds) 
   EXPECT_THROW(c.validate(), ConfigError);
 }
 
+TEST(Transcription, FixedFirstControlsAreFixedBoundsAndNoOthers) {
+  ProblemConfig c;
+  c.N = 10;
+  c.u_fixed = {1.5, -2.5, 3.0, 0.0};  // intervals 0 and 1
+  const CollocationNlp nlp{c};
+  const Layout& L = nlp.layout();
+  const auto lo = nlp.variable_lower(), hi = nlp.variable_upper();
+  const double want[2][2] = {{1.5, -2.5}, {3.0, 0.0}};
+  for (std::size_t k = 0; k < 2; ++k) {
+    for (std::size_t j = 0; j < 2; ++j) {
+      EXPECT_EQ(lo[L.u(k, j)], want[k][j]) << k << "," << j;
+      EXPECT_EQ(hi[L.u(k, j)], want[k][j]) << k << "," << j;
+    }
+  }
+  for (std::size_t k = 2; k < 10; ++k) {
+    EXPECT_EQ(lo[L.u(k, 0)], -50.0) << k;
+    EXPECT_EQ(hi[L.u(k, 1)], 50.0) << k;
+  }
+  // Nothing else moves: the same bounds as without them but for those four.
+  ProblemConfig free = c;
+  free.u_fixed.clear();
+  const CollocationNlp other{free};
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < lo.size(); ++i) {
+    differ += lo[i] != other.variable_lower()[i] || hi[i] != other.variable_upper()[i];
+  }
+  EXPECT_EQ(differ, 4u);
+  c.u_fixed = {1.0};  // half an interval
+  EXPECT_THROW(c.validate(), ConfigError);
+  c.u_fixed = {1.0, 51.0};  // beyond u_max
+  EXPECT_THROW(c.validate(), ConfigError);
+  c.u_fixed.assign(2 * 11, 0.0);  // more intervals than N
+  EXPECT_THROW(c.validate(), ConfigError);
+  c.u_fixed.assign(2 * 10, 0.0);  // all of them
+  EXPECT_NO_THROW(c.validate());
+}
+
 TEST(Transcription, ValuesAgreeWithAHandWrittenEvaluationOfTheSpec) {
   ProblemConfig c;
   CollocationNlp nlp{c};

@@ -26,9 +26,19 @@
 namespace stride::mpc {
 
 enum class Delay {
-  kMeasured,  // a plan applies from its measurement time plus the solve's wall time
-  kNone,      // from its measurement time: the ideal controller (deterministic, for tests)
+  /// A plan applies from its measurement time plus the solve's wall time.
+  kMeasured,
+  /// From its measurement time: the ideal controller (deterministic, for tests).
+  kNone,
+  /// From its measurement time plus one control period (or its solve's wall time, if longer),
+  /// and its horizon's controls before then are fixed to those the plant is given (the last
+  /// plan's): what it plans from its measurement is what the plant will do. Under kMeasured a
+  /// plan's first controls are ones the plant never gets.
+  kPeriod,
 };
+
+/// "measured", "none" or "period" (the configuration's words).
+const char* delay_name(Delay d);
 
 /// How a horizon that reaches T shrinks.
 enum class Shrinking {
@@ -88,7 +98,9 @@ struct MpcOptions {
   std::vector<Push> pushes{};
   double noise_q = 0, noise_qd = 0;  // standard deviations of the measurement noise
   std::uint64_t seed = 1;
-  Delay delay = Delay::kMeasured;
+  /// kPeriod: 78 of 80 scenario runs met the task in two draws, against 33-38 of 40 in four
+  /// draws under kMeasured (docs/experiments.md, MPC).
+  Delay delay = Delay::kPeriod;
 };
 
 /// The box the horizon that ends at T ends in: MpcOptions::final_tolerance_q/qd, or by default
@@ -112,6 +124,8 @@ struct StepLog {
   double time = 0;  // of the measurement (s)
   double horizon = 0;
   int intervals = 0;  // of its horizon
+  /// Its first intervals whose controls were fixed to the plant's (Delay::kPeriod).
+  int fixed_intervals = 0;
   int iterations = 0;
   backends::SolveStatus status = backends::SolveStatus::kConverged;
   bool used = false;  // its plan replaced the last one
@@ -123,7 +137,7 @@ struct StepLog {
   /// Hessian to correct the KKT matrix's inertia (each costs one more factorization at least).
   std::int64_t factorizations = 0;
   int inertia_corrections = 0;
-  double applied_at = 0;  // when its plan took over (time + wall_s, or time without delay)
+  double applied_at = 0;  // when its plan took over (Delay)
   bool overrun = false;   // wall_s above the control period
   double objective = 0;
   /// Its plan's largest violation of the horizon's constraints (the dynamics): what a capped

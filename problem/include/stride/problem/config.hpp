@@ -56,6 +56,10 @@ struct ProblemConfig {
   std::vector<double> qd_max{20.0, 20.0, 20.0};  // |qd_i| <= qd_max_i
   std::vector<double> u_max{50.0, 50.0};         // |u_j| <= u_max_j, per actuated joint
   double fn_min = 0.0;                           // lower bound of the normal-force variables
+  /// The controls of the first intervals, fixed: interval 0's u, then interval 1's, ... (a
+  /// multiple of the actuated joints, at most N intervals). Why: a controller's plan takes over
+  /// after its solve, and until then the plant gets the controls already sent (mpc/).
+  std::vector<double> u_fixed{};
 
   std::vector<double> final_configuration() const;
   double step() const { return T / N; }

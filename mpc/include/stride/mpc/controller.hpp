@@ -5,9 +5,11 @@
 // it: ending on the reference's state at t + H (a receding horizon tracking the optimum), or,
 // once t + H reaches T (and always when H >= T), on the task's own final state (a shrinking
 // horizon). Each solve is warm-started from the last plan moved onto its horizon (primal and
-// dual, horizon_shift.hpp), under an iteration cap and a time cap, and the new plan's control is
-// applied from the moment it is ready: a solve's wall time is charged against the control
-// period, and one that overruns delays its plan and the next measurement, as on a robot. Once the
+// dual, horizon_shift.hpp), under an iteration cap and a time cap, and the new plan takes over one
+// control period after its measurement, its controls until then fixed to those the plant is
+// given (Delay::kPeriod; or as soon as it is ready, kMeasured): a solve's wall time is charged
+// against the control period, and one that overruns delays its plan and the next measurement, as
+// on a robot. Once the
 // horizon shrinks, its intervals keep their length and become fewer (Shrinking). Every horizon's
 // transcription is recorded before the loop, one per number of intervals, each with its own
 // analysis cache: a step reconfigures one (the horizon's length, initial and final states are

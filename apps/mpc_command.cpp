@@ -212,6 +212,7 @@ int run_mpc_command(const MpcCommandOptions& o) {
               {"shrinking", mpc::shrinking_name(rc.mpc.shrinking)},
               {"final_tolerance", {{"q", widths(box.q)}, {"qd", widths(box.qd)}}},
               {"delay", mpc::delay_name(rc.mpc.delay)},
+              {"step_limit", mpc::step_limit_name(rc.mpc.step_limit)},
               {"plant_step", rc.mpc.plant_step}};
   s["closed_loop"] = task_json(task, closed.trajectory.empty() ? open : closed);
   if (closed.trajectory.empty()) s["closed_loop"]["met"] = false;

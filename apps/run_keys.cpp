@@ -135,9 +135,25 @@ std::vector<Key<RunConfig>> make_run_keys() {
           [](auto& r) -> auto& { return r.mpc.final_tolerance_qd; }),
       problem::key<R>(
           {.name = "mpc.max_step_seconds",
-           .meaning = "each step's time limit (the solver's); 0: 0.7 of the control period",
+           .meaning = "each step's time budget, kept as mpc.step_limit says; 0: 0.7 of the "
+                      "control period (time_limit) or 0.85 (deadline)",
            .range = problem::at_least(0, "s")},
           [](auto& r) -> auto& { return r.mpc.max_step_seconds; }),
+      problem::key<R>(
+          {.name = "mpc.step_limit",
+           .kind = ValueKind::kWord,
+           .meaning = "time_limit: the solver's time limit, checked between iterations (a step "
+                      "can end one iteration past it); deadline: a step stops before an "
+                      "iteration that, as long as its longest, would end past it (Ipopt; no "
+                      "overrun, fewer iterations)",
+           .words = {"time_limit", "deadline"}},
+          [](const R& r) -> KeyValue {
+            return std::string(mpc::step_limit_name(r.mpc.step_limit));
+          },
+          [](R& r, const KeyValue& v) {
+            r.mpc.step_limit = std::get<std::string>(v) == "deadline" ? mpc::StepLimit::kDeadline
+                                                                      : mpc::StepLimit::kTimeLimit;
+          }),
       problem::key<R>(
           {.name = "mpc.initial_barrier",
            .meaning = "where each step's barrier starts (Ipopt's mu_init)",

@@ -391,6 +391,10 @@ const char* delay_name(Delay d) {
   return "measured";
 }
 
+const char* step_limit_name(StepLimit s) {
+  return s == StepLimit::kDeadline ? "deadline" : "time_limit";
+}
+
 const char* shrinking_name(Shrinking s) {
   return s == Shrinking::kShorterIntervals ? "shorter_intervals" : "fewer_intervals";
 }
@@ -423,7 +427,10 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   const double dt = o.control_period;
-  const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : kStepTimeShare * dt;
+  // A deadline stops a step before an iteration that would not fit; a time limit after it.
+  const bool deadlines = o.step_limit == StepLimit::kDeadline && solver.capabilities().deadline;
+  const double share = deadlines ? kStepDeadlineShare : kStepTimeShare;
+  const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : share * dt;
   const std::string time_limit = backends::time_limit_option(solver.name());
 
   long measurement = 1;  // the next measurement is at measurement * dt
@@ -462,7 +469,11 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     so.refinement_on_demand = o.refinement_on_demand;
     so.iteration_cap = o.max_iterations;
     so.analysis_cache = grid.cache;
-    if (!so.options.count(time_limit)) so.options[time_limit] = time_cap;
+    if (deadlines) {
+      so.deadline_s = time_cap;
+    } else if (!so.options.count(time_limit)) {
+      so.options[time_limit] = time_cap;
+    }
     const backends::SolveResult r = solver.solve(nlp, so);
     const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
     // What the step started from, for the log (how far a capped iterate got): measured after

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <thread>
 
 #include "stride/backends/solver.hpp"
 #include "stride/problem/collocation_nlp.hpp"
@@ -246,12 +248,41 @@ TEST(Ipopt, AProgressGuardEndsASolveThatIsNotGettingFeasible) {
   EXPECT_EQ(same.x, free_run.x);
 }
 
+// SolveOptions::deadline_s: the solve stops at the first iteration boundary from which one more
+// iteration, as long as the longest so far, would end past the deadline (each iteration made
+// 10 ms long here); a deadline it never nears changes nothing.
+TEST(Ipopt, ADeadlineStopsBeforeAnIterationThatWouldNotFit) {
+  problem::CollocationNlp nlp(small_prr());
+  SolveOptions slow;
+  slow.on_iteration = [](const IterationInfo&) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  };
+  slow.deadline_s = 0.035;
+  const SolveResult r = make_ipopt_solver()->solve(nlp, slow);
+  EXPECT_EQ(r.status, SolveStatus::kTimeLimit) << r.message;
+  EXPECT_NE(r.message.find("deadline"), std::string::npos) << r.message;
+  EXPECT_GE(r.iterations, 1);
+  EXPECT_LE(r.iterations, 3);
+  EXPECT_EQ(r.x.size(), nlp.num_variables());
+  SolveOptions plain;
+  const SolveResult free_run = make_ipopt_solver()->solve(nlp, plain);
+  SolveOptions far;
+  far.deadline_s = 1e6;
+  const SolveResult same = make_ipopt_solver()->solve(nlp, far);
+  ASSERT_TRUE(free_run.converged()) << free_run.message;
+  EXPECT_EQ(same.status, free_run.status);
+  EXPECT_EQ(same.iterations, free_run.iterations);
+  EXPECT_EQ(same.x, free_run.x);
+  EXPECT_TRUE(make_ipopt_solver()->capabilities().deadline);
+}
+
 TEST(Capabilities, OnlyWhatEachBackendDoes) {
   const SolverCapabilities slsqp = make_slsqp_solver()->capabilities();
-  EXPECT_FALSE(slsqp.multiplier_warm_start || slsqp.barrier || slsqp.iteration_limits);
+  EXPECT_FALSE(slsqp.multiplier_warm_start || slsqp.barrier || slsqp.iteration_limits ||
+               slsqp.deadline);
   const SolverCapabilities ceres = make_ceres_solver()->capabilities();
   EXPECT_TRUE(ceres.multiplier_warm_start);
-  EXPECT_FALSE(ceres.barrier || ceres.iteration_limits);
+  EXPECT_FALSE(ceres.barrier || ceres.iteration_limits || ceres.deadline);
 }
 
 }  // namespace

@@ -246,18 +246,41 @@ TEST(Mpc, UnderThePeriodDelayAPlanTakesOverAPeriodLaterAndPlansWhatThePlantIsGiv
   EXPECT_LT(std::fabs(period.final_error[0]), 0.02);
   EXPECT_LT(std::fabs(period.final_velocity[0]), 0.05);
   // With the plant as its model, a step starts where the last plan said the plant would be, as
-  // the ideal controller's do: its first control is the one the plant was given.
+  // the ideal controller's do: its first control is the one the plant was given. (Not after a
+  // step that overran, on a loaded machine: its plan took over later than planned.)
   o.delay = Delay::kNone;
   const ClosedLoopResult ideal = run_mpc(task, o, *solver, {}, short_plan());
-  const auto worst_start = [](const ClosedLoopResult& r) {
-    double worst = 0;
-    for (std::size_t k = 1; k < r.steps.size(); ++k) {
-      worst = std::max(worst, r.steps[k].start_violation);
-    }
-    return worst;
-  };
-  EXPECT_LT(worst_start(period), 10 * worst_start(ideal) + 1e-6);
+  double worst_ideal = 0, worst_period = 0;
+  for (std::size_t k = 1; k < ideal.steps.size(); ++k) {
+    worst_ideal = std::max(worst_ideal, ideal.steps[k].start_violation);
+  }
+  int counted = 0;
+  for (std::size_t k = 1; k < period.steps.size(); ++k) {
+    const StepLog &last = period.steps[k - 1], &s = period.steps[k];
+    if (last.overrun || std::fabs(s.time - last.time - o.control_period) > 1e-9) continue;
+    worst_period = std::max(worst_period, s.start_violation);
+    ++counted;
+  }
+  ASSERT_GE(counted, 5);
+  EXPECT_LT(worst_period, 10 * worst_ideal + 1e-6);
   for (const StepLog& s : ideal.steps) EXPECT_EQ(s.fixed_intervals, 0);
+}
+
+TEST(Mpc, UnderADeadlineAStepStopsBeforeAnIterationThatWouldNotFit) {
+  const problem::ProblemConfig task = short_task();
+  MpcOptions o = short_options();
+  o.step_limit = StepLimit::kDeadline;
+  o.max_step_seconds = 1e-4;  // below any iteration: at most the one begun before it is known
+  auto solver = backends::make_solver("ipopt");
+  const ClosedLoopResult r = run_mpc(task, o, *solver, {}, short_plan());
+  ASSERT_GT(r.steps.size(), 10u);
+  for (const StepLog& s : r.steps) {
+    EXPECT_LE(s.iterations, 1) << s.time;
+    EXPECT_TRUE(s.status == backends::SolveStatus::kTimeLimit || backends::converged(s.status))
+        << s.time;
+  }
+  EXPECT_STREQ(step_limit_name(StepLimit::kDeadline), "deadline");
+  EXPECT_STREQ(step_limit_name(StepLimit::kTimeLimit), "time_limit");
 }
 
 TEST(Mpc, BadOptionsAreRefused) {

@@ -63,8 +63,10 @@ void fill_structure(const ad::SparsityPattern& p, Index* row, Index* col) {
 
 class NlpAdapter final : public Ipopt::TNLP {
  public:
-  NlpAdapter(problem::Nlp& nlp, const SolveOptions& options, SolveResult& result)
-      : nlp_(nlp), options_(options), result_(result) {}
+  /// `start`: when the solve began, what SolveOptions::deadline_s counts from.
+  NlpAdapter(problem::Nlp& nlp, const SolveOptions& options, SolveResult& result,
+             Clock::time_point start)
+      : nlp_(nlp), options_(options), result_(result), start_(start), last_call_(start) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
                     IndexStyleEnum& style) override {
@@ -188,6 +190,10 @@ class NlpAdapter final : public Ipopt::TNLP {
       }
     }
     if (aborted_) return false;
+    if (options_.deadline_s && past_deadline()) {
+      deadline_hit_ = true;
+      return false;
+    }
     if (const auto& guard = options_.progress_guard) {
       least_infeasibility_ = std::min(least_infeasibility_, inf_pr);
       if (iter >= guard->iterations && !(least_infeasibility_ <= guard->primal_infeasibility)) {
@@ -201,8 +207,20 @@ class NlpAdapter final : public Ipopt::TNLP {
   int last_iteration() const { return last_iteration_; }
   bool aborted() const { return aborted_; }
   bool guard_tripped() const { return guard_tripped_; }
+  bool deadline_hit() const { return deadline_hit_; }
 
  private:
+  /// Whether the next iteration, were it as long as the longest so far, would end past the
+  /// deadline. The first call comes after Ipopt's initialization, each later one an iteration
+  /// after the last.
+  bool past_deadline() {
+    const Clock::time_point now = Clock::now();
+    if (calls_++ > 0) longest_ = std::max(longest_, seconds(now - last_call_));
+    last_call_ = now;
+    return seconds(now - start_) + longest_ > *options_.deadline_s;
+  }
+  static double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
   bool fail(const std::string& why) {
     result_.last_failure = why;
     aborted_ = true;
@@ -239,6 +257,10 @@ class NlpAdapter final : public Ipopt::TNLP {
   bool aborted_ = false;
   double least_infeasibility_ = std::numeric_limits<double>::infinity();
   bool guard_tripped_ = false;  // SolveOptions::progress_guard stopped the solve
+  Clock::time_point start_, last_call_;
+  int calls_ = 0;
+  double longest_ = 0;         // the longest iteration so far (s)
+  bool deadline_hit_ = false;  // SolveOptions::deadline_s stopped the solve
 };
 
 /// What stride reads itself among the Ipopt options: the linear solver, and stride's LDLᵀ's
@@ -442,7 +464,8 @@ class IpoptSolver final : public Solver {
   std::string name() const override { return "ipopt"; }
 
   SolverCapabilities capabilities() const override {
-    return {.multiplier_warm_start = true, .barrier = true, .iteration_limits = true};
+    return {
+        .multiplier_warm_start = true, .barrier = true, .iteration_limits = true, .deadline = true};
   }
 
   bool concurrent_solves(const SolveOptions& options) const override {
@@ -548,7 +571,7 @@ class IpoptSolver final : public Solver {
         std::fflush(stdout);
       }
     }
-    Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, options, result);
+    Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, options, result, wall0);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
     if (session) {
       const int corrections = result.linear_solver.inertia_corrections;
@@ -576,6 +599,10 @@ class IpoptSolver final : public Solver {
     if (adapter->aborted()) {
       result.status = SolveStatus::kEvaluationError;
       result.message += ": " + result.last_failure;
+    } else if (adapter->deadline_hit()) {
+      result.status = SolveStatus::kTimeLimit;
+      result.message = "stopped at the deadline (" + option_text(*options.deadline_s) +
+                       " s): the next iteration would have ended past it";
     } else if (adapter->guard_tripped()) {
       result.status = SolveStatus::kMaxIterations;
       result.message = "stopped by the progress guard: primal infeasibility above " +

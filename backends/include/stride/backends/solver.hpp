@@ -141,6 +141,12 @@ struct SolveOptions {
   /// (docs/experiments.md, MPC: 1.50 ms an iteration instead of 1.71); the offline solves keep
   /// Ipopt's default.
   bool refinement_on_demand = false;
+  /// A wall-time budget (s) from the solve's start (Ipopt only; SolverCapabilities::deadline):
+  /// the solve stops (kTimeLimit, its iterate returned) at the first iteration boundary from
+  /// which one more iteration, as long as the longest so far, would end past it. Ipopt's own
+  /// time limit (max_cpu_time) is checked between iterations, so the iteration that crosses it
+  /// still runs: an MPC step then ends up to one iteration late.
+  std::optional<double> deadline_s;
 
   OptionMap options;  // passed through to the backend
   /// Ipopt's option file (ipopt.opt format), read before `options`, which win over it; empty:
@@ -214,6 +220,7 @@ struct SolverCapabilities {
   bool multiplier_warm_start = false;  // starts from WarmStart's multipliers, not only from x
   bool barrier = false;                // adaptive_barrier and warm_start_near_solution apply
   bool iteration_limits = false;       // iteration_limit and iteration_cap apply
+  bool deadline = false;               // deadline_s applies
 };
 
 class Solver {

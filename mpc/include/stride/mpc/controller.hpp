@@ -63,6 +63,27 @@ const char* shrinking_name(Shrinking s);
 /// (docs/experiments.md, MPC).
 inline constexpr double kStepTimeShare = 0.7;
 
+/// How a step's time budget is kept.
+enum class StepLimit {
+  /// The solver's time limit, checked between iterations: the iteration that crosses it still
+  /// runs, so a step can end one iteration (3-5 ms with inertia corrections) past its budget.
+  kTimeLimit,
+  /// A deadline (SolveOptions::deadline_s, where the solver has one): the step stops before an
+  /// iteration that, as long as the longest so far, would end past it. At 50 Hz with 17 ms: no
+  /// overrun in 40 scenario runs and every run's step p99 at most 17.5 ms, but 37 of 40 runs met
+  /// the task (the time limit: 39 of 40 in three draws, p99 up to 20-27 ms in the worst run of a
+  /// scenario; docs/experiments.md, MPC).
+  kDeadline,
+};
+
+/// "time_limit" or "deadline" (the configuration's words).
+const char* step_limit_name(StepLimit s);
+
+/// The default budget of a step under StepLimit::kDeadline, as a share of the control period:
+/// the deadline already leaves room for the iteration it would not start (17 ms at 50 Hz; 19 ms
+/// met 36 of 40 runs, p99 at most 19.5 ms).
+inline constexpr double kStepDeadlineShare = 0.85;
+
 struct MpcOptions {
   double control_period = 0.02;  // s
   /// The horizon (s); at least the task's T: always to the end (shrinking).
@@ -93,8 +114,10 @@ struct MpcOptions {
   /// SolveOptions::refinement_on_demand for every step: an iteration 1.50 ms instead of 1.71,
   /// step p99 16.1-16.7 ms instead of 18.2-18.9 (nominal, 2 instances; docs/experiments.md, MPC).
   bool refinement_on_demand = true;
-  /// The solver's time limit per step; 0: kStepTimeShare of the control period.
+  /// Each step's time budget; 0: kStepTimeShare (time limit) or kStepDeadlineShare (deadline)
+  /// of the control period.
   double max_step_seconds = 0;
+  StepLimit step_limit = StepLimit::kTimeLimit;
   double plant_step = 1e-3;  // s
   Mismatch mismatch{};
   std::vector<Push> pushes{};

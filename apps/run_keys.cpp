@@ -160,6 +160,12 @@ std::vector<Key<RunConfig>> make_run_keys() {
            .range = problem::left_open(0, 1)},
           [](auto& r) -> auto& { return r.mpc.initial_barrier; }),
       problem::key<R>(
+          {.name = "mpc.final_barrier",
+           .meaning = "where each step's barrier ends, its complementarity measured against it "
+                      "(Ipopt's mu_target); 0: Ipopt's default, 0",
+           .range = problem::closed(0, 1)},
+          [](auto& r) -> auto& { return r.mpc.final_barrier; }),
+      problem::key<R>(
           {.name = "mpc.refinement_on_demand",
            .kind = ValueKind::kFlag,
            .meaning = "each step refines its linear solves only when their residual asks for it "

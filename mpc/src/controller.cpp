@@ -327,6 +327,7 @@ void prepare(const problem::ProblemConfig& task, const MpcOptions& o, HorizonGri
   so.warm_start = &start;
   so.warm_start_near_solution = true;
   so.initial_barrier = o.initial_barrier;
+  if (o.final_barrier > 0) so.final_barrier = o.final_barrier;
   so.refinement_on_demand = o.refinement_on_demand;
   so.iteration_cap = 1;
   so.analysis_cache = grid.cache;
@@ -466,6 +467,7 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
     so.warm_start = &start;
     so.warm_start_near_solution = true;
     so.initial_barrier = o.initial_barrier;
+    if (o.final_barrier > 0) so.final_barrier = o.final_barrier;
     so.refinement_on_demand = o.refinement_on_demand;
     so.iteration_cap = o.max_iterations;
     so.analysis_cache = grid.cache;

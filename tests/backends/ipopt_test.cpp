@@ -261,8 +261,7 @@ TEST(Ipopt, ADeadlineStopsBeforeAnIterationThatWouldNotFit) {
   const SolveResult r = make_ipopt_solver()->solve(nlp, slow);
   EXPECT_EQ(r.status, SolveStatus::kTimeLimit) << r.message;
   EXPECT_NE(r.message.find("deadline"), std::string::npos) << r.message;
-  EXPECT_GE(r.iterations, 1);
-  EXPECT_LE(r.iterations, 3);
+  EXPECT_LE(r.iterations, 3);  // 0 where Ipopt's set-up alone nears the deadline (sanitizers)
   EXPECT_EQ(r.x.size(), nlp.num_variables());
   SolveOptions plain;
   const SolveResult free_run = make_ipopt_solver()->solve(nlp, plain);

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "stride/mpc/horizon_shift.hpp"
+#include "stride/problem/collocation_nlp.hpp"
 
 namespace stride::mpc {
 namespace {
@@ -86,6 +87,52 @@ TEST(HorizonShift, MovesATrajectoryInTimeAndFillsPastItsEndFromTheReference) {
   state_at({from, x, old_h}, 2.05, q, qd);
   EXPECT_NEAR(q[2], 4.05, 1e-12);
   EXPECT_EQ(control_at({from, x, old_h}, 1.95), (std::vector<double>{4, 4}));
+}
+
+// The horizon-shift test: the optimum of the short task, moved onto a horizon that
+// covers a window of its grid (the window's end state and first control fixed to the
+// optimum's, as a step's first controls are under Delay::kPeriod), is that window's optimum up
+// to the force-rate term that couples it to the interval before, so a re-solve from it, primal
+// and dual, as an MPC step starts and ends (its barrier from 1e-6 to 1e-6, tolerance 1e-6),
+// stays converged within two iterations. (With the barrier ending at 0, Ipopt's default: 3 and
+// 4, the last ones taking the barrier below the tolerance.)
+TEST(HorizonShift, AnOptimumMovedOntoAWindowOfItsGridReSolvesInAtMostTwoIterations) {
+  const problem::ProblemConfig task = short_task();
+  const backends::SolveResult& plan = short_plan();
+  ASSERT_TRUE(plan.converged());
+  const problem::Layout whole(task);
+  const Trajectory optimum{whole, plan.x, {0, task.T}};
+  for (const Horizon window : {Horizon{0.5, 0.5}, Horizon{1.0, 0.75}}) {
+    problem::ProblemConfig c = task;
+    c.T = window.length;
+    c.N = static_cast<int>(std::lround(window.length / task.step()));
+    std::vector<double> qf, qdf;
+    state_at(optimum, window.start, c.q_initial, c.qd_initial);
+    state_at(optimum, window.start + window.length, qf, qdf);
+    c.q_final = qf;
+    c.qd_final = qdf;
+    // Its first control fixed to the optimum's, as a step's first controls are (Delay::kPeriod).
+    c.u_fixed = control_at(optimum, window.start + 1e-9);
+    problem::CollocationNlp nlp(c);
+    const problem::Layout& layout = nlp.layout();
+    backends::WarmStart start;
+    start.x = shift_variables(optimum, layout, window);
+    start.lambda = shift_constraints({whole, plan.lambda, {0, task.T}}, layout, window);
+    start.z_lower = shift_variables({whole, plan.z_lower, {0, task.T}}, layout, window);
+    start.z_upper = shift_variables({whole, plan.z_upper, {0, task.T}}, layout, window);
+    backends::SolveOptions so;
+    so.warm_start = &start;
+    so.warm_start_near_solution = true;
+    so.initial_barrier = short_options().initial_barrier;
+    so.final_barrier = short_options().final_barrier;
+    so.defaults["tol"] = 1e-6;  // the steps' tolerance (mpc.tolerance)
+    auto solver = backends::make_solver("ipopt");
+    const backends::SolveResult r = solver->solve(nlp, so);
+    EXPECT_TRUE(r.converged()) << window.start << ": " << r.message;
+    EXPECT_LE(r.iterations, 2) << window.start;
+    so.final_barrier.reset();
+    EXPECT_GT(solver->solve(nlp, so).iterations, 2) << window.start;
+  }
 }
 
 TEST(Mpc, WithThePlantAsItsModelItReSolvesInAFewIterationsAndMeetsTheTask) {

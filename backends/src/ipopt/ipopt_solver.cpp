@@ -506,6 +506,7 @@ class IpoptSolver final : public Solver {
       opts.SetNumericValue("mu_init", 1e-4);
     }
     if (options.initial_barrier) opts.SetNumericValue("mu_init", *options.initial_barrier);
+    if (options.final_barrier) opts.SetNumericValue("mu_target", *options.final_barrier);
     if (options.refinement_on_demand) opts.SetIntegerValue("min_refinement_steps", 0);
     for (const auto& [key, value] : options.defaults) {
       if (!set_option(opts, key, value, side)) {

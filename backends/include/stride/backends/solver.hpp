@@ -136,6 +136,11 @@ struct SolveOptions {
   /// little since its last solution starts near the end of that solution's path, not back at
   /// 1e-4 (measured for MPC steps: docs/experiments.md, MPC).
   std::optional<double> initial_barrier;
+  /// Barrier methods: the barrier parameter a solve ends at (Ipopt's mu_target, else 0), its
+  /// complementarity measured against it. An MPC step starting at a barrier of 1e-6 with a
+  /// tolerance of 1e-6 otherwise spends its last iterations taking the barrier below the
+  /// tolerance (docs/experiments.md, MPC).
+  std::optional<double> final_barrier;
   /// Iterative refinement of each linear solve only when its residual asks for it (Ipopt's
   /// min_refinement_steps 0 instead of 1): one back-solve less per solve. Measured for MPC steps
   /// (docs/experiments.md, MPC: 1.50 ms an iteration instead of 1.71); the offline solves keep

@@ -162,7 +162,8 @@ std::vector<Key<RunConfig>> make_run_keys() {
       problem::key<R>(
           {.name = "mpc.final_barrier",
            .meaning = "where each step's barrier ends, its complementarity measured against it "
-                      "(Ipopt's mu_target); 0: Ipopt's default, 0",
+                      "(Ipopt's mu_target; 0: Ipopt's default, 0); 1e-6: faster steps, fewer "
+                      "runs met off the tuned scenarios",
            .range = problem::closed(0, 1)},
           [](auto& r) -> auto& { return r.mpc.final_barrier; }),
       problem::key<R>(

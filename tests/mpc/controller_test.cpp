@@ -93,9 +93,9 @@ TEST(HorizonShift, MovesATrajectoryInTimeAndFillsPastItsEndFromTheReference) {
 // covers a window of its grid (the window's end state and first control fixed to the
 // optimum's, as a step's first controls are under Delay::kPeriod), is that window's optimum up
 // to the force-rate term that couples it to the interval before, so a re-solve from it, primal
-// and dual, as an MPC step starts and ends (its barrier from 1e-6 to 1e-6, tolerance 1e-6),
-// stays converged within two iterations. (With the barrier ending at 0, Ipopt's default: 3 and
-// 4, the last ones taking the barrier below the tolerance.)
+// and dual, as an MPC step starts (its barrier at 1e-6, tolerance 1e-6) and ends with
+// mpc.final_barrier 1e-6, stays converged within two iterations. (With the barrier ending at 0,
+// the default: 3 and 4, the last ones taking the barrier below the tolerance.)
 TEST(HorizonShift, AnOptimumMovedOntoAWindowOfItsGridReSolvesInAtMostTwoIterations) {
   const problem::ProblemConfig task = short_task();
   const backends::SolveResult& plan = short_plan();
@@ -124,7 +124,7 @@ TEST(HorizonShift, AnOptimumMovedOntoAWindowOfItsGridReSolvesInAtMostTwoIteratio
     so.warm_start = &start;
     so.warm_start_near_solution = true;
     so.initial_barrier = short_options().initial_barrier;
-    so.final_barrier = short_options().final_barrier;
+    so.final_barrier = 1e-6;    // mpc.final_barrier 1e-6: ending where it starts
     so.defaults["tol"] = 1e-6;  // the steps' tolerance (mpc.tolerance)
     auto solver = backends::make_solver("ipopt");
     const backends::SolveResult r = solver->solve(nlp, so);

@@ -112,11 +112,11 @@ struct MpcOptions {
   /// 1e-6 with the plant as the model; 1e-8 and 1e-9 lost steps: docs/experiments.md, MPC).
   double initial_barrier = 1e-6;
   /// Where each step's barrier ends (SolveOptions::final_barrier; 0: the solver's default, 0).
-  /// At the initial barrier, a step that has converged to the tolerance at that barrier stops
-  /// there instead of spending 1-2 more iterations taking the barrier below it: step median
-  /// 3.9-6.3 ms instead of 6.3-9.4, real-time factor 2.3-3.8 instead of 1.9-2.8 (the scenario
-  /// table; docs/experiments.md, MPC).
-  double final_barrier = 1e-6;
+  /// 1e-6 (the initial barrier) stops a converged step at that barrier instead of 1-2 more
+  /// iterations taking it below the tolerance: step median 3.9-6.3 ms instead of 6.3-9.4 on the
+  /// scenario table, 39 and 37 of 40 met; but off it the walker met 5 of 8 runs (8 of 8 at 0) and
+  /// pi/15 1 of 2 (2 of 2): not the default (docs/experiments.md, MPC).
+  double final_barrier = 0;
   /// SolveOptions::refinement_on_demand for every step: an iteration 1.50 ms instead of 1.71,
   /// step p99 16.1-16.7 ms instead of 18.2-18.9 (nominal, 2 instances; docs/experiments.md, MPC).
   bool refinement_on_demand = true;

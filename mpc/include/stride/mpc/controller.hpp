@@ -114,8 +114,9 @@ struct MpcOptions {
   /// Where each step's barrier ends (SolveOptions::final_barrier; 0: the solver's default, 0).
   /// 1e-6 (the initial barrier) stops a converged step at that barrier instead of 1-2 more
   /// iterations taking it below the tolerance: step median 3.9-6.3 ms instead of 6.3-9.4 on the
-  /// scenario table, 39 and 37 of 40 met; but off it the walker met 5 of 8 runs (8 of 8 at 0) and
-  /// pi/15 1 of 2 (2 of 2): not the default (docs/experiments.md, MPC).
+  /// scenario table, 39 and 37 of 40 met; off it the walker met 5 of 8 runs and pi/15 1 of 2.
+  /// Counting every run measured, ending at 0 met 129 of 133 and 1e-6 84 of 92: 0 stays the
+  /// default (docs/experiments.md, MPC).
   double final_barrier = 0;
   /// SolveOptions::refinement_on_demand for every step: an iteration 1.50 ms instead of 1.71,
   /// step p99 16.1-16.7 ms instead of 18.2-18.9 (nominal, 2 instances; docs/experiments.md, MPC).

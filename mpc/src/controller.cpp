@@ -308,6 +308,23 @@ class HorizonGrids {
   std::vector<Horizon> kinds_;
 };
 
+/// The solve options of a step from `start` on a grid with `cache`: a warm start near its
+/// solution, the step's barrier, refinement and iteration cap (prepare's one-iteration solves
+/// use them too, so that what they leave in the cache is what the steps ask for).
+backends::SolveOptions step_options(const backends::SolveOptions& base, const MpcOptions& o,
+                                    const backends::WarmStart& start,
+                                    std::shared_ptr<backends::AnalysisCache> cache) {
+  backends::SolveOptions so = base;
+  so.warm_start = &start;
+  so.warm_start_near_solution = true;
+  so.initial_barrier = o.initial_barrier;
+  if (o.final_barrier > 0) so.final_barrier = o.final_barrier;
+  so.refinement_on_demand = o.refinement_on_demand;
+  so.iteration_cap = o.max_iterations;
+  so.analysis_cache = std::move(cache);
+  return so;
+}
+
 /// One capped solve of horizon h from the reference, for its grid's analysis cache to hold the
 /// linear solver's symbolic analysis before the loop: a grid's first solve otherwise pays for it
 /// inside its step (8-10 ms at 120-150 intervals, docs/experiments.md, MPC).
@@ -323,14 +340,8 @@ void prepare(const problem::ProblemConfig& task, const MpcOptions& o, HorizonGri
                      fixed_controls(task, reference, grid.intervals, h, takeover_lead(o)));
   grid.nlp->reconfigure(config);
   const backends::WarmStart start = moved_onto(reference, reference, config, grid.nlp->layout(), h);
-  backends::SolveOptions so = base;
-  so.warm_start = &start;
-  so.warm_start_near_solution = true;
-  so.initial_barrier = o.initial_barrier;
-  if (o.final_barrier > 0) so.final_barrier = o.final_barrier;
-  so.refinement_on_demand = o.refinement_on_demand;
+  backends::SolveOptions so = step_options(base, o, start, grid.cache);
   so.iteration_cap = 1;
-  so.analysis_cache = grid.cache;
   solver.solve(*grid.nlp, so);
 }
 
@@ -463,14 +474,7 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
                        fixed_controls(task, sim.plan(), grid.intervals, to, takeover_lead(o)));
     nlp.reconfigure(config);
     const backends::WarmStart start = moved_onto(sim.plan(), reference, config, layout, to);
-    backends::SolveOptions so = base;
-    so.warm_start = &start;
-    so.warm_start_near_solution = true;
-    so.initial_barrier = o.initial_barrier;
-    if (o.final_barrier > 0) so.final_barrier = o.final_barrier;
-    so.refinement_on_demand = o.refinement_on_demand;
-    so.iteration_cap = o.max_iterations;
-    so.analysis_cache = grid.cache;
+    backends::SolveOptions so = step_options(base, o, start, grid.cache);
     if (deadlines) {
       so.deadline_s = time_cap;
     } else if (!so.options.count(time_limit)) {

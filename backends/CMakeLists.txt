@@ -3,6 +3,7 @@ stride_library(backends
   src/analysis_cache.cpp
   src/backend_support.cpp
   src/gradient_scaling.cpp
+  src/kkt_check.cpp
   src/ceres/ceres_solver.cpp
   src/ipopt/ipopt_solver.cpp
   src/ipopt/option_file.cpp

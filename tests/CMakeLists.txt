@@ -37,7 +37,7 @@ target_link_libraries(stride_problem_tests PRIVATE stride::problem Eigen3::Eigen
 
 stride_add_test(stride_backends_tests backends/ipopt_test.cpp backends/backend_suite_test.cpp
   backends/stride_linear_solver_test.cpp backends/analysis_cache_test.cpp
-  backends/al_schedule_test.cpp)
+  backends/al_schedule_test.cpp backends/kkt_check_test.cpp)
 target_link_libraries(stride_backends_tests PRIVATE stride::backends stride::linalg Eigen3::Eigen)
 # The analysis cache's test reaches its private header.
 target_include_directories(stride_backends_tests PRIVATE ${PROJECT_SOURCE_DIR}/backends/src)

@@ -1,11 +1,10 @@
 #include "compare.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iomanip>
-#include <map>
-#include <sstream>
+#include <set>
 
 #include "compare_report.hpp"
 #include "compare_starts.hpp"
@@ -15,6 +14,9 @@
 #include "output_dir.hpp"
 #include "plot_runner.hpp"
 #include "plot_script.hpp"
+#include "strategy_registry.hpp"
+#include "strategy_run.hpp"
+#include "stride/backends/kkt_check.hpp"
 #include "stride/backends/solver.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/config_error.hpp"
@@ -23,14 +25,47 @@
 namespace stride::apps {
 namespace {
 
-/// The command line's suite: one model (the configuration), its sizes, starts and solvers.
+/// Refuses a list that names something twice: counted twice, it would weigh twice.
+template <class T>
+void check_distinct(const std::vector<T>& list, const std::string& key, const std::string& what) {
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (list[i] == list[j]) {
+        if constexpr (std::is_same_v<T, std::string>) {
+          throw ConfigError(key, list[i], "each " + what + " once");
+        } else {
+          throw ConfigError(key, std::to_string(list[i]), "each " + what + " once");
+        }
+      }
+    }
+  }
+}
+
+/// A configuration file's stem as a model name: the characters a file name may not hold
+/// replaced (the user did not name it, the file did).
+std::string model_name_of(const std::string& config) {
+  if (config.empty()) return "reference";
+  std::string name = std::filesystem::path(config).stem().string();
+  for (char& c : name) {
+    const bool safe =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '-';
+    if (!safe) c = '_';
+  }
+  if (name.size() > 64) name.resize(64);
+  if (name.empty() || !std::isalnum(static_cast<unsigned char>(name.front()))) name = "m" + name;
+  return name;
+}
+
+/// The command line's suite: one model (the configuration), its sizes, starts and solvers (each
+/// backend also with each strategy of --strategies).
 Suite suite_from_options(const CompareOptions& o) {
   Suite s;
   SuiteModel m;
-  m.name = o.config.empty() ? "reference" : std::filesystem::path(o.config).stem().string();
+  m.name = model_name_of(o.config);
   m.config = o.config;
   m.sets = o.sets;
   m.ensemble.instances = o.ensemble;
+  m.starts = o.starts;
   s.models.push_back(m);
   s.sizes = o.sizes;
   s.starts = o.starts;
@@ -42,66 +77,171 @@ Suite suite_from_options(const CompareOptions& o) {
     throw ConfigError("--ensemble", std::to_string(o.ensemble),
                       "an integer in [1, " + std::to_string(Ensemble::kMaxInstances) + "]");
   }
-  for (const auto& st : o.starts) {
-    const auto& kinds = start_kinds();
-    if (std::find(kinds.begin(), kinds.end(), st) == kinds.end()) {
-      throw ConfigError("--starts", st,
-                        "naive, relaxed, near_kappa, near_coarse, near_distance, near_T");
+  check_distinct(o.sizes, "--sizes", "size");
+  for (const int N : o.sizes) {
+    if (N < 2 || N > 100000)
+      throw ConfigError("--sizes", std::to_string(N), "integers in [2, 100000]");
+  }
+  check_start_kinds(o.starts, "--starts");
+  if (std::find(o.starts.begin(), o.starts.end(), "near_coarse") != o.starts.end()) {
+    for (const int N : o.sizes) {
+      if (N < 4) throw ConfigError("--sizes", std::to_string(N), "N >= 4 with near_coarse");
     }
-    if (st == "near_coarse") {
-      for (const int N : o.sizes) {
-        if (N < 4) throw ConfigError("--sizes", std::to_string(N), "N >= 4 with near_coarse");
+  }
+  check_distinct(o.backends, "--backends", "solver");
+  check_distinct(o.strategies, "--strategies", "strategy");
+  for (const std::string& st : o.strategies) {
+    if (!find_strategy(st)) throw ConfigError("--strategies", st, strategy_names_text());
+  }
+  for (const std::string& st : o.strategies) {
+    for (const auto& name : o.backends) {
+      const auto& all = builtin_entrants();
+      const auto it =
+          std::find_if(all.begin(), all.end(), [&](const Entrant& e) { return e.name == name; });
+      if (it == all.end()) {
+        std::string list;
+        for (const Entrant& e : all) list += (list.empty() ? "" : ", ") + e.name;
+        throw ConfigError("--backends", name, list);
       }
+      Entrant e = *it;
+      if (st != "single") {
+        e.name += "-" + st;
+        e.strategy = st;
+      }
+      s.solvers.push_back(e);
     }
   }
-  for (const auto& name : o.backends) {
-    const auto& all = builtin_entrants();
-    const auto it =
-        std::find_if(all.begin(), all.end(), [&](const Entrant& e) { return e.name == name; });
-    if (it == all.end()) {
-      std::string list;
-      for (const Entrant& e : all) list += (list.empty() ? "" : ", ") + e.name;
-      throw ConfigError("--backends", name, list);
-    }
-    s.solvers.push_back(*it);
-  }
-  for (const Instance& i : suite_instances(s)) (void)i;  // every instance loads
+  check_suite(s);
   return s;
 }
 
-/// The options of one entrant's solve from one start: the configuration's own options for its
-/// backend, then the entrant's, then the time limit unless either set one.
-backends::SolveOptions solve_options(const Entrant& e, const Instance& i, const Start& start,
-                                     double time_limit, const std::atomic<bool>* stop) {
+/// The options of one entrant's solves: the configuration's own options for its backend, then
+/// the entrant's, then the time limit unless either set one.
+backends::SolveOptions entrant_options(const Entrant& e, const RunConfig& config, double time_limit,
+                                       const std::atomic<bool>* stop) {
   backends::SolveOptions so;
-  so.options = i.config.backend_options(e.backend);
+  so.options = config.backend_options(e.backend);
   for (const auto& [key, value] : e.options) so.options[key] = value;
   so.options.try_emplace(backends::time_limit_option(e.backend), time_limit);
-  if (!start.warm.x.empty()) so.warm_start = &start.warm;
-  so.warm_start_near_solution = start.primal_dual;
   so.stop = stop;
   return so;
 }
 
+/// What an entrant's run gave, a single solve's or a whole strategy's.
+struct Outcome {
+  backends::SolveResult result;  // the answer
+  int iterations = 0, stages = 1;
+  double wall_s = 0, cpu_s = 0;
+  std::vector<std::string> stage_backends;
+  std::string note;  // why the answer is the one it is (a strategy's answer note)
+};
+
+Outcome solve_from_start(const Entrant& e, const Instance& i, const Start& start, double time_limit,
+                         const std::atomic<bool>* stop) {
+  problem::CollocationNlp nlp(i.config.problem);
+  backends::SolveOptions so = entrant_options(e, i.config, time_limit, stop);
+  if (!start.warm.x.empty()) so.warm_start = &start.warm;
+  so.warm_start_near_solution = start.primal_dual;
+  Outcome out;
+  out.result = backends::make_solver(e.backend)->solve(nlp, so);
+  out.iterations = out.result.iterations;
+  out.wall_s = out.result.timings.wall_s;
+  out.cpu_s = out.result.timings.cpu_s;
+  out.stage_backends = {out.result.backend};
+  return out;
+}
+
+/// The entrant's strategy from the naive guess, on its own backend alone. The target's grid is
+/// recorded before the clock starts, as a single solve's NLP is: what the strategy is charged
+/// for is its solves and the set-up of its other grids.
+Outcome solve_by_strategy(const Entrant& e, const Instance& i, double time_limit,
+                          const std::atomic<bool>* stop) {
+  const RunConfig rc = entrant_config(i, e);
+  const backends::SolveOptions so = entrant_options(e, rc, time_limit, stop);
+  problem::RecordingPool recordings;
+  (void)recordings.get(rc.problem);
+  const StrategyRun run = run_strategy(rc, so, {}, nullptr, &recordings);
+  Outcome out;
+  out.result = run.result.answer().result;
+  out.wall_s = run.wall_s();
+  out.cpu_s = run.cpu_s();
+  out.note = run.result.answer_note;
+  out.iterations = 0;
+  out.stages = 0;
+  std::set<std::string> used;
+  const auto count = [&](const strategies::StrategyResult& sr) {
+    out.iterations += sr.iterations();
+    out.stages += static_cast<int>(sr.stages.size());
+    for (const auto& st : sr.stages) used.insert(st.result.backend);
+  };
+  if (run.race) {
+    for (const auto& racer : run.race->entrants) count(racer.result);
+  } else {
+    count(run.result);
+  }
+  out.stage_backends.assign(used.begin(), used.end());
+  return out;
+}
+
+/// The row of an outcome, the point judged by the common test on the instance's own NLP.
 CompareRow make_row(const Instance& i, const std::string& start, const Start& made,
-                    const Entrant& e, const problem::CollocationNlp& nlp,
-                    const backends::SolveResult& r) {
+                    const Entrant& e, problem::CollocationNlp& judge, const Outcome& o) {
+  const backends::SolveResult& r = o.result;
   CompareRow row;
   row.model = i.model, row.N = i.N, row.instance = i.k, row.parameter_value = i.parameter_value;
   row.start = start, row.start_status = made.status, row.start_violation = made.violation;
-  row.solver = e.name, row.backend = e.backend;
-  row.n_variables = nlp.num_variables(), row.n_constraints = nlp.num_constraints();
+  row.start_kkt_residual = made.kkt_residual, row.start_solved = made.solved_at_start;
+  row.solver = e.name, row.backend = e.backend, row.strategy = e.strategy;
+  row.stages = o.stages, row.stage_backends = o.stage_backends;
+  row.n_variables = judge.num_variables(), row.n_constraints = judge.num_constraints();
   row.status = std::string(backends::status_name(r.status));
-  row.converged = r.converged();
-  row.iterations = r.iterations, row.outer_iterations = r.outer_iterations;
-  row.wall_s = r.timings.wall_s, row.cpu_s = r.timings.cpu_s;
+  row.converged_own_test = r.converged() || r.status == backends::SolveStatus::kInaccurate;
+  row.iterations = o.iterations, row.outer_iterations = r.outer_iterations;
+  row.wall_s = o.wall_s, row.cpu_s = o.cpu_s;
   row.eval_wall_s = r.timings.eval_wall_s();
-  row.has_point = r.x.size() == nlp.num_variables();
+  row.has_point = r.x.size() == judge.num_variables();
   row.objective = r.objective;
   row.constraint_violation = r.constraint_violation;
   row.bound_violation = r.bound_violation;
-  row.message = r.message;
+  row.message = o.note.empty() ? r.message : r.message + " (" + o.note + ")";
+  if (row.has_point) {
+    const backends::KktReport kkt = backends::kkt_check(judge, r.x);
+    row.kkt_evaluated = kkt.evaluated;
+    row.kkt_passed = kkt.passed();
+    row.stationarity = kkt.stationarity;
+    row.complementarity = kkt.complementarity;
+    row.kkt_residual = kkt.residual();
+    if (!kkt.evaluated) row.message += " (" + kkt.message + ")";
+  }
   return row;
+}
+
+std::string run_name(const Instance& i, const std::string& start, const Entrant& e) {
+  return "runs/" + i.model + "_N" + std::to_string(i.N) + "_i" + std::to_string(i.k) + "_" + start +
+         "_" + e.name;
+}
+
+void print_row(std::size_t done, std::size_t total, const CompareRow& row) {
+  std::printf(
+      "stride compare [%zu/%zu]: %s N = %d #%d %-13s %-15s %-15s %6d it %8.2f s  J %-10s "
+      "viol %-8s kkt %-8s %s\n",
+      done, total, row.model.c_str(), row.N, row.instance, row.start.c_str(), row.solver.c_str(),
+      row.status.c_str(), row.iterations, row.cpu_s,
+      row.has_point ? fixed_text(row.objective, 5).c_str() : "-",
+      row.has_point ? sci_text(std::max(row.constraint_violation, row.bound_violation)).c_str()
+                    : "-",
+      row.has_point ? sci_text(row.kkt_residual).c_str() : "-", row.verdict().c_str());
+  std::fflush(stdout);
+}
+
+std::size_t count_runs(const Suite& suite, const std::vector<Instance>& instances) {
+  std::size_t total = 0;
+  for (const Instance& i : instances) {
+    for (const std::string& start : i.starts) {
+      for (const Entrant& e : suite.solvers) total += !e.runs_strategy() || start == "naive";
+    }
+  }
+  return total;
 }
 
 }  // namespace
@@ -129,42 +269,33 @@ int run_compare(const CompareOptions& o) {
   const std::atomic<bool>* stop = &StopOnSigint::flag();
   OutputDir out(o.out);
   std::vector<CompareRow> rows;
-  const std::size_t total = instances.size() * suite.starts.size() * suite.solvers.size();
+  const std::size_t total = count_runs(suite, instances);
   for (const Instance& instance : instances) {
-    for (const std::string& start : suite.starts) {
+    problem::CollocationNlp judge(instance.config.problem);
+    for (const std::string& start : instance.starts) {
       if (StopOnSigint::requested()) break;
       const Start made = make_start(start, instance.config, suite.time_limit);
       for (const Entrant& entrant : suite.solvers) {
         if (StopOnSigint::requested()) break;
-        problem::CollocationNlp nlp(instance.config.problem);
-        const backends::SolveOptions so =
-            solve_options(entrant, instance, made, suite.time_limit, stop);
-        const backends::SolveResult r = backends::make_solver(entrant.backend)->solve(nlp, so);
-        if (r.status == backends::SolveStatus::kInvalidOption) {
+        if (entrant.runs_strategy() && start != "naive") continue;
+        const Outcome outcome =
+            entrant.runs_strategy()
+                ? solve_by_strategy(entrant, instance, suite.time_limit, stop)
+                : solve_from_start(entrant, instance, made, suite.time_limit, stop);
+        const backends::SolveStatus status = outcome.result.status;
+        if (status == backends::SolveStatus::kInvalidOption) {
           std::fprintf(stderr, "stride compare: solver %s (solver.%s): %s\n", entrant.name.c_str(),
-                       entrant.backend.c_str(), r.message.c_str());
+                       entrant.backend.c_str(), outcome.result.message.c_str());
           return exit_status(ExitCode::kBadInput);
         }
-        if (r.status == backends::SolveStatus::kInterrupted) break;
-        rows.push_back(make_row(instance, start, made, entrant, nlp, r));
-        const CompareRow& row = rows.back();
-        if (row.has_point) {
-          const std::string dir = "runs/" + instance.model + "_N" + std::to_string(instance.N) +
-                                  "_i" + std::to_string(instance.k) + "_" + start + "_" +
-                                  entrant.name;
+        if (status == backends::SolveStatus::kInterrupted) break;
+        rows.push_back(make_row(instance, start, made, entrant, judge, outcome));
+        if (rows.back().has_point) {
+          const std::string dir = run_name(instance, start, entrant);
           std::filesystem::create_directories(out.file(dir));
-          write_trajectory(out.file(dir + "/trajectory.csv").string(), nlp, r.x);
+          write_trajectory(out.file(dir + "/trajectory.csv").string(), judge, outcome.result.x);
         }
-        if (!o.quiet) {
-          std::printf(
-              "stride compare [%zu/%zu]: %s N = %d #%d %-13s %-11s %-15s %6d it %8.2f s  J %-10s "
-              "viol %s\n",
-              rows.size(), total, instance.model.c_str(), instance.N, instance.k, start.c_str(),
-              entrant.name.c_str(), row.status.c_str(), row.iterations, row.cpu_s,
-              row.has_point ? fixed_text(row.objective, 5).c_str() : "-",
-              row.has_point ? sci_text(row.constraint_violation).c_str() : "-");
-          std::fflush(stdout);
-        }
+        if (!o.quiet) print_row(rows.size(), total, rows.back());
       }
     }
   }

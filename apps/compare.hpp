@@ -17,6 +17,9 @@ struct CompareOptions {
   /// Solvers: the backends by name, or any built-in entrant (compare_suite.hpp).
   std::vector<std::string> backends{"ipopt", "slsqp", "ceres"};
   std::vector<std::string> starts{"naive", "relaxed"};
+  /// Strategies each backend also runs from the naive guess (entrants <backend>-<strategy>);
+  /// "single" is the plain entrant, from every start.
+  std::vector<std::string> strategies{"single"};
   int ensemble = 1;               // instances per size (the command line's suite)
   double time_limit = 120;        // seconds per solve
   bool time_limit_given = false;  // given on the command line: it wins over a suite file's
@@ -24,8 +27,10 @@ struct CompareOptions {
 };
 
 /// Writes compare.md, compare.csv, compare.json, profile.csv, the pictures profile.png and
-/// convergence.png, and each run's trajectory.csv under runs/. Exit codes: 0 (whatever the
-/// solvers did: their outcomes are the result), 2 bad input, 130 interrupted (nothing written).
+/// convergence.png, and each run's trajectory.csv under runs/ (named by the model, N, instance,
+/// start and solver: names checked safe, never a path out of `out`). Exit codes: 0 (whatever
+/// the solvers did: their outcomes are the result), 2 bad input (everything is checked before
+/// the first solve), 130 interrupted (nothing written).
 int run_compare(const CompareOptions& options);
 
 }  // namespace stride::apps

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "stride/backends/kkt_check.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/strategies/grid_transfer.hpp"
 
@@ -27,6 +28,8 @@ problem::ProblemConfig neighbour_problem(const std::string& kind,
     if (p.q_final) (*p.q_final)[j] += 0.05 * travel;
   } else if (kind == "near_T") {
     p.T *= 1.05;
+  } else if (kind == "near_gravity") {
+    p.gravity *= 1.05;
   } else {
     throw std::invalid_argument("neighbour_problem: no start kind '" + kind + "'");
   }
@@ -84,15 +87,13 @@ Start made_start(const std::string& kind, const RunConfig& config, double time_l
 Start make_start(const std::string& kind, const RunConfig& config, double time_limit) {
   Start s = made_start(kind, config, time_limit);
   if (!s.warm.x.empty()) {
+    // Judged on the instance itself: its constraints and bounds (a neighbour's end state
+    // violates the instance's bounds) and its first-order test.
     problem::CollocationNlp nlp(config.problem);
-    std::vector<double> g(nlp.num_constraints());
-    // The constraints and the bounds: a neighbour's end state violates the instance's bounds.
-    s.violation =
-        nlp.constraints(s.warm.x, g).ok
-            ? std::max(
-                  backends::bound_violation(g, nlp.constraint_lower(), nlp.constraint_upper()),
-                  backends::bound_violation(s.warm.x, nlp.variable_lower(), nlp.variable_upper()))
-            : INFINITY;
+    const backends::KktReport kkt = backends::kkt_check(nlp, s.warm.x);
+    s.violation = kkt.evaluated ? kkt.violation : INFINITY;
+    s.kkt_residual = kkt.residual();
+    s.solved_at_start = kkt.passed();
   }
   return s;
 }

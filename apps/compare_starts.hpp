@@ -23,6 +23,11 @@ struct Start {
   /// The start's own max violation of the instance's constraints and bounds (NaN for the naive
   /// guess).
   double violation = NAN;
+  /// The instance's KKT residual at the start (backends::kkt_check; NaN for the naive guess) and
+  /// whether the start already passes the common test: a problem solved at its start, which no
+  /// solver's figures should count (a neighbour whose optimum the change did not move).
+  double kkt_residual = NAN;
+  bool solved_at_start = false;
 };
 
 /// The problem whose Ipopt optimum starts `kind` on `config`'s problem (the naive and

@@ -1,5 +1,8 @@
 #include "key_yaml.hpp"
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -65,6 +68,37 @@ std::string yaml_text(const YAML::Node& n) {
   YAML::Emitter e;
   e << YAML::Flow << n;
   return e.c_str();
+}
+
+std::string read_yaml_file(const std::string& path, const std::string& key,
+                           const std::string& allowed) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path, ec)) throw ConfigError(key, path, allowed);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+YAML::Node parse_yaml_text(const std::string& text, const std::string& name,
+                           const std::string& key) {
+  // YAML's printable set excludes the C0 controls but tab, newline and carriage return (and
+  // DEL): such a byte means a binary file, and yaml-cpp's message would stop at a NUL.
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+      std::ostringstream byte;
+      byte << "0x" << std::hex << (c < 16 ? "0" : "") << static_cast<int>(c);
+      throw ConfigError(key, name + ": byte " + std::to_string(i + 1) + " is " + byte.str(),
+                        "a YAML text file (a control character: is it a binary file?)");
+    }
+  }
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(key, name + ":" + std::to_string(e.mark.line + 1),
+                      "well-formed YAML (" + e.msg + ")");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(key, name, std::string("well-formed YAML (") + e.what() + ")");
+  }
 }
 
 void check_known(const YAML::Node& map, const std::string& where,

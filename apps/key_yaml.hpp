@@ -19,6 +19,17 @@ using problem::KeyValue;
 /// A node as flow YAML, for messages ("[1, 2]").
 std::string yaml_text(const YAML::Node& n);
 
+/// The text of a YAML file (a configuration, a suite, a grid) read whole; ConfigError(key, path,
+/// allowed) when it cannot be read or is a directory.
+std::string read_yaml_file(const std::string& path, const std::string& key,
+                           const std::string& allowed);
+
+/// YAML text parsed. ConfigError naming `key` and `name` (the file, or what stands for it): at
+/// the first byte no YAML text holds (NUL or another control character, as a binary file has),
+/// with its position; at a syntax error, with its line.
+YAML::Node parse_yaml_text(const std::string& text, const std::string& name,
+                           const std::string& key);
+
 /// Fails (ConfigError naming the key) on any key of `map` that is not the first segment of one
 /// of `names` (dotted, below `where`; `where` empty: the top level) and on a key given twice,
 /// and does the same inside each map that a dotted name reaches into.

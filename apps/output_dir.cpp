@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <system_error>
 #include <vector>
 
@@ -194,6 +195,15 @@ OutputDir::OutputDir(fs::path target) : target_(normalised(target)) {
   const mode_t mask = ::umask(0);
   ::umask(mask);
   fs::permissions(temp_, static_cast<fs::perms>(0777 & ~mask), fs::perm_options::replace);
+}
+
+std::filesystem::path OutputDir::file(const std::string& name) const {
+  const std::filesystem::path relative = std::filesystem::path(name).lexically_normal();
+  if (relative.has_root_path() || (!relative.empty() && *relative.begin() == "..")) {
+    throw std::invalid_argument("OutputDir::file: '" + name +
+                                "' leads out of the output directory");
+  }
+  return temp_ / name;
 }
 
 OutputDir::~OutputDir() {

@@ -33,8 +33,10 @@ class OutputDir {
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
 
-  /// Path of a file inside the (temporary) directory.
-  std::filesystem::path file(const std::string& name) const { return temp_ / name; }
+  /// Path of a file inside the (temporary) directory; std::invalid_argument for a name that
+  /// would lead out of it (absolute, or climbing with ".."): names made of user input are
+  /// checked before any solving, so this is the last guard, never the check.
+  std::filesystem::path file(const std::string& name) const;
   /// The (temporary) directory itself.
   const std::filesystem::path& root() const { return temp_; }
   /// Lists what was written in the manifest and puts the directory in the target's place: an

@@ -385,15 +385,8 @@ std::string setup_notice(const ProblemConfig& c) {
 }
 
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
-  std::string text;
-  if (!path.empty()) {
-    std::error_code ec;
-    std::ifstream in(path, std::ios::binary);
-    if (std::filesystem::is_directory(path, ec) || !in) {
-      throw ConfigError("config", path, "a readable YAML file");
-    }
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  const std::string text =
+      path.empty() ? "" : read_yaml_file(path, "config", "a readable YAML file");
   return parse_run_config_text(text, path.empty() ? "config" : path, overrides, path);
 }
 
@@ -401,14 +394,7 @@ RunConfig parse_run_config_text(const std::string& text, const std::string& name
                                 const std::vector<std::string>& overrides,
                                 const std::string& config_path) {
   YAML::Node root(YAML::NodeType::Map);
-  try {
-    if (!text.empty()) root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError("config", name + ":" + std::to_string(e.mark.line + 1),
-                      "well-formed YAML (" + e.msg + ")");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("config", name, std::string("well-formed YAML (") + e.what() + ")");
-  }
+  if (!text.empty()) root = parse_yaml_text(text, name, "config");
   try {
     return parse_run_config(root, overrides, config_path);
   } catch (const YAML::Exception& e) {

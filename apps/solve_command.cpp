@@ -14,6 +14,7 @@
 #include "solve_progress.hpp"
 #include "solve_summary.hpp"
 #include "strategy_registry.hpp"
+#include "strategy_run.hpp"
 #include "stride/strategies/auto_strategy.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "stride/strategies/race.hpp"
@@ -70,42 +71,28 @@ backends::SolveOptions solve_options(const RunConfig& rc, const SolveCommandOpti
   return so;
 }
 
-/// The stages of single, two-stage and continuation: the configuration's preliminary ones, then
-/// the problem itself.
-std::vector<strategies::Stage> listed_stages(const RunConfig& rc,
-                                             const backends::SolveOptions& so) {
-  std::vector<strategies::Stage> stages;
-  for (std::size_t i = 0; i < rc.preliminary.size(); ++i) {
-    stages.push_back({"stage" + std::to_string(i + 1), rc.preliminary[i], so});
-  }
-  stages.push_back({rc.preliminary.empty() ? "solve" : "stage" + std::to_string(stages.size() + 1),
-                    rc.problem, so});
-  for (auto& st : stages) {
-    st.physical_transfer = rc.physical_transfer;
-    st.predict = rc.predict;
-  }
-  return stages;
-}
-
-/// A race of two threads: their iteration tables would interleave, so each says only which
-/// stage it starts and, when one runs long, where it is.
-strategies::RaceResult run_race(const RunConfig& rc, const SolveCommandOptions& o,
-                                const backends::SolveOptions& so, const LongRunReport& long_run,
-                                strategies::WarmStartMode mode,
-                                const strategies::StartPoint* start) {
-  std::vector<LongRunReport> long_runs(2, long_run);
-  strategies::RaceCallbacks callbacks;
-  callbacks.on_stage_start = [&](std::size_t entrant, const strategies::Stage& st) {
+/// Each stage announced (quiet: to the long-run report). A race's two threads would interleave
+/// their iteration tables, so each says only which stage it starts and, when one runs long,
+/// where it is.
+StrategyCallbacks callbacks_of(const SolveCommandOptions& o, LongRunReport& long_run,
+                               std::vector<LongRunReport>& long_runs) {
+  StrategyCallbacks cb;
+  cb.on_stage_start = [&](const strategies::Stage& st) {
+    if (o.quiet) {
+      long_run.start(st.label);
+      return;
+    }
+    print_stage("", st);
+  };
+  cb.race.on_stage_start = [&](std::size_t entrant, const strategies::Stage& st) {
     LongRunReport& report = long_runs.at(entrant);
     report.start((entrant == 0 ? "auto/" : "") + st.label);
     if (!o.quiet) print_stage(entrant == 0 ? "auto/" : "", st);
   };
-  callbacks.on_iteration = [&](std::size_t entrant, const backends::IterationInfo& i) {
+  cb.race.on_iteration = [&](std::size_t entrant, const backends::IterationInfo& i) {
     long_runs.at(entrant)(i);
   };
-  const std::string backend = rc.backend;
-  return strategies::run_race(
-      rc.problem, [&] { return backends::make_solver(backend); }, mode, so, callbacks, start);
+  return cb;
 }
 
 }  // namespace
@@ -124,29 +111,13 @@ int run_solve(const SolveCommandOptions& o) {
   LongRunReport long_run(o.report_every_s);
   const backends::SolveOptions so = solve_options(rc, o, long_run);
   const StrategyKind kind = strategy_kind(rc.strategy);
-  const strategies::WarmStartMode mode = strategies::parse_mode(rc.warm_start_mode);
-  const auto announce = [&](const strategies::Stage& st) {
-    if (o.quiet) {
-      long_run.start(st.label);
-      return;
-    }
-    print_stage("", st);
-  };
+  std::vector<LongRunReport> long_runs(2, long_run);
   const strategies::StartPoint* start = input->warm ? &*input->warm : nullptr;
   // Every grid recorded once: by the strategy, and reconfigured for writing its stages' outputs.
   problem::RecordingPool recordings;
-  std::optional<strategies::RaceResult> race;
-  strategies::StrategyResult sr;
-  if (kind == StrategyKind::kRace) {
-    race = run_race(rc, o, so, long_run, mode, start);
-    sr = race->won().result;
-  } else {
-    const std::unique_ptr<backends::Solver> solver = backends::make_solver(rc.backend);
-    sr = kind == StrategyKind::kAuto
-             ? strategies::run_auto(rc.problem, *solver, mode, so, announce, start, &recordings)
-             : strategies::run_continuation(listed_stages(rc, so), *solver, mode, start, announce,
-                                            &recordings);
-  }
+  StrategyRun run = run_strategy(rc, so, callbacks_of(o, long_run, long_runs), start, &recordings);
+  const std::optional<strategies::RaceResult>& race = run.race;
+  const strategies::StrategyResult& sr = run.result;
 
   const backends::SolveResult& r = sr.answer().result;
   if (r.status == backends::SolveStatus::kInvalidOption ||

@@ -195,15 +195,24 @@ int main(int argc, char** argv) {
   CLI::Option* compare_starts =
       compare_cmd
           ->add_option("--starts", compare.starts,
-                       "naive, relaxed, near_kappa, near_coarse, near_distance, near_T")
+                       "naive, relaxed, near_kappa, near_coarse, near_distance, near_T, "
+                       "near_gravity")
+          ->delimiter(',')
+          ->capture_default_str();
+  CLI::Option* compare_strategies =
+      compare_cmd
+          ->add_option("--strategies", compare.strategies,
+                       "strategies each backend also runs from the naive guess, as entrants "
+                       "<backend>-<strategy>: " +
+                           stride::apps::strategy_names_text() + " (single: the plain solver)")
           ->delimiter(',')
           ->capture_default_str();
   CLI::Option* compare_ensemble =
       compare_cmd->add_option("--ensemble", compare.ensemble, "instances per size (slope moved)")
           ->check(CLI::Range(1, 1000))
           ->capture_default_str();
-  for (CLI::Option* o :
-       {compare_config, compare_sizes, compare_backends, compare_starts, compare_ensemble}) {
+  for (CLI::Option* o : {compare_config, compare_sizes, compare_backends, compare_starts,
+                         compare_ensemble, compare_strategies}) {
     compare_suite->excludes(o);
   }
   CLI::Option* compare_time_limit =

@@ -13,6 +13,8 @@
 #include <optional>
 #include <sstream>
 
+#include "key_yaml.hpp"
+
 namespace stride::apps {
 namespace {
 
@@ -328,15 +330,7 @@ std::string num(double v, int precision) {
 
 Grid parse_grid(const std::string& text, const std::string& name,
                 const std::vector<std::string>& sets, const EnsembleOverride& ensemble) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError("--grid", name + ":" + std::to_string(e.mark.line + 1),
-                      "well-formed YAML (" + e.msg + ")");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("--grid", name, std::string("well-formed YAML (") + e.what() + ")");
-  }
+  const YAML::Node root = parse_yaml_text(text, name, "--grid");
   try {
     Grid g = grid_from_yaml(root, name, sets);
     set_ensemble(g, g.ensemble, ensemble);
@@ -355,12 +349,7 @@ Grid make_grid(const std::string& grid, const std::vector<std::string>& sets,
     check_cells(g);
     return g;
   }
-  std::ifstream in(grid, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(grid, ec)) {
-    throw ConfigError("--grid", grid, "paper, or a readable YAML grid file");
-  }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_yaml_file(grid, "--grid", "paper, or a readable YAML grid file");
   return parse_grid(text, grid, sets, ensemble);
 }
 

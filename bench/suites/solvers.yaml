@@ -9,6 +9,9 @@ models:
   cart:
     config: ../../examples/cart-double-pendulum.yaml           # on flat ground: no slope to move
     ensemble: {parameter: problem.distance}
+    # Its tip never presses the ground at the optimum, so kappa/2 does not move it (near_kappa
+    # would start at the solution): 5 % more gravity instead.
+    starts: [naive, relaxed, near_gravity, near_coarse, near_distance, near_T]
 N: [10, 20, 40]
 starts: [naive, relaxed, near_kappa, near_coarse, near_distance, near_T]
 ensemble: {instances: 4, scale: 1e-12, parameter: problem.slope}

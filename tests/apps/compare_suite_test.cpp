@@ -73,6 +73,16 @@ TEST(CompareSuite, EveryBadInputNamesItsKey) {
       {with("solvers: [ipopt,", "solvers: [gurobi,"), "suite.solvers[0]"},
       {with("backend: ceres", "backend: knitro"), "suite.solvers[2].backend"},
       {with("{name: mine,", "{nme: mine,"), "suite.solvers[2].nme"},
+      {with("{name: mine,", "{name: a/b,"), "suite.solvers[2].name"},
+      {with("steep: {set", "../steep: {set"), "suite.models"},
+      {with("time_limit: 5", "time_limit: 5\ntime_limit: 6"), "suite.time_limit"},
+      {with("  steep: {set: [problem.slope=0.2]}", "  prr: {set: [problem.slope=0.2]}"),
+       "suite.models.prr"},
+      {with("rho_init: 100", "rho_init: -1"), "suite.solvers[2] (mine)"},
+      {with("{name: mine,", "{name: mine, strategy: [auto],"), "suite.solvers[2].strategy"},
+      {with("{name: mine,", "{name: mine, strategy: {type: continuation},"),
+       "solver mine on prr (N = 6): strategy.stages"},
+      {std::string("N: [6]\x01\n"), "--suite"},
       {with("slsqp-plain", "ipopt"), "suite.solvers[1]"},  // a name twice
       {with("{instances: 3, scale: 1e-10}", "{instances: 0}"), "suite.models.prr.ensemble"},
       {with("{instances: 3, scale: 1e-10}", "{scale: 2}"), "suite.models.prr.ensemble"},
@@ -106,8 +116,47 @@ TEST(CompareSuite, TheShippedSuiteLoads) {
   const Suite s = load_suite(STRIDE_SOURCE_DIR "/bench/suites/solvers.yaml", {});
   EXPECT_EQ(s.models.size(), 3u);
   EXPECT_EQ(s.sizes, (std::vector<int>{10, 20, 40}));
-  EXPECT_EQ(s.starts, start_kinds());
+  EXPECT_EQ(s.starts, start_kinds());  // the cart's near_gravity after the suite's six
+  EXPECT_EQ(s.models[2].name, "cart");
+  EXPECT_EQ(std::count(s.models[2].starts.begin(), s.models[2].starts.end(), "near_kappa"), 0);
   EXPECT_EQ(suite_instances(s).size(), 3u * 3u * 4u);
+  for (const char* other : {"solvers_heldout.yaml", "solvers_plain.yaml", "strategies.yaml",
+                            "strategies_heldout.yaml", "paper_strategies.yaml"}) {
+    EXPECT_NO_THROW((void)load_suite(std::string(STRIDE_SOURCE_DIR "/bench/suites/") + other, {}))
+        << other;
+  }
+}
+
+TEST(CompareSuite, AModelNamesItsOwnStartsAndAStrategyEntrantItsSection) {
+  const Suite s = parse_suite(with("  steep: {set: [problem.slope=0.2]}",
+                                   "  steep: {set: [problem.slope=0.2], starts: [naive, near_T]}") +
+                                  "",
+                              "good.yaml", "", {});
+  EXPECT_EQ(s.models[1].starts, (std::vector<std::string>{"naive", "near_T"}));
+  EXPECT_EQ(s.models[0].starts, (std::vector<std::string>{"naive", "near_coarse"}));
+  EXPECT_EQ(s.starts, (std::vector<std::string>{"naive", "near_coarse", "near_T"}));
+  const Suite t =
+      parse_suite(with("{name: mine, backend: ceres, options: {rho_init: 100}}",
+                       "{name: mine, backend: ceres, strategy: {type: two-stage, stage1: {N: 4}}}"),
+                  "good.yaml", "", {});
+  ASSERT_TRUE(t.solvers[2].runs_strategy());
+  const RunConfig rc = entrant_config(suite_instances(t)[3], t.solvers[2]);  // prr, N = 8
+  EXPECT_EQ(rc.backend, "ceres");
+  EXPECT_EQ(rc.strategy, "two-stage");
+  ASSERT_EQ(rc.preliminary.size(), 1u);
+  EXPECT_EQ(rc.preliminary[0].N, 4);
+  EXPECT_EQ(rc.problem.N, 8);
+}
+
+TEST(CompareSuite, NamesAreSafeFileNames) {
+  for (const char* good : {"prr", "ipopt-mumps", "ceres+auto", "N20.v2", "A_b"}) {
+    EXPECT_NO_THROW(check_safe_name(good, "k")) << good;
+  }
+  for (const std::string& bad :
+       std::vector<std::string>{"", "..", ".", "../x", "a/b", "a\\b", ".hidden", "-x", "a b",
+                                std::string(65, 'a'), std::string("a\0b", 3)}) {
+    EXPECT_THROW(check_safe_name(bad, "k"), ConfigError) << bad;
+  }
 }
 
 }  // namespace

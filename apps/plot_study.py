@@ -62,7 +62,26 @@ def spread_boxes(ax, cells):
 def main(out):
     with open(os.path.join(out, "study.json")) as f:
         study = json.load(f)
-    cells = {c["id"]: c for c in study["cells"]}
+    # A backend axis: a picture per backend, its cells named as a study of it alone names them;
+    # study.png is the first backend's.
+    backends = []
+    for c in study["cells"]:
+        if c.get("backend", "") not in backends:
+            backends.append(c.get("backend", ""))
+    for k, backend in enumerate(backends):
+        prefix = f"{backend}-" if backend else ""
+        cells = {}
+        for c in study["cells"]:
+            if c.get("backend", "") == backend:
+                c = dict(c, id=c["id"][len(prefix):] if c["id"].startswith(prefix) else c["id"])
+                cells[c["id"]] = c
+        names = ["study.png"] if k == 0 else []
+        if len(backends) > 1 or backend:
+            names.append(f"study_{backend}.png")
+        plot(out, cells, names, f" [{backend}]" if backend else "")
+
+
+def plot(out, cells, names, tag):
     paper = any(c["table"] in ("T2", "T3", "T4") for c in cells.values())
     ensemble = any(instances(c) for c in cells.values())
     sweep = not paper and any(c.get("automatic") for c in cells.values())
@@ -180,8 +199,11 @@ def main(out):
         ax.set_xticks(range(len(ids)), ids, rotation=60, ha="right", fontsize=8)
         ax.set_ylabel("total CPU s")
         ax.set_title("stride study: CPU time per cell (gray: single stage, blue: two-stage, green: auto)")
+    fig.text(0.995, 0.005, tag.strip(), ha="right", va="bottom", fontsize=9)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "study.png"), dpi=110)
+    for name in names:
+        fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
 
 
 if __name__ == "__main__":

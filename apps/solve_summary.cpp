@@ -1,11 +1,13 @@
 #include "solve_summary.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <type_traits>
 
 #include "plot_runner.hpp"
 #include "plot_script.hpp"
+#include "stride/backends/kkt_check.hpp"
 #include "stride/problem/config_keys.hpp"
 #include "trajectory_io.hpp"
 
@@ -55,11 +57,27 @@ nlohmann::json parameters_json(const problem::ProblemConfig& c) {
 
 std::string make_pictures(const fs::path& dir) { return run_plot_script(kPlotScript, dir); }
 
+/// The common first-order test at the returned point, as stride compare applies it to every
+/// backend: whether the point is a KKT point whatever the solver said.
+nlohmann::json kkt_json(problem::CollocationNlp& nlp, const std::vector<double>& x) {
+  if (x.size() != nlp.num_variables()) return {{"evaluated", false}, {"passed", false}};
+  const backends::KktReport k = backends::kkt_check(nlp, x);
+  const auto number = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  return {{"evaluated", k.evaluated},
+          {"passed", k.passed()},
+          {"stationarity", number(k.stationarity)},
+          {"complementarity", number(k.complementarity)},
+          {"residual", number(k.residual())},
+          {"tolerance", backends::kKktTolerance}};
+}
+
 }  // namespace
 
-nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& nlp,
-                           const RunConfig& rc, const strategies::StageResult& stage,
-                           const std::string& warm_start, bool pictures) {
+nlohmann::json write_solve(const fs::path& dir, problem::CollocationNlp& nlp, const RunConfig& rc,
+                           const strategies::StageResult& stage, const std::string& warm_start,
+                           bool pictures) {
   const problem::ProblemConfig& pc = stage.config;
   const backends::SolveResult& r = stage.result;
   fs::create_directories(dir);
@@ -78,6 +96,7 @@ nlohmann::json write_solve(const fs::path& dir, const problem::CollocationNlp& n
   s["objective"] = r.objective;
   s["constraint_violation"] = r.constraint_violation;
   s["bound_violation"] = r.bound_violation;
+  s["kkt"] = kkt_json(nlp, r.x);
   s["wall_s"] = r.timings.wall_s;
   s["cpu_s"] = r.timings.cpu_s;
   // Building the NLP the solve ran on (recording and colouring, or reconfiguring a recorded one
@@ -190,9 +209,11 @@ void write_strategy(const fs::path& root, const RunConfig& rc, const strategies:
   if (race) top["race"] = race_json(*race);
   top["stages"] = nlohmann::json::array();
   for (const auto& st : sr.stages) {
-    const problem::CollocationNlp& stage_nlp = recordings.get(st.config);
-    write_solve(root / st.label, stage_nlp, rc, st, &st == &sr.stages.front() ? rc.warm_start : "",
-                pictures);
+    problem::CollocationNlp& stage_nlp = recordings.get(st.config);
+    const nlohmann::json written =
+        write_solve(root / st.label, stage_nlp, rc, st,
+                    &st == &sr.stages.front() ? rc.warm_start : "", pictures);
+    if (&st == &sr.answer()) top["kkt"] = written["kkt"];
     top["stages"].push_back({{"label", st.label},
                              {"N", st.config.N},
                              {"kappa", st.config.contact.kappa},

@@ -14,9 +14,10 @@
 
 namespace stride::apps {
 
-/// One solve's files in `dir` (created), the NLP it ran on giving the sizes; its summary.json as
-/// written. `pictures` off: no plotting (--no-pictures).
-nlohmann::json write_solve(const std::filesystem::path& dir, const problem::CollocationNlp& nlp,
+/// One solve's files in `dir` (created), the NLP it ran on giving the sizes and judging the
+/// point by the common first-order test (backends::kkt_check: summary.json's `kkt`); its
+/// summary.json as written. `pictures` off: no plotting (--no-pictures).
+nlohmann::json write_solve(const std::filesystem::path& dir, problem::CollocationNlp& nlp,
                            const RunConfig& rc, const strategies::StageResult& stage,
                            const std::string& warm_start, bool pictures);
 

@@ -155,6 +155,11 @@ int main(int argc, char** argv) {
       ->check(number_check(false));
   study_cmd->add_option("--ensemble-parameter", study.ensemble.parameter,
                         "the key the ensemble perturbs (default problem.slope)");
+  study_cmd
+      ->add_option("--backends", study.backends,
+                   "a backend axis: every cell on each of these (ipopt, ceres, slsqp), each "
+                   "cell's every stage on it alone (over the grid file's backends)")
+      ->delimiter(',');
   study_cmd->add_flag("--cell-pictures", study.cell_pictures,
                       "draw trajectory.png and frames.png of every cell (off: a plotting process "
                       "beside the solves would disturb their timings)");

@@ -32,7 +32,7 @@ int run_study(const StudyOptions& o) {
   std::vector<Cell> cells;
   RunConfig base;
   try {
-    grid = make_grid(o.grid, o.sets, o.ensemble);
+    grid = make_grid(o.grid, o.sets, o.ensemble, o.backends);
     base = load_run_config("", grid.base_sets);
     cells = shard_cells(grid.cells, o.shard);
     if (o.repeat < 1) {
@@ -52,11 +52,8 @@ int run_study(const StudyOptions& o) {
   OutputDir output(o.out);
   const fs::path out = output.root();
   fs::create_directories(out / "cells");
-  json grid_json = {{"grid", o.grid},
-                    {"paper", grid.paper},
-                    {"base_sets", o.sets},
-                    {"shard", o.shard},
-                    {"repeat", repeat}};
+  json grid_json = {{"grid", o.grid},   {"paper", grid.paper}, {"base_sets", o.sets},
+                    {"shard", o.shard}, {"repeat", repeat},    {"backends", grid.backends}};
   const Ensemble& ensemble = grid.ensemble;
   if (ensemble.instances > 1) {
     grid_json["ensemble"] = {{"instances", ensemble.instances},
@@ -165,6 +162,7 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
   std::map<std::string, int> repeats;         // study directory -> runs per cell
   std::map<std::string, Ensemble> ensembles;  // study directory -> its instances
   EnsembleOverride ensemble;
+  std::vector<std::string> backends;
   Grid grid;
   std::map<std::string, std::string> shards;  // study directory -> its --shard ("" for whole)
   std::string first_dir;
@@ -210,6 +208,12 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
           e.parameter = gj["ensemble"].at("parameter").get<std::string>();
         }
         ensemble = {e.instances, e.scale, e.parameter};
+        const auto these = gj.value("backends", std::vector<std::string>{});
+        if (d != first_dir && these != backends) {
+          throw ConfigError("study merge", d,
+                            "shards of one study: the backend axis of " + first_dir);
+        }
+        backends = these;
       } catch (const json::exception&) {
         throw not_a_study;
       }
@@ -222,7 +226,7 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
       }
     }
     check_shards(shards);
-    grid = make_grid(grid_name, sets, ensemble);
+    grid = make_grid(grid_name, sets, ensemble, backends);
     for (const auto& c : grid.cells) {
       const bool found = std::any_of(dirs.begin(), dirs.end(), [&](const std::string& d) {
         return fs::exists(fs::path(d) / "cells" / c.id / "summary.json");

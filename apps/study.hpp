@@ -22,6 +22,8 @@ struct StudyOptions {
   /// Instances per cell, their relative perturbation and its parameter (study_grid.hpp's
   /// Ensemble); 0 or empty: the grid file's, or one instance.
   EnsembleOverride ensemble{};
+  /// The backend axis: every cell on each of these (empty: the grid file's, or none).
+  std::vector<std::string> backends{};
 };
 
 int run_study(const StudyOptions& options);

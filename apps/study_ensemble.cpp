@@ -72,7 +72,9 @@ std::string auto_verdict(const json& e, double median, double p90, double worst,
 
 }  // namespace
 
-void write_ensemble_section(std::ostream& md, const std::vector<json>& results, bool paper) {
+void write_ensemble_section(std::ostream& md, const std::vector<json>& results, bool paper,
+                            const char* heading) {
+  const char* h = heading;
   if (!has_ensemble(results)) return;
   std::map<std::string, const json*> by_id;
   for (const auto& r : results) by_id[r["id"].get<std::string>()] = &r;
@@ -85,7 +87,8 @@ void write_ensemble_section(std::ostream& md, const std::vector<json>& results, 
   }
   const json& e0 = (*first)["ensemble"];
   const int instances = e0["instances"].get<int>();
-  md << "\n## Ensembles: " << instances << " instances per cell\n\nInstance k of a cell solves it "
+  md << "\n"
+     << h << " Ensembles: " << instances << " instances per cell\n\nInstance k of a cell solves it "
      << "with `" << e0["parameter"].get<std::string>() << "` times (1 + k "
      << num(e0["scale"].get<double>()) << "), k = 0.." << instances - 1
      << ": physically the same problem. Instance 0 is the cell itself, the one in the tables "

@@ -14,7 +14,7 @@ namespace stride::apps {
 /// The study.md section of the cells' ensembles (nothing when no row has one). `paper`: the
 /// paper's grid, whose two-stage tables are measured against its reference cell.
 void write_ensemble_section(std::ostream& md, const std::vector<nlohmann::json>& results,
-                            bool paper);
+                            bool paper, const char* heading = "##");
 
 /// ensemble.csv in `out`, one row per instance of every cell (nothing when no row has one).
 void write_ensemble_csv(const std::filesystem::path& out,

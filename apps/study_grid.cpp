@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "key_yaml.hpp"
+#include "study_report.hpp"
 
 namespace stride::apps {
 namespace {
@@ -113,10 +114,10 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (k != "base" && k != "reference" && k != "slopes" && k != "N1" && k != "kappa_factor" &&
-        k != "vhat_factor" && k != "auto" && k != "race" && k != "ensemble") {
+        k != "vhat_factor" && k != "auto" && k != "race" && k != "ensemble" && k != "backends") {
       throw ConfigError("grid." + k, "(present)",
                         "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, "
-                        "auto, race, ensemble");
+                        "auto, race, ensemble, backends");
     }
   }
   if (root["base"]) {
@@ -189,7 +190,50 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
     }
   }
   g.ensemble = read_ensemble(root["ensemble"], "grid.ensemble");
+  if (const YAML::Node b = root["backends"]) {
+    if (!b.IsSequence() || b.size() == 0) {
+      throw ConfigError("grid.backends", b.IsScalar() ? b.as<std::string>() : "(not a list)",
+                        "a non-empty list of backends, e.g. [ipopt, ceres]");
+    }
+    for (const auto& x : b) {
+      if (!x.IsScalar()) throw ConfigError("grid.backends", "(not a name)", "backend names");
+      g.backends.push_back(x.as<std::string>());
+    }
+  }
   return g;
+}
+
+/// Every cell once per backend of the axis, checked: known backends, each once.
+void apply_backends(Grid& g, const std::vector<std::string>& given, const std::string& key) {
+  if (!given.empty()) g.backends = given;
+  const std::vector<std::string> known = backends::backend_names();
+  for (std::size_t i = 0; i < g.backends.size(); ++i) {
+    const std::string& b = g.backends[i];
+    if (std::find(known.begin(), known.end(), b) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw ConfigError(key, b, list);
+    }
+    if (std::find(g.backends.begin(), g.backends.begin() + static_cast<std::ptrdiff_t>(i), b) !=
+        g.backends.begin() + static_cast<std::ptrdiff_t>(i)) {
+      throw ConfigError(key, b, "each backend once");
+    }
+  }
+  if (g.backends.empty()) return;
+  if (g.cells.size() * g.backends.size() > kMaxCells) {
+    throw ConfigError(key, std::to_string(g.backends.size()) + " backends",
+                      "at most " + std::to_string(kMaxCells) + " cells (cells x backends)");
+  }
+  std::vector<Cell> cells;
+  for (const std::string& b : g.backends) {
+    for (Cell c : g.cells) {
+      c.backend = b;
+      c.id = backend_cell_prefix(b) + c.id;
+      if (!c.against.empty()) c.against = backend_cell_prefix(b) + c.against;
+      cells.push_back(std::move(c));
+    }
+  }
+  g.cells = std::move(cells);
 }
 
 /// Every cell's own solve, checked now rather than failing in its process hours later: the
@@ -300,6 +344,7 @@ std::optional<double> number_at(const RunConfig& config, const std::string& key)
 std::vector<std::string> cell_sets(const Cell& c, const Grid& g, const RunConfig& base) {
   std::vector<std::string> a = g.base_sets;
   a.push_back("problem.slope=" + num(c.slope, 17));
+  if (!c.backend.empty()) a.push_back("solver.backend=" + c.backend);
   if (c.two_stage) {
     a.insert(
         a.end(),
@@ -329,10 +374,12 @@ std::string num(double v, int precision) {
 }
 
 Grid parse_grid(const std::string& text, const std::string& name,
-                const std::vector<std::string>& sets, const EnsembleOverride& ensemble) {
+                const std::vector<std::string>& sets, const EnsembleOverride& ensemble,
+                const std::vector<std::string>& backends) {
   const YAML::Node root = parse_yaml_text(text, name, "--grid");
   try {
     Grid g = grid_from_yaml(root, name, sets);
+    apply_backends(g, backends, backends.empty() ? "grid.backends" : "--backends");
     set_ensemble(g, g.ensemble, ensemble);
     check_cells(g);
     return g;
@@ -342,15 +389,16 @@ Grid parse_grid(const std::string& text, const std::string& name,
 }
 
 Grid make_grid(const std::string& grid, const std::vector<std::string>& sets,
-               const EnsembleOverride& ensemble) {
+               const EnsembleOverride& ensemble, const std::vector<std::string>& backends) {
   if (grid == "paper") {
     Grid g = paper_grid(sets);
+    apply_backends(g, backends, "--backends");
     set_ensemble(g, Ensemble{}, ensemble);
     check_cells(g);
     return g;
   }
   const std::string text = read_yaml_file(grid, "--grid", "paper, or a readable YAML grid file");
-  return parse_grid(text, grid, sets, ensemble);
+  return parse_grid(text, grid, sets, ensemble, backends);
 }
 
 std::vector<Cell> shard_cells(const std::vector<Cell>& all, const std::string& shard) {

@@ -7,8 +7,9 @@
 // reference (a single-stage cell per slope, default true), auto (an `--strategy auto` cell per
 // slope, default false), race (an `--strategy race` cell per slope, default false), and the
 // two-stage axes N1, kappa_factor, vhat_factor (all three or
-// none): a two-stage cell for every combination, and ensemble: K instances of every cell
-// (`ensemble: K`, or a map {instances, scale, parameter}).
+// none): a two-stage cell for every combination, ensemble: K instances of every cell
+// (`ensemble: K`, or a map {instances, scale, parameter}), and backends: every cell on each
+// backend of the list (ipopt, ceres, slsqp; each cell's every stage on it alone).
 
 #include <optional>
 #include <string>
@@ -37,6 +38,9 @@ struct Cell {
   bool race = false;
   /// The ensemble's parameter as this cell solves it (instance 0's value).
   double nominal_value = 0;
+  /// The backend of the grid's backend axis this cell runs on (every stage on it alone; the
+  /// id then starts "<backend>-"); empty: the configuration's solver.backend.
+  std::string backend{};
 
   /// The strategy the flags above stand for.
   StrategyKind strategy() const {
@@ -70,17 +74,22 @@ struct Grid {
   std::vector<std::string> base_sets;  // --set overrides of every cell's problem
   std::vector<Cell> cells;
   Ensemble ensemble{};
+  /// The backend axis: every cell once per backend (empty: once, on the configuration's).
+  std::vector<std::string> backends{};
 };
 
 /// The paper's grid when `grid` is "paper", else the grid file `grid` read. `sets`: overrides of
 /// the base problem given on the command line (the file's base comes first, so they win).
-/// `ensemble`: the command line's instances, scale and parameter, over the file's. Throws
+/// `ensemble`: the command line's instances, scale and parameter, over the file's. `backends`:
+/// the command line's backend axis, over the file's (empty: the file's, or none). Throws
 /// ConfigError, and nothing else, for any file.
 Grid make_grid(const std::string& grid, const std::vector<std::string>& sets,
-               const EnsembleOverride& ensemble = {});
+               const EnsembleOverride& ensemble = {},
+               const std::vector<std::string>& backends = {});
 /// The same from the YAML text of a grid file; `name` stands for it in messages.
 Grid parse_grid(const std::string& text, const std::string& name,
-                const std::vector<std::string>& sets, const EnsembleOverride& ensemble = {});
+                const std::vector<std::string>& sets, const EnsembleOverride& ensemble = {},
+                const std::vector<std::string>& backends = {});
 
 /// The cells of shard i of n ("i/n", 1-based), by index modulo n: deterministic, balanced. Empty
 /// `shard`: all. Throws ConfigError for anything but i/n with 1 <= i <= n.

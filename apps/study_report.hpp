@@ -5,11 +5,16 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 namespace stride::apps {
 
-/// Writes study.md, study.csv and study.json into `out`. `paper`: the paper's grid, whole.
+/// The prefix of a cell id on a backend of the grid's backend axis ("ceres-"; empty: none).
+std::string backend_cell_prefix(const std::string& backend);
+
+/// Writes study.md, study.csv and study.json into `out`. `paper`: the paper's grid, whole. Cells
+/// of several backends (a `backend` field) get a section each, in the one-backend layout.
 void write_report(const std::filesystem::path& out, const std::vector<nlohmann::json>& results,
                   bool paper);
 

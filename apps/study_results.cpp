@@ -23,7 +23,8 @@ json cell_fields(const Cell& c) {
           {"vhat_factor", c.vhat_factor},
           {"automatic", c.automatic},
           {"strategy", std::string(strategy_info(c.strategy()).name)},
-          {"against", c.against}};
+          {"against", c.against},
+          {"backend", c.backend}};
 }
 
 /// The row of a readable summary (json::exception when its shape is not a summary's).
@@ -45,6 +46,8 @@ json cell_result_from(const Cell& c, const fs::path& dir) {
     return r;
   }
   auto ok = [](const std::string& st) { return st == "converged" || st == "acceptable"; };
+  // The common first-order test at the answer (summaries written before it: absent).
+  if (s.contains("kkt")) r["kkt_passed"] = s["kkt"].value("passed", false);
   if (c.automatic) {
     r["status"] = s["status"];
     r["converged"] = s["converged"];

@@ -55,6 +55,9 @@ TEST(SolveCommand, WritesCompleteParseableOutputs) {
     EXPECT_TRUE(s.contains(key)) << key;
   }
   EXPECT_TRUE(s["converged"].get<bool>());
+  // The common first-order test, as stride compare judges every backend, agrees.
+  EXPECT_TRUE(s["kkt"]["passed"].get<bool>()) << s["kkt"].dump();
+  EXPECT_LE(s["kkt"]["residual"].get<double>(), 1e-6);
   // What the solve cost counts the recording of its NLP too.
   EXPECT_GT(s["setup_cpu_s"].get<double>(), 0);
   EXPECT_DOUBLE_EQ(s["total_cpu_s"].get<double>(),

@@ -170,6 +170,53 @@ TEST(Study, ARaceCellIsJudgedInWallAndCpuTimeAgainstTheSingleStage) {
   }
 }
 
+TEST(Study, TheBackendAxisSolvesEveryCellOnEachBackendAloneAndReportsEach) {
+  TempDir t("study");
+  const fs::path grid = t / "backends.yaml";
+  std::ofstream(grid) << "base: {N: 10}\nN1: [6]\nkappa_factor: [0.5]\nvhat_factor: [2]\n"
+                         "backends: [ipopt, slsqp]\n";
+  const fs::path out_dir = fresh(t, "backends");
+  std::string out;
+  ASSERT_EQ(run("study --grid " + grid.string() + " --jobs 2 --out " + out_dir.string(), &out), 0)
+      << out;
+  const auto cells = outcome(out_dir);
+  ASSERT_EQ(cells.size(), 4u) << out;  // a single stage and a two-stage cell on each backend
+  for (const char* id : {"ipopt-slope1_single", "ipopt-slope1_N6_k0.5_v2", "slsqp-slope1_single",
+                         "slsqp-slope1_N6_k0.5_v2"}) {
+    EXPECT_TRUE(cells.count(id)) << id;
+  }
+  // Each cell's solve ran on its backend, every stage of it.
+  EXPECT_TRUE(
+      fs::exists(out_dir / "cells" / "slsqp-slope1_N6_k0.5_v2" / "stage1" / "summary.json"));
+  for (const char* b : {"ipopt", "slsqp"}) {
+    const fs::path cell = out_dir / "cells" / (std::string(b) + "-slope1_N6_k0.5_v2");
+    for (const char* stage : {"stage1", "stage2"}) {
+      if (!fs::exists(cell / stage / "summary.json")) continue;  // stage 1 failed: no stage 2
+      const std::string summary = read_text(cell / stage / "summary.json");
+      EXPECT_NE(summary.find("\"backend\": \"" + std::string(b) + "\""), std::string::npos)
+          << cell / stage << ": " << summary.substr(0, 300);
+    }
+  }
+  const std::string text = read_text(out_dir / "study.md");
+  EXPECT_NE(text.find("## Backend: ipopt"), std::string::npos) << text;
+  EXPECT_NE(text.find("## Backend: slsqp"), std::string::npos) << text;
+  // Within a backend's section, its cells are named as a study of that backend alone would.
+  EXPECT_NE(text.find("| slope1_N6_k0.5_v2 |"), std::string::npos) << text;
+  const std::string table = read_text(out_dir / "study.csv");
+  EXPECT_NE(table.find(",slsqp,"), std::string::npos) << table;
+  nlohmann::json s;
+  std::ifstream((out_dir / "study.json").string()) >> s;
+  EXPECT_TRUE(s["backends"].contains("ipopt") && s["backends"].contains("slsqp")) << s.dump();
+  // The command line's axis wins over the file's; a backend twice or unknown is refused.
+  EXPECT_EQ(
+      run("study --grid " + grid.string() + " --backends ceres,ceres --out " + t.str("x"), &out),
+      2);
+  EXPECT_NE(out.find("--backends"), std::string::npos) << out;
+  std::ofstream(grid) << "reference: true\nbackends: [gurobi]\n";
+  EXPECT_EQ(run("study --grid " + grid.string() + " --out " + t.str("x"), &out), 2);
+  EXPECT_NE(out.find("grid.backends"), std::string::npos) << out;
+}
+
 TEST(Study, BadGridsAndShardsAreClearErrors) {
   TempDir t("study");
   const fs::path bad = t / "bad.yaml";

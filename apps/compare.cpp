@@ -151,15 +151,17 @@ Outcome solve_from_start(const Entrant& e, const Instance& i, const Start& start
   return out;
 }
 
-/// The entrant's strategy from the naive guess, on its own backend alone. The target's grid is
-/// recorded before the clock starts, as a single solve's NLP is: what the strategy is charged
-/// for is its solves and the set-up of its other grids.
+/// The entrant's strategy from the naive guess, on its own backend alone, within the time a
+/// single solve gets (SolveOptions::cpu_deadline_s: every stage has what is left). The target's
+/// grid is recorded before the clock starts, as a single solve's NLP is: what the strategy is
+/// charged for is its solves and the set-up of its other grids.
 Outcome solve_by_strategy(const Entrant& e, const Instance& i, double time_limit,
                           const std::atomic<bool>* stop) {
   const RunConfig rc = entrant_config(i, e);
-  const backends::SolveOptions so = entrant_options(e, rc, time_limit, stop);
+  backends::SolveOptions so = entrant_options(e, rc, time_limit, stop);
   problem::RecordingPool recordings;
   (void)recordings.get(rc.problem);
+  so.cpu_deadline_s = backends::thread_cpu_seconds() + time_limit;
   const StrategyRun run = run_strategy(rc, so, {}, nullptr, &recordings);
   Outcome out;
   out.result = run.result.answer().result;

@@ -142,6 +142,15 @@ struct SetupTime {
   double wall_s = 0, cpu_s = 0;
 };
 
+/// The options' own time limit for `solver` in seconds (infinite: none given).
+double own_time_limit(const backends::Solver& solver, const backends::SolveOptions& options) {
+  const auto it = options.options.find(backends::time_limit_option(solver.name()));
+  if (it == options.options.end()) return INFINITY;
+  if (const auto* d = std::get_if<double>(&it->second)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
+  return INFINITY;  // a word: the backend refuses it itself
+}
+
 StageResult solve_once(const Stage& st, problem::CollocationNlp& nlp, backends::Solver& solver,
                        const backends::SolveOptions& options, SetupTime setup) {
   StageResult r;
@@ -149,7 +158,22 @@ StageResult solve_once(const Stage& st, problem::CollocationNlp& nlp, backends::
   r.config = st.config;
   r.setup_s = setup.wall_s;
   r.setup_cpu_s = setup.cpu_s;
-  r.result = solver.solve(nlp, options);
+  if (!options.cpu_deadline_s) {
+    r.result = solver.solve(nlp, options);
+    return r;
+  }
+  // The strategy's budget: this solve gets what is left of it.
+  const double left = *options.cpu_deadline_s - backends::thread_cpu_seconds();
+  if (!(left > 0)) {
+    r.result.backend = solver.name();
+    r.result.status = backends::SolveStatus::kTimeLimit;
+    r.result.message = "not started: the strategy's time budget was spent";
+    return r;
+  }
+  backends::SolveOptions limited = options;
+  limited.options[backends::time_limit_option(solver.name())] =
+      std::min(own_time_limit(solver, options), left);
+  r.result = solver.solve(nlp, limited);
   return r;
 }
 

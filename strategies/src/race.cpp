@@ -76,6 +76,11 @@ RaceResult race(const std::vector<RaceEntry>& entries, int target_N,
   std::vector<std::exception_ptr> errors(n);
   std::mutex mutex;
   const std::atomic<bool>* user_stop = options.stop;
+  // The budget left now, which each entrant gets on its own thread's clock.
+  const std::optional<double> budget_left =
+      options.cpu_deadline_s
+          ? std::optional<double>(*options.cpu_deadline_s - backends::thread_cpu_seconds())
+          : std::nullopt;
 
   // Under the mutex: whether entrant i can no longer win.
   const auto beaten = [&](std::size_t i) {
@@ -89,6 +94,7 @@ RaceResult race(const std::vector<RaceEntry>& entries, int target_N,
     const auto t0 = std::chrono::steady_clock::now();
     Track& track = tracks[i];
     backends::SolveOptions o = options;
+    if (budget_left) o.cpu_deadline_s = backends::thread_cpu_seconds() + *budget_left;
     // One per entrant: a shared one would be filled in an order that depends on the threads.
     o.analysis_cache = backends::make_analysis_cache();
     o.stop = &track.stop;

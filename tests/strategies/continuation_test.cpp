@@ -326,6 +326,63 @@ TEST(Continuation, RunAutoTriesTheSmoothStartFirstAndAlwaysEndsOnTheTarget) {
               r.iterations(), last.result.objective);
 }
 
+/// A solver that spends `burn_s` of CPU per solve, whatever it is asked, and remembers the time
+/// limit each solve was given; it answers with the NLP's own start, converged.
+class BurningSolver final : public backends::Solver {
+ public:
+  explicit BurningSolver(double burn_s) : burn_s_(burn_s) {}
+  std::string name() const override { return "ipopt"; }  // its time limit: max_cpu_time
+  backends::SolveResult solve(problem::Nlp& nlp, const backends::SolveOptions& o) override {
+    const auto it = o.options.find("max_cpu_time");
+    limits.push_back(it == o.options.end() ? -1 : std::get<double>(it->second));
+    const double t0 = backends::thread_cpu_seconds();
+    while (backends::thread_cpu_seconds() - t0 < burn_s_) {
+    }
+    backends::SolveResult r;
+    r.backend = name();
+    r.status = backends::SolveStatus::kConverged;
+    r.x.assign(nlp.initial_point().begin(), nlp.initial_point().end());
+    return r;
+  }
+  std::vector<double> limits;
+
+ private:
+  double burn_s_;
+};
+
+TEST(Continuation, AStrategysTimeBudgetIsSharedByItsStagesAndEndsTheChainWhenSpent) {
+  std::vector<Stage> stages;
+  for (int i = 0; i < 6; ++i) {
+    Stage st{"s" + std::to_string(i), target(6), {}};
+    st.options.options["max_cpu_time"] = 0.5;  // the options' own limit, above the budget
+    st.options.cpu_deadline_s = backends::thread_cpu_seconds() + 0.1;
+    stages.push_back(st);
+  }
+  BurningSolver solver(0.03);
+  const StrategyResult r = run_continuation(stages, solver, WarmStartMode::kPrimal);
+  // 0.1 s of budget, 0.03 s a solve (plus the set-up, slower under a sanitizer): at most four
+  // solves start, each with what is left, then the stage with nothing left is not started and
+  // the chain ends there.
+  ASSERT_GE(solver.limits.size(), 1u);
+  ASSERT_LE(solver.limits.size(), 4u);
+  for (std::size_t i = 0; i < solver.limits.size(); ++i) {
+    EXPECT_LE(solver.limits[i], 0.1 - 0.03 * static_cast<double>(i) + 1e-9) << i;
+    if (i > 0) {
+      EXPECT_LT(solver.limits[i], solver.limits[i - 1]);
+    }
+  }
+  ASSERT_EQ(r.stages.size(), solver.limits.size() + 1);
+  EXPECT_EQ(r.stages.back().result.status, backends::SolveStatus::kTimeLimit);
+  EXPECT_EQ(r.stages.back().result.iterations, 0);
+  EXPECT_FALSE(r.converged());
+  // Without a budget, every stage runs with the options' own limit.
+  BurningSolver free_solver(0.0);
+  for (Stage& st : stages) st.options.cpu_deadline_s.reset();
+  const StrategyResult all = run_continuation(stages, free_solver, WarmStartMode::kPrimal);
+  EXPECT_TRUE(all.converged());
+  EXPECT_EQ(free_solver.limits, std::vector<double>(6, 0.5));
+}
+
 TEST(Continuation, ModesParseByName) {
   EXPECT_EQ(parse_mode("primal"), WarmStartMode::kPrimal);
   EXPECT_EQ(parse_mode("primal-dual"), WarmStartMode::kPrimalDual);

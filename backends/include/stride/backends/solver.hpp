@@ -152,6 +152,13 @@ struct SolveOptions {
   /// time limit (max_cpu_time) is checked between iterations, so the iteration that crosses it
   /// still runs: an MPC step then ends up to one iteration late.
   std::optional<double> deadline_s;
+  /// A strategy's time budget: the calling thread's CPU clock (thread_cpu_seconds) at which
+  /// every solve a strategy runs with these options must have ended. Strategies (not the
+  /// backends) read it: each of their solves gets what is left as its time limit (the smaller of
+  /// that and the options' own), and a solve with nothing left is not started (kTimeLimit). So
+  /// a strategy of many stages gets the time one solve would (stride compare's strategy
+  /// entrants); a race gives each of its threads what was left when it started.
+  std::optional<double> cpu_deadline_s;
 
   OptionMap options;  // passed through to the backend
   /// Ipopt's option file (ipopt.opt format), read before `options`, which win over it; empty:

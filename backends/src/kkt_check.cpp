@@ -41,37 +41,33 @@ std::string evaluation_message(problem::Nlp& nlp, const char* what, const proble
   return std::string("the KKT test could not evaluate ") + what + ": " + nlp.describe(s);
 }
 
+/// The multipliers of one row or variable at `value` (scaled by `scale`) between lower and
+/// upper: one free one when it is fixed (an equality), else one per finite side near it.
+void add_sides(Column::Of of, std::size_t index, double value, double lower, double upper,
+               double scale, double far_slack, Point& p) {
+  if (lower == upper) {
+    p.columns.push_back({of, index, 1, false, 0});
+    return;
+  }
+  for (const double sign : {1.0, -1.0}) {
+    const double bound = sign > 0 ? upper : lower;
+    if (!finite_bound(bound)) continue;
+    ++p.finite_sides;
+    const double slack = std::max(0.0, scale * sign * (bound - value));
+    if (slack <= far_slack) p.columns.push_back({of, index, sign, true, slack});
+  }
+}
+
 /// The sides near x, in a fixed order: rows, then bounds.
 void collect_columns(problem::Nlp& nlp, std::span<const double> x, std::span<const double> g,
                      const GradientScaling& scaling, double far_slack, Point& p) {
   const auto gl = nlp.constraint_lower(), gu = nlp.constraint_upper();
   for (std::size_t j = 0; j < nlp.num_constraints(); ++j) {
-    const double s = scaling.constraints[j];
-    if (gl[j] == gu[j]) {
-      p.columns.push_back({Column::Of::kRow, j, 1, false, 0});
-      continue;
-    }
-    for (const double sign : {1.0, -1.0}) {
-      const double bound = sign > 0 ? gu[j] : gl[j];
-      if (!finite_bound(bound)) continue;
-      ++p.finite_sides;
-      const double slack = std::max(0.0, s * sign * (bound - g[j]));
-      if (slack <= far_slack) p.columns.push_back({Column::Of::kRow, j, sign, true, slack});
-    }
+    add_sides(Column::Of::kRow, j, g[j], gl[j], gu[j], scaling.constraints[j], far_slack, p);
   }
   const auto xl = nlp.variable_lower(), xu = nlp.variable_upper();
   for (std::size_t i = 0; i < nlp.num_variables(); ++i) {
-    if (xl[i] == xu[i]) {
-      p.columns.push_back({Column::Of::kVariable, i, 1, false, 0});
-      continue;
-    }
-    for (const double sign : {1.0, -1.0}) {
-      const double bound = sign > 0 ? xu[i] : xl[i];
-      if (!finite_bound(bound)) continue;
-      ++p.finite_sides;
-      const double slack = std::max(0.0, sign * (bound - x[i]));
-      if (slack <= far_slack) p.columns.push_back({Column::Of::kVariable, i, sign, true, slack});
-    }
+    add_sides(Column::Of::kVariable, i, x[i], xl[i], xu[i], 1, far_slack, p);
   }
 }
 

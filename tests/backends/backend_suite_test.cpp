@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
 #include <cstdio>
 #include <stdexcept>
 
@@ -41,27 +40,18 @@ TEST_P(Backend, SolvesHockSchittkowski71AndRespectsItsBounds) {
 }
 
 TEST_P(Backend, SolvesAnEqualityConstrainedQuadraticToTolerance) {
-  // The KKT system [D A^T; A 0] [x; lambda] = [1; b].
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(6, 6);
-  Eigen::VectorXd rhs(6);
-  for (int i = 0; i < 4; ++i) K(i, i) = i + 1, rhs(i) = 1;
-  const double A[2][4] = {{1, 1, 1, 1}, {1, 0, -1, 0}};
-  for (int r = 0; r < 2; ++r) {
-    for (int j = 0; j < 4; ++j) K(4 + r, j) = K(j, 4 + r) = A[r][j];
-  }
-  rhs(4) = 1, rhs(5) = 0.5;
-  const Eigen::VectorXd kkt = K.fullPivLu().solve(rhs);
+  const std::vector<double> kkt = testing::equality_qp_solution();
   auto nlp = testing::equality_qp();
   const SolveResult r = solver()->solve(nlp, {});
   ASSERT_TRUE(r.converged()) << status_name(r.status) << ": " << r.message;
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.x[i], kkt(i), 1e-6) << i;
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.x[i], kkt[i], 1e-6) << i;
   EXPECT_LE(r.constraint_violation, 1e-7);
   // The known multipliers (L = f + lambda^T g). NLopt's API returns none for SLSQP.
   if (GetParam() == "slsqp") {
     EXPECT_TRUE(r.lambda.empty());
   } else {
     ASSERT_EQ(r.lambda.size(), 2u);
-    for (int j = 0; j < 2; ++j) EXPECT_NEAR(r.lambda[j], kkt(4 + j), 1e-5) << j;
+    for (int j = 0; j < 2; ++j) EXPECT_NEAR(r.lambda[j], kkt[4 + j], 1e-5) << j;
   }
 }
 

@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <stdexcept>
 
@@ -63,18 +62,9 @@ DenseNlp circle_on_a_line(double c, bool twice, Vec x0 = {1, 1}) {
 }
 
 TEST(KktCheck, AnOptimumPassesWithTheMultipliersOfItsKktSystem) {
-  // equality_qp's KKT system [D A^T; A 0] [x; lambda] = [1; b] (L = f + lambda^T g).
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(6, 6);
-  Eigen::VectorXd rhs(6);
-  for (int i = 0; i < 4; ++i) K(i, i) = i + 1, rhs(i) = 1;
-  const double A[2][4] = {{1, 1, 1, 1}, {1, 0, -1, 0}};
-  for (int r = 0; r < 2; ++r) {
-    for (int j = 0; j < 4; ++j) K(4 + r, j) = K(j, 4 + r) = A[r][j];
-  }
-  rhs(4) = 1, rhs(5) = 0.5;
-  const Eigen::VectorXd sol = K.fullPivLu().solve(rhs);
+  const std::vector<double> sol = testing::equality_qp_solution();  // x, then lambda
   auto nlp = testing::equality_qp();
-  const Vec x(sol.data(), sol.data() + 4);
+  const Vec x(sol.begin(), sol.begin() + 4);
   const KktReport r = kkt_check(nlp, x);
   ASSERT_TRUE(r.evaluated) << r.message;
   EXPECT_TRUE(r.passed());
@@ -83,8 +73,8 @@ TEST(KktCheck, AnOptimumPassesWithTheMultipliersOfItsKktSystem) {
   EXPECT_LT(r.violation, 1e-14);
   ASSERT_EQ(r.lambda.size(), 2u);
   // The gradient's largest entry at x0 = 0 is 1 (< 100): no scaling, the multipliers as they are.
-  EXPECT_NEAR(r.lambda[0], sol(4), 1e-10);
-  EXPECT_NEAR(r.lambda[1], sol(5), 1e-10);
+  EXPECT_NEAR(r.lambda[0], sol[4], 1e-10);
+  EXPECT_NEAR(r.lambda[1], sol[5], 1e-10);
 }
 
 TEST(KktCheck, AFeasiblePointThatIsNotStationaryFails) {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stride/problem/nlp.hpp"
@@ -146,6 +147,34 @@ inline DenseNlp equality_qp() {
   };
   return DenseNlp(4, 2, fn, {0, 0, 0, 0}, {-kInf, -kInf, -kInf, -kInf}, {kInf, kInf, kInf, kInf},
                   {1, 0.5}, {1, 0.5});
+}
+
+/// equality_qp's solution and multipliers (L = f + lambda^T g): x1..x4, lambda1, lambda2, from
+/// its KKT system [D A^T; A 0] [x; lambda] = [1; b], solved densely.
+inline std::vector<double> equality_qp_solution() {
+  // Gaussian elimination with partial pivoting on the 6 x 6 system.
+  double K[6][7] = {};
+  const double A[2][4] = {{1, 1, 1, 1}, {1, 0, -1, 0}};
+  for (int i = 0; i < 4; ++i) K[i][i] = i + 1, K[i][6] = 1;
+  for (int r = 0; r < 2; ++r) {
+    for (int j = 0; j < 4; ++j) K[4 + r][j] = K[j][4 + r] = A[r][j];
+  }
+  K[4][6] = 1, K[5][6] = 0.5;
+  for (int c = 0; c < 6; ++c) {
+    int p = c;
+    for (int r = c + 1; r < 6; ++r) {
+      if (std::abs(K[r][c]) > std::abs(K[p][c])) p = r;
+    }
+    for (int k = 0; k < 7; ++k) std::swap(K[c][k], K[p][k]);
+    for (int r = 0; r < 6; ++r) {
+      if (r == c) continue;
+      const double f = K[r][c] / K[c][c];
+      for (int k = 0; k < 7; ++k) K[r][k] -= f * K[c][k];
+    }
+  }
+  std::vector<double> out(6);
+  for (int i = 0; i < 6; ++i) out[i] = K[i][6] / K[i][i];
+  return out;
 }
 
 /// Infeasible: x1 + x2 = 3 with 0 <= x <= 1; min x1^2 + x2^2.

@@ -12,7 +12,7 @@ models:
     config: ../../examples/cart-double-pendulum.yaml
     set: [problem.distance=1.5]
     ensemble: {parameter: problem.distance}
-N: [15, 30]
+N: [8, 15, 30]
 starts: [naive]
 ensemble: {instances: 2, scale: 1e-12, parameter: problem.slope}
 solvers:

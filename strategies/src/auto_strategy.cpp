@@ -204,15 +204,35 @@ StrategyResult run_auto_chains(const problem::ProblemConfig& target, backends::S
                                const std::function<void(const Stage&)>& on_stage_start,
                                const StartPoint* first_start, problem::RecordingPool* pool) {
   const Schedule plain = schedule_parts(target, options, kAttempts[0].start_relaxation);
-  if (!plain.coarse || first_start) {
+  if (first_start) {
     return run_continuation(flatten(plain), solver, mode, first_start, on_stage_start, pool);
   }
+  // The smooth chain's grid: the coarse stage's, or the target's own where that is the coarsest
+  // (there the smooth chain ends on the regrid stage's problem, which it then replaces).
+  const Stage& smooth_grid = plain.coarse   ? *plain.coarse
+                             : plain.regrid ? *plain.regrid
+                                            : plain.target;
+  // Where the target grid is the coarsest, the smooth start has no cheaper grid to be tried on
+  // first: the plain schedule, unguarded, goes first there (as it always has), and only where it
+  // does not reach the target the smooth chain on the target grid, then the rescue. Why: the
+  // Ceres backend reaches no target from the plain kappa/8 start on such grids and does from
+  // the smooth one; Ipopt and SLSQP lose lower minima if the smooth one goes first
+  // (docs/experiments.md, strategies on every backend).
+  std::vector<const Attempt*> order;
   StrategyResult out;
-  for (const Attempt& a : kAttempts) {
+  if (plain.coarse) {
+    for (const Attempt& a : kAttempts) order.push_back(&a);
+  } else {
+    out = run_continuation(flatten(plain), solver, mode, nullptr, on_stage_start, pool);
+    if (out.converged() || interrupted(out)) return out;
+    order = {&kAttempts[0], &kAttempts[2]};  // the smooth start, then the rescue
+  }
+  for (const Attempt* attempt : order) {
+    const Attempt& a = *attempt;
     Schedule s = attempt_schedule(a, target, options);
     StrategyResult ran;
     if (a.after_smooth) {
-      const StrategyResult smooth = run_continuation(smooth_chain(*plain.coarse, target), solver,
+      const StrategyResult smooth = run_continuation(smooth_chain(smooth_grid, target), solver,
                                                      mode, nullptr, on_stage_start, pool);
       append(out, smooth);
       if (interrupted(smooth)) return out;  // the user's stop: no other attempt
@@ -222,6 +242,7 @@ StrategyResult run_auto_chains(const problem::ProblemConfig& target, backends::S
           smooth_end.config.contact.kappa != first.config.contact.kappa) {
         continue;
       }
+      if (!plain.coarse) s.regrid.reset();  // the smooth chain solved it, on this very grid
       ran = continue_from(&smooth_end, flatten(std::move(s), false), solver, mode, on_stage_start,
                           pool);
     } else {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -324,6 +325,56 @@ TEST(Continuation, RunAutoTriesTheSmoothStartFirstAndAlwaysEndsOnTheTarget) {
   }
   std::printf("run_auto N = 40: %zu stages, %d iterations, objective %.5f\n", r.stages.size(),
               r.iterations(), last.result.objective);
+}
+
+/// A solver that converges from any warm start, and from the naive guess only at the smoothest
+/// contact given (kappa <= `cold_kappa`): a backend for which the kappa/8 start is too stiff.
+class SmoothStartOnlySolver final : public backends::Solver {
+ public:
+  explicit SmoothStartOnlySolver(double cold_kappa) : cold_kappa_(cold_kappa) {}
+  std::string name() const override { return "ceres"; }
+  backends::SolveResult solve(problem::Nlp& nlp, const backends::SolveOptions& o) override {
+    const auto& c = dynamic_cast<problem::CollocationNlp&>(nlp).config();
+    backends::SolveResult r;
+    r.backend = name();
+    const bool cold = !o.warm_start;
+    r.status = cold && c.contact.kappa > cold_kappa_ ? backends::SolveStatus::kStalled
+                                                     : backends::SolveStatus::kConverged;
+    r.x.assign(nlp.initial_point().begin(), nlp.initial_point().end());
+    r.objective = 1;
+    return r;
+  }
+
+ private:
+  double cold_kappa_;
+};
+
+TEST(Continuation, OnTheCoarsestGridAutoTriesTheSmoothStartThereWhenThePlainScheduleFails) {
+  // N = 10 is the coarsest grid: no coarse stage to put the smooth start on.
+  const problem::ProblemConfig t = target(10);
+  SmoothStartOnlySolver solver(t.contact.kappa / 32);
+  std::vector<std::string> seen;
+  const StrategyResult r = run_auto(t, solver, WarmStartMode::kPrimalDual, {},
+                                    [&](const Stage& s) { seen.push_back(s.label); });
+  // The plain schedule first (stage1, kappa/8 from the naive guess, fails and so does every
+  // later stage, cold), then the smooth chain on the target grid, whose kappa/8 end replaces
+  // the plain schedule's first stage, tightened to the target.
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.front(), "stage1");
+  const auto smooth = std::find(seen.begin(), seen.end(), "smooth1");
+  ASSERT_NE(smooth, seen.end());
+  EXPECT_EQ(std::find(seen.begin(), seen.end(), "try-stage1"), seen.end());
+  for (const StageResult& st : r.stages) EXPECT_EQ(st.config.N, 10) << st.label;
+  ASSERT_TRUE(r.converged());
+  EXPECT_DOUBLE_EQ(r.answer().config.contact.kappa, t.contact.kappa);
+  EXPECT_EQ(r.answer().label.rfind("try-", 0), 0u) << r.answer().label;
+  // A backend whose plain schedule reaches the target does only that (and the direct solve).
+  SmoothStartOnlySolver easy(INFINITY);
+  seen.clear();
+  const StrategyResult plain = run_auto(t, easy, WarmStartMode::kPrimalDual, {},
+                                        [&](const Stage& s) { seen.push_back(s.label); });
+  EXPECT_TRUE(plain.converged());
+  EXPECT_EQ(std::find(seen.begin(), seen.end(), "smooth1"), seen.end());
 }
 
 /// A solver that spends `burn_s` of CPU per solve, whatever it is asked, and remembers the time

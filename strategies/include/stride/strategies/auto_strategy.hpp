@@ -60,6 +60,9 @@ inline constexpr int kAutoDirectIterationBudget = 3;
 /// the fine chain astray where it does not; on some instances (4 of 16 at pi/15) every kappa/8
 /// start leads onto a branch that never reaches the target, where a kappa/4 start does (docs/
 /// experiments.md). Backends without iteration limits (Solver::capabilities) run unguarded.
+/// Where the target grid is itself the coarsest (N <= 10: no coarse stage), auto_schedule from
+/// kappa/8, unguarded, goes first; only where it does not reach the target, the smooth chain on
+/// the target grid (its kappa/8 end in place of the schedule's first stage), then the rescue.
 /// Every solve is reported and counted. With a `first_start` (a user's warm start) there is no
 /// smooth chain to try: auto_schedule runs from it. Without one, up to kAutoLargestContinuationN,
 /// the direct solve (labelled "direct") at or below kAutoAlwaysDirectN intervals, or where the

@@ -41,27 +41,14 @@ void check_distinct(const std::vector<T>& list, const std::string& key, const st
   }
 }
 
-/// A configuration file's stem as a model name: the characters a file name may not hold
-/// replaced (the user did not name it, the file did).
-std::string model_name_of(const std::string& config) {
-  if (config.empty()) return "reference";
-  std::string name = std::filesystem::path(config).stem().string();
-  for (char& c : name) {
-    const bool safe =
-        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '-';
-    if (!safe) c = '_';
-  }
-  if (name.size() > 64) name.resize(64);
-  if (name.empty() || !std::isalnum(static_cast<unsigned char>(name.front()))) name = "m" + name;
-  return name;
-}
-
 /// The command line's suite: one model (the configuration), its sizes, starts and solvers (each
 /// backend also with each strategy of --strategies).
 Suite suite_from_options(const CompareOptions& o) {
   Suite s;
   SuiteModel m;
-  m.name = model_name_of(o.config);
+  // The file named the model, not the user: its stem made a safe name.
+  m.name = o.config.empty() ? "reference"
+                            : safe_name_from(std::filesystem::path(o.config).stem().string());
   m.config = o.config;
   m.sets = o.sets;
   m.ensemble.instances = o.ensemble;

@@ -260,20 +260,38 @@ void check_start_kinds(const std::vector<std::string>& starts, const std::string
   }
 }
 
+namespace {
+
+/// The characters a name of a file under --out may hold.
+bool safe_name_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+         c == '_' || c == '+' || c == '-';
+}
+bool safe_name_start(char c) {
+  return safe_name_char(c) && c != '.' && c != '_' && c != '+' && c != '-';
+}
+constexpr std::size_t kMaxName = 64;
+
+}  // namespace
+
 void check_safe_name(const std::string& name, const std::string& key) {
-  constexpr std::size_t kMaxName = 64;
-  const auto safe = [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-           c == '_' || c == '+' || c == '-';
-  };
   const bool ok = !name.empty() && name.size() <= kMaxName &&
-                  std::all_of(name.begin(), name.end(), safe) && name.front() != '.' &&
-                  name.front() != '-' && name.front() != '+' && name.front() != '_';
+                  std::all_of(name.begin(), name.end(), safe_name_char) &&
+                  safe_name_start(name.front());
   if (!ok) {
     throw ConfigError(key, name.empty() ? std::string("\"\" (empty)") : name,
                       "a name of 1-64 letters, digits, '.', '_', '+' or '-', starting with a "
                       "letter or digit (it names files under --out)");
   }
+}
+
+std::string safe_name_from(std::string text) {
+  for (char& c : text) {
+    if (!safe_name_char(c)) c = '_';
+  }
+  if (text.size() > kMaxName) text.resize(kMaxName);
+  if (text.empty() || !safe_name_start(text.front())) text = "m" + text.substr(0, kMaxName - 1);
+  return text;
 }
 
 void check_suite(const Suite& s) {

@@ -64,6 +64,9 @@ void check_start_kinds(const std::vector<std::string>& starts, const std::string
 /// 1-64 characters of letters, digits, '.', '_', '+' and '-', starting with a letter or digit
 /// (so no '/', no "..", nothing hidden, nothing empty).
 void check_safe_name(const std::string& name, const std::string& key);
+/// `text` made such a name (each other character replaced by '_', cut to 64, an 'm' before a
+/// first character that may not start one): for names stride derives, e.g. from a file's stem.
+std::string safe_name_from(std::string text);
 
 struct SuiteModel {
   std::string name;

@@ -156,7 +156,10 @@ TEST(CompareSuite, NamesAreSafeFileNames) {
        std::vector<std::string>{"", "..", ".", "../x", "a/b", "a\\b", ".hidden", "-x", "a b",
                                 std::string(65, 'a'), std::string("a\0b", 3)}) {
     EXPECT_THROW(check_safe_name(bad, "k"), ConfigError) << bad;
+    EXPECT_NO_THROW(check_safe_name(safe_name_from(bad), "k")) << bad;  // what stride derives
   }
+  EXPECT_EQ(safe_name_from("my run"), "my_run");
+  EXPECT_EQ(safe_name_from(".hidden"), "m.hidden");
 }
 
 }  // namespace

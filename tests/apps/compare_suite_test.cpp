@@ -121,7 +121,8 @@ TEST(CompareSuite, TheShippedSuiteLoads) {
   EXPECT_EQ(std::count(s.models[2].starts.begin(), s.models[2].starts.end(), "near_kappa"), 0);
   EXPECT_EQ(suite_instances(s).size(), 3u * 3u * 4u);
   for (const char* other : {"solvers_heldout.yaml", "solvers_plain.yaml", "strategies.yaml",
-                            "strategies_heldout.yaml", "paper_strategies.yaml"}) {
+                            "strategies_heldout.yaml", "paper_strategies.yaml",
+                            "strategies_slsqp.yaml"}) {
     EXPECT_NO_THROW((void)load_suite(std::string(STRIDE_SOURCE_DIR "/bench/suites/") + other, {}))
         << other;
   }

@@ -70,7 +70,9 @@ nlohmann::json kkt_json(problem::CollocationNlp& nlp, const std::vector<double>&
           {"stationarity", number(k.stationarity)},
           {"complementarity", number(k.complementarity)},
           {"residual", number(k.residual())},
-          {"tolerance", backends::kKktTolerance}};
+          {"tolerance", backends::kKktTolerance},
+          {"violation", number(k.violation)},
+          {"most_violated", k.most_violated}};
 }
 
 }  // namespace

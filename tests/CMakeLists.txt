@@ -32,6 +32,7 @@ stride_add_test(stride_problem_tests
   problem/contact_test.cpp
   problem/multibody_test.cpp
   problem/transcription_test.cpp
+  problem/least_squares_test.cpp
 )
 target_link_libraries(stride_problem_tests PRIVATE stride::problem Eigen3::Eigen)
 

@@ -219,9 +219,24 @@ KktReport kkt_check(problem::Nlp& nlp, std::span<const double> x, const KktOptio
     return report;
   }
   report.evaluated = true;
-  report.violation =
-      std::max({0.0, bound_violation(g, nlp.constraint_lower(), nlp.constraint_upper()),
-                bound_violation(x, nlp.variable_lower(), nlp.variable_upper())});
+  report.violation = 0;
+  const auto side_violation = [](double v, double lo, double up) {
+    return std::isnan(v) ? INFINITY : std::max({0.0, lo - v, v - up});
+  };
+  for (std::size_t r = 0; r < m; ++r) {
+    const double v = side_violation(g[r], nlp.constraint_lower()[r], nlp.constraint_upper()[r]);
+    if (v > report.violation) {
+      report.violation = v;
+      report.most_violated = nlp.constraint_name(r);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = side_violation(x[i], nlp.variable_lower()[i], nlp.variable_upper()[i]);
+    if (v > report.violation) {
+      report.violation = v;
+      report.most_violated = nlp.variable_name(i);
+    }
+  }
 
   // The problem's own scaling: at its initial point, whatever x is.
   const GradientScaling scaling = gradient_scaling(nlp, nlp.initial_point(), options.max_gradient);

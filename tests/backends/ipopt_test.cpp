@@ -1,4 +1,5 @@
-// The Ipopt backend on the PRR problem and on small NLPs with known behaviour.
+// The Ipopt backend on the PRR problem and on small NLPs with known behaviour (and the Ceres
+// adapter on the one whose objective is NaN in a region: how each reports a failed evaluation).
 
 #include <gtest/gtest.h>
 
@@ -87,6 +88,19 @@ TEST(Ipopt, FailedEvaluationsAreCountedAndReported) {
   const SolveResult r = make_ipopt_solver()->solve(nlp, o);
   EXPECT_GT(r.failed_evaluations, 0);
   EXPECT_FALSE(r.x.empty());
+}
+
+TEST(Ceres, FailedEvaluationsAreCountedAndNamedInTheMessage) {
+  // Ceres retries a step whose evaluation failed and says only "evaluation failed"; the
+  // message must still say where, even when the solve went on past it.
+  TinyNlp nlp(1.0);  // the optimum (2.5, -1.5) lies in the NaN region
+  const SolveResult r = make_ceres_solver()->solve(nlp, {});
+  EXPECT_GT(r.failed_evaluations, 0);
+  EXPECT_FALSE(r.last_failure.empty());
+  EXPECT_NE(r.message.find("failed evaluation(s), the last: objective"), std::string::npos)
+      << r.message;
+  ASSERT_FALSE(r.x.empty());
+  EXPECT_LE(r.x[0], 1.0 + 1e-9);  // the point returned is one that evaluated
 }
 
 TEST(Ipopt, RejectsAnUnknownOptionByName) {

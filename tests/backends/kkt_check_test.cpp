@@ -87,6 +87,20 @@ TEST(KktCheck, AFeasiblePointThatIsNotStationaryFails) {
   EXPECT_FALSE(r.passed());
 }
 
+TEST(KktCheck, AnInfeasiblePointNamesItsMostViolatedRowOrVariable) {
+  auto nlp = circle_on_a_line(1, true);  // x1 + x2 = 1 and 2 x1 + 2 x2 = 2
+  const KktReport rows = kkt_check(nlp, Vec{1, 1});
+  EXPECT_FALSE(rows.passed());
+  EXPECT_DOUBLE_EQ(rows.violation, 2);  // the second row, 4 against 2
+  EXPECT_EQ(rows.most_violated, "g2");
+  auto box = bounded_parabola(2, 0, 1);
+  const KktReport bound = kkt_check(box, Vec{1.5});
+  EXPECT_DOUBLE_EQ(bound.violation, 0.5);
+  EXPECT_EQ(bound.most_violated, "x1");
+  EXPECT_EQ(kkt_check(box, Vec{1}).most_violated, "");  // nothing violated
+  EXPECT_EQ(kkt_check(box, Vec{NAN}).violation, INFINITY);
+}
+
 TEST(KktCheck, AnActiveBoundPassesOnlyWithTheRightSign) {
   // min (x - 2)^2 on [0, 1]: x = 1, pushed up against its upper bound, z_upper = 2.
   auto pushed = bounded_parabola(2, 0, 1);

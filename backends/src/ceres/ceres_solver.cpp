@@ -657,6 +657,13 @@ void report(const OuterLoop& l, const Shared& s, const AlOptions& o, SolveResult
     result.status = SolveStatus::kMaxIterations;
     result.message += " (max_outer reached)";
   }
+  // Ceres retries a step whose evaluation failed, and its message says only that one failed:
+  // where (the row or variable and the value) is ours to tell, even when the solve went on.
+  if (s.ok && s.failures > 0) {
+    result.last_failure = s.failure;
+    result.message += "; " + std::to_string(s.failures) + " failed evaluation(s), the last: " +
+                      s.failure;
+  }
 }
 
 class CeresSolver final : public Solver {

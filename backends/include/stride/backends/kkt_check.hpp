@@ -67,6 +67,9 @@ struct KktReport {
   double complementarity = std::numeric_limits<double>::infinity();
   /// Max violation of the constraint rows and of the bounds at x, in the problem's units.
   double violation = std::numeric_limits<double>::infinity();
+  /// Where `violation` is: the row's or variable's name ("dyn_q2[7]", "q3[4]"); empty when
+  /// nothing is violated. Why: a stalled solve's first question is which constraint it missed.
+  std::string most_violated;
   double s_d = 1, s_c = 1;
   /// The multipliers found, in the scaled problem: one per constraint row (upper side minus
   /// lower side, Ipopt's sign), one per variable for each bound side.

@@ -24,6 +24,20 @@
 
 namespace stride::problem {
 
+/// sqrt(a) for a >= 0, with 0 (and derivatives 0) below 1e-150. The square root's derivative is
+/// infinite at 0, and a is 0 where a weight is 0 or where a contact point is far above the ground
+/// (fn(gn) ~ 2^(-kappa gn / f0) underflows: gn > 2.2 m at the spec's kappa and f0): the chain
+/// rule would give inf * 0 = NaN in the Jacobian. The residual is off by less than 1e-75.
+template <class T>
+T root_or_zero(const T& a) {
+  using std::sqrt;
+  using stride::ad::greater;
+  using stride::ad::if_else;
+  constexpr double kTiny = 1e-150;
+  const T safe = if_else(greater(a, T(kTiny)), a, T(1.0));  // finite in the branch not taken
+  return if_else(greater(a, T(kTiny)), sqrt(safe), T(0.0));
+}
+
 /// Stage k: inputs as stage_function; outputs the m control, n acceleration and c sliding
 /// residuals.
 template <class T>
@@ -42,9 +56,9 @@ std::vector<T> stage_residuals(const PlanarChain& chain, std::span<const T> z,
   const T& h = P[Param::kStep];
   std::vector<T> out;
   out.reserve(m + n + c);
-  const T control_scale = sqrt(2.0 * h * P[Param::kWeightControl]);
+  const T control_scale = root_or_zero<T>(2.0 * h * P[Param::kWeightControl]);
   for (std::size_t j = 0; j < m; ++j) out.push_back(control_scale * z[L.u(0, j)] / P.u_max(j));
-  const T accel_scale = sqrt(2.0 * P[Param::kWeightAcceleration] / h);
+  const T accel_scale = root_or_zero<T>(2.0 * P[Param::kWeightAcceleration] / h);
   for (std::size_t i = 0; i < n; ++i) out.push_back(accel_scale * (z[L.qd(1, i)] - z[L.qd(0, i)]));
   std::vector<T> qbar(n), qdbar(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -63,8 +77,9 @@ std::vector<T> stage_residuals(const PlanarChain& chain, std::span<const T> z,
     const T x2 = x * x;
     const T safe = if_else(greater(x2, T(1e-8)), x, T(1.0));
     const T g = if_else(greater(x2, T(1e-8)), sqrt(tanh(safe) / safe), 1.0 - x2 / 6.0);
-    out.push_back(sqrt(2.0 * h * P[Param::kWeightSliding] * P[Param::kMu] * fn / P[Param::kVhat]) *
-                  vt * g);
+    out.push_back(
+        root_or_zero<T>(2.0 * h * P[Param::kWeightSliding] * P[Param::kMu] * fn / P[Param::kVhat]) *
+        vt * g);
   }
   return out;
 }
@@ -80,11 +95,11 @@ std::vector<T> coupling_residuals(std::size_t actuated, std::size_t contacts, st
   const T& h = P[Param::kStep];
   std::vector<T> out;
   out.reserve(W.side_size());
-  const T du_scale = sqrt(2.0 * P[Param::kWeightControlRate] / h);
+  const T du_scale = root_or_zero<T>(2.0 * P[Param::kWeightControlRate] / h);
   for (std::size_t j = 0; j < actuated; ++j) {
     out.push_back(du_scale * (z[W.u(1, j)] - z[W.u(0, j)]) / P.u_max(j));
   }
-  const T df_scale = sqrt(2.0 * P[Param::kWeightForceRate] / h) / P[Param::kF0];
+  const T df_scale = root_or_zero<T>(2.0 * P[Param::kWeightForceRate] / h) / P[Param::kF0];
   for (std::size_t c = 0; c < contacts; ++c) {
     out.push_back(df_scale * (z[W.ft(1, c)] - z[W.ft(0, c)]));
     out.push_back(df_scale * (z[W.fn(1, c)] - z[W.fn(0, c)]));

@@ -5,8 +5,9 @@ paper_strategies.yaml, strategies_heldout.yaml).
 
 For each backend and strategy, over the naive problems of each run: solved (stride's common
 test), median CPU s of the solved, median J of the solved, and J against Ipopt's: the least J any
-Ipopt entrant reached on the same problem (within 10 %: J <= 1.1 x that). A problem counts once
-per entrant. Then each backend's best strategy (most solved, then lower median CPU) against the
+Ipopt entrant reached on the same problem (within 10 %: J <= 1.1 x that), in any of the runs
+given (a problem is the model, N, instance and parameter value, so a run without Ipopt entrants,
+strategies_slsqp.yaml, is judged against another run's Ipopt). A problem counts once per entrant. Then each backend's best strategy (most solved, then lower median CPU) against the
 issue's targets.
 
 Usage: bench/strategy_matrix.py LABEL=DIR/compare.json [LABEL=DIR/compare.json ...]
@@ -29,23 +30,30 @@ def split(name):
 
 
 def problem(r):
-    return (r["model"], r["N"], r["instance"])
+    return (r["model"], r["N"], r["instance"], r["parameter_value"])
+
+
+def counted(r):
+    return r["start"] == "naive" and not r.get("start_solved") and split(r["solver"])[0]
 
 
 def cells(runs):
-    """(backend, strategy) -> {problem: row}, and the least Ipopt J of each problem."""
-    table, ipopt_best = {}, {}
-    for r in runs:
-        if r["start"] != "naive" or r.get("start_solved"):
-            continue
-        b, s = split(r["solver"])
-        if b is None:
-            continue
-        table.setdefault((b, s), {})[problem(r)] = r
-        if b == "ipopt" and r["solved"]:
-            p = problem(r)
-            ipopt_best[p] = min(ipopt_best.get(p, float("inf")), r["objective"])
-    return table, ipopt_best
+    """(backend, strategy) -> {problem: row}."""
+    table = {}
+    for r in filter(counted, runs):
+        table.setdefault(split(r["solver"]), {})[problem(r)] = r
+    return table
+
+
+def least_ipopt_j(all_runs):
+    """The least J any Ipopt entrant of any run reached on each problem."""
+    best = {}
+    for rows in all_runs:
+        for r in filter(counted, rows):
+            if split(r["solver"])[0] == "ipopt" and r["solved"]:
+                p = problem(r)
+                best[p] = min(best.get(p, float("inf")), r["objective"])
+    return best
 
 
 def median(v):
@@ -69,14 +77,19 @@ def fmt(x, digits=3):
     return "-" if x != x else f"{x:.{digits}g}"
 
 
+def percent(part, whole):
+    return f"{part / whole:.0%}" if whole else "-"
+
+
 def main(args):
     runs = []
     for a in args:
         label, path = a.split("=", 1)
         with open(path) as f:
             runs.append((label, json.load(f)["runs"]))
+    ipopt_best = least_ipopt_j([rows for _, rows in runs])
     for label, rows in runs:
-        table, ipopt_best = cells(rows)
+        table = cells(rows)
         print(f"### {label}\n")
         print("| backend | strategy | solved | median CPU s (worst) | median J | J within 10 % of "
               "Ipopt's best | hit the time limit |")
@@ -96,10 +109,9 @@ def main(args):
         print()
         print("Each backend's best strategy (most solved, then the lower median CPU):\n")
         for b, (_, s, m) in best.items():
-            share = m["solved"] / m["total"] if m["total"] else float("nan")
-            within = m["within"] / m["solved"] if m["solved"] else float("nan")
-            print(f"- {b}: {s}, solved {m['solved']}/{m['total']} ({share:.0%}), J within 10 % "
-                  f"of Ipopt's best on {m['within']}/{m['solved']} ({within:.0%})")
+            print(f"- {b}: {s}, solved {m['solved']}/{m['total']} ({percent(m['solved'], m['total'])}),"
+                  f" J within 10 % of Ipopt's best on {m['within']}/{m['solved']} "
+                  f"({percent(m['within'], m['solved'])})")
         print()
 
 

@@ -85,9 +85,8 @@ TEST(LeastSquares, TheResidualJacobianMatchesFiniteDifferencesInsideItsPattern) 
       const std::vector<double> x = random_point(nlp, seed);
       std::vector<bool> in_pattern;
       const std::vector<double> got = dense_jacobian(ls, x, &in_pattern);
-      const std::vector<double> fd =
-          testing::fd_jacobian([&](const std::vector<double>& z) { return residuals_at(ls, z); },
-                               x);
+      const std::vector<double> fd = testing::fd_jacobian(
+          [&](const std::vector<double>& z) { return residuals_at(ls, z); }, x);
       const testing::Comparison c = testing::compare(got, fd, 1e-5, 1e-6);
       EXPECT_TRUE(c.ok) << "seed " << seed << ": " << c.message();
       std::size_t outside = 0;

@@ -661,8 +661,8 @@ void report(const OuterLoop& l, const Shared& s, const AlOptions& o, SolveResult
   // where (the row or variable and the value) is ours to tell, even when the solve went on.
   if (s.ok && s.failures > 0) {
     result.last_failure = s.failure;
-    result.message += "; " + std::to_string(s.failures) + " failed evaluation(s), the last: " +
-                      s.failure;
+    result.message +=
+        "; " + std::to_string(s.failures) + " failed evaluation(s), the last: " + s.failure;
   }
 }
 

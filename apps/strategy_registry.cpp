@@ -15,7 +15,8 @@ constexpr std::array<StrategyInfo, 5> kStrategies{{
      "after listed stages"},
     {StrategyKind::kAuto, "auto", "auto (stride's schedule)",
      "by stride's schedule (directly above N = 800, where continuation was measured not to pay; "
-     "also directly, the lower J kept, at N <= 40 or where the chain leaves its branch)"},
+     "also directly, the lower J kept, at N <= 40 or where the chain leaves its branch; where "
+     "all that fails on a slope, from gentler ground, the slope raised in steps)"},
     {StrategyKind::kRace, "race",
      "race (auto against the kappa/4 schedule on two threads: the first to converge by work "
      "wins)",

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 namespace stride::strategies {
@@ -49,6 +50,16 @@ constexpr std::int64_t kAstrayIterations = 60;
 /// The rescue's relaxation: on some instances every kappa/8 start leads onto a branch that never
 /// reaches the target, where a cold kappa/4 start finds another one.
 constexpr double kRescueRelaxation = 4;
+
+/// The last resort on a slope, where every chain and the direct solve failed: the same problem on
+/// gentler ground first (these fractions of its slope, the first whose chains reach it), then the
+/// slope restored from its answer in steps of kSlopeStep, a step that fails halved down to
+/// kSmallestSlopeStep. Why: a backend without a restoration phase (Ceres's augmented Lagrangian)
+/// stalls on a steep slope at a point of local infeasibility, its torques at their bounds, and
+/// from a gentler slope's solution converges.
+constexpr double kGentlerSlopes[] = {0.5, 0.0};
+constexpr double kSlopeStep = 0.25;
+constexpr double kSmallestSlopeStep = 1.0 / 16;
 
 /// One chain auto may try: the schedule from `start_relaxation` (its coarse stage replaced by
 /// the smooth chain's end when `after_smooth`), with iteration guards for its parts. A guarded
@@ -198,14 +209,23 @@ std::vector<Stage> smooth_chain(const Stage& coarse, const problem::ProblemConfi
   return smooth;
 }
 
-/// run_auto's chains: kAttempts in order, each until one reaches the target (auto_strategy.hpp).
+/// Every stage's label prefixed (the chains of the gentler ground run beside the target's own).
+std::vector<Stage> labelled(std::vector<Stage> stages, const std::string& prefix) {
+  for (Stage& s : stages) s.label = prefix + s.label;
+  return stages;
+}
+
+/// run_auto's chains: kAttempts in order, each until one reaches the target (auto_strategy.hpp);
+/// every stage's label starts with `prefix`.
 StrategyResult run_auto_chains(const problem::ProblemConfig& target, backends::Solver& solver,
                                WarmStartMode mode, const backends::SolveOptions& options,
                                const std::function<void(const Stage&)>& on_stage_start,
-                               const StartPoint* first_start, problem::RecordingPool* pool) {
+                               const StartPoint* first_start, problem::RecordingPool* pool,
+                               const std::string& prefix = "") {
   const Schedule plain = schedule_parts(target, options, kAttempts[0].start_relaxation);
   if (first_start) {
-    return run_continuation(flatten(plain), solver, mode, first_start, on_stage_start, pool);
+    return run_continuation(labelled(flatten(plain), prefix), solver, mode, first_start,
+                            on_stage_start, pool);
   }
   // The smooth chain's grid: the coarse stage's, or the target's own where that is the coarsest
   // (there the smooth chain ends on the regrid stage's problem, which it then replaces).
@@ -223,7 +243,8 @@ StrategyResult run_auto_chains(const problem::ProblemConfig& target, backends::S
   if (plain.coarse) {
     for (const Attempt& a : kAttempts) order.push_back(&a);
   } else {
-    out = run_continuation(flatten(plain), solver, mode, nullptr, on_stage_start, pool);
+    out = run_continuation(labelled(flatten(plain), prefix), solver, mode, nullptr, on_stage_start,
+                           pool);
     if (out.converged() || interrupted(out)) return out;
     order = {&kAttempts[0], &kAttempts[2]};  // the smooth start, then the rescue
   }
@@ -232,8 +253,9 @@ StrategyResult run_auto_chains(const problem::ProblemConfig& target, backends::S
     Schedule s = attempt_schedule(a, target, options);
     StrategyResult ran;
     if (a.after_smooth) {
-      const StrategyResult smooth = run_continuation(smooth_chain(smooth_grid, target), solver,
-                                                     mode, nullptr, on_stage_start, pool);
+      const StrategyResult smooth =
+          run_continuation(labelled(smooth_chain(smooth_grid, target), prefix), solver, mode,
+                           nullptr, on_stage_start, pool);
       append(out, smooth);
       if (interrupted(smooth)) return out;  // the user's stop: no other attempt
       const StageResult smooth_end = smooth.stages.back();
@@ -243,10 +265,11 @@ StrategyResult run_auto_chains(const problem::ProblemConfig& target, backends::S
         continue;
       }
       if (!plain.coarse) s.regrid.reset();  // the smooth chain solved it, on this very grid
-      ran = continue_from(&smooth_end, flatten(std::move(s), false), solver, mode, on_stage_start,
-                          pool);
+      ran = continue_from(&smooth_end, labelled(flatten(std::move(s), false), prefix), solver, mode,
+                          on_stage_start, pool);
     } else {
-      ran = run_continuation(flatten(std::move(s)), solver, mode, nullptr, on_stage_start, pool);
+      ran = run_continuation(labelled(flatten(std::move(s)), prefix), solver, mode, nullptr,
+                             on_stage_start, pool);
     }
     append(out, ran);
     if (ran.converged() || interrupted(ran)) return out;
@@ -277,6 +300,50 @@ std::string number(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", x);
   return text;
+}
+
+/// The gentler ground (kGentlerSlopes): for each fraction until one works, auto's chains on the
+/// problem at that share of the slope (stages "slope50-..."), then from their answer the slope
+/// raised a step a stage ("slope75", ..., "slope100": the target itself), a failed step halved
+/// and tried again from the last solved slope.
+StrategyResult gentler_ground(const problem::ProblemConfig& target, backends::Solver& solver,
+                              WarmStartMode mode, const backends::SolveOptions& options,
+                              const std::function<void(const Stage&)>& on_stage_start,
+                              problem::RecordingPool* pool) {
+  const auto percent = [](double f) { return std::to_string(static_cast<int>(100 * f + 0.5)); };
+  StrategyResult out;
+  std::set<std::string> labels;  // a slope tried again gets a label of its own
+  for (const double fraction : kGentlerSlopes) {
+    problem::ProblemConfig gentle = target;
+    gentle.slope = fraction * target.slope;
+    const StrategyResult base = run_auto_chains(gentle, solver, mode, options, on_stage_start,
+                                                nullptr, pool, "slope" + percent(fraction) + "-");
+    append(out, base);
+    if (interrupted(base)) return out;
+    if (!base.converged()) continue;
+    StageResult from = base.answer();
+    double reached = fraction, step = kSlopeStep;
+    while (step >= kSmallestSlopeStep) {
+      const double f = std::min(1.0, reached + step);
+      Stage s{"slope" + percent(f), target, options};
+      for (int again = 2; labels.count(s.label); ++again) {
+        s.label = "slope" + percent(f) + "-" + std::to_string(again);
+      }
+      labels.insert(s.label);
+      s.config.slope = f * target.slope;
+      const StrategyResult raised = continue_from(&from, {s}, solver, mode, on_stage_start, pool);
+      append(out, raised);
+      if (interrupted(raised)) return out;
+      if (!raised.converged()) {
+        step /= 2;
+        continue;
+      }
+      if (f >= 1) return out;
+      from = raised.stages.back();
+      reached = f;
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -349,6 +416,17 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
     verdict = "it failed too";
   }
   out.answer_note = "direct solve tried (" + why + "): " + verdict;
+  if (out.converged() || target.slope == 0) return out;
+  const std::size_t failed_answer = out.answer_index.value_or(out.stages.size() - 1);
+  const StrategyResult gentle = gentler_ground(target, solver, mode, options, on_stage_start, pool);
+  out.stages.insert(out.stages.end(), gentle.stages.begin(), gentle.stages.end());
+  if (gentle.converged() || interrupted(gentle)) {
+    out.answer_index.reset();  // the last stage: the target, reached from gentler ground
+    if (gentle.converged()) out.answer_note += "; the target reached from gentler ground";
+  } else {
+    out.answer_index = failed_answer;
+    out.answer_note += "; from gentler ground neither";
+  }
   return out;
 }
 

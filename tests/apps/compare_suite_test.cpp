@@ -122,7 +122,7 @@ TEST(CompareSuite, TheShippedSuiteLoads) {
   EXPECT_EQ(suite_instances(s).size(), 3u * 3u * 4u);
   for (const char* other : {"solvers_heldout.yaml", "solvers_plain.yaml", "strategies.yaml",
                             "strategies_heldout.yaml", "paper_strategies.yaml",
-                            "strategies_slsqp.yaml"}) {
+                            "strategies_slsqp.yaml", "strategies_heldout2.yaml"}) {
     EXPECT_NO_THROW((void)load_suite(std::string(STRIDE_SOURCE_DIR "/bench/suites/") + other, {}))
         << other;
   }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <set>
 
 #include "stride/problem/transcription.hpp"
@@ -375,6 +376,80 @@ TEST(Continuation, OnTheCoarsestGridAutoTriesTheSmoothStartThereWhenThePlainSche
                                         [&](const Stage& s) { seen.push_back(s.label); });
   EXPECT_TRUE(plain.converged());
   EXPECT_EQ(std::find(seen.begin(), seen.end(), "smooth1"), seen.end());
+}
+
+/// A solver that converges cold only up to a slope of `cold_slope`, and warm only up to
+/// `max_raise` above the slope of its last converged solve: a backend that stalls on a steep
+/// slope from the naive guess and follows a slope that is raised gently.
+class GentleSlopeSolver final : public backends::Solver {
+ public:
+  GentleSlopeSolver(double cold_slope, double max_raise)
+      : cold_slope_(cold_slope), max_raise_(max_raise) {}
+  std::string name() const override { return "ceres"; }
+  backends::SolveResult solve(problem::Nlp& nlp, const backends::SolveOptions& o) override {
+    const double slope = dynamic_cast<problem::CollocationNlp&>(nlp).config().slope;
+    const bool ok = o.warm_start ? slope <= last_ + max_raise_ + 1e-12 : slope <= cold_slope_;
+    if (ok) last_ = slope;
+    backends::SolveResult r;
+    r.backend = name();
+    r.status = ok ? backends::SolveStatus::kConverged : backends::SolveStatus::kStalled;
+    r.x.assign(nlp.initial_point().begin(), nlp.initial_point().end());
+    r.objective = 1;
+    return r;
+  }
+
+ private:
+  double cold_slope_, max_raise_, last_ = -INFINITY;
+};
+
+TEST(Continuation, WhereEveryChainFailsOnASlopeAutoComesFromGentlerGround) {
+  problem::ProblemConfig t = target(12);
+  t.slope = std::numbers::pi / 15;
+  GentleSlopeSolver solver(0.5 * t.slope, 0.2 * t.slope);
+  std::vector<std::string> seen;
+  const StrategyResult r = run_auto(t, solver, WarmStartMode::kPrimalDual, {},
+                                    [&](const Stage& s) { seen.push_back(s.label); });
+  ASSERT_TRUE(r.converged());
+  EXPECT_EQ(r.answer().label, "slope100");
+  EXPECT_DOUBLE_EQ(r.answer().config.slope, t.slope);
+  EXPECT_DOUBLE_EQ(r.answer().config.contact.kappa, t.contact.kappa);
+  EXPECT_NE(r.answer_note.find("gentler ground"), std::string::npos) << r.answer_note;
+  // Half the slope through auto's own chains, then +25 % (too much: halved), 62.5, 75, ...
+  const auto at = [&](const std::string& label) {
+    return std::find(seen.begin(), seen.end(), label);
+  };
+  ASSERT_NE(at("slope50-smooth1"), seen.end()) << ::testing::PrintToString(seen);
+  ASSERT_NE(at("direct"), seen.end());
+  EXPECT_LT(at("direct"), at("slope50-smooth1"));  // the last resort comes last
+  std::vector<std::string> steps;
+  for (const std::string& l : seen) {
+    if (l.rfind("slope", 0) == 0 && l.find("-stage") == std::string::npos &&
+        l.find("-smooth") == std::string::npos && l.find("-try") == std::string::npos &&
+        l.find("-rescue") == std::string::npos && l.find("-direct") == std::string::npos) {
+      steps.push_back(l);
+    }
+  }
+  EXPECT_EQ(steps,
+            (std::vector<std::string>{"slope75", "slope63", "slope75-2", "slope88", "slope100"}));
+  EXPECT_EQ(std::set<std::string>(seen.begin(), seen.end()).size(), seen.size())
+      << "every stage has a label of its own";
+
+  // A backend that solves the target directly never leaves it; on flat ground there is no
+  // gentler ground to go to.
+  GentleSlopeSolver strong(INFINITY, INFINITY);
+  seen.clear();
+  EXPECT_TRUE(run_auto(t, strong, WarmStartMode::kPrimalDual, {}, [&](const Stage& s) {
+                seen.push_back(s.label);
+              }).converged());
+  for (const std::string& l : seen) EXPECT_NE(l.rfind("slope", 0), 0u) << l;
+  problem::ProblemConfig flat = target(12);
+  flat.slope = 0;
+  GentleSlopeSolver never(-1, 0);
+  seen.clear();
+  EXPECT_FALSE(run_auto(flat, never, WarmStartMode::kPrimalDual, {}, [&](const Stage& s) {
+                 seen.push_back(s.label);
+               }).converged());
+  for (const std::string& l : seen) EXPECT_NE(l.rfind("slope", 0), 0u) << l;
 }
 
 /// A solver that spends `burn_s` of CPU per solve, whatever it is asked, and remembers the time

@@ -67,7 +67,13 @@ inline constexpr int kAutoDirectIterationBudget = 3;
 /// smooth chain to try: auto_schedule runs from it. Without one, up to kAutoLargestContinuationN,
 /// the direct solve (labelled "direct") at or below kAutoAlwaysDirectN intervals, or where the
 /// chain went astray (kAutoAstrayObjectiveGrowth) or failed; the answer is the converged one of
-/// lower objective (StrategyResult::answer_index, answer_note). All of its chains and the direct
+/// lower objective (StrategyResult::answer_index, answer_note). Where all of that failed on a
+/// slope, the last resort: the same chains on gentler ground (half the slope, else flat; stages
+/// "slope50-...", "slope0-..."), then the slope raised from that answer a quarter a stage
+/// ("slope75", ..., "slope100", the target), a step that fails halved down to a sixteenth. Why: a
+/// backend without a restoration phase (Ceres) stalls at a point of local infeasibility on a steep
+/// slope and converges from a gentler slope's solution (docs/experiments.md, strategies on every
+/// backend). All of its chains and the direct
 /// solve take their NLPs from one pool (`recordings`, or the run's own): each grid is recorded
 /// once.
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,

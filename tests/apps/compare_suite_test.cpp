@@ -120,9 +120,9 @@ TEST(CompareSuite, TheShippedSuiteLoads) {
   EXPECT_EQ(s.models[2].name, "cart");
   EXPECT_EQ(std::count(s.models[2].starts.begin(), s.models[2].starts.end(), "near_kappa"), 0);
   EXPECT_EQ(suite_instances(s).size(), 3u * 3u * 4u);
-  for (const char* other : {"solvers_heldout.yaml", "solvers_plain.yaml", "strategies.yaml",
-                            "strategies_heldout.yaml", "paper_strategies.yaml",
-                            "strategies_slsqp.yaml", "strategies_heldout2.yaml"}) {
+  for (const char* other :
+       {"solvers_heldout.yaml", "solvers_plain.yaml", "strategies.yaml", "strategies_heldout.yaml",
+        "paper_strategies.yaml", "strategies_slsqp.yaml", "strategies_heldout2.yaml"}) {
     EXPECT_NO_THROW((void)load_suite(std::string(STRIDE_SOURCE_DIR "/bench/suites/") + other, {}))
         << other;
   }

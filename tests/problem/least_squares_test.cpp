@@ -6,34 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
+#include "collocation_points.hpp"
 #include "finite_differences.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 
 namespace stride::problem {
 namespace {
 
-/// Around the naive guess, with contact points above and below the ground and sliding.
-std::vector<double> random_point(const CollocationNlp& nlp, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> d(-1, 1);
-  std::vector<double> x(nlp.initial_point().begin(), nlp.initial_point().end());
-  const Layout& L = nlp.layout();
-  for (std::size_t k = 0; k <= L.intervals(); ++k) {
-    for (std::size_t i = 0; i < L.dof(); ++i) {
-      x[L.q(k, i)] += 0.1 * d(rng);
-      x[L.qd(k, i)] = 0.5 * d(rng);
-    }
-    if (k == L.intervals()) break;
-    for (std::size_t j = 0; j < L.actuated(); ++j) x[L.u(k, j)] = 20 * d(rng);
-    for (std::size_t c = 0; c < L.contacts(); ++c) {
-      x[L.ft(k, c)] = 10 * d(rng);
-      x[L.fn(k, c)] = 30 * (1 + d(rng));
-    }
-  }
-  return x;
-}
+using testing::random_point;
 
 ProblemConfig small_prr() {
   ProblemConfig c;
@@ -41,18 +22,7 @@ ProblemConfig small_prr() {
   return c;
 }
 
-ProblemConfig small_cart() {
-  ProblemConfig c;
-  c.model = cart_double_pendulum();
-  c.N = 6;
-  c.T = 1.2;
-  c.q_initial = {0.0, 0.3, -0.2};
-  c.q_lower = {-ProblemConfig::kInf, -ProblemConfig::kInf, -ProblemConfig::kInf};
-  c.q_upper = {ProblemConfig::kInf, ProblemConfig::kInf, ProblemConfig::kInf};
-  c.u_max = {100.0};
-  c.slope = 0.0;
-  return c;
-}
+ProblemConfig small_cart() { return testing::short_cart(6); }
 
 std::vector<double> residuals_at(LeastSquaresObjective& ls, const std::vector<double>& x) {
   std::vector<double> r(ls.num_residuals());

@@ -9,6 +9,7 @@
 #include <random>
 #include <set>
 
+#include "collocation_points.hpp"
 #include "prr_closed_form.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/fd_check.hpp"
@@ -16,26 +17,7 @@
 namespace stride::problem {
 namespace {
 
-std::vector<double> random_point(const CollocationNlp& nlp, unsigned seed) {
-  // Around the naive guess, inside the bounds, with some contact, sliding and torque.
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> d(-1, 1);
-  std::vector<double> x(nlp.initial_point().begin(), nlp.initial_point().end());
-  const Layout& L = nlp.layout();
-  for (std::size_t k = 0; k <= L.intervals(); ++k) {
-    for (std::size_t i = 0; i < L.dof(); ++i) {
-      x[L.q(k, i)] += 0.1 * d(rng);
-      x[L.qd(k, i)] = 0.5 * d(rng);
-    }
-    if (k == L.intervals()) break;
-    for (std::size_t j = 0; j < L.actuated(); ++j) x[L.u(k, j)] = 20 * d(rng);
-    for (std::size_t c = 0; c < L.contacts(); ++c) {
-      x[L.ft(k, c)] = 10 * d(rng);
-      x[L.fn(k, c)] = 30 * (1 + d(rng));
-    }
-  }
-  return x;
-}
+using testing::random_point;
 
 /// The PRR stage written straight from the spec with doubles, closed-form B, C, G.
 std::vector<double> spec_stage(const ProblemConfig& c, const double* z) {
@@ -279,17 +261,7 @@ class Derivatives : public ::testing::TestWithParam<int> {};
 TEST_P(Derivatives, JacobianAndLagrangianHessianMatchFiniteDifferences) {
   // Case 0: the spec's PRR at N = 200. Case 1: the cart + double pendulum, through the same
   // transcription, on a short grid.
-  ProblemConfig c;
-  if (GetParam() == 1) {
-    c.model = cart_double_pendulum();
-    c.N = 12;
-    c.T = 1.2;
-    c.q_initial = {0.0, 0.3, -0.2};
-    c.q_lower = {-ProblemConfig::kInf, -ProblemConfig::kInf, -ProblemConfig::kInf};
-    c.q_upper = {ProblemConfig::kInf, ProblemConfig::kInf, ProblemConfig::kInf};
-    c.u_max = {100.0};
-    c.slope = 0.0;
-  }
+  const ProblemConfig c = GetParam() == 1 ? testing::short_cart(12) : ProblemConfig{};
   CollocationNlp nlp{c};
   const std::size_t m = nlp.num_constraints();
   const auto x0 = random_point(nlp, 7);

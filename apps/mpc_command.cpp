@@ -12,8 +12,9 @@
 #include "plot_runner.hpp"
 #include "plot_script.hpp"
 #include "run_config.hpp"
-#include "stride/mpc/controller.hpp"
+#include "stride/mpc/closed_loop.hpp"
 #include "stride/problem/collocation_nlp.hpp"
+#include "stride/problem/names.hpp"
 #include "trajectory_io.hpp"
 
 namespace stride::apps {
@@ -138,6 +139,9 @@ int run_mpc_command(const MpcCommandOptions& o) {
     return exit_status(ExitCode::kBadInput);
   }
   const problem::ProblemConfig& task = rc.problem;
+  for (const std::string& w : mpc::check_options(task, rc.mpc)) {
+    std::fprintf(stderr, "stride mpc: warning: %s\n", w.c_str());
+  }
   backends::SolveOptions base;
   base.options = rc.backend_options();
   base.option_file = rc.option_file;
@@ -154,7 +158,9 @@ int run_mpc_command(const MpcCommandOptions& o) {
   backends::SolveOptions step = base;
   if (rc.backend == "ipopt" && !step.options.count("tol")) step.defaults["tol"] = rc.mpc_tolerance;
   mpc::ClosedLoopResult closed;
-  if (plan.converged() && !StopOnSigint::requested()) {
+  const bool plan_fits = plan.x.size() == problem::Layout(task).num_variables();
+  const bool closed_ran = plan.converged() && !StopOnSigint::requested();
+  if (closed_ran) {
     double next_report = 1;
     closed = mpc::run_mpc(task, rc.mpc, *solver, step, plan, [&](const mpc::StepLog& s) {
       if (o.quiet || s.time < next_report) return;
@@ -165,18 +171,29 @@ int run_mpc_command(const MpcCommandOptions& o) {
       std::fflush(stdout);
     });
   }
-  const mpc::ClosedLoopResult open = mpc::replay_open_loop(task, rc.mpc, plan);
+  // The plan's last iterate is replayed even when it did not converge (labelled so); one that
+  // is not on the task's grid (none came back) has nothing to replay.
+  const mpc::ClosedLoopResult open =
+      plan_fits ? mpc::replay_open_loop(task, rc.mpc, plan) : mpc::ClosedLoopResult{};
 
   const std::unique_ptr<OutputDir> made = open_output_dir(o.out, "mpc");
   if (!made) return exit_status(ExitCode::kBadInput);
   const fs::path root = made->file("");
   std::ofstream((root / "config.yaml").string()) << to_yaml(rc);
-  problem::CollocationNlp nlp(task);
-  if (plan.x.size() == nlp.num_variables())
+  nlohmann::json outputs = {"summary.json", "config.yaml"};
+  if (plan_fits) {
+    problem::CollocationNlp nlp(task);
     write_trajectory((root / "plan.csv").string(), nlp, plan.x);
-  write_samples(root / "closed_loop.csv", task.model, closed.trajectory);
-  write_samples(root / "open_loop.csv", task.model, open.trajectory);
-  write_steps(root / "steps.csv", closed.steps);
+    write_samples(root / "open_loop.csv", task.model, open.trajectory);
+    outputs.push_back("plan.csv");
+    outputs.push_back("open_loop.csv");
+  }
+  if (closed_ran) {
+    write_samples(root / "closed_loop.csv", task.model, closed.trajectory);
+    write_steps(root / "steps.csv", closed.steps);
+    outputs.push_back("closed_loop.csv");
+    outputs.push_back("steps.csv");
+  }
   // The executed motion, on the plant's ground (its slope may be off the model's).
   const auto poses = [](const std::vector<mpc::Sample>& samples) {
     std::vector<std::vector<double>> q;
@@ -184,11 +201,13 @@ int run_mpc_command(const MpcCommandOptions& o) {
     return q;
   };
   const double plant_slope = task.slope + rc.mpc.mismatch.slope_offset;
-  write_animation((root / "animation.html").string(), task.model, plant_slope,
-                  rc.mpc.control_period,
-                  poses(closed.trajectory.empty() ? open.trajectory : closed.trajectory),
-                  closed.trajectory.empty() ? "open-loop replay on the plant"
-                                            : "MPC on the plant, executed motion");
+  if (closed_ran || plan_fits) {
+    write_animation(
+        (root / "animation.html").string(), task.model, plant_slope, rc.mpc.control_period,
+        poses(closed_ran ? closed.trajectory : open.trajectory),
+        closed_ran ? "MPC on the plant, executed motion" : "open-loop replay on the plant");
+    outputs.push_back("animation.html");
+  }
 
   // JSON has no infinity: a free coordinate's half-width is null.
   const auto widths = [](const std::vector<double>& v) {
@@ -214,12 +233,42 @@ int run_mpc_command(const MpcCommandOptions& o) {
               {"delay", mpc::delay_name(rc.mpc.delay)},
               {"step_limit", mpc::step_limit_name(rc.mpc.step_limit)},
               {"plant_step", rc.mpc.plant_step}};
-  s["closed_loop"] = task_json(task, closed.trajectory.empty() ? open : closed);
-  if (closed.trajectory.empty()) s["closed_loop"]["met"] = false;
-  s["steps"] = steps_json(rc, closed);
-  s["open_loop"] = task_json(task, open);
-  s["outputs"] = {"summary.json", "closed_loop.csv", "open_loop.csv",
-                  "steps.csv",    "plan.csv",        "config.yaml"};
+  if (closed_ran) {
+    s["closed_loop"] = task_json(task, closed);
+    s["closed_loop"]["ran"] = true;
+    s["closed_loop"]["interrupted"] = closed.interrupted;
+    s["closed_loop"]["time_reached"] = closed.time_reached;
+    // Stopped before T, the task was not carried out, whatever the errors where it stopped.
+    if (closed.interrupted) s["closed_loop"]["met"] = false;
+    s["steps"] = steps_json(rc, closed);
+  } else {
+    s["closed_loop"] = {
+        {"ran", false},
+        {"met", false},
+        {"reason", StopOnSigint::requested()
+                       ? "interrupted during the offline plan"
+                       : "the offline plan did not converge (" +
+                             std::string(backends::status_name(plan.status)) + ")"}};
+  }
+  if (plan_fits) {
+    s["open_loop"] = task_json(task, open);
+    s["open_loop"]["plan_converged"] = plan.converged();
+  }
+  // The CSV columns by kind, so that a reader (plot_mpc.py) follows the model: the travelling
+  // coordinate as configured, the joints' positions apart from their rates.
+  nlohmann::json positions = nlohmann::json::array(), rates = nlohmann::json::array(),
+                 controls = nlohmann::json::array();
+  for (const auto& joint : task.model.joints) {
+    positions.push_back(joint.coordinate);
+    rates.push_back(problem::rate_name(joint.coordinate));
+  }
+  for (const std::size_t a : task.model.actuated_joints())
+    controls.push_back(problem::control_name(task.model.joints[a].coordinate));
+  s["columns"] = {{"travel", task.model.joints[task.travel_joint].coordinate},
+                  {"positions", positions},
+                  {"rates", rates},
+                  {"controls", controls}};
+  s["outputs"] = outputs;
   std::ofstream((root / "summary.json").string()) << s.dump(2) << "\n";
   const std::string skipped =
       o.pictures ? run_plot_script(kMpcPlotScript, root) : "not asked for (--no-pictures)";
@@ -238,8 +287,15 @@ int run_mpc_command(const MpcCommandOptions& o) {
                 t["met"].get<bool>() ? "met" : "not met", t["position_error"].get<double>(),
                 t["speed"].get<double>(), t["plant_ok"].get<bool>() ? "" : " (the plant failed)");
   };
-  if (!closed.trajectory.empty()) {
-    verdict("closed loop", s["closed_loop"]);
+  if (closed_ran) {
+    if (closed.interrupted) {
+      std::printf(
+          "stride mpc: closed loop interrupted at t = %.3f s (of %g): task not carried "
+          "out\n",
+          closed.time_reached, task.T);
+    } else {
+      verdict("closed loop", s["closed_loop"]);
+    }
     std::printf(
         "stride mpc: %zu steps: wall median %.2f ms, p99 %.2f ms, max %.2f ms; %d overruns; "
         "real-time factor %.2f\n",
@@ -247,10 +303,10 @@ int run_mpc_command(const MpcCommandOptions& o) {
         s["steps"]["wall_ms"]["p99"].get<double>(), s["steps"]["wall_ms"]["max"].get<double>(),
         s["steps"]["overruns"].get<int>(), s["steps"]["real_time_factor"].get<double>());
   } else {
-    std::printf("stride mpc: the offline plan did not converge (%s): no closed loop\n",
-                std::string(backends::status_name(plan.status)).c_str());
+    std::printf("stride mpc: %s: no closed loop\n",
+                s["closed_loop"]["reason"].get<std::string>().c_str());
   }
-  verdict("open loop", s["open_loop"]);
+  if (plan_fits) verdict("open loop", s["open_loop"]);
   std::printf("  results in %s\n", o.out.c_str());
   if (StopOnSigint::requested()) return exit_status(ExitCode::kInterrupted);
   const bool ran = plan.converged() && closed.plant_ok;

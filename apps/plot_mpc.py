@@ -32,12 +32,14 @@ def table(name):
 
 plan, closed, open_loop = table("plan.csv"), table("closed_loop.csv"), table("open_loop.csv")
 steps = table("steps.csv")
-ref = plan or closed
-coords = [c for c in ref if c != "t" and not c.startswith(("qd", "u", "f"))]
-controls = [c for c in ref if c.startswith("u")]
+columns = summary["columns"]
+travel = columns["travel"]
+joints = [c for c in columns["positions"] if c != travel]
+controls = columns["controls"]
 
 fig, axes = plt.subplots(2, 2, figsize=(12, 8))
-for ax, names, title in ((axes[0][0], coords[:1], "travel"), (axes[0][1], coords[1:], "joints")):
+for ax, names, title in ((axes[0][0], [travel], f"travel ({travel})"),
+                         (axes[0][1], joints, "joint positions")):
     for c in names:
         if plan:
             ax.plot(plan["t"], plan[c], "k--", lw=1, label=f"{c} planned")
@@ -66,8 +68,15 @@ if steps:
     ax.set_title(f"step time: median {st['median']:.1f} ms, p99 {st['p99']:.1f}, max {st['max']:.1f}")
     ax.legend(fontsize=7)
 ax.set_xlabel("wall ms per step")
-met = summary["closed_loop"]["met"]
-fig.suptitle(f"stride mpc: closed loop {'met' if met else 'did not meet'} the task; "
-             f"open loop {'met' if summary['open_loop']['met'] else 'did not'}")
+loop = summary["closed_loop"]
+if not loop["ran"]:
+    verdict = f"no closed loop ({loop['reason']})"
+elif loop["interrupted"]:
+    verdict = f"closed loop interrupted at t = {loop['time_reached']:.2f} s"
+else:
+    verdict = f"closed loop {'met' if loop['met'] else 'did not meet'} the task"
+if "open_loop" in summary:
+    verdict += f"; open loop {'met' if summary['open_loop']['met'] else 'did not'}"
+fig.suptitle(f"stride mpc: {verdict}")
 fig.tight_layout()
 fig.savefig(out / "mpc.png", dpi=110)

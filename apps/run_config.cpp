@@ -323,45 +323,16 @@ RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& over
 void check_mpc(const RunConfig& r) {
   const mpc::MpcOptions& m = r.mpc;
   const problem::ProblemConfig& p = r.problem;
-  const auto number = [](double x) { return problem::number_text(x); };
-  if (!(m.control_period < p.T)) {
-    throw ConfigError("mpc.control_period", number(m.control_period),
-                      "less than problem.T = " + number(p.T));
-  }
-  if (!(m.plant_step <= m.control_period)) {
-    throw ConfigError("mpc.plant.step", number(m.plant_step),
-                      "at most mpc.control_period = " + number(m.control_period));
-  }
-  const auto per_coordinate = [&](const char* key, const std::optional<std::vector<double>>& v) {
-    if (v && v->size() != p.model.dof()) {
-      throw ConfigError(key, std::to_string(v->size()) + " entries",
-                        std::to_string(p.model.dof()) + " entries (one per coordinate)");
-    }
-  };
+  mpc::check_options(p, m);  // the controller's own checks; its warnings are the command's
   // The horizons' grids are recorded before the loop: they must fit in memory together.
-  if (m.control_period > 0 && m.intervals >= 2 && m.horizon > 0) {
-    const std::vector<int> grids = mpc::grid_intervals(p, m);
-    double intervals = 0;
-    for (const int n : grids) intervals += n;
-    check_fits(p, intervals, "mpc.intervals", std::to_string(m.intervals),
-               "the horizons' " + std::to_string(grids.size()) + " grids (" +
-                   std::to_string(static_cast<long long>(intervals)) +
-                   " intervals in all, recorded before the loop)",
-               "fewer intervals, a shorter horizon or mpc.shrinking: shorter_intervals need less");
-  }
-  per_coordinate("mpc.final_tolerance.q", m.final_tolerance_q);
-  per_coordinate("mpc.final_tolerance.qd", m.final_tolerance_qd);
-  for (std::size_t i = 0; i < m.pushes.size(); ++i) {
-    const std::string key = "mpc.pushes[" + std::to_string(i) + "]";
-    if (m.pushes[i].link >= p.model.dof()) {
-      throw ConfigError(key + ".link", std::to_string(m.pushes[i].link),
-                        "the index of one of the " + std::to_string(p.model.dof()) + " links");
-    }
-    if (!(m.pushes[i].time <= p.T)) {
-      throw ConfigError(key + ".time", number(m.pushes[i].time),
-                        "at most problem.T = " + number(p.T));
-    }
-  }
+  const std::vector<int> grids = mpc::grid_intervals(p, m);
+  double intervals = 0;
+  for (const int n : grids) intervals += n;
+  check_fits(p, intervals, "mpc.intervals", std::to_string(m.intervals),
+             "the horizons' " + std::to_string(grids.size()) + " grids (" +
+                 std::to_string(static_cast<long long>(intervals)) +
+                 " intervals in all, recorded before the loop)",
+             "fewer intervals, a shorter horizon or mpc.shrinking: shorter_intervals need less");
 }
 
 std::string setup_notice(const ProblemConfig& c) {

@@ -1,4 +1,5 @@
 stride_library(mpc
+  src/closed_loop.cpp
   src/controller.cpp
   src/horizon_shift.cpp
   src/plant.cpp

@@ -7,12 +7,13 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <random>
 #include <set>
 #include <stdexcept>
 
+#include "plan.hpp"
 #include "stride/mpc/horizon_shift.hpp"
 #include "stride/problem/collocation_nlp.hpp"
+#include "stride/problem/config_error.hpp"
 #include "stride/strategies/auto_strategy.hpp"
 #include "stride/strategies/grid_transfer.hpp"
 
@@ -20,17 +21,6 @@ namespace stride::mpc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// Times closer than this (s) are the same instant.
-constexpr double kSameTime = 1e-9;
-
-/// A plan: a solution, its grid and the horizon it spans.
-struct Plan {
-  problem::Layout layout;
-  std::vector<double> x, lambda, z_lower, z_upper;
-  Horizon horizon;
-  Trajectory trajectory() const { return {layout, x, horizon}; }
-};
 
 /// Step k's problem: the task from `start` over `length` on `intervals`, from the measured state
 /// (kept inside the bounds, which the transcription fixes it to), to the task's final state when
@@ -109,95 +99,6 @@ double start_violation(problem::Nlp& nlp, std::vector<double> x) {
 bool finite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
-
-/// The plant driven by a plan, with a plan that takes over at a given time and pushes at theirs.
-class Simulation {
- public:
-  Simulation(const problem::ProblemConfig& task, const MpcOptions& o, Plan first)
-      : task_(task),
-        plant_(plant_config(task, o.mismatch), o.plant_step),
-        state_(plant_.at_rest(task.q_initial)),
-        current_(std::move(first)),
-        pushes_(o.pushes) {
-    state_.qd = task.qd_initial;
-    std::sort(pushes_.begin(), pushes_.end(),
-              [](const Push& a, const Push& b) { return a.time < b.time; });
-  }
-
-  double time() const { return t_; }
-  const PlantState& state() const { return state_; }
-  const Plan& plan() const { return current_; }
-  bool ok() const { return failure_.empty(); }
-  const std::string& failure() const { return failure_; }
-
-  /// `next` takes over at time `at` (at or after now).
-  void take_over(Plan next, double at) {
-    pending_ = std::move(next);
-    pending_at_ = at;
-    if (pending_at_ <= t_ + kSameTime) switch_plan();
-  }
-
-  std::vector<double> control() const { return control_at(current_.trajectory(), t_ + kSameTime); }
-
-  /// Integrates up to `until`, the control piecewise constant between the plan's interval
-  /// boundaries, the plan switched and pushes applied at their times. False when the plant
-  /// failed (failure()).
-  bool run_to(double until) {
-    while (ok() && until - t_ > kSameTime) {
-      double next = until;
-      if (pending_) next = std::min(next, pending_at_);
-      if (push_ < pushes_.size()) next = std::min(next, std::max(pushes_[push_].time, t_));
-      const Horizon& h = current_.horizon;
-      const double step = h.step(current_.layout);
-      const double k = std::floor((t_ + kSameTime - h.start) / step);
-      if (k >= 0 && k + 1 < static_cast<double>(current_.layout.intervals())) {
-        next = std::min(next, h.start + (k + 1) * step);
-      }
-      if (next - t_ > kSameTime) {
-        const AdvanceReport r = plant_.advance(state_, control(), next - t_);
-        if (!r.ok) {
-          failure_ = r.failure + " (t = " + std::to_string(t_) + " s)";
-          return false;
-        }
-      }
-      t_ = std::max(t_, next);
-      while (push_ < pushes_.size() && pushes_[push_].time <= t_ + kSameTime) {
-        plant_.push(state_, pushes_[push_++]);
-      }
-      if (pending_ && pending_at_ <= t_ + kSameTime) switch_plan();
-    }
-    return ok();
-  }
-
-  Sample sample() const { return {t_, state_.q, state_.qd, control(), state_.forces}; }
-
-  /// How far the plant is beyond the task's bounds.
-  double bound_violation() const {
-    double worst = 0;
-    for (std::size_t i = 0; i < state_.q.size(); ++i) {
-      worst = std::max({worst, task_.q_lower[i] - state_.q[i], state_.q[i] - task_.q_upper[i],
-                        std::fabs(state_.qd[i]) - task_.qd_max[i]});
-    }
-    return worst;
-  }
-
- private:
-  void switch_plan() {
-    current_ = std::move(*pending_);
-    pending_.reset();
-  }
-
-  const problem::ProblemConfig& task_;
-  Plant plant_;
-  PlantState state_;
-  Plan current_;
-  std::optional<Plan> pending_;
-  double pending_at_ = 0;
-  std::vector<Push> pushes_;
-  std::size_t push_ = 0;
-  double t_ = 0;
-  std::string failure_;
-};
 
 /// The warm start of horizon `to` (of `layout`, configured as `config`): the last plan moved onto
 /// it, primal and dual, the reference filling in past the last plan's end (a receding horizon
@@ -328,9 +229,9 @@ backends::SolveOptions step_options(const backends::SolveOptions& base, const Mp
 /// One capped solve of horizon h from the reference, for its grid's analysis cache to hold the
 /// linear solver's symbolic analysis before the loop: a grid's first solve otherwise pays for it
 /// inside its step (8-10 ms at 120-150 intervals, docs/experiments.md, MPC).
-void prepare(const problem::ProblemConfig& task, const MpcOptions& o, HorizonGrids& grids,
-             const Horizon& h, const Plan& reference, backends::Solver& solver,
-             const backends::SolveOptions& base) {
+void prepare_grid(const problem::ProblemConfig& task, const MpcOptions& o, HorizonGrids& grids,
+                  const Horizon& h, const Plan& reference, backends::Solver& solver,
+                  const backends::SolveOptions& base) {
   HorizonGrids::Grid& grid = grids.at(h);
   std::vector<double> q, qd;
   state_at(reference.trajectory(), h.start, q, qd);
@@ -343,32 +244,6 @@ void prepare(const problem::ProblemConfig& task, const MpcOptions& o, HorizonGri
   backends::SolveOptions so = step_options(base, o, start, grid.cache);
   so.iteration_cap = 1;
   solver.solve(*grid.nlp, so);
-}
-
-void check(const problem::ProblemConfig& task, const MpcOptions& o) {
-  const auto bad = [](const std::string& what) {
-    throw std::invalid_argument("stride::mpc: " + what);
-  };
-  if (!(o.control_period > 0 && o.control_period < task.T)) {
-    bad("control_period must be in (0, T)");
-  }
-  if (o.intervals < 2) bad("intervals must be at least 2");
-  if (!(o.horizon > 0)) bad("horizon must be positive");
-  if (!(o.plant_step > 0 && o.plant_step <= o.control_period)) {
-    bad("plant_step must be in (0, control_period]");
-  }
-  if (o.max_iterations < 1) bad("max_iterations must be at least 1");
-}
-
-void finish(const problem::ProblemConfig& task, Simulation& sim, ClosedLoopResult& out) {
-  out.plant_ok = sim.ok();
-  out.failure = sim.failure();
-  out.trajectory.push_back(sim.sample());
-  const std::vector<double> qf = task.final_configuration();
-  for (std::size_t i = 0; i < qf.size(); ++i) {
-    out.final_error.push_back(sim.state().q[i] - qf[i]);
-    out.final_velocity.push_back(sim.state().qd[i]);
-  }
 }
 
 }  // namespace
@@ -411,139 +286,248 @@ const char* shrinking_name(Shrinking s) {
   return s == Shrinking::kShorterIntervals ? "shorter_intervals" : "fewer_intervals";
 }
 
+std::vector<std::string> check_options(const problem::ProblemConfig& task, const MpcOptions& o) {
+  using problem::ConfigError;
+  const auto number = [](double x) { return problem::number_text(x); };
+  if (!(o.control_period > 0 && o.control_period < task.T)) {
+    throw ConfigError("mpc.control_period", number(o.control_period),
+                      "a number in (0, problem.T = " + number(task.T) + ")");
+  }
+  if (o.intervals < 2) {
+    throw ConfigError("mpc.intervals", std::to_string(o.intervals), "an integer >= 2");
+  }
+  if (!(o.horizon >= o.control_period)) {
+    throw ConfigError("mpc.horizon", number(o.horizon),
+                      "at least mpc.control_period = " + number(o.control_period) +
+                          " (a step must plan past the next measurement)");
+  }
+  // A plan whose interval outlasts the period is re-planned before its first control ends: the
+  // controls fixed for the delay would be none, and those the plant gets not the plan's.
+  const double span = std::min(o.horizon, task.T);
+  if (span / o.intervals > o.control_period * (1 + 1e-9)) {
+    throw ConfigError(
+        "mpc.intervals", std::to_string(o.intervals),
+        "at least " +
+            std::to_string(static_cast<long long>(std::ceil(span / o.control_period - 1e-9))) +
+            " (min(mpc.horizon, problem.T) = " + number(span) +
+            " in intervals no longer than mpc.control_period = " + number(o.control_period) + ")");
+  }
+  if (!(o.plant_step > 0 && o.plant_step <= o.control_period)) {
+    throw ConfigError("mpc.plant.step", number(o.plant_step),
+                      "a number in (0, mpc.control_period = " + number(o.control_period) + "]");
+  }
+  if (o.max_iterations < 1) {
+    throw ConfigError("mpc.max_iterations", std::to_string(o.max_iterations), "an integer >= 1");
+  }
+  const std::size_t dof = task.model.dof();
+  const auto per_coordinate = [&](const char* key, const std::optional<std::vector<double>>& v) {
+    if (v && v->size() != dof) {
+      throw ConfigError(key, std::to_string(v->size()) + " entries",
+                        std::to_string(dof) + " entries (one per coordinate)");
+    }
+  };
+  per_coordinate("mpc.final_tolerance.q", o.final_tolerance_q);
+  per_coordinate("mpc.final_tolerance.qd", o.final_tolerance_qd);
+  for (std::size_t i = 0; i < o.pushes.size(); ++i) {
+    const std::string key = "mpc.pushes[" + std::to_string(i) + "]";
+    if (o.pushes[i].link >= dof) {
+      throw ConfigError(key + ".link", std::to_string(o.pushes[i].link),
+                        "the index of one of the " + std::to_string(dof) + " links");
+    }
+    if (!(o.pushes[i].time >= 0 && o.pushes[i].time <= task.T)) {
+      throw ConfigError(key + ".time", number(o.pushes[i].time),
+                        "a time in [0, problem.T = " + number(task.T) + "]");
+    }
+  }
+  std::vector<std::string> warnings;
+  if (o.horizon > task.T) {
+    warnings.push_back("mpc.horizon = " + number(o.horizon) + " is longer than problem.T = " +
+                       number(task.T) + ": every step plans to T (a shrinking horizon)");
+  }
+  // The reference is interpolated onto the controller's grid: much coarser, it is a motion the
+  // plant does not follow (N = 40 against 10 ms intervals: the PRR ended 7.6 m off).
+  const double plan_step = task.T / task.N, step = span / o.intervals;
+  if (plan_step > kCoarsePlanRatio * step) {
+    warnings.push_back("problem.N = " + std::to_string(task.N) +
+                       ": the offline plan's intervals (" + number(plan_step) +
+                       " s) are more than " + number(kCoarsePlanRatio) + "x the controller's (" +
+                       number(step) +
+                       " s); the reference may be too coarse to track (raise problem.N)");
+  }
+  return warnings;
+}
+
 backends::SolveResult offline_plan(const problem::ProblemConfig& task, const MpcOptions& o,
                                    backends::Solver& solver, const backends::SolveOptions& base) {
-  check(task, o);
+  check_options(task, o);
   const strategies::StrategyResult r =
       strategies::run_auto(task, solver, strategies::WarmStartMode::kIpopt, base);
   return r.answer().result;
 }
 
-ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o,
-                         backends::Solver& solver, const backends::SolveOptions& base,
-                         const backends::SolveResult& plan,
-                         const std::function<void(const StepLog&)>& on_step) {
-  check(task, o);
-  ClosedLoopResult out;
-  out.plan = plan;
-  const Plan reference{problem::Layout(task), plan.x,       plan.lambda,
-                       plan.z_lower,          plan.z_upper, {0, task.T}};
-  if (plan.x.size() != reference.layout.num_variables()) {
-    throw std::invalid_argument("stride::mpc::run_mpc: the plan is not on the task's grid");
+Command command_of(const Plan& plan, double t) {
+  Command c;
+  c.u = control_at(plan.trajectory(), t + kSameTime);
+  c.until = std::numeric_limits<double>::infinity();
+  const Horizon& h = plan.horizon;
+  const double step = h.step(plan.layout);
+  const double k = std::floor((t + kSameTime - h.start) / step);
+  if (k >= 0 && k + 1 < static_cast<double>(plan.layout.intervals())) {
+    c.until = h.start + (k + 1) * step;
   }
-  const auto prepare0 = Clock::now();
-  HorizonGrids grids(task, o, reference);
-  for (const Horizon& h : grids.kinds()) prepare(task, o, grids, h, reference, solver, base);
-  out.preparation_wall_s = std::chrono::duration<double>(Clock::now() - prepare0).count();
-  Simulation sim(task, o, reference);
-  std::mt19937_64 rng(o.seed);
-  std::normal_distribution<double> unit(0.0, 1.0);
-  const double dt = o.control_period;
-  // A deadline stops a step before an iteration that would not fit; a time limit after it.
-  const bool deadlines = o.step_limit == StepLimit::kDeadline && solver.capabilities().deadline;
-  const double share = deadlines ? kStepDeadlineShare : kStepTimeShare;
-  const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : share * dt;
-  const std::string time_limit = backends::time_limit_option(solver.name());
-
-  long measurement = 1;  // the next measurement is at measurement * dt
-  out.trajectory.push_back(sim.sample());
-  // Every period boundary is sampled; a measurement (and a step) is at those the controller is
-  // free for.
-  for (long period = 1; sim.ok() && task.T - sim.time() > kSameTime; ++period) {
-    if (!sim.run_to(std::min(static_cast<double>(period) * dt, task.T))) break;
-    const double t = sim.time();
-    if (task.T - t <= kSameTime) break;
-    out.trajectory.push_back(sim.sample());
-    out.max_bound_violation = std::max(out.max_bound_violation, sim.bound_violation());
-    if (period < measurement) continue;  // still solving the last step
-    if (task.T - t < o.min_horizon) {
-      ++measurement;
-      continue;
-    }
-    std::vector<double> q = sim.state().q, qd = sim.state().qd;
-    for (double& v : q) v += o.noise_q * unit(rng);
-    for (double& v : qd) v += o.noise_qd * unit(rng);
-
-    const auto wall0 = Clock::now();
-    const Horizon to = grids.horizon(t);
-    HorizonGrids::Grid& grid = grids.at(to);
-    problem::CollocationNlp& nlp = *grid.nlp;
-    const problem::Layout& layout = nlp.layout();
-    const problem::ProblemConfig config =
-        horizon_config(task, o, grid.intervals, to, q, qd, reference,
-                       fixed_controls(task, sim.plan(), grid.intervals, to, takeover_lead(o)));
-    nlp.reconfigure(config);
-    const backends::WarmStart start = moved_onto(sim.plan(), reference, config, layout, to);
-    backends::SolveOptions so = step_options(base, o, start, grid.cache);
-    if (deadlines) {
-      so.deadline_s = time_cap;
-    } else if (!so.options.count(time_limit)) {
-      so.options[time_limit] = time_cap;
-    }
-    const backends::SolveResult r = solver.solve(nlp, so);
-    const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
-    // What the step started from, for the log (how far a capped iterate got): measured after
-    // the step's clock stopped, since no control depends on it.
-    const double violation0 = start_violation(nlp, start.x);
-
-    StepLog log;
-    log.time = t;
-    log.horizon = to.length;
-    log.intervals = grid.intervals;
-    log.fixed_intervals =
-        static_cast<int>(config.u_fixed.size() / std::max<std::size_t>(layout.actuated(), 1));
-    log.iterations = r.iterations;
-    log.status = r.status;
-    log.wall_s = wall;
-    log.solve_s = r.timings.wall_s;
-    log.eval_s = r.timings.eval_wall_s();
-    log.linear_solver_s = r.linear_solver.factorization_wall_s + r.linear_solver.backsolve_wall_s;
-    log.factorizations = r.linear_solver.factorizations;
-    log.inertia_corrections = r.linear_solver.inertia_corrections;
-    log.overrun = wall > dt;
-    log.objective = r.objective;
-    log.violation = r.constraint_violation;
-    // A capped solve's iterate is the real-time iteration's answer; a failed one is not used.
-    // (Only those that violate the dynamics no more than the step's start: fewer runs met the
-    // task, docs/experiments.md, MPC.)
-    const bool capped = r.status == backends::SolveStatus::kMaxIterations ||
-                        r.status == backends::SolveStatus::kTimeLimit;
-    log.start_violation = violation0;
-    log.used = (r.converged() || capped) && r.x.size() == layout.num_variables() && finite(r.x);
-    const double delay = o.delay == Delay::kNone ? 0.0 : std::max(wall, takeover_lead(o));
-    log.applied_at = t + delay;
-    if (log.used) {
-      sim.take_over({layout, r.x, r.lambda, r.z_lower, r.z_upper, to}, t + delay);
-    }
-    out.compute_wall_s += wall;
-    out.steps.push_back(log);
-    if (on_step) on_step(log);
-    // The next measurement: the first period boundary after this step's compute.
-    const double busy = o.delay == Delay::kNone ? 0.0 : wall;
-    measurement =
-        std::max(measurement + 1, static_cast<long>(std::floor((t + busy) / dt + kSameTime)) + 1);
-    if (r.status == backends::SolveStatus::kInterrupted) break;
-  }
-  if (sim.ok()) sim.run_to(task.T);
-  finish(task, sim, out);
-  out.max_bound_violation = std::max(out.max_bound_violation, sim.bound_violation());
-  return out;
+  return c;
 }
 
-ClosedLoopResult replay_open_loop(const problem::ProblemConfig& task, const MpcOptions& o,
-                                  const backends::SolveResult& plan) {
-  check(task, o);
-  ClosedLoopResult out;
-  out.plan = plan;
-  Simulation sim(task, o, {problem::Layout(task), plan.x, {}, {}, {}, {0, task.T}});
-  out.trajectory.push_back(sim.sample());
-  for (long k = 1; sim.ok() && task.T - sim.time() > kSameTime; ++k) {
-    if (!sim.run_to(std::min(static_cast<double>(k) * o.control_period, task.T))) break;
-    out.max_bound_violation = std::max(out.max_bound_violation, sim.bound_violation());
-    if (task.T - sim.time() > kSameTime) out.trajectory.push_back(sim.sample());
+struct Controller::State {
+  State(const problem::ProblemConfig& t, const MpcOptions& options, backends::Solver& s,
+        const backends::SolveOptions& b)
+      : task(t), o(options), solver(s), base(b) {}
+
+  problem::ProblemConfig task;
+  MpcOptions o;
+  backends::Solver& solver;
+  backends::SolveOptions base;
+  std::optional<Plan> reference;
+  std::unique_ptr<HorizonGrids> grids;
+  std::optional<Plan> current, pending;
+  double pending_at = 0;
+  double preparation_wall_s = 0;
+
+  /// The plan in force at t: the pending one once its time has come.
+  const Plan& in_force(double t) {
+    if (pending && pending_at <= t + kSameTime) {
+      current = std::move(*pending);
+      pending.reset();
+    }
+    return *current;
   }
-  finish(task, sim, out);
-  return out;
+};
+
+Controller::Controller(const problem::ProblemConfig& task, const MpcOptions& o,
+                       backends::Solver& solver, const backends::SolveOptions& base)
+    : s_(std::make_unique<State>(task, o, solver, base)) {
+  check_options(task, o);
+}
+
+Controller::~Controller() = default;
+Controller::Controller(Controller&&) noexcept = default;
+Controller& Controller::operator=(Controller&&) noexcept = default;
+
+backends::SolveResult Controller::prepare() {
+  backends::SolveResult plan = offline_plan(s_->task, s_->o, s_->solver, s_->base);
+  if (plan.converged()) prepare(plan);
+  return plan;
+}
+
+void Controller::prepare(const backends::SolveResult& plan) {
+  State& s = *s_;
+  const problem::Layout layout(s.task);
+  if (plan.x.size() != layout.num_variables()) {
+    throw std::invalid_argument(
+        "stride::mpc::Controller::prepare: the plan is not on the task's "
+        "grid (" +
+        std::to_string(plan.x.size()) + " variables, " + std::to_string(layout.num_variables()) +
+        " expected)");
+  }
+  const auto t0 = Clock::now();
+  s.grids.reset();
+  s.reference.emplace(Plan{layout, plan.x, plan.lambda, plan.z_lower, plan.z_upper, {0, s.task.T}});
+  s.grids = std::make_unique<HorizonGrids>(s.task, s.o, *s.reference);
+  for (const Horizon& h : s.grids->kinds()) {
+    prepare_grid(s.task, s.o, *s.grids, h, *s.reference, s.solver, s.base);
+  }
+  s.current = s.reference;
+  s.pending.reset();
+  s.preparation_wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool Controller::prepared() const { return s_->grids != nullptr; }
+double Controller::preparation_wall_s() const { return s_->preparation_wall_s; }
+const problem::ProblemConfig& Controller::task() const { return s_->task; }
+const MpcOptions& Controller::options() const { return s_->o; }
+
+bool Controller::replans_at(double t) const {
+  return t < s_->task.T - kSameTime && s_->task.T - t >= s_->o.min_horizon;
+}
+
+Command Controller::command(double t) {
+  if (!prepared()) throw std::logic_error("stride::mpc::Controller::command before prepare");
+  Command c = command_of(s_->in_force(t), t);
+  if (s_->pending) c.until = std::min(c.until, s_->pending_at);
+  return c;
+}
+
+StepLog Controller::step(double t, std::span<const double> q, std::span<const double> qd) {
+  if (!prepared()) throw std::logic_error("stride::mpc::Controller::step before prepare");
+  State& s = *s_;
+  const std::size_t dof = s.task.model.dof();
+  if (q.size() != dof || qd.size() != dof) {
+    throw std::invalid_argument("stride::mpc::Controller::step: a state of " +
+                                std::to_string(q.size()) + " + " + std::to_string(qd.size()) +
+                                " entries (" + std::to_string(dof) + " + " + std::to_string(dof) +
+                                " expected)");
+  }
+  const problem::ProblemConfig& task = s.task;
+  const MpcOptions& o = s.o;
+  // A deadline stops a step before an iteration that would not fit; a time limit after it.
+  const bool deadlines = o.step_limit == StepLimit::kDeadline && s.solver.capabilities().deadline;
+  const double share = deadlines ? kStepDeadlineShare : kStepTimeShare;
+  const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : share * o.control_period;
+
+  const auto wall0 = Clock::now();
+  const Plan& applied = s.in_force(t);
+  const Horizon to = s.grids->horizon(t);
+  HorizonGrids::Grid& grid = s.grids->at(to);
+  problem::CollocationNlp& nlp = *grid.nlp;
+  const problem::Layout& layout = nlp.layout();
+  const problem::ProblemConfig config =
+      horizon_config(task, o, grid.intervals, to, q, qd, *s.reference,
+                     fixed_controls(task, applied, grid.intervals, to, takeover_lead(o)));
+  nlp.reconfigure(config);
+  const backends::WarmStart start = moved_onto(applied, *s.reference, config, layout, to);
+  backends::SolveOptions so = step_options(s.base, o, start, grid.cache);
+  const std::string time_limit = backends::time_limit_option(s.solver.name());
+  if (deadlines) {
+    so.deadline_s = time_cap;
+  } else if (!so.options.count(time_limit)) {
+    so.options[time_limit] = time_cap;
+  }
+  const backends::SolveResult r = s.solver.solve(nlp, so);
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  StepLog log;
+  log.time = t;
+  log.horizon = to.length;
+  log.intervals = grid.intervals;
+  log.fixed_intervals =
+      static_cast<int>(config.u_fixed.size() / std::max<std::size_t>(layout.actuated(), 1));
+  log.iterations = r.iterations;
+  log.status = r.status;
+  log.wall_s = wall;
+  log.solve_s = r.timings.wall_s;
+  log.eval_s = r.timings.eval_wall_s();
+  log.linear_solver_s = r.linear_solver.factorization_wall_s + r.linear_solver.backsolve_wall_s;
+  log.factorizations = r.linear_solver.factorizations;
+  log.inertia_corrections = r.linear_solver.inertia_corrections;
+  log.overrun = wall > o.control_period;
+  log.objective = r.objective;
+  log.violation = r.constraint_violation;
+  // What the step started from, for the log (how far a capped iterate got): measured after the
+  // step's clock stopped, since no control depends on it.
+  log.start_violation = start_violation(nlp, start.x);
+  // A capped solve's iterate is the real-time iteration's answer; a failed one is not used.
+  // (Only those that violate the dynamics no more than the step's start: fewer runs met the
+  // task, docs/experiments.md, MPC.)
+  const bool capped = r.status == backends::SolveStatus::kMaxIterations ||
+                      r.status == backends::SolveStatus::kTimeLimit;
+  log.used = (r.converged() || capped) && r.x.size() == layout.num_variables() && finite(r.x);
+  const double delay = o.delay == Delay::kNone ? 0.0 : std::max(wall, takeover_lead(o));
+  log.applied_at = t + delay;
+  if (log.used) {
+    s.pending.emplace(Plan{layout, r.x, r.lambda, r.z_lower, r.z_upper, to});
+    s.pending_at = log.applied_at;
+  }
+  return log;
 }
 
 }  // namespace stride::mpc

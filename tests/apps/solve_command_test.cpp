@@ -130,6 +130,43 @@ TEST(MpcCommand, WritesTheClosedLoopTheReplayAndTheStepLog) {
       std::string(std::istreambuf_iterator<char>(std::ifstream(out / "config.yaml").rdbuf()), {})
           .find("mass_scale: 1.2"),
       std::string::npos);
+  EXPECT_TRUE(s["closed_loop"]["ran"].get<bool>());
+  EXPECT_FALSE(s["closed_loop"]["interrupted"].get<bool>());
+  EXPECT_DOUBLE_EQ(s["closed_loop"]["time_reached"].get<double>(), 2.0);
+  EXPECT_EQ(s["columns"]["travel"], "q1");
+  EXPECT_EQ(s["columns"]["positions"], nlohmann::json({"q1", "q2", "q3"}));
+  for (const auto& file : s["outputs"]) EXPECT_TRUE(fs::exists(out / file.get<std::string>()));
+}
+
+/// A closed loop that never ran is not reported as one: no copy of the open loop, no file listed
+/// that is not there.
+TEST(MpcCommand, AnOfflinePlanThatFailsRunsNoClosedLoopAndSaysSo) {
+  const fs::path out = scratch("mpc_failed_plan");
+  const CommandRun r =
+      run("mpc --quiet --no-pictures --set problem.T=2 --set problem.distance=1 --set problem.N=80 "
+          "--set mpc.horizon=0.5 --set mpc.intervals=50 --set solver.ipopt.max_iter=3 --out " +
+          out.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  EXPECT_FALSE(s["closed_loop"]["ran"].get<bool>()) << s.dump(2);
+  EXPECT_FALSE(s["closed_loop"]["met"].get<bool>());
+  EXPECT_NE(s["closed_loop"]["reason"].get<std::string>().find("did not converge"),
+            std::string::npos);
+  EXPECT_FALSE(s.contains("steps"));
+  EXPECT_FALSE(fs::exists(out / "closed_loop.csv"));
+  for (const auto& file : s["outputs"]) EXPECT_TRUE(fs::exists(out / file.get<std::string>()));
+  EXPECT_FALSE(s["open_loop"]["plan_converged"].get<bool>());
+}
+
+/// Settings the controller cannot carry out: exit 2 naming the key, nothing written.
+TEST(MpcCommand, RefusesIntervalsLongerThanTheControlPeriod) {
+  const fs::path out = scratch("mpc_refused");
+  const CommandRun r =
+      run("mpc --quiet --set mpc.intervals=30 --set mpc.horizon=1.5 --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("mpc.intervals"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(SolveCommand, WithoutAPlottingToolTheSolveSucceedsAndSaysWhatItSkipped) {

@@ -1,4 +1,5 @@
-// The MPC controller on the simulated plant: the horizon shift, the closed loop (with the plant
+// The MPC controller on the simulated plant: the horizon shift, the controller driven by a loop of
+// a user's own, the closed loop (with the plant
 // as its own model it re-solves in a few iterations and meets the task; under a mass mismatch it
 // meets it where the open-loop replay does not), determinism with a seed, and overrun
 // accounting. A short task keeps the tests fast: 1 m in 2 s.
@@ -8,12 +9,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <thread>
 
+#include "stride/mpc/closed_loop.hpp"
 #include "stride/mpc/horizon_shift.hpp"
 #include "stride/problem/collocation_nlp.hpp"
+#include "stride/problem/config_error.hpp"
 
 namespace stride::mpc {
 namespace {
@@ -328,6 +332,123 @@ TEST(Mpc, UnderADeadlineAStepStopsBeforeAnIterationThatWouldNotFit) {
   }
   EXPECT_STREQ(step_limit_name(StepLimit::kDeadline), "deadline");
   EXPECT_STREQ(step_limit_name(StepLimit::kTimeLimit), "time_limit");
+}
+
+// A user with a simulator of their own: the controller's API alone (prepare, replans_at, step,
+// command), the plant stepped by the user's code. With the ideal delay and no noise this is
+// run_mpc's loop, so the two runs are the same motion.
+TEST(Controller, ALoopOfAUsersOwnDrivesItAsTheClosedLoopDoes) {
+  const problem::ProblemConfig task = short_task();
+  const MpcOptions o = short_options();
+  auto solver = backends::make_solver("ipopt");
+  Controller controller(task, o, *solver, {});
+  EXPECT_FALSE(controller.prepared());
+  EXPECT_THROW(controller.command(0), std::logic_error);
+  controller.prepare(short_plan());
+  ASSERT_TRUE(controller.prepared());
+
+  Plant plant(task, o.plant_step);
+  PlantState state = plant.at_rest(task.q_initial);
+  state.qd = task.qd_initial;
+  const double dt = o.control_period;
+  int steps = 0;
+  for (long k = 0; static_cast<double>(k) * dt < task.T - 1e-9; ++k) {
+    const double t = static_cast<double>(k) * dt, until = std::min(t + dt, task.T);
+    if (k > 0 && controller.replans_at(t)) {
+      const StepLog log = controller.step(t, state.q, state.qd);
+      EXPECT_TRUE(log.used) << t;
+      EXPECT_DOUBLE_EQ(log.applied_at, t);  // Delay::kNone
+      ++steps;
+    }
+    // Each command held until it changes (the plan's next interval, or the next plan).
+    for (double now = t; now < until - 1e-9;) {
+      const Command c = controller.command(now);
+      ASSERT_GT(c.until, now) << now;
+      const double to = std::min(c.until, until);
+      ASSERT_TRUE(plant.advance(state, c.u, to - now).ok) << now;
+      now = to;
+    }
+  }
+  const ClosedLoopResult loop = run_mpc(task, o, *solver, {}, short_plan());
+  ASSERT_TRUE(loop.plant_ok) << loop.failure;
+  EXPECT_EQ(steps, static_cast<int>(loop.steps.size()));
+  for (std::size_t i = 0; i < state.q.size(); ++i) {
+    EXPECT_NEAR(state.q[i], loop.trajectory.back().q[i], 1e-9) << i;
+    EXPECT_NEAR(state.qd[i], loop.trajectory.back().qd[i], 1e-9) << i;
+  }
+  EXPECT_LE(std::fabs(state.q[0] - task.final_configuration()[0]), 0.02);
+  // A state of the wrong size is the caller's bug, named.
+  EXPECT_THROW(controller.step(0.5, std::vector<double>(2), std::vector<double>(3)),
+               std::invalid_argument);
+}
+
+TEST(Controller, RefusesSettingsItCannotCarryOutNamingTheKeyAndWarnsOfDoubtfulOnes) {
+  const problem::ProblemConfig task = short_task();
+  const auto refused_key = [&](const MpcOptions& o) {
+    try {
+      check_options(task, o);
+    } catch (const problem::ConfigError& e) {
+      return e.key();
+    }
+    return std::string("(accepted)");
+  };
+  MpcOptions o = short_options();
+  EXPECT_TRUE(check_options(task, o).empty());
+  o.intervals = 10;  // 50 ms intervals against a 25 ms period
+  EXPECT_EQ(refused_key(o), "mpc.intervals");
+  o = short_options();
+  o.horizon = 0.02;  // shorter than the period
+  EXPECT_EQ(refused_key(o), "mpc.horizon");
+  o = short_options();
+  o.control_period = 3;  // longer than T
+  EXPECT_EQ(refused_key(o), "mpc.control_period");
+  o = short_options();
+  o.plant_step = 0.05;
+  EXPECT_EQ(refused_key(o), "mpc.plant.step");
+  o = short_options();
+  o.pushes.push_back({.time = -1, .link = 0, .impulse_x = 1});
+  EXPECT_EQ(refused_key(o), "mpc.pushes[0].time");
+  o.pushes[0] = {.time = 1, .link = 3, .impulse_x = 1};
+  EXPECT_EQ(refused_key(o), "mpc.pushes[0].link");
+  o = short_options();
+  o.final_tolerance_q = std::vector<double>{0.1};
+  EXPECT_EQ(refused_key(o), "mpc.final_tolerance.q");
+
+  // Doubtful but doable: a horizon past T, an offline plan much coarser than the steps' grid.
+  o = short_options();
+  o.horizon = 3;
+  o.intervals = 120;
+  std::vector<std::string> w = check_options(task, o);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("mpc.horizon"), std::string::npos) << w[0];
+  problem::ProblemConfig coarse = task;
+  coarse.N = 10;  // 200 ms intervals against 25 ms
+  w = check_options(coarse, short_options());
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("problem.N"), std::string::npos) << w[0];
+}
+
+TEST(Mpc, AStopEndsTheRunWhereItIsAndSaysSo) {
+  const problem::ProblemConfig task = short_task();
+  auto solver = backends::make_solver("ipopt");
+  std::atomic<bool> stop{false};
+  backends::SolveOptions base;
+  base.stop = &stop;
+  int seen = 0;
+  const ClosedLoopResult r = run_mpc(task, short_options(), *solver, base, short_plan(),
+                                     [&](const StepLog&) { stop = ++seen >= 3; });
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_LE(r.steps.size(), 3u);
+  EXPECT_LT(r.time_reached, 0.2);
+  ASSERT_FALSE(r.trajectory.empty());
+  EXPECT_DOUBLE_EQ(r.trajectory.back().time, r.time_reached);
+  // The samples are in order, each once: none past the time reached.
+  for (std::size_t k = 1; k < r.trajectory.size(); ++k)
+    EXPECT_GT(r.trajectory[k].time, r.trajectory[k - 1].time) << k;
+  // Not stopped, the run goes to T.
+  const ClosedLoopResult whole = run_mpc(task, short_options(), *solver, {}, short_plan());
+  EXPECT_FALSE(whole.interrupted);
+  EXPECT_DOUBLE_EQ(whole.time_reached, task.T);
 }
 
 TEST(Mpc, BadOptionsAreRefused) {

@@ -1,23 +1,23 @@
 #pragma once
-// MPC of a task (reach q_final and stop at T) on a simulated plant. The offline optimum (the
-// task solved on its own grid) is the reference. Every control period the plant's state is
-// measured (with noise) and a horizon [t, t + H] of a fixed number of intervals is solved from
-// it: ending on the reference's state at t + H (a receding horizon tracking the optimum), or,
-// once t + H reaches T (and always when H >= T), on the task's own final state (a shrinking
+// MPC of a task (reach q_final and stop at T): the controller, which a robot's loop calls. The
+// offline optimum (the task solved on its own grid) is the reference. At each measurement a
+// horizon [t, t + H] of a fixed number of intervals is solved from the measured state: ending on
+// the reference's state at t + H (a receding horizon tracking the optimum), or, once t + H
+// reaches T (and always when H >= T), in a box around the task's own final state (a shrinking
 // horizon). Each solve is warm-started from the last plan moved onto its horizon (primal and
-// dual, horizon_shift.hpp), under an iteration cap and a time cap, and the new plan takes over one
-// control period after its measurement, its controls until then fixed to those the plant is
-// given (Delay::kPeriod; or as soon as it is ready, kMeasured): a solve's wall time is charged
-// against the control period, and one that overruns delays its plan and the next measurement, as
-// on a robot. Once the
-// horizon shrinks, its intervals keep their length and become fewer (Shrinking). Every horizon's
-// transcription is recorded before the loop, one per number of intervals, each with its own
-// analysis cache: a step reconfigures one (the horizon's length, initial and final states are
-// parameters and bounds).
+// dual, horizon_shift.hpp), under an iteration cap and a time cap, and the new plan takes over
+// one control period after its measurement, its controls until then fixed to those the plant is
+// given (Delay::kPeriod; or as soon as it is ready, kMeasured). Once the horizon shrinks, its
+// intervals keep their length and become fewer (Shrinking). Every horizon's transcription is
+// recorded before the loop, one per number of intervals, each with its own analysis cache: a
+// step reconfigures one (the horizon's length, initial and final states are parameters and
+// bounds). The closed loop on a simulated plant is beside it (closed_loop.hpp), through this
+// API alone.
 
 #include <cstdint>
-#include <functional>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -146,9 +146,9 @@ struct FinalBox {
 };
 FinalBox final_box(const problem::ProblemConfig& task, const MpcOptions& o);
 
-/// The number of intervals of each grid run_mpc records before its loop (one per horizon length
-/// a step can meet), for a caller to judge the memory they take (~2 MB per 150 intervals of the
-/// PRR, with their linear solvers' analyses).
+/// The number of intervals of each grid a Controller records before its loop (one per horizon
+/// length a step can meet), for a caller to judge the memory they take (~2 MB per 150 intervals of
+/// the PRR, with their linear solvers' analyses).
 std::vector<int> grid_intervals(const problem::ProblemConfig& task, const MpcOptions& o);
 
 /// One replanning step.
@@ -178,42 +178,73 @@ struct StepLog {
   double violation = 0, start_violation = 0;
 };
 
-/// The plant at one instant, with the control it was given.
-struct Sample {
-  double time = 0;
-  std::vector<double> q, qd, u, forces;
-};
-
-struct ClosedLoopResult {
-  std::vector<StepLog> steps;
-  std::vector<Sample> trajectory;  // every control period, and at T
-  bool plant_ok = true;
-  std::string failure;  // the plant's, when it failed
-  /// The offline plan the loop started from (also what open-loop replay applies).
-  backends::SolveResult plan;
-  double compute_wall_s = 0;  // all steps' wall time
-  /// Before the loop: every horizon's grid recorded and its linear solver's analysis done (s).
-  double preparation_wall_s = 0;
-  /// The task's error at T: distance of every coordinate from q_final, and the velocities.
-  std::vector<double> final_error, final_velocity;
-  /// The plant's worst excursion beyond its bounds (q_lower/q_upper, qd_max) over the run.
-  double max_bound_violation = 0;
-};
-
 /// The offline plan: the task solved on its own grid (task.N over [0, T]) by `--strategy auto`:
 /// the controller's reference and first plan, and what open-loop replay applies.
 backends::SolveResult offline_plan(const problem::ProblemConfig& task, const MpcOptions& o,
                                    backends::Solver& solver, const backends::SolveOptions& base);
 
-/// The closed loop from `plan` (offline_plan's). `on_step` is told of each step as it ends.
-ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o,
-                         backends::Solver& solver, const backends::SolveOptions& base,
-                         const backends::SolveResult& plan,
-                         const std::function<void(const StepLog&)>& on_step = {});
+/// An offline plan whose intervals are more than this many times the controller's is warned about
+/// (check_options): at 3x (the paper's N = 200 against 10 ms) the PRR tracks it; at 15x (N = 40)
+/// it ended 7.6 m off.
+inline constexpr double kCoarsePlanRatio = 4;
 
-/// The plan's controls applied to the plant with no feedback (the same plant, mismatch, pushes;
-/// no measurement, so no noise).
-ClosedLoopResult replay_open_loop(const problem::ProblemConfig& task, const MpcOptions& o,
-                                  const backends::SolveResult& plan);
+/// Throws problem::ConfigError naming the mpc.* key, its value and what is allowed, for options
+/// this controller cannot carry out on `task` (checked once, here, for every caller); returns a
+/// warning, with its reason, for each setting it can carry out but probably not as meant.
+std::vector<std::string> check_options(const problem::ProblemConfig& task, const MpcOptions& o);
+
+/// What the controller commands at a time: a control to hold (zero-order) until `until`, when
+/// the plan's interval ends or the next plan takes over (infinite: until told otherwise).
+struct Command {
+  std::vector<double> u;
+  double until = 0;
+};
+
+/// The controller, with no simulation inside: a robot's loop (or any simulator) calls step() with
+/// each measured state and command() for what to apply. prepare() first: the offline plan (given,
+/// or solved) becomes the reference and the first plan in force, and every horizon's grid is
+/// recorded and analysed, so that no step pays for it.
+///
+/// A step's plan takes over at its StepLog::applied_at (MpcOptions::delay); under Delay::kPeriod
+/// its first controls are those of the plan in force at the measurement, which command() goes on
+/// returning until then. A step is charged its own wall time; the loop decides when the next
+/// measurement is (run_mpc: the first control period after the step's compute).
+class Controller {
+ public:
+  /// Copies the task and the options (checked: check_options); `solver` must outlive it.
+  Controller(const problem::ProblemConfig& task, const MpcOptions& o, backends::Solver& solver,
+             const backends::SolveOptions& base);
+  ~Controller();
+  Controller(Controller&&) noexcept;
+  Controller& operator=(Controller&&) noexcept;
+
+  /// The offline plan solved (offline_plan), then prepare(plan) when it converged. Its result
+  /// either way: a controller whose plan failed is not prepared.
+  backends::SolveResult prepare();
+  /// `plan` (on the task's grid: task.N intervals over [0, T]; throws std::invalid_argument
+  /// otherwise) as the reference and first plan; every horizon's grid recorded and analysed.
+  void prepare(const backends::SolveResult& plan);
+  bool prepared() const;
+  /// The wall time of the last prepare(plan) (s).
+  double preparation_wall_s() const;
+
+  /// Whether a measurement at t is re-planned: false once less than MpcOptions::min_horizon of
+  /// the task is left (the last plan is kept to the end).
+  bool replans_at(double t) const;
+
+  /// Re-plans from the state measured at t (prepared first: throws std::logic_error otherwise).
+  /// The new plan takes over at the log's applied_at, if the log says `used`.
+  StepLog step(double t, std::span<const double> q, std::span<const double> qd);
+
+  /// The control at t from the plan in force (a taken-over plan replaces the last at its time).
+  Command command(double t);
+
+  const problem::ProblemConfig& task() const;
+  const MpcOptions& options() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
 
 }  // namespace stride::mpc

@@ -132,6 +132,24 @@ TEST_P(Backend, AnOptionFileIsReadOnlyByIpopt) {
 INSTANTIATE_TEST_SUITE_P(AllBackends, Backend, ::testing::Values("ipopt", "slsqp", "ceres"),
                          [](const auto& info) { return info.param; });
 
+TEST(Ceres, TheLineSearchMinimiserSolvesAnEqualityQpAndTakesNoCeresBounds) {
+  // solver.ceres.minimizer = line_search: L-BFGS on each subproblem's squared sum, the same
+  // outer loop. Ceres's line search takes no parameter bounds: with bound_handling = ceres the
+  // option is refused naming both keys.
+  auto qp = testing::equality_qp();
+  SolveOptions o;
+  o.options["minimizer"] = std::string("line_search");
+  const SolveResult r = make_ceres_solver()->solve(qp, o);
+  ASSERT_TRUE(r.converged()) << status_name(r.status) << ": " << r.message;
+  const std::vector<double> kkt = testing::equality_qp_solution();
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.x[i], kkt[i], 1e-6) << i;
+  o.options["bound_handling"] = std::string("ceres");
+  const SolveResult refused = make_ceres_solver()->solve(qp, o);
+  EXPECT_EQ(refused.status, SolveStatus::kInvalidOption);
+  EXPECT_NE(refused.message.find("solver.ceres.minimizer"), std::string::npos) << refused.message;
+  EXPECT_NE(refused.message.find("bound_handling"), std::string::npos) << refused.message;
+}
+
 // The PRR at N = 40 through each backend, asserting what each really does there, so that a
 // change of behaviour shows: Ipopt solves it from the naive guess; SLSQP cannot leave the naive
 // guess (its linearised constraints are rank-deficient there and it has no restoration phase);

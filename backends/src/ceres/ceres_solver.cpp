@@ -1,6 +1,6 @@
 // The Ceres adapter: the Nlp as a bound-constrained least-squares problem on an augmented
-// Lagrangian, solved by Levenberg-Marquardt (or dogleg), with an outer loop on the multipliers
-// and the penalty. The only file of stride that includes Ceres's headers.
+// Lagrangian, solved by Levenberg-Marquardt (or dogleg, or L-BFGS), with an outer loop on the
+// multipliers and the penalty. The only file of stride that includes Ceres's headers.
 //
 //   minimise 1/2 |r_f(x)|^2 + sum_i rho/2 (c_i(x) + lambda_i / rho)^2,   x_lower <= x <= x_upper
 //
@@ -241,6 +241,7 @@ struct AlOptions {
   double max_time = 0;
   double offset = 0;
   double scaling_max_gradient = 100;  // Ipopt's nlp_scaling_max_gradient; 0: none
+  std::string minimizer = "trust_region";
   std::string trust_region = "levenberg_marquardt";
   std::string bound_handling = "lagrangian";
   std::string linear = "sparse_normal_cholesky";
@@ -314,6 +315,14 @@ const std::vector<problem::Key<AlOptions>>& ceres_table() {
            .words = {"lagrangian", "ceres"}},
           [](auto& o) -> auto& { return o.bound_handling; }),
       key<O>(
+          {.name = "minimizer",
+           .kind = ValueKind::kWord,
+           .meaning = "each subproblem's minimiser: trust_region (Gauss-Newton steps on the "
+                      "residuals) or line_search (L-BFGS with a Wolfe line search on their "
+                      "squared sum; needs bound_handling = lagrangian)",
+           .words = {"trust_region", "line_search"}},
+          [](auto& o) -> auto& { return o.minimizer; }),
+      key<O>(
           {.name = "trust_region",
            .kind = ValueKind::kWord,
            .meaning = "Ceres's trust-region strategy",
@@ -352,6 +361,12 @@ std::vector<OptionProblem> read_options(const OptionMap& options, AlOptions& o) 
         {"solver.ceres.rho_max",
          it == options.end() ? problem::number_text(o.rho_max) : option_text(it->second),
          "a number >= rho_init = " + problem::number_text(o.rho_init)});
+  }
+  // Ceres's line-search minimiser takes no bounds on the parameters.
+  if (o.minimizer == "line_search" && o.bound_handling != "lagrangian") {
+    problems.push_back({"solver.ceres.minimizer", "line_search",
+                        "trust_region where solver.ceres.bound_handling = " + o.bound_handling +
+                            " (a line search takes no bounds: use bound_handling = lagrangian)"});
   }
   return problems;
 }
@@ -474,11 +489,17 @@ void build_problem(problem::Nlp& nlp, Shared& s, bool bounds_in_lagrangian,
   }
 }
 
-/// The inner solver: Levenberg-Marquardt or dogleg, with tolerances tight enough that the outer
-/// loop decides when to stop (it sets the gradient tolerance, omega_k, per subproblem).
+/// The inner solver: Levenberg-Marquardt, dogleg or L-BFGS, with tolerances tight enough that the
+/// outer loop decides when to stop (it sets the gradient tolerance, omega_k, per subproblem).
 ceres::Solver::Options inner_solver_options(const AlOptions& o, bool log) {
   ceres::Solver::Options so;
-  so.minimizer_type = ceres::TRUST_REGION;
+  if (o.minimizer == "line_search") {
+    so.minimizer_type = ceres::LINE_SEARCH;
+    so.line_search_direction_type = ceres::LBFGS;
+    so.line_search_type = ceres::WOLFE;
+  } else {
+    so.minimizer_type = ceres::TRUST_REGION;
+  }
   so.trust_region_strategy_type =
       o.trust_region == "dogleg" ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
   if (o.linear == "dense_qr") {

@@ -13,6 +13,7 @@
 #include "plot_script.hpp"
 #include "run_config.hpp"
 #include "stride/mpc/closed_loop.hpp"
+#include "stride/mpc/task_criterion.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/names.hpp"
 #include "trajectory_io.hpp"
@@ -21,11 +22,6 @@ namespace stride::apps {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// The task is met when the travelling coordinate ends within this of its target...
-constexpr double kTaskPositionTolerance = 0.02;  // m (or rad)
-/// ... moving at most this fast (issue M's test: 2 cm of 3 m, 0.05 m/s at T).
-constexpr double kTaskSpeedTolerance = 0.05;  // m/s (or rad/s)
 
 /// The plant's samples as CSV: t, the coordinates, their rates, the controls, the forces.
 void write_samples(const fs::path& path, const problem::PlanarChain& model,
@@ -76,23 +72,27 @@ double quantile(std::vector<double> v, double q) {
   return v[q <= 0 ? 0 : i];
 }
 
-/// What a run achieved at T, in summary.json.
+/// What a run achieved at T, in summary.json: the task's whole criterion (task_criterion.hpp),
+/// each coordinate's error, and the travelling coordinate's alone (the criterion before O).
 nlohmann::json task_json(const problem::ProblemConfig& task, const mpc::ClosedLoopResult& r) {
+  const mpc::Sample& end = r.trajectory.back();
+  const mpc::TaskOutcome outcome = mpc::judge_task(task, end.q, end.qd);
   const std::size_t j = task.travel_joint;
-  const double speed = std::fabs(r.final_velocity[j]);
-  const bool met = r.plant_ok && std::fabs(r.final_error[j]) <= kTaskPositionTolerance &&
-                   speed <= kTaskSpeedTolerance;
-  return {{"met", met},
-          {"position_error", r.final_error[j]},
+  const double speed = std::fabs(outcome.qd_error[j]);
+  const bool travel_met = r.plant_ok && std::fabs(outcome.q_error[j]) <= mpc::kTravelTolerance &&
+                          speed <= mpc::kTravelSpeedTolerance;
+  return {{"met", r.plant_ok && !r.interrupted && outcome.met},
+          {"worst", outcome.worst},
+          {"worst_ratio", outcome.worst_ratio},
+          {"travel_met", travel_met && !r.interrupted},
+          {"position_error", outcome.q_error[j]},
           {"speed", speed},
-          {"final_error", r.final_error},
-          {"final_velocity", r.final_velocity},
+          {"final_error", outcome.q_error},
+          {"final_velocity_error", outcome.qd_error},
           {"max_bound_violation", r.max_bound_violation},
           {"plant_ok", r.plant_ok},
           {"plant_failure", r.failure},
-          {"criterion", "the travelling coordinate: |position error| <= " +
-                            problem::number_text(kTaskPositionTolerance) +
-                            ", |speed| <= " + problem::number_text(kTaskSpeedTolerance)}};
+          {"criterion", mpc::task_criterion(task).text}};
 }
 
 nlohmann::json steps_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {
@@ -120,6 +120,17 @@ nlohmann::json steps_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {
       {"real_time_factor", r.compute_wall_s > 0 ? covered / r.compute_wall_s : 0.0}};
 }
 
+/// An open-loop baseline: a plan on a grid of N intervals, replayed on the plant.
+struct Baseline {
+  int N = 0;
+  backends::SolveResult plan;
+  mpc::ClosedLoopResult replay;
+};
+
+std::string baseline_file(const Baseline& b, int controller_N) {
+  return b.N == controller_N ? "open_loop.csv" : "open_loop_task_grid.csv";
+}
+
 }  // namespace
 
 int run_mpc_command(const MpcCommandOptions& o) {
@@ -139,7 +150,11 @@ int run_mpc_command(const MpcCommandOptions& o) {
     return exit_status(ExitCode::kBadInput);
   }
   const problem::ProblemConfig& task = rc.problem;
-  for (const std::string& w : mpc::check_options(task, rc.mpc)) {
+  // The task whose plan the controller tracks (mpc.reference), and the two open-loop baselines:
+  // a plan on the controller's own grid (the fair one), and the plan on problem.N.
+  const problem::ProblemConfig tracked = mpc::reference_task(task, rc.mpc);
+  const problem::ProblemConfig fine = mpc::controller_grid_task(task, rc.mpc);
+  for (const std::string& w : mpc::check_options(tracked, rc.mpc)) {
     std::fprintf(stderr, "stride mpc: warning: %s\n", w.c_str());
   }
   backends::SolveOptions base;
@@ -149,7 +164,7 @@ int run_mpc_command(const MpcCommandOptions& o) {
   base.stop = &StopOnSigint::flag();
   auto solver = backends::make_solver(rc.backend);
 
-  if (!o.quiet) std::printf("stride mpc: the offline plan (N = %d, --strategy auto)\n", task.N);
+  if (!o.quiet) std::printf("stride mpc: the offline plan (N = %d, --strategy auto)\n", tracked.N);
   const backends::SolveResult plan = mpc::offline_plan(task, rc.mpc, *solver, base);
   if (plan.status == backends::SolveStatus::kInvalidOption) {
     std::fprintf(stderr, "stride mpc: %s\n", plan.message.c_str());
@@ -158,11 +173,11 @@ int run_mpc_command(const MpcCommandOptions& o) {
   backends::SolveOptions step = base;
   if (rc.backend == "ipopt" && !step.options.count("tol")) step.defaults["tol"] = rc.mpc_tolerance;
   mpc::ClosedLoopResult closed;
-  const bool plan_fits = plan.x.size() == problem::Layout(task).num_variables();
+  const bool plan_fits = plan.x.size() == problem::Layout(tracked).num_variables();
   const bool closed_ran = plan.converged() && !StopOnSigint::requested();
   if (closed_ran) {
     double next_report = 1;
-    closed = mpc::run_mpc(task, rc.mpc, *solver, step, plan, [&](const mpc::StepLog& s) {
+    closed = mpc::run_mpc(tracked, rc.mpc, *solver, step, plan, [&](const mpc::StepLog& s) {
       if (o.quiet || s.time < next_report) return;
       next_report += 1;
       std::printf("stride mpc: t = %.2f s: %d iterations, %s, %.2f ms%s\n", s.time, s.iterations,
@@ -171,10 +186,21 @@ int run_mpc_command(const MpcCommandOptions& o) {
       std::fflush(stdout);
     });
   }
-  // The plan's last iterate is replayed even when it did not converge (labelled so); one that
-  // is not on the task's grid (none came back) has nothing to replay.
-  const mpc::ClosedLoopResult open =
-      plan_fits ? mpc::replay_open_loop(task, rc.mpc, plan) : mpc::ClosedLoopResult{};
+  // The baselines, each plan's last iterate replayed even when it did not converge (labelled
+  // so); a plan not on its grid (none came back) has nothing to replay.
+  std::vector<Baseline> baselines;
+  for (const problem::ProblemConfig* grid : {&fine, &task}) {
+    if (StopOnSigint::requested()) break;
+    if (grid == &task && task.N == fine.N) break;  // one grid: one baseline
+    Baseline b{grid->N, grid->N == tracked.N ? plan : backends::SolveResult{}, {}};
+    if (grid->N != tracked.N) {
+      if (!o.quiet) std::printf("stride mpc: the open-loop baseline's plan (N = %d)\n", grid->N);
+      b.plan = mpc::solve_plan(*grid, *solver, base);
+    }
+    if (b.plan.x.size() != problem::Layout(*grid).num_variables()) continue;
+    b.replay = mpc::replay_open_loop(*grid, rc.mpc, b.plan);
+    baselines.push_back(std::move(b));
+  }
 
   const std::unique_ptr<OutputDir> made = open_output_dir(o.out, "mpc");
   if (!made) return exit_status(ExitCode::kBadInput);
@@ -182,11 +208,14 @@ int run_mpc_command(const MpcCommandOptions& o) {
   std::ofstream((root / "config.yaml").string()) << to_yaml(rc);
   nlohmann::json outputs = {"summary.json", "config.yaml"};
   if (plan_fits) {
-    problem::CollocationNlp nlp(task);
+    problem::CollocationNlp nlp(tracked);
     write_trajectory((root / "plan.csv").string(), nlp, plan.x);
-    write_samples(root / "open_loop.csv", task.model, open.trajectory);
     outputs.push_back("plan.csv");
-    outputs.push_back("open_loop.csv");
+  }
+  for (const Baseline& b : baselines) {
+    const std::string file = baseline_file(b, fine.N);
+    write_samples(root / file, task.model, b.replay.trajectory);
+    outputs.push_back(file);
   }
   if (closed_ran) {
     write_samples(root / "closed_loop.csv", task.model, closed.trajectory);
@@ -201,10 +230,10 @@ int run_mpc_command(const MpcCommandOptions& o) {
     return q;
   };
   const double plant_slope = task.slope + rc.mpc.mismatch.slope_offset;
-  if (closed_ran || plan_fits) {
+  if (closed_ran || !baselines.empty()) {
     write_animation(
         (root / "animation.html").string(), task.model, plant_slope, rc.mpc.control_period,
-        poses(closed_ran ? closed.trajectory : open.trajectory),
+        poses(closed_ran ? closed.trajectory : baselines[0].replay.trajectory),
         closed_ran ? "MPC on the plant, executed motion" : "open-loop replay on the plant");
     outputs.push_back("animation.html");
   }
@@ -215,14 +244,15 @@ int run_mpc_command(const MpcCommandOptions& o) {
     for (const double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json());
     return a;
   };
-  const mpc::FinalBox box = mpc::final_box(task, rc.mpc);
+  const mpc::FinalBox box = mpc::final_box(tracked, rc.mpc);
   nlohmann::json s;
   s["stride_version"] = STRIDE_VERSION;
   s["offline_plan"] = {{"status", std::string(backends::status_name(plan.status))},
                        {"converged", plan.converged()},
                        {"objective", plan.objective},
                        {"iterations", plan.iterations},
-                       {"N", task.N}};
+                       {"N", tracked.N},
+                       {"grid", mpc::reference_grid_name(rc.mpc.reference)}};
   s["mpc"] = {{"control_period", rc.mpc.control_period},
               {"horizon", rc.mpc.horizon},
               {"intervals", rc.mpc.intervals},
@@ -230,6 +260,8 @@ int run_mpc_command(const MpcCommandOptions& o) {
               {"max_iterations", rc.mpc.max_iterations},
               {"shrinking", mpc::shrinking_name(rc.mpc.shrinking)},
               {"final_tolerance", {{"q", widths(box.q)}, {"qd", widths(box.qd)}}},
+              {"final_coordinates", mpc::final_coordinates_name(rc.mpc.final_coordinates)},
+              {"reference", mpc::reference_grid_name(rc.mpc.reference)},
               {"delay", mpc::delay_name(rc.mpc.delay)},
               {"step_limit", mpc::step_limit_name(rc.mpc.step_limit)},
               {"plant_step", rc.mpc.plant_step}};
@@ -250,9 +282,14 @@ int run_mpc_command(const MpcCommandOptions& o) {
                        : "the offline plan did not converge (" +
                              std::string(backends::status_name(plan.status)) + ")"}};
   }
-  if (plan_fits) {
-    s["open_loop"] = task_json(task, open);
-    s["open_loop"]["plan_converged"] = plan.converged();
+  // open_loop: the plan on the controller's grid replayed (the fair baseline); open_loop_task_grid:
+  // the plan on problem.N, where that is another grid.
+  for (const Baseline& b : baselines) {
+    nlohmann::json& j = s[b.N == fine.N ? "open_loop" : "open_loop_task_grid"];
+    j = task_json(task, b.replay);
+    j["plan_N"] = b.N;
+    j["plan_converged"] = b.plan.converged();
+    j["file"] = baseline_file(b, fine.N);
   }
   // The CSV columns by kind, so that a reader (plot_mpc.py) follows the model: the travelling
   // coordinate as configured, the joints' positions apart from their rates.
@@ -283,9 +320,12 @@ int run_mpc_command(const MpcCommandOptions& o) {
   made->commit();
 
   const auto verdict = [&](const char* name, const nlohmann::json& t) {
-    std::printf("stride mpc: %s: task %s, position error %.4f, speed %.4f at T%s\n", name,
-                t["met"].get<bool>() ? "met" : "not met", t["position_error"].get<double>(),
-                t["speed"].get<double>(), t["plant_ok"].get<bool>() ? "" : " (the plant failed)");
+    std::printf(
+        "stride mpc: %s: task %s (worst %s at %.2fx its tolerance), travel error %.4f, "
+        "speed %.4f at T%s\n",
+        name, t["met"].get<bool>() ? "met" : "not met", t["worst"].get<std::string>().c_str(),
+        t["worst_ratio"].get<double>(), t["position_error"].get<double>(), t["speed"].get<double>(),
+        t["plant_ok"].get<bool>() ? "" : " (the plant failed)");
   };
   if (closed_ran) {
     if (closed.interrupted) {
@@ -306,7 +346,12 @@ int run_mpc_command(const MpcCommandOptions& o) {
     std::printf("stride mpc: %s: no closed loop\n",
                 s["closed_loop"]["reason"].get<std::string>().c_str());
   }
-  if (plan_fits) verdict("open loop", s["open_loop"]);
+  for (const char* name : {"open_loop", "open_loop_task_grid"}) {
+    if (!s.contains(name)) continue;
+    const std::string label =
+        "open loop (the plan of N = " + std::to_string(s[name]["plan_N"].get<int>()) + ")";
+    verdict(label.c_str(), s[name]);
+  }
   std::printf("  results in %s\n", o.out.c_str());
   if (StopOnSigint::requested()) return exit_status(ExitCode::kInterrupted);
   const bool ran = plan.converged() && closed.plant_ok;

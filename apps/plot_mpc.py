@@ -31,6 +31,7 @@ def table(name):
 
 
 plan, closed, open_loop = table("plan.csv"), table("closed_loop.csv"), table("open_loop.csv")
+open_coarse = table("open_loop_task_grid.csv")
 steps = table("steps.csv")
 columns = summary["columns"]
 travel = columns["travel"]
@@ -47,6 +48,10 @@ for ax, names, title in ((axes[0][0], [travel], f"travel ({travel})"),
             ax.plot(closed["t"], closed[c], lw=1.5, label=f"{c} MPC")
         if open_loop:
             ax.plot(open_loop["t"], open_loop[c], ":", lw=1, label=f"{c} open loop")
+        if open_coarse:
+            n = summary["open_loop_task_grid"]["plan_N"]
+            ax.plot(open_coarse["t"], open_coarse[c], ":", lw=0.8, alpha=0.6,
+                    label=f"{c} open loop, N = {n}")
     ax.set_title(title)
     ax.set_xlabel("t (s)")
     ax.legend(fontsize=7)

@@ -121,7 +121,8 @@ std::vector<Key<RunConfig>> make_run_keys() {
            .range = problem::closed(0, problem::Range::kInf),
            .sizing = problem::Sizing::kPerCoordinate,
            .optional = true,
-           .default_note = "0.002 on problem.travel_joint, .inf on the others"},
+           .default_note = "a tenth of the task criterion's tolerance on mpc.final_coordinates "
+                           "(0.002 on the travelling coordinate), .inf on the others"},
           [](auto& r) -> auto& { return r.mpc.final_tolerance_q; }),
       problem::key<R>(
           {.name = "mpc.final_tolerance.qd",
@@ -131,8 +132,44 @@ std::vector<Key<RunConfig>> make_run_keys() {
            .range = problem::closed(0, problem::Range::kInf),
            .sizing = problem::Sizing::kPerCoordinate,
            .optional = true,
-           .default_note = "0.01 on problem.travel_joint, .inf on the others"},
+           .default_note = "a fifth of the task criterion's tolerance on mpc.final_coordinates "
+                           "(0.01 on the travelling coordinate), .inf on the others"},
           [](auto& r) -> auto& { return r.mpc.final_tolerance_qd; }),
+      problem::key<R>(
+          {.name = "mpc.reference",
+           .kind = ValueKind::kWord,
+           .meaning = "the grid of the offline plan the controller tracks: the task's "
+                      "(problem.N) or the controller's (intervals of a step's length)",
+           .words = {"task", "controller"}},
+          [](const R& r) -> KeyValue {
+            return std::string(mpc::reference_grid_name(r.mpc.reference));
+          },
+          [](R& r, const KeyValue& v) {
+            r.mpc.reference = std::get<std::string>(v) == "controller"
+                                  ? mpc::ReferenceGrid::kController
+                                  : mpc::ReferenceGrid::kTask;
+          }),
+      problem::key<R>(
+          {.name = "mpc.terminal_box",
+           .meaning = "a receding horizon ends within this many times the task criterion's "
+                      "tolerances of the reference's state (0: exactly on it)",
+           .range = problem::closed(0, 1e6)},
+          [](auto& r) -> auto& { return r.mpc.terminal_box; }),
+      problem::key<R>(
+          {.name = "mpc.final_coordinates",
+           .kind = ValueKind::kWord,
+           .meaning = "the coordinates the default final box holds (a tenth of the task "
+                      "criterion's position tolerance, a fifth of its rate tolerance): the "
+                      "travelling one, or every one the criterion judges",
+           .words = {"travel", "task"}},
+          [](const R& r) -> KeyValue {
+            return std::string(mpc::final_coordinates_name(r.mpc.final_coordinates));
+          },
+          [](R& r, const KeyValue& v) {
+            r.mpc.final_coordinates = std::get<std::string>(v) == "task"
+                                          ? mpc::FinalCoordinates::kTask
+                                          : mpc::FinalCoordinates::kTravel;
+          }),
       problem::key<R>(
           {.name = "mpc.max_step_seconds",
            .meaning = "each step's time budget, kept as mpc.step_limit says; 0: 0.7 of the "

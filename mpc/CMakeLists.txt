@@ -2,6 +2,7 @@ stride_library(mpc
   src/closed_loop.cpp
   src/controller.cpp
   src/horizon_shift.cpp
+  src/task_criterion.cpp
   src/plant.cpp
 )
 # Eigen is header-only and used inside the sources alone: nothing for users to find.

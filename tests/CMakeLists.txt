@@ -59,5 +59,6 @@ stride_add_test(stride_strategies_tests strategies/continuation_test.cpp
   strategies/race_test.cpp)
 target_link_libraries(stride_strategies_tests PRIVATE stride::strategies)
 
-stride_add_test(stride_mpc_tests mpc/plant_test.cpp mpc/controller_test.cpp)
+stride_add_test(stride_mpc_tests mpc/plant_test.cpp mpc/controller_test.cpp
+                mpc/task_criterion_test.cpp)
 target_link_libraries(stride_mpc_tests PRIVATE stride::mpc)

@@ -12,6 +12,7 @@
 
 #include "plan.hpp"
 #include "stride/mpc/horizon_shift.hpp"
+#include "stride/mpc/task_criterion.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/config_error.hpp"
 #include "stride/strategies/auto_strategy.hpp"
@@ -24,7 +25,8 @@ using Clock = std::chrono::steady_clock;
 
 /// Step k's problem: the task from `start` over `length` on `intervals`, from the measured state
 /// (kept inside the bounds, which the transcription fixes it to), to the task's final state when
-/// the horizon reaches T, else to the reference's state at its end; its first controls fixed to
+/// the horizon reaches T, else to the reference's state at its end (within MpcOptions::terminal_box
+/// of the criterion's tolerances); its first controls fixed to
 /// `u_fixed` (fixed_controls).
 problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, const MpcOptions& o,
                                       int intervals, const Horizon& h, std::span<const double> q,
@@ -54,6 +56,16 @@ problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, const 
     }
     c.q_final = qf;
     c.qd_final = qdf;
+    if (o.terminal_box > 0) {
+      const TaskCriterion criterion = task_criterion(task);
+      std::vector<double> bq(qf.size()), bqd(qf.size());
+      for (std::size_t i = 0; i < qf.size(); ++i) {
+        bq[i] = o.terminal_box * criterion.q[i];
+        bqd[i] = o.terminal_box * criterion.qd[i];
+      }
+      c.q_final_tolerance = bq;
+      c.qd_final_tolerance = bqd;
+    }
   }
   return c;
 }
@@ -249,15 +261,39 @@ void prepare_grid(const problem::ProblemConfig& task, const MpcOptions& o, Horiz
 }  // namespace
 
 FinalBox final_box(const problem::ProblemConfig& task, const MpcOptions& o) {
-  constexpr double kTravel = 0.002, kTravelSpeed = 0.01;  // the criterion's 1/10 and 1/5
+  constexpr double kPositionParts = 10, kRateParts = 5;  // a tenth, a fifth
   const std::size_t n = task.q_initial.size();
   FinalBox box{std::vector<double>(n, problem::ProblemConfig::kInf),
                std::vector<double>(n, problem::ProblemConfig::kInf)};
-  if (task.travel_joint < n) box.q[task.travel_joint] = kTravel;
-  if (task.travel_joint < n) box.qd[task.travel_joint] = kTravelSpeed;
+  const TaskCriterion criterion = task_criterion(task);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i != task.travel_joint && o.final_coordinates == FinalCoordinates::kTravel) continue;
+    box.q[i] = criterion.q[i] / kPositionParts;
+    box.qd[i] = criterion.qd[i] / kRateParts;
+  }
   if (o.final_tolerance_q) box.q = *o.final_tolerance_q;
   if (o.final_tolerance_qd) box.qd = *o.final_tolerance_qd;
   return box;
+}
+
+const char* reference_grid_name(ReferenceGrid g) {
+  return g == ReferenceGrid::kController ? "controller" : "task";
+}
+
+problem::ProblemConfig controller_grid_task(const problem::ProblemConfig& task,
+                                            const MpcOptions& o) {
+  problem::ProblemConfig c = task;
+  const double step = std::min(o.horizon, task.T) / o.intervals;
+  c.N = std::max(2, static_cast<int>(std::lround(task.T / step)));
+  return c;
+}
+
+problem::ProblemConfig reference_task(const problem::ProblemConfig& task, const MpcOptions& o) {
+  return o.reference == ReferenceGrid::kController ? controller_grid_task(task, o) : task;
+}
+
+const char* final_coordinates_name(FinalCoordinates f) {
+  return f == FinalCoordinates::kTask ? "task" : "travel";
 }
 
 std::vector<int> grid_intervals(const problem::ProblemConfig& task, const MpcOptions& o) {
@@ -357,12 +393,17 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
   return warnings;
 }
 
+backends::SolveResult solve_plan(const problem::ProblemConfig& grid, backends::Solver& solver,
+                                 const backends::SolveOptions& base) {
+  const strategies::StrategyResult r =
+      strategies::run_auto(grid, solver, strategies::WarmStartMode::kIpopt, base);
+  return r.answer().result;
+}
+
 backends::SolveResult offline_plan(const problem::ProblemConfig& task, const MpcOptions& o,
                                    backends::Solver& solver, const backends::SolveOptions& base) {
   check_options(task, o);
-  const strategies::StrategyResult r =
-      strategies::run_auto(task, solver, strategies::WarmStartMode::kIpopt, base);
-  return r.answer().result;
+  return solve_plan(reference_task(task, o), solver, base);
 }
 
 Command command_of(const Plan& plan, double t) {
@@ -405,8 +446,8 @@ struct Controller::State {
 
 Controller::Controller(const problem::ProblemConfig& task, const MpcOptions& o,
                        backends::Solver& solver, const backends::SolveOptions& base)
-    : s_(std::make_unique<State>(task, o, solver, base)) {
-  check_options(task, o);
+    : s_(std::make_unique<State>(reference_task(task, o), o, solver, base)) {
+  check_options(s_->task, o);
 }
 
 Controller::~Controller() = default;
@@ -414,7 +455,7 @@ Controller::Controller(Controller&&) noexcept = default;
 Controller& Controller::operator=(Controller&&) noexcept = default;
 
 backends::SolveResult Controller::prepare() {
-  backends::SolveResult plan = offline_plan(s_->task, s_->o, s_->solver, s_->base);
+  backends::SolveResult plan = solve_plan(s_->task, s_->solver, s_->base);
   if (plan.converged()) prepare(plan);
   return plan;
 }

@@ -182,9 +182,10 @@ TEST(Mpc, AShrinkingHorizonKeepsItsIntervalsLengthWithFewerOfThem) {
   }
 }
 
-TEST(Mpc, TheFinalBoxIsTheTravellingCoordinatesUnlessGiven) {
+TEST(Mpc, TheFinalBoxIsTheTravellingCoordinatesWhenAskedUnlessGiven) {
   const problem::ProblemConfig task = short_task();
   MpcOptions o = short_options();
+  o.final_coordinates = FinalCoordinates::kTravel;
   const FinalBox box = final_box(task, o);
   const double inf = problem::ProblemConfig::kInf;
   EXPECT_EQ(box.q, (std::vector<double>{0.002, inf, inf}));

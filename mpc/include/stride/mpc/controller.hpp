@@ -63,6 +63,28 @@ const char* shrinking_name(Shrinking s);
 /// (docs/experiments.md, MPC).
 inline constexpr double kStepTimeShare = 0.7;
 
+/// Which coordinates the default final box holds (final_box).
+enum class FinalCoordinates {
+  /// The travelling coordinate alone, the others free within their bounds.
+  kTravel,
+  /// Every coordinate the task's criterion judges (task_criterion.hpp).
+  kTask,
+};
+
+/// "travel" or "task" (the configuration's words).
+const char* final_coordinates_name(FinalCoordinates f);
+
+/// The grid of the controller's reference, the offline plan.
+enum class ReferenceGrid {
+  /// The task's own, problem.N intervals over [0, T].
+  kTask,
+  /// The controller's: intervals of a step's length (controller_grid_task).
+  kController,
+};
+
+/// "task" or "controller" (the configuration's words).
+const char* reference_grid_name(ReferenceGrid g);
+
 /// How a step's time budget is kept.
 enum class StepLimit {
   /// The solver's time limit, checked between iterations: the iteration that crosses it still
@@ -105,8 +127,21 @@ struct MpcOptions {
   Shrinking shrinking = Shrinking::kFewerIntervals;
   /// The horizon that ends at T ends in a box around the task's final state of these half-widths
   /// per coordinate (ProblemConfig::q_final_tolerance; zeros: exactly on it, the old default).
-  /// Absent: final_box's default, the task's criterion (the travelling coordinate) and no more.
+  /// Absent: final_box's default, a share of the task's criterion (final_coordinates says which).
   std::optional<std::vector<double>> final_tolerance_q, final_tolerance_qd;
+  /// kTask: the whole-task criterion judges every coordinate, and a box on the travelling one
+  /// alone met none of 76 runs by it (docs/experiments.md, MPC off its table).
+  FinalCoordinates final_coordinates = FinalCoordinates::kTask;
+  /// A receding horizon ends within this many times the task criterion's tolerances of the
+  /// reference's state (task_criterion.hpp), per coordinate; 0: exactly on it. Why: a plant the
+  /// disturbance has put where the reference's state at t + H cannot be reached makes an exact
+  /// end infeasible, and an infeasible step's plan is not used.
+  double terminal_box = 0;
+  /// The grid of the offline plan the controller tracks (controller_grid_task).
+  /// Measured on the whole-task criterion with final_coordinates = kTask: the controller's
+  /// grid met 18 of 40 runs of issue M's table and 7 of 36 off it, the task's 3 of 36 off it
+  /// (docs/experiments.md, MPC off its table).
+  ReferenceGrid reference = ReferenceGrid::kController;
   /// Where each step's barrier starts (SolveOptions::initial_barrier): the last plan is nearly
   /// optimal, and a barrier restarted at 1e-4 leaves it (median 38 iterations a step against 5 at
   /// 1e-6 with the plant as the model; 1e-8 and 1e-9 lost steps: docs/experiments.md, MPC).
@@ -135,12 +170,22 @@ struct MpcOptions {
   Delay delay = Delay::kPeriod;
 };
 
-/// The box the horizon that ends at T ends in: MpcOptions::final_tolerance_q/qd, or by default
-/// 2 mm and 1 cm/s on the task's travelling coordinate, the others free within their bounds. Why:
-/// the exact final pose made the steps near T re-plan the contact (hundreds of iterations under
-/// a mismatch, docs/experiments.md, MPC); the criterion asks for 2 cm and 5 cm/s on the
-/// travelling coordinate only, and the box is a tenth and a fifth of it so that the last held
-/// plan's drift stays inside.
+/// The task on the controller's grid: N such that T / N is a step's interval,
+/// min(horizon, T) / intervals. The fair open-loop baseline's plan is solved on it.
+problem::ProblemConfig controller_grid_task(const problem::ProblemConfig& task,
+                                            const MpcOptions& o);
+
+/// The task whose plan the controller tracks: `task`, or under ReferenceGrid::kController the
+/// task on the controller's grid.
+problem::ProblemConfig reference_task(const problem::ProblemConfig& task, const MpcOptions& o);
+
+/// The box the horizon that ends at T ends in: MpcOptions::final_tolerance_q/qd, or by default a
+/// tenth of the criterion's position tolerance and a fifth of its rate tolerance
+/// (task_criterion.hpp: 2 mm and 1 cm/s on the travelling coordinate) on the coordinates
+/// MpcOptions::final_coordinates names, the others free within their bounds. Why a box: the exact
+/// final pose made the steps near T re-plan the contact (hundreds of iterations under a
+/// mismatch, docs/experiments.md, MPC); why a share of the criterion: the last held plan's drift
+/// stays inside it.
 struct FinalBox {
   std::vector<double> q, qd;
 };
@@ -178,8 +223,13 @@ struct StepLog {
   double violation = 0, start_violation = 0;
 };
 
-/// The offline plan: the task solved on its own grid (task.N over [0, T]) by `--strategy auto`:
-/// the controller's reference and first plan, and what open-loop replay applies.
+/// A plan of `grid` exactly as configured (its N over [0, T]) by `--strategy auto`: what an
+/// open-loop baseline replays.
+backends::SolveResult solve_plan(const problem::ProblemConfig& grid, backends::Solver& solver,
+                                 const backends::SolveOptions& base);
+
+/// The offline plan: solve_plan of reference_task(task, o) (options checked first): the
+/// controller's reference and first plan, on the grid a Controller of (task, o) expects.
 backends::SolveResult offline_plan(const problem::ProblemConfig& task, const MpcOptions& o,
                                    backends::Solver& solver, const backends::SolveOptions& base);
 
@@ -211,18 +261,20 @@ struct Command {
 /// measurement is (run_mpc: the first control period after the step's compute).
 class Controller {
  public:
-  /// Copies the task and the options (checked: check_options); `solver` must outlive it.
+  /// Copies reference_task(task, o) and the options (checked: check_options); `solver` must
+  /// outlive it.
   Controller(const problem::ProblemConfig& task, const MpcOptions& o, backends::Solver& solver,
              const backends::SolveOptions& base);
   ~Controller();
   Controller(Controller&&) noexcept;
   Controller& operator=(Controller&&) noexcept;
 
-  /// The offline plan solved (offline_plan), then prepare(plan) when it converged. Its result
-  /// either way: a controller whose plan failed is not prepared.
+  /// The offline plan of task() solved (offline_plan), then prepare(plan) when it converged.
+  /// Its result either way: a controller whose plan failed is not prepared.
   backends::SolveResult prepare();
-  /// `plan` (on the task's grid: task.N intervals over [0, T]; throws std::invalid_argument
-  /// otherwise) as the reference and first plan; every horizon's grid recorded and analysed.
+  /// `plan` (on the reference's grid: task().N intervals over [0, T]; throws
+  /// std::invalid_argument otherwise) as the reference and first plan; every horizon's grid
+  /// recorded and analysed.
   void prepare(const backends::SolveResult& plan);
   bool prepared() const;
   /// The wall time of the last prepare(plan) (s).

@@ -28,8 +28,10 @@ problem:
   q_upper: [.inf, 1.5707963267948966, 0, 1.2]
   u_max: [50, 50, 20]
 # stride mpc: the settings the walker was measured with (docs/experiments.md, MPC): a 1.0 s
-# horizon of 100 intervals and a real-time-iteration cap of 3 a step (met 8 of 9 runs; caps of 5
-# and 8 met 2 of 4 each: the walker's iterations cost 2.8 ms).
+# horizon of 100 intervals and a real-time-iteration cap of 3 a step (caps of 5 and 8 met 2 of 4
+# each: the walker's iterations cost 2.8 ms). With the defaults of issue O (the reference on the
+# controller's grid, the final box on every coordinate) it met 8 of 8 runs by the task's whole
+# criterion (`python3 bench/mpc_tables.py run BIN OUT walker`).
 mpc:
   horizon: 1.0
   intervals: 100

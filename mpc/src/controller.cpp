@@ -382,9 +382,10 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
   }
   // The reference is interpolated onto the controller's grid: much coarser, it is a motion the
   // plant does not follow (N = 40 against 10 ms intervals: the PRR ended 7.6 m off).
-  const double plan_step = task.T / task.N, step = span / o.intervals;
+  const int plan_N = reference_task(task, o).N;
+  const double plan_step = task.T / plan_N, step = span / o.intervals;
   if (plan_step > kCoarsePlanRatio * step) {
-    warnings.push_back("problem.N = " + std::to_string(task.N) +
+    warnings.push_back("problem.N = " + std::to_string(plan_N) +
                        ": the offline plan's intervals (" + number(plan_step) +
                        " s) are more than " + number(kCoarsePlanRatio) + "x the controller's (" +
                        number(step) +

@@ -423,8 +423,11 @@ TEST(Controller, RefusesSettingsItCannotCarryOutNamingTheKeyAndWarnsOfDoubtfulOn
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].find("mpc.horizon"), std::string::npos) << w[0];
   problem::ProblemConfig coarse = task;
-  coarse.N = 10;  // 200 ms intervals against 25 ms
-  w = check_options(coarse, short_options());
+  coarse.N = 10;  // 200 ms intervals against 25 ms, tracked where mpc.reference = task
+  o = short_options();
+  EXPECT_TRUE(check_options(coarse, o).empty());  // the reference is on the controller's grid
+  o.reference = ReferenceGrid::kTask;
+  w = check_options(coarse, o);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].find("problem.N"), std::string::npos) << w[0];
 }

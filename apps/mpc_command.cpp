@@ -92,7 +92,7 @@ nlohmann::json task_json(const problem::ProblemConfig& task, const mpc::ClosedLo
           {"max_bound_violation", r.max_bound_violation},
           {"plant_ok", r.plant_ok},
           {"plant_failure", r.failure},
-          {"criterion", mpc::task_criterion(task).text}};
+          {"criterion", mpc::criterion_text(task)}};
 }
 
 nlohmann::json steps_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {

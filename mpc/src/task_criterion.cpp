@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <tuple>
 
@@ -13,9 +12,8 @@ namespace stride::mpc {
 
 TaskCriterion task_criterion(const problem::ProblemConfig& task) {
   const std::size_t n = task.model.dof();
-  const double inf = std::numeric_limits<double>::infinity();
-  TaskCriterion c{
-      std::vector<double>(n, kTravelTolerance), std::vector<double>(n, kTravelSpeedTolerance), {}};
+  TaskCriterion c{std::vector<double>(n, kTravelTolerance),
+                  std::vector<double>(n, kTravelSpeedTolerance)};
   for (std::size_t i = 0; i < n; ++i) {
     if (task.model.joints[i].type == problem::JointType::kRevolute && i != task.travel_joint) {
       double reach = 0;
@@ -26,27 +24,24 @@ TaskCriterion task_criterion(const problem::ProblemConfig& task) {
     }
     if (task.q_final_tolerance) c.q[i] = std::max(c.q[i], (*task.q_final_tolerance)[i]);
     if (task.qd_final_tolerance) c.qd[i] = std::max(c.qd[i], (*task.qd_final_tolerance)[i]);
-    if (std::isinf(c.q[i])) c.q[i] = inf;
   }
+  return c;
+}
+
+std::string criterion_text(const problem::ProblemConfig& task) {
+  const TaskCriterion c = task_criterion(task);
+  const std::size_t n = c.q.size();
+  const auto width = [](double w) {
+    return std::isinf(w) ? std::string("free") : "+-" + problem::number_text(w);
+  };
   std::ostringstream os;
   os << "the final state within";
   for (std::size_t i = 0; i < n; ++i) {
     const std::string& name = task.model.joints[i].coordinate;
-    os << (i ? "; " : " ") << name << " ";
-    if (std::isinf(c.q[i])) {
-      os << "free";
-    } else {
-      os << "+-" << problem::number_text(c.q[i]);
-    }
-    os << ", " << problem::rate_name(name) << " ";
-    if (std::isinf(c.qd[i])) {
-      os << "free";
-    } else {
-      os << "+-" << problem::number_text(c.qd[i]);
-    }
+    os << (i ? "; " : " ") << name << " " << width(c.q[i]) << ", " << problem::rate_name(name)
+       << " " << width(c.qd[i]);
   }
-  c.text = os.str();
-  return c;
+  return os.str();
 }
 
 TaskOutcome judge_task(const problem::ProblemConfig& task, std::span<const double> q,

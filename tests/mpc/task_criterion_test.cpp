@@ -18,7 +18,8 @@ TEST(TaskCriterion, ThePrrsTolerancesFollowFromTheTravelsAndEachJointsReach) {
   // q1 travels; q2 moves a 1 m chain (thigh and shank), q3 the 0.5 m shank.
   EXPECT_EQ(c.q, (std::vector<double>{0.02, 0.02, 0.04}));
   EXPECT_EQ(c.qd, (std::vector<double>{0.05, 0.05, 0.1}));
-  EXPECT_NE(c.text.find("q3 +-0.04"), std::string::npos) << c.text;
+  const std::string text = criterion_text(prr);
+  EXPECT_NE(text.find("q3 +-0.04"), std::string::npos) << text;
 }
 
 TEST(TaskCriterion, AFinalStateIsJudgedOnEveryCoordinateAndTheWorstIsNamed) {

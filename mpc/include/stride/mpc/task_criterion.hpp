@@ -25,10 +25,13 @@ inline constexpr double kShortestReach = 0.1;
 /// The tolerance of each coordinate's position and rate at T; infinite: not judged.
 struct TaskCriterion {
   std::vector<double> q, qd;
-  std::string text;  // what it asks, for a report
 };
 
+/// Called by every step whose horizon ends at T (final_box): numbers only.
 TaskCriterion task_criterion(const problem::ProblemConfig& task);
+
+/// What the criterion asks, for a report: "the final state within q1 +-0.02, q1_dot +-0.05; ...".
+std::string criterion_text(const problem::ProblemConfig& task);
 
 /// A final state judged by the criterion.
 struct TaskOutcome {

@@ -9,6 +9,7 @@
 #include "key_yaml.hpp"
 #include "run_config.hpp"
 #include "run_keys.hpp"
+#include "stride/mpc/mpc_keys.hpp"
 #include "stride/problem/config_keys.hpp"
 
 namespace stride::apps {
@@ -75,7 +76,7 @@ std::vector<ConfigKey> make_keys() {
                   "continuation: the stages solved before the problem, as overrides of it",
                   "(required)"});
   add_rows(rows, "", run_keys(), defaults, "mpc.");
-  add_rows(rows, "mpc.pushes[].", push_keys(), mpc::Push{});
+  add_rows(rows, "mpc.pushes[].", mpc::push_keys(), mpc::Push{});
   return rows;
 }
 

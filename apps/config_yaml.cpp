@@ -9,6 +9,7 @@
 #include "run_config.hpp"
 #include "run_keys.hpp"
 #include "strategy_registry.hpp"
+#include "stride/mpc/mpc_keys.hpp"
 #include "stride/problem/config_keys.hpp"
 
 namespace stride::apps {
@@ -105,7 +106,7 @@ std::string to_yaml(const RunConfig& r) {
       e << YAML::Key << "pushes" << YAML::Value << YAML::BeginSeq;
       for (const mpc::Push& p : r.mpc.pushes) {
         e << YAML::Flow << YAML::BeginMap;
-        write_keys(e, push_keys(), p);
+        write_keys(e, mpc::push_keys(), p);
         e << YAML::EndMap;
       }
       e << YAML::EndSeq;

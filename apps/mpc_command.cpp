@@ -50,16 +50,18 @@ void write_steps(const fs::path& path, const std::vector<mpc::StepLog>& steps) {
   std::ofstream out(path);
   out << "t,horizon,intervals,iterations,status,used,wall_ms,solve_ms,eval_ms,linear_solver_ms,"
          "factorizations,inertia_corrections,applied_at,overrun,objective,violation,"
-         "start_violation,fixed_intervals\n";
+         "start_violation,fixed_intervals,rollout_intervals,rollout_ms\n";
   char buf[256];
   for (const mpc::StepLog& s : steps) {
     std::snprintf(
         buf, sizeof buf,
-        "%.6f,%.6f,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%lld,%d,%.6f,%d,%.10g,%.3g,%.3g,%d\n", s.time,
-        s.horizon, s.intervals, s.iterations, std::string(backends::status_name(s.status)).c_str(),
-        s.used ? 1 : 0, 1e3 * s.wall_s, 1e3 * s.solve_s, 1e3 * s.eval_s, 1e3 * s.linear_solver_s,
+        "%.6f,%.6f,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%lld,%d,%.6f,%d,%.10g,%.3g,%.3g,%d,%d,%.4f\n",
+        s.time, s.horizon, s.intervals, s.iterations,
+        std::string(backends::status_name(s.status)).c_str(), s.used ? 1 : 0, 1e3 * s.wall_s,
+        1e3 * s.solve_s, 1e3 * s.eval_s, 1e3 * s.linear_solver_s,
         static_cast<long long>(s.factorizations), s.inertia_corrections, s.applied_at,
-        s.overrun ? 1 : 0, s.objective, s.violation, s.start_violation, s.fixed_intervals);
+        s.overrun ? 1 : 0, s.objective, s.violation, s.start_violation, s.fixed_intervals,
+        s.rollout_intervals, 1e3 * s.rollout_s);
     out << buf;
   }
 }
@@ -259,6 +261,11 @@ int run_mpc_command(const MpcCommandOptions& o) {
               {"step", std::min(rc.mpc.horizon, task.T) / rc.mpc.intervals},
               {"max_iterations", rc.mpc.max_iterations},
               {"shrinking", mpc::shrinking_name(rc.mpc.shrinking)},
+              {"terminal_weight", rc.mpc.terminal_weight},
+              {"step_start", mpc::step_start_name(rc.mpc.step_start)},
+              {"feedback",
+               {{"kp", mpc::feedback_gains(task, rc.mpc).kp},
+                {"kd", mpc::feedback_gains(task, rc.mpc).kd}}},
               {"final_tolerance", {{"q", widths(box.q)}, {"qd", widths(box.qd)}}},
               {"final_coordinates", mpc::final_coordinates_name(rc.mpc.final_coordinates)},
               {"reference", mpc::reference_grid_name(rc.mpc.reference)},

@@ -15,6 +15,7 @@
 #include "key_yaml.hpp"
 #include "run_keys.hpp"
 #include "strategy_registry.hpp"
+#include "stride/mpc/mpc_keys.hpp"
 #include "stride/problem/config_keys.hpp"
 
 namespace stride::apps {
@@ -157,7 +158,7 @@ void read_stages(const YAML::Node& n, RunConfig& r) {
 void read_mpc(const YAML::Node& n, RunConfig& r) {
   r.mpc_given = true;
   if (n["pushes"]) {
-    r.mpc.pushes = read_elements(n["pushes"], "mpc.pushes", push_keys(), &default_push);
+    r.mpc.pushes = read_elements(n["pushes"], "mpc.pushes", mpc::push_keys(), &mpc::default_push);
   }
   check_mpc(r);
 }

@@ -13,7 +13,8 @@ namespace {
 /// their times.
 class Simulation {
  public:
-  using Source = std::function<Command(double)>;
+  /// The command at a time and the plant's state then (a feedback re-reads it each step).
+  using Source = std::function<Command(double, const PlantState&)>;
 
   Simulation(const problem::ProblemConfig& task, const MpcOptions& o, Source source)
       : task_(task),
@@ -35,8 +36,9 @@ class Simulation {
   /// times. False when the plant failed (failure()).
   bool run_to(double until) {
     while (ok() && until - t_ > kSameTime) {
-      const Command c = source_(t_);
+      const Command c = source_(t_, state_);
       double next = std::min(until, c.until);
+      if (until - next <= kSameTime) next = until;  // a feedback's steps add up to it, nearly
       if (push_ < pushes_.size()) next = std::min(next, std::max(pushes_[push_].time, t_));
       if (next - t_ > kSameTime) {
         const AdvanceReport r = plant_.advance(state_, c.u, next - t_);
@@ -53,7 +55,7 @@ class Simulation {
     return ok();
   }
 
-  Sample sample() { return {t_, state_.q, state_.qd, source_(t_).u, state_.forces}; }
+  Sample sample() { return {t_, state_.q, state_.qd, source_(t_, state_).u, state_.forces}; }
 
   /// How far the plant is beyond the task's bounds.
   double bound_violation() const {
@@ -103,9 +105,22 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
   ClosedLoopResult out;
   out.plan = plan;
   out.preparation_wall_s = controller.preparation_wall_s();
-  Simulation sim(task, o, [&](double t) { return controller.command(t); });
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> unit(0.0, 1.0);
+  // A feedback reads the state at every plant step, with its own measurement noise (a stream of
+  // its own, so the steps' measurements are those of a run without it).
+  std::mt19937_64 feedback_rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
+  std::vector<double> fq, fqd;
+  Simulation sim(task, o, [&](double t, const PlantState& state) {
+    if (!controller.has_feedback()) return controller.command(t);
+    fq = state.q;
+    fqd = state.qd;
+    for (double& v : fq) v += o.noise_q * unit(feedback_rng);
+    for (double& v : fqd) v += o.noise_qd * unit(feedback_rng);
+    Command c = controller.command(t, fq, fqd);
+    c.until = t + o.plant_step;
+    return c;
+  });
   const double dt = o.control_period;
 
   long measurement = 1;  // the next measurement is at measurement * dt
@@ -163,7 +178,7 @@ ClosedLoopResult replay_open_loop(const problem::ProblemConfig& task, const MpcO
     throw std::invalid_argument(
         "stride::mpc::replay_open_loop: the plan is not on the task's grid");
   }
-  Simulation sim(task, o, [&](double t) { return command_of(replayed, t); });
+  Simulation sim(task, o, [&](double t, const PlantState&) { return command_of(replayed, t); });
   out.trajectory.push_back(sim.sample());
   for (long k = 1; sim.ok() && task.T - sim.time() > kSameTime; ++k) {
     if (!sim.run_to(std::min(static_cast<double>(k) * o.control_period, task.T))) break;

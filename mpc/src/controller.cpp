@@ -6,12 +6,14 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "plan.hpp"
 #include "stride/mpc/horizon_shift.hpp"
+#include "stride/mpc/rollout.hpp"
 #include "stride/mpc/task_criterion.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/config_error.hpp"
@@ -22,6 +24,29 @@ namespace stride::mpc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// The end of horizon `c` as a cost (MpcOptions::terminal_weight): `weight` times the squared
+/// distance from its final state in units of `scale_q`, `scale_qd` per coordinate, the bound on
+/// it lifted; an infinite unit costs nothing (the coordinate stays free), a zero one stays an
+/// exact bound.
+void soften_end(problem::ProblemConfig& c, const std::vector<double>& scale_q,
+                const std::vector<double>& scale_qd, double weight) {
+  const std::size_t n = scale_q.size();
+  // Filled in place (GCC 12 misreads locals moved into the optionals as a bad free).
+  std::vector<double>& wq = c.q_final_weight.emplace(n, 0.0);
+  std::vector<double>& wqd = c.qd_final_weight.emplace(n, 0.0);
+  std::vector<double>& tol_q = c.q_final_tolerance.emplace(n, 0.0);
+  std::vector<double>& tol_qd = c.qd_final_tolerance.emplace(n, 0.0);
+  const auto soften = [&](double unit, double& w, double& tol) {
+    if (unit == 0) return;  // exact
+    tol = problem::ProblemConfig::kInf;
+    if (std::isfinite(unit)) w = weight / (unit * unit);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    soften(scale_q[i], wq[i], tol_q[i]);
+    soften(scale_qd[i], wqd[i], tol_qd[i]);
+  }
+}
 
 /// Step k's problem: the task from `start` over `length` on `intervals`, from the measured state
 /// (kept inside the bounds, which the transcription fixes it to), to the task's final state when
@@ -45,6 +70,7 @@ problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, const 
     const FinalBox box = final_box(task, o);
     c.q_final_tolerance = box.q;
     c.qd_final_tolerance = box.qd;
+    if (o.terminal_weight > 0) soften_end(c, box.q, box.qd, o.terminal_weight);
   } else {
     std::vector<double> qf, qdf;
     state_at(reference.trajectory(), h.start + h.length, qf, qdf);
@@ -56,7 +82,10 @@ problem::ProblemConfig horizon_config(const problem::ProblemConfig& task, const 
     }
     c.q_final = qf;
     c.qd_final = qdf;
-    if (o.terminal_box > 0) {
+    if (o.terminal_weight > 0) {
+      const TaskCriterion criterion = task_criterion(task);
+      soften_end(c, criterion.q, criterion.qd, o.terminal_weight);
+    } else if (o.terminal_box > 0) {
       const TaskCriterion criterion = task_criterion(task);
       std::vector<double> bq(qf.size()), bqd(qf.size());
       for (std::size_t i = 0; i < qf.size(); ++i) {
@@ -276,6 +305,31 @@ FinalBox final_box(const problem::ProblemConfig& task, const MpcOptions& o) {
   return box;
 }
 
+FeedbackGains feedback_gains(const problem::ProblemConfig& task, const MpcOptions& o) {
+  const std::vector<std::size_t> joints = task.model.actuated_joints();
+  const std::size_t m = joints.size(), n = task.model.dof();
+  FeedbackGains g;
+  if (o.feedback_frequency > 0) {
+    // M's diagonal at the initial pose: inverse dynamics at rest, no gravity, unit accelerations.
+    std::vector<double> zero(n, 0.0), e(n, 0.0);
+    const double w = o.feedback_frequency;
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = joints[j];
+      e[i] = 1;
+      const double inertia =
+          problem::inverse_dynamics<double>(task.model, task.q_initial, zero, e, {0.0, 0.0})[i];
+      e[i] = 0;
+      g.kp.push_back(w * w * inertia);
+      g.kd.push_back(2 * o.feedback_damping * w * inertia);
+    }
+  }
+  if (o.feedback_kp) g.kp = *o.feedback_kp;
+  if (o.feedback_kd) g.kd = *o.feedback_kd;
+  if (!g.kp.empty() && g.kd.empty()) g.kd.assign(m, 0.0);
+  if (!g.kd.empty() && g.kp.empty()) g.kp.assign(m, 0.0);
+  return g;
+}
+
 const char* reference_grid_name(ReferenceGrid g) {
   return g == ReferenceGrid::kController ? "controller" : "task";
 }
@@ -317,6 +371,8 @@ const char* delay_name(Delay d) {
 const char* step_limit_name(StepLimit s) {
   return s == StepLimit::kDeadline ? "deadline" : "time_limit";
 }
+
+const char* step_start_name(StepStart s) { return s == StepStart::kRollout ? "rollout" : "shift"; }
 
 const char* shrinking_name(Shrinking s) {
   return s == Shrinking::kShorterIntervals ? "shorter_intervals" : "fewer_intervals";
@@ -362,6 +418,30 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
                         std::to_string(dof) + " entries (one per coordinate)");
     }
   };
+  const std::size_t actuated = task.model.num_actuated();
+  const auto per_actuated = [&](const char* key, const std::optional<std::vector<double>>& gains) {
+    if (!gains) return;
+    const std::vector<double>& v = *gains;
+    if (v.size() != actuated) {
+      throw ConfigError(key, std::to_string(v.size()) + " entries",
+                        std::to_string(actuated) + " entries (one per actuated joint)");
+    }
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      if (!(v[j] >= 0 && std::isfinite(v[j]))) {
+        throw ConfigError(std::string(key) + "[" + std::to_string(j) + "]", number(v[j]),
+                          "a finite gain >= 0");
+      }
+    }
+  };
+  if (!(o.feedback_frequency >= 0 && std::isfinite(o.feedback_frequency))) {
+    throw ConfigError("mpc.feedback.frequency", number(o.feedback_frequency),
+                      "a finite number >= 0 (rad/s; 0: no feedback unless gains are given)");
+  }
+  if (!(o.feedback_damping >= 0 && std::isfinite(o.feedback_damping))) {
+    throw ConfigError("mpc.feedback.damping", number(o.feedback_damping), "a finite number >= 0");
+  }
+  per_actuated("mpc.feedback.kp", o.feedback_kp);
+  per_actuated("mpc.feedback.kd", o.feedback_kd);
   per_coordinate("mpc.final_tolerance.q", o.final_tolerance_q);
   per_coordinate("mpc.final_tolerance.qd", o.final_tolerance_qd);
   for (std::size_t i = 0; i < o.pushes.size(); ++i) {
@@ -376,6 +456,22 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
     }
   }
   std::vector<std::string> warnings;
+  if (o.terminal_weight > 0 && o.terminal_box > 0) {
+    warnings.push_back("mpc.terminal_box = " + number(o.terminal_box) +
+                       " has no effect: mpc.terminal_weight = " + number(o.terminal_weight) +
+                       " makes every horizon's end a cost instead of a box");
+  }
+  // The feedback acts at every state the loop passes (the plant's steps): held over a step much
+  // longer than its period it lags (a step of 1/5 of the period of 20 rad/s: 60 ms).
+  constexpr double kFeedbackStepsPerPeriod = 5;
+  if (!feedback_gains(task, o).kp.empty() && o.feedback_frequency > 0 &&
+      o.plant_step * o.feedback_frequency > 2 * std::numbers::pi / kFeedbackStepsPerPeriod) {
+    warnings.push_back("mpc.plant.step = " + number(o.plant_step) +
+                       " s is more than a fifth of the joint feedback's period (mpc.feedback."
+                       "frequency = " +
+                       number(o.feedback_frequency) +
+                       " rad/s): held that long it lags (lower the step, or the frequency)");
+  }
   if (o.horizon > task.T) {
     warnings.push_back("mpc.horizon = " + number(o.horizon) + " is longer than problem.T = " +
                        number(task.T) + ": every step plans to T (a shrinking horizon)");
@@ -432,6 +528,9 @@ struct Controller::State {
   std::optional<Plan> reference;
   std::unique_ptr<HorizonGrids> grids;
   std::optional<Plan> current, pending;
+  /// The controller's model stepped on the horizons' interval (StepStart::kRollout).
+  std::unique_ptr<Plant> model;
+  FeedbackGains gains;
   double pending_at = 0;
   double preparation_wall_s = 0;
 
@@ -449,6 +548,7 @@ Controller::Controller(const problem::ProblemConfig& task, const MpcOptions& o,
                        backends::Solver& solver, const backends::SolveOptions& base)
     : s_(std::make_unique<State>(reference_task(task, o), o, solver, base)) {
   check_options(s_->task, o);
+  s_->gains = feedback_gains(s_->task, o);
 }
 
 Controller::~Controller() = default;
@@ -478,6 +578,11 @@ void Controller::prepare(const backends::SolveResult& plan) {
   for (const Horizon& h : s.grids->kinds()) {
     prepare_grid(s.task, s.o, *s.grids, h, *s.reference, s.solver, s.base);
   }
+  s.model.reset();
+  if (s.o.step_start == StepStart::kRollout) {
+    // The receding horizon's interval, the longest a step meets (a plant steps at most its step).
+    s.model = std::make_unique<Plant>(s.task, std::min(s.o.horizon, s.task.T) / s.o.intervals);
+  }
   s.current = s.reference;
   s.pending.reset();
   s.preparation_wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -485,6 +590,32 @@ void Controller::prepare(const backends::SolveResult& plan) {
 
 bool Controller::prepared() const { return s_->grids != nullptr; }
 double Controller::preparation_wall_s() const { return s_->preparation_wall_s; }
+bool Controller::has_feedback() const { return !s_->gains.kp.empty(); }
+
+Command Controller::command(double t, std::span<const double> q, std::span<const double> qd) {
+  Command c = command(t);
+  if (!has_feedback()) return c;
+  const State& s = *s_;
+  const std::size_t dof = s.task.model.dof();
+  if (q.size() != dof || qd.size() != dof) {
+    throw std::invalid_argument("stride::mpc::Controller::command: a state of " +
+                                std::to_string(q.size()) + " + " + std::to_string(qd.size()) +
+                                " entries (" + std::to_string(dof) + " + " + std::to_string(dof) +
+                                " expected)");
+  }
+  std::vector<double> q_plan, qd_plan;
+  state_at(s.current->trajectory(), t, q_plan, qd_plan);
+  const std::vector<std::size_t> joints = s.task.model.actuated_joints();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const std::size_t i = joints[j];
+    const double kp = s.gains.kp[j], kd = s.gains.kd[j];
+    c.u[j] = std::clamp(c.u[j] + kp * (q_plan[i] - q[i]) + kd * (qd_plan[i] - qd[i]),
+                        -s.task.u_max[j], s.task.u_max[j]);
+  }
+  c.until = t;
+  return c;
+}
+
 const problem::ProblemConfig& Controller::task() const { return s_->task; }
 const MpcOptions& Controller::options() const { return s_->o; }
 
@@ -526,7 +657,14 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
       horizon_config(task, o, grid.intervals, to, q, qd, *s.reference,
                      fixed_controls(task, applied, grid.intervals, to, takeover_lead(o)));
   nlp.reconfigure(config);
-  const backends::WarmStart start = moved_onto(applied, *s.reference, config, layout, to);
+  backends::WarmStart start = moved_onto(applied, *s.reference, config, layout, to);
+  int rollout_intervals = 0;
+  double rollout_s = 0;
+  if (s.model) {
+    const auto r0 = Clock::now();
+    rollout_intervals = static_cast<int>(roll_out(*s.model, config, layout, start.x).intervals);
+    rollout_s = std::chrono::duration<double>(Clock::now() - r0).count();
+  }
   backends::SolveOptions so = step_options(s.base, o, start, grid.cache);
   const std::string time_limit = backends::time_limit_option(s.solver.name());
   if (deadlines) {
@@ -551,6 +689,8 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
   log.linear_solver_s = r.linear_solver.factorization_wall_s + r.linear_solver.backsolve_wall_s;
   log.factorizations = r.linear_solver.factorizations;
   log.inertia_corrections = r.linear_solver.inertia_corrections;
+  log.rollout_intervals = rollout_intervals;
+  log.rollout_s = rollout_s;
   log.overrun = wall > o.control_period;
   log.objective = r.objective;
   log.violation = r.constraint_violation;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "stride/ad/recorder.hpp"
+#include "stride/problem/least_squares.hpp"
 #include "stride/problem/names.hpp"
 
 namespace stride::problem {
@@ -26,16 +27,45 @@ void check_size(const char* what, std::size_t got, std::size_t want) {
   }
 }
 
+/// The parameters of every tape: the stages' (parameter_vector), then the final-state cost's
+/// where there is one (final_cost_parameters).
+std::vector<double> all_parameters(const ProblemConfig& c) {
+  std::vector<double> p = parameter_vector(c);
+  if (c.has_final_cost()) {
+    const std::vector<double> f = final_cost_parameters(c);
+    p.insert(p.end(), f.begin(), f.end());
+  }
+  return p;
+}
+
 }  // namespace
+
+ad::StageBlock final_cost_block(const Layout& layout, std::size_t first_parameter, bool residuals) {
+  const std::size_t n = layout.dof();
+  auto tape = std::make_shared<ad::Tape>(
+      ad::record(2 * n, 4 * n, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
+        if (residuals) return final_cost_residuals<Var>(n, z, p);
+        return std::vector<Var>{final_cost_function<Var>(n, z, p)};
+      }));
+  ad::StageBlock block{tape, 1, {}, {}, {}};
+  for (std::size_t i = 0; i < 2 * n; ++i) {
+    block.input_map.push_back(static_cast<std::uint32_t>(layout.q(layout.intervals(), 0) + i));
+  }
+  for (std::size_t i = 0; i < 4 * n; ++i) {
+    block.param_map.push_back(static_cast<std::uint32_t>(first_parameter + i));
+  }
+  return block;
+}
 
 CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_options)
     : config_(std::move(config)), layout_((config_.validate(), Layout(config_))) {
   const auto t0 = std::chrono::steady_clock::now();
-  params_ = parameter_vector(config_);
+  params_ = all_parameters(config_);
   const PlanarChain& chain = config_.model;
   const std::size_t n = layout_.dof(), m = layout_.actuated(), c = layout_.contacts();
   const std::size_t N = layout_.intervals();
-  const std::size_t cps = layout_.constraints_per_stage(), np = params_.size();
+  const std::size_t cps = layout_.constraints_per_stage();
+  const std::size_t np = parameter_vector(config_).size();  // the stages'
 
   auto stage = std::make_shared<ad::Tape>(ad::record(
       layout_.stage_window(), np, [&](const std::vector<Var>& z, const std::vector<Var>& p) {
@@ -69,8 +99,13 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
     }
     blocks.push_back(std::move(pairs));
   }
-  batch_ = std::make_unique<ad::BatchFunction>(
-      layout_.num_variables(), 1 + layout_.num_constraints(), np, std::move(blocks), batch_options);
+  if (config_.has_final_cost()) {
+    blocks.push_back(final_cost_block(layout_, np, false));
+    blocks.back().output_map.push_back(0);
+  }
+  batch_ =
+      std::make_unique<ad::BatchFunction>(layout_.num_variables(), 1 + layout_.num_constraints(),
+                                          params_.size(), std::move(blocks), batch_options);
 
   // The constraint Jacobian is the batch Jacobian without row 0 (the objective gradient).
   const SparsityPattern& all = batch_->jacobian_pattern();
@@ -118,7 +153,7 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
 }
 
 bool CollocationNlp::same_recording(const ProblemConfig& a, const ProblemConfig& b) {
-  return a.model == b.model && a.N == b.N;
+  return a.model == b.model && a.N == b.N && a.has_final_cost() == b.has_final_cost();
 }
 
 void CollocationNlp::reconfigure(ProblemConfig config) {
@@ -130,7 +165,7 @@ void CollocationNlp::reconfigure(ProblemConfig config) {
   }
   config.validate();
   config_ = std::move(config);
-  params_ = parameter_vector(config_);
+  params_ = all_parameters(config_);
   apply_configuration();
   values_valid_ = jac_valid_ = false;
   least_squares_.reset();  // it holds a copy of the parameters

@@ -121,6 +121,25 @@ std::vector<Key<ProblemConfig>> make_problem_keys() {
            .optional = true,
            .default_note = "exact"},
           [](auto& c) -> auto& { return c.qd_final_tolerance; }),
+      key<C>(
+          {.name = "q_final_weight",
+           .kind = K::kNumbers,
+           .meaning = "weights of a cost added to J: sum_i w_i (q_i(T) - q_final_i)^2 (a soft "
+                      "final configuration; combine with q_final_tolerance .inf to free it)",
+           .range = closed(0, 1e12),
+           .sizing = Sizing::kPerCoordinate,
+           .optional = true,
+           .default_note = "none"},
+          [](auto& c) -> auto& { return c.q_final_weight; }),
+      key<C>(
+          {.name = "qd_final_weight",
+           .kind = K::kNumbers,
+           .meaning = "weights of a cost added to J: sum_i w_i (qd_i(T) - qd_final_i)^2",
+           .range = closed(0, 1e12),
+           .sizing = Sizing::kPerCoordinate,
+           .optional = true,
+           .default_note = "none"},
+          [](auto& c) -> auto& { return c.qd_final_weight; }),
       per_dof(
           "q_lower", "lower bounds of q (-.inf: none)", extended(),
           [](auto& c) -> auto& { return c.q_lower; }),

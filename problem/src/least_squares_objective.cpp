@@ -57,6 +57,13 @@ class CollocationLeastSquares final : public LeastSquaresObjective {
       blocks.push_back(std::move(pairs));
       num_residuals_ += (N - 1) * w;
     }
+    if (config.has_final_cost()) {
+      blocks.push_back(final_cost_block(layout, np - 4 * n, true));
+      for (std::size_t i = 0; i < 2 * n; ++i) {
+        blocks.back().output_map.push_back(static_cast<std::int64_t>(num_residuals_ + i));
+      }
+      num_residuals_ += 2 * n;
+    }
     batch_ = std::make_unique<ad::BatchFunction>(layout.num_variables(), num_residuals_, np,
                                                  std::move(blocks));
   }

@@ -24,6 +24,18 @@ std::vector<double> parameter_vector(const ProblemConfig& c) {
   return p;
 }
 
+std::vector<double> final_cost_parameters(const ProblemConfig& c) {
+  const std::size_t n = c.q_initial.size();
+  std::vector<double> p = c.final_configuration();
+  p.insert(p.end(), c.qd_final.begin(), c.qd_final.end());
+  const std::vector<double> none(n, 0.0);
+  const std::vector<double>& wq = c.q_final_weight.value_or(none);
+  const std::vector<double>& wqd = c.qd_final_weight.value_or(none);
+  p.insert(p.end(), wq.begin(), wq.end());
+  p.insert(p.end(), wqd.begin(), wqd.end());
+  return p;
+}
+
 std::vector<std::uint32_t> coupling_inputs(const Layout& layout, std::size_t k) {
   const CouplingWindow w(layout.actuated(), layout.contacts());
   std::vector<std::uint32_t> inputs(w.size());

@@ -36,6 +36,8 @@ MpcOptions short_options() {
   o.horizon = 0.5;
   o.intervals = 20;      // h = 25 ms, the task's own step
   o.plant_step = 0.025;  // the plant is the model
+  // No joint feedback: it acts at the plant's steps, here the period (check_options warns).
+  o.feedback_frequency = 0;
   o.delay = Delay::kNone;
   o.max_iterations = 100;
   o.max_step_seconds = 10;
@@ -361,11 +363,13 @@ TEST(Controller, ALoopOfAUsersOwnDrivesItAsTheClosedLoopDoes) {
       EXPECT_DOUBLE_EQ(log.applied_at, t);  // Delay::kNone
       ++steps;
     }
-    // Each command held until it changes (the plan's next interval, or the next plan).
+    // Each command held until it changes (the plan's next interval, or the next plan); with
+    // the joint feedback (on by default), re-read at every plant step from the state.
     for (double now = t; now < until - 1e-9;) {
-      const Command c = controller.command(now);
-      ASSERT_GT(c.until, now) << now;
-      const double to = std::min(c.until, until);
+      const Command c = controller.command(now, state.q, state.qd);
+      const double held = controller.has_feedback() ? now + o.plant_step : c.until;
+      ASSERT_GT(held, now) << now;
+      const double to = std::min(held, until);
       ASSERT_TRUE(plant.advance(state, c.u, to - now).ok) << now;
       now = to;
     }

@@ -74,6 +74,18 @@ enum class FinalCoordinates {
 /// "travel" or "task" (the configuration's words).
 const char* final_coordinates_name(FinalCoordinates f);
 
+/// Where a step starts.
+enum class StepStart {
+  /// The last plan moved onto the horizon (primal and dual, horizon_shift.hpp).
+  kShift,
+  /// The moved plan's states re-simulated from the measured state through its controls, on the
+  /// controller's model (no defect anywhere; the duals as kShift's).
+  kRollout,
+};
+
+/// "shift" or "rollout" (the configuration's words).
+const char* step_start_name(StepStart s);
+
 /// The grid of the controller's reference, the offline plan.
 enum class ReferenceGrid {
   /// The task's own, problem.N intervals over [0, T].
@@ -137,6 +149,32 @@ struct MpcOptions {
   /// disturbance has put where the reference's state at t + H cannot be reached makes an exact
   /// end infeasible, and an infeasible step's plan is not used.
   double terminal_box = 0;
+  /// Above 0, every horizon's end is a cost instead of a bound (ProblemConfig::q_final_weight):
+  /// a receding one's this weight times the sum over coordinates of the squared distance from the
+  /// reference's state in units of the task criterion's tolerances, the one at T this weight
+  /// times that from the task's final state in units of final_box's half-widths (a coordinate
+  /// the box leaves free costs nothing, one it holds exactly stays exact). Why: under a model
+  /// mismatch the plant reaches states from which a bound on the end cannot be met, and a step
+  /// that cannot be solved leaves the plant on a plan made for another state; a cost keeps every
+  /// step solvable, as near the end as the plant can get (a soft terminal set). 0: bounds.
+  double terminal_weight = 0;
+  StepStart step_start = StepStart::kShift;
+  /// A feedback on the actuated joints around the plan in force, at every state the loop passes
+  /// (Controller::command(t, q, qd); the closed loop: every plant step):
+  /// u_j = u_plan + kp_j (q_plan - q) + kd_j (qd_plan - qd) on joint i = joint j's, within the
+  /// limits. Its gains by default give each joint alone, with the inertia it moves at the task's
+  /// initial pose (M_ii), a natural frequency `feedback_frequency` (rad/s) and a damping ratio
+  /// `feedback_damping`: kp = w^2 M_ii, kd = 2 zeta w M_ii (feedback_gains); given, kp and kd per
+  /// actuated joint replace them; a frequency of 0 and no gains: no feedback. Why: between
+  /// re-plans, and through steps that end capped far from converged, the plant drifts from the
+  /// plan under a model mismatch until the next step starts from a state the plan cannot reach; a
+  /// joint loop (the inner loop of a legged robot's controller) holds it near the plan.
+  /// 20 rad/s and 0.7 (the PRR's hip 500 N m/rad and 35 N m s/rad, its knee 100 and 7): the
+  /// development table met 14 of 36 runs, 7 of 36 without (fixed gains of 300 and 20 on both
+  /// joints: 15 of 36; docs/experiments.md, MPC off its table).
+  double feedback_frequency = 20;  // rad/s
+  double feedback_damping = 0.7;
+  std::optional<std::vector<double>> feedback_kp{}, feedback_kd{};
   /// The grid of the offline plan the controller tracks (controller_grid_task).
   /// Measured on the whole-task criterion with final_coordinates = kTask: the controller's
   /// grid met 18 of 40 runs of issue M's table and 7 of 36 off it, the task's 3 of 36 off it
@@ -191,6 +229,13 @@ struct FinalBox {
 };
 FinalBox final_box(const problem::ProblemConfig& task, const MpcOptions& o);
 
+/// The feedback's gains per actuated joint (MpcOptions::feedback_frequency, feedback_kp, ...);
+/// empty when there is no feedback.
+struct FeedbackGains {
+  std::vector<double> kp, kd;
+};
+FeedbackGains feedback_gains(const problem::ProblemConfig& task, const MpcOptions& o);
+
 /// The number of intervals of each grid a Controller records before its loop (one per horizon
 /// length a step can meet), for a caller to judge the memory they take (~2 MB per 150 intervals of
 /// the PRR, with their linear solvers' analyses).
@@ -214,6 +259,10 @@ struct StepLog {
   /// Hessian to correct the KKT matrix's inertia (each costs one more factorization at least).
   std::int64_t factorizations = 0;
   int inertia_corrections = 0;
+  /// Under StepStart::kRollout, the intervals of its start re-simulated (all but where the
+  /// model's step failed or left the bounds), and the rollout's wall time (part of wall_s).
+  int rollout_intervals = 0;
+  double rollout_s = 0;
   double applied_at = 0;  // when its plan took over (Delay)
   bool overrun = false;   // wall_s above the control period
   double objective = 0;
@@ -290,6 +339,12 @@ class Controller {
 
   /// The control at t from the plan in force (a taken-over plan replaces the last at its time).
   Command command(double t);
+  /// The control at the state (q, qd) measured at t: command(t) with MpcOptions' feedback around
+  /// the plan in force, to hold until the next state (`until` is t: call it at every one); with
+  /// no feedback configured, command(t).
+  Command command(double t, std::span<const double> q, std::span<const double> qd);
+  /// Whether MpcOptions configure a feedback (command(t, q, qd) differs from command(t)).
+  bool has_feedback() const;
 
   const problem::ProblemConfig& task() const;
   const MpcOptions& options() const;

@@ -19,9 +19,9 @@ class CollocationNlp final : public Nlp {
   /// Validates the configuration (ConfigError on a bad value), records the tapes and patterns.
   explicit CollocationNlp(ProblemConfig config, ad::BatchOptions batch = {});
 
-  /// Whether the two configurations record the same tapes: the same model and number of
-  /// intervals (everything else — horizon, slope, contact, weights, bounds — is a tape parameter
-  /// or a bound).
+  /// Whether the two configurations record the same tapes: the same model, number of intervals
+  /// and presence of the final-state cost (everything else — horizon, slope, contact, weights,
+  /// bounds — is a tape parameter or a bound).
   static bool same_recording(const ProblemConfig& a, const ProblemConfig& b);
   /// Becomes the transcription of `config`, keeping the recorded tapes, patterns and colourings:
   /// new parameters, bounds and naive guess; the evaluation caches and the least-squares form
@@ -83,6 +83,12 @@ class CollocationNlp final : public Nlp {
   std::vector<std::string> var_names_, con_names_;
   std::unique_ptr<LeastSquaresObjective> least_squares_;
 };
+
+/// The final-state cost's block of a transcription's batch function
+/// (ProblemConfig::has_final_cost): one stage whose inputs are the final node (q[N], qd[N]) and
+/// whose 4n parameters start at `first_parameter` (final_cost_parameters); its output,
+/// final_cost_function or with `residuals` the 2n final_cost_residuals, is for the caller to map.
+ad::StageBlock final_cost_block(const Layout& layout, std::size_t first_parameter, bool residuals);
 
 /// The recordings of a run, one per model and grid: each stage of a strategy, and the app that
 /// writes the stages' outputs, reconfigures the recording of its grid

@@ -51,6 +51,13 @@ struct ProblemConfig {
   /// end (mpc/) needs the end its criterion asks for, not a whole pose to machine precision.
   std::optional<std::vector<double>> q_final_tolerance;
   std::optional<std::vector<double>> qd_final_tolerance;
+  /// Weights of a quadratic cost on the final state's distance from q_final and qd_final, added
+  /// to J: sum_i wq_i (q_i(T) - q_final_i)^2 + wqd_i (qd_i(T) - qd_final_i)^2 (absent: none).
+  /// Why: a controller re-planning under a model mismatch meets states from which the final
+  /// equality (or box) cannot be reached; a cost in its place keeps every step solvable, as
+  /// close to the final state as the plant can get (a soft terminal set, mpc/).
+  std::optional<std::vector<double>> q_final_weight;
+  std::optional<std::vector<double>> qd_final_weight;
   std::vector<double> q_lower{-kInf, -std::numbers::pi / 2, -std::numbers::pi + 0.05};
   std::vector<double> q_upper{kInf, std::numbers::pi / 2, 0.0};
   std::vector<double> qd_max{20.0, 20.0, 20.0};  // |qd_i| <= qd_max_i
@@ -62,6 +69,8 @@ struct ProblemConfig {
   std::vector<double> u_fixed{};
 
   std::vector<double> final_configuration() const;
+  /// Whether J has the final-state cost (q_final_weight or qd_final_weight given).
+  bool has_final_cost() const { return q_final_weight.has_value() || qd_final_weight.has_value(); }
   double step() const { return T / N; }
   /// Throws ConfigError for the first value out of range.
   void validate() const;

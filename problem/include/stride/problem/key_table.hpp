@@ -128,6 +128,18 @@ Key<Owner> key(KeySpec spec, std::function<KeyValue(const Owner&)> get,
   return Key<Owner>{std::move(spec), std::move(get), std::move(set)};
 }
 
+/// Key `k` of an Inner reached from an Outer by `member` (a generic lambda such as
+/// `[](auto& r) -> auto& { return r.mpc; }`), named prefix + its name: how a layer's table joins
+/// the table of the configuration that holds its options.
+template <class Outer, class Inner, class Member>
+Key<Outer> lifted(const Key<Inner>& k, const std::string& prefix, Member member) {
+  Key<Outer> out{static_cast<const KeySpec&>(k), {}, {}};
+  out.name = prefix + k.name;
+  out.get = [get = k.get, member](const Outer& o) { return get(member(o)); };
+  out.set = [set = k.set, member](Outer& o, const KeyValue& v) { set(member(o), v); };
+  return out;
+}
+
 /// Throws ConfigError for the first key of `keys` whose value in `o` is out of its range (a list:
 /// its first entry out of range, as `prefix name[i]`), naming prefix + name.
 template <class Owner>

@@ -5,7 +5,8 @@
 //
 //   stage k:  sqrt(2 h w_u) u_j / umax_j,   sqrt(2 w_a / h) (qd_i[k+1] - qd_i[k]),
 //             the sliding power (below);
-//   pair k:   sqrt(2 w_du / h) (u_j[k+1] - u_j[k]) / umax_j,  sqrt(2 w_df / h) dfC / f0.
+//   pair k:   sqrt(2 w_du / h) (u_j[k+1] - u_j[k]) / umax_j,  sqrt(2 w_df / h) dfC / f0;
+//   the final node (ProblemConfig::has_final_cost): sqrt(2 w_i) (x_i[N] - target_i).
 //
 // The sliding power P = -ft Vt is non-negative only on the contact model, so its residual is
 // written on the model: with ft = -mu fn tanh(Vt / vhat) and fn = fn(gn),
@@ -103,6 +104,19 @@ std::vector<T> coupling_residuals(std::size_t actuated, std::size_t contacts, st
   for (std::size_t c = 0; c < contacts; ++c) {
     out.push_back(df_scale * (z[W.ft(1, c)] - z[W.ft(0, c)]));
     out.push_back(df_scale * (z[W.fn(1, c)] - z[W.fn(0, c)]));
+  }
+  return out;
+}
+
+/// The final node (inputs and parameters as final_cost_function's): the 2n residuals
+/// sqrt(2 w_i) (z_i - target_i).
+template <class T>
+std::vector<T> final_cost_residuals(std::size_t dof, std::span<const T> z,
+                                    std::span<const T> parameters) {
+  std::vector<T> out;
+  out.reserve(2 * dof);
+  for (std::size_t i = 0; i < 2 * dof; ++i) {
+    out.push_back(root_or_zero<T>(2.0 * parameters[2 * dof + i]) * (z[i] - parameters[i]));
   }
   return out;
 }

@@ -238,6 +238,23 @@ T coupling_function(std::size_t actuated, std::size_t contacts, std::span<const 
          h;
 }
 
+/// The final-state cost's parameters, which follow parameter_vector's in a transcription that
+/// has the cost (ProblemConfig::has_final_cost): q_final (n), qd_final (n), then the weights of q
+/// (n) and of qd (n), an absent list's zero.
+std::vector<double> final_cost_parameters(const ProblemConfig& config);
+
+/// The final node: inputs z = (q[N], qd[N]) (contiguous in the decision vector), parameters
+/// final_cost_parameters'; output sum_i wq_i (q_i - qf_i)^2 + wqd_i (qd_i - qdf_i)^2.
+template <class T>
+T final_cost_function(std::size_t dof, std::span<const T> z, std::span<const T> parameters) {
+  T cost = T(0.0);
+  for (std::size_t i = 0; i < 2 * dof; ++i) {
+    const T e = z[i] - parameters[i];
+    cost = cost + parameters[2 * dof + i] * (e * e);
+  }
+  return cost;
+}
+
 /// The paper's naive guess (sec. 5.1): every variable zero except q, which moves from its
 /// initial to its final value along the cubic 3 s^2 - 2 s^3, s = t / T (constant where the two
 /// are equal).

@@ -30,8 +30,8 @@ problem:
 # stride mpc: the settings the walker was measured with (docs/experiments.md, MPC): a 1.0 s
 # horizon of 100 intervals and a real-time-iteration cap of 3 a step (caps of 5 and 8 met 2 of 4
 # each: the walker's iterations cost 2.8 ms). With the defaults of issue O (the reference on the
-# controller's grid, the final box on every coordinate) it met 8 of 8 runs by the task's whole
-# criterion (`python3 bench/mpc_tables.py run BIN OUT walker`).
+# controller's grid, the final box on every coordinate, the joint feedback at 20 rad/s) it met 8
+# of 8 runs by the task's whole criterion (`python3 bench/mpc_tables.py run BIN OUT walker`).
 mpc:
   horizon: 1.0
   intervals: 100

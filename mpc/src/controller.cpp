@@ -287,6 +287,16 @@ void prepare_grid(const problem::ProblemConfig& task, const MpcOptions& o, Horiz
   solver.solve(*grid.nlp, so);
 }
 
+/// std::invalid_argument naming Controller::`who` unless q and qd hold `dof` entries each.
+void check_state(const char* who, std::size_t dof, std::span<const double> q,
+                 std::span<const double> qd) {
+  if (q.size() == dof && qd.size() == dof) return;
+  throw std::invalid_argument(std::string("stride::mpc::Controller::") + who + ": a state of " +
+                              std::to_string(q.size()) + " + " + std::to_string(qd.size()) +
+                              " entries (" + std::to_string(dof) + " + " + std::to_string(dof) +
+                              " expected)");
+}
+
 }  // namespace
 
 FinalBox final_box(const problem::ProblemConfig& task, const MpcOptions& o) {
@@ -596,13 +606,7 @@ Command Controller::command(double t, std::span<const double> q, std::span<const
   Command c = command(t);
   if (!has_feedback()) return c;
   const State& s = *s_;
-  const std::size_t dof = s.task.model.dof();
-  if (q.size() != dof || qd.size() != dof) {
-    throw std::invalid_argument("stride::mpc::Controller::command: a state of " +
-                                std::to_string(q.size()) + " + " + std::to_string(qd.size()) +
-                                " entries (" + std::to_string(dof) + " + " + std::to_string(dof) +
-                                " expected)");
-  }
+  check_state("command", s.task.model.dof(), q, qd);
   std::vector<double> q_plan, qd_plan;
   state_at(s.current->trajectory(), t, q_plan, qd_plan);
   const std::vector<std::size_t> joints = s.task.model.actuated_joints();
@@ -633,13 +637,7 @@ Command Controller::command(double t) {
 StepLog Controller::step(double t, std::span<const double> q, std::span<const double> qd) {
   if (!prepared()) throw std::logic_error("stride::mpc::Controller::step before prepare");
   State& s = *s_;
-  const std::size_t dof = s.task.model.dof();
-  if (q.size() != dof || qd.size() != dof) {
-    throw std::invalid_argument("stride::mpc::Controller::step: a state of " +
-                                std::to_string(q.size()) + " + " + std::to_string(qd.size()) +
-                                " entries (" + std::to_string(dof) + " + " + std::to_string(dof) +
-                                " expected)");
-  }
+  check_state("step", s.task.model.dof(), q, qd);
   const problem::ProblemConfig& task = s.task;
   const MpcOptions& o = s.o;
   // A deadline stops a step before an iteration that would not fit; a time limit after it.

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <thread>
 
+#include "short_task.hpp"
 #include "stride/mpc/closed_loop.hpp"
 #include "stride/mpc/horizon_shift.hpp"
 #include "stride/problem/collocation_nlp.hpp"
@@ -22,35 +23,9 @@
 namespace stride::mpc {
 namespace {
 
-problem::ProblemConfig short_task() {
-  problem::ProblemConfig c;
-  c.N = 80;
-  c.T = 2;
-  c.distance = 1;
-  return c;
-}
-
-MpcOptions short_options() {
-  MpcOptions o;
-  o.control_period = 0.025;
-  o.horizon = 0.5;
-  o.intervals = 20;      // h = 25 ms, the task's own step
-  o.plant_step = 0.025;  // the plant is the model
-  // No joint feedback: it acts at the plant's steps, here the period (check_options warns).
-  o.feedback_frequency = 0;
-  o.delay = Delay::kNone;
-  o.max_iterations = 100;
-  o.max_step_seconds = 10;
-  return o;
-}
-
-const backends::SolveResult& short_plan() {
-  static const backends::SolveResult plan = [] {
-    auto solver = backends::make_solver("ipopt");
-    return offline_plan(short_task(), short_options(), *solver, {});
-  }();
-  return plan;
-}
+using testing::short_options;
+using testing::short_plan;
+using testing::short_task;
 
 TEST(HorizonShift, MovesATrajectoryInTimeAndFillsPastItsEndFromTheReference) {
   const problem::Layout from(3, 2, 1, 10), to(3, 2, 1, 4);

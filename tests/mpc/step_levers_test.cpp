@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "short_task.hpp"
 #include "stride/mpc/closed_loop.hpp"
 #include "stride/mpc/controller.hpp"
 #include "stride/mpc/horizon_shift.hpp"
@@ -18,33 +19,9 @@
 namespace stride::mpc {
 namespace {
 
-problem::ProblemConfig short_task() {
-  problem::ProblemConfig c;
-  c.N = 80;
-  c.T = 2;
-  c.distance = 1;
-  return c;
-}
-
-MpcOptions short_options() {
-  MpcOptions o;
-  o.control_period = 0.025;
-  o.horizon = 0.5;
-  o.intervals = 20;
-  o.plant_step = 0.025;
-  o.delay = Delay::kNone;
-  o.max_iterations = 100;
-  o.max_step_seconds = 10;
-  return o;
-}
-
-const backends::SolveResult& short_plan() {
-  static const backends::SolveResult plan = [] {
-    auto solver = backends::make_solver("ipopt");
-    return offline_plan(short_task(), short_options(), *solver, {});
-  }();
-  return plan;
-}
+using testing::short_options;
+using testing::short_plan;
+using testing::short_task;
 
 TEST(Feedback, AddsThePdTermAroundThePlanInForceWithinTheLimits) {
   const problem::ProblemConfig task = short_task();
@@ -85,9 +62,8 @@ TEST(Feedback, ItsDefaultGainsGiveEachJointItsFrequencyAndDamping) {
   // m l^2/12 + m (l^2 + l^2/4) = 1.0 kg m^2, 1.25 in all.
   const problem::ProblemConfig task = short_task();
   MpcOptions o = short_options();
-  EXPECT_EQ(feedback_gains(task, o).kp.size(), 2u);  // on by default
-  o.feedback_frequency = 0;
-  EXPECT_TRUE(feedback_gains(task, o).kp.empty());  // off
+  EXPECT_EQ(feedback_gains(task, MpcOptions{}).kp.size(), 2u);  // on by default
+  EXPECT_TRUE(feedback_gains(task, o).kp.empty());              // off at frequency 0
   o.feedback_frequency = 10;
   o.feedback_damping = 0.5;
   const FeedbackGains g = feedback_gains(task, o);

@@ -364,14 +364,7 @@ TEST(Controller, ALoopOfAUsersOwnDrivesItAsTheClosedLoopDoes) {
 
 TEST(Controller, RefusesSettingsItCannotCarryOutNamingTheKeyAndWarnsOfDoubtfulOnes) {
   const problem::ProblemConfig task = short_task();
-  const auto refused_key = [&](const MpcOptions& o) {
-    try {
-      check_options(task, o);
-    } catch (const problem::ConfigError& e) {
-      return e.key();
-    }
-    return std::string("(accepted)");
-  };
+  const auto refused_key = [&](const MpcOptions& o) { return testing::refused_key(task, o); };
   MpcOptions o = short_options();
   EXPECT_TRUE(check_options(task, o).empty());
   o.intervals = 10;  // 50 ms intervals against a 25 ms period

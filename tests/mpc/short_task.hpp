@@ -3,8 +3,11 @@
 // (the plant is the model, stepped at the period; the ideal controller, no iteration limit that
 // binds) and its offline plan, solved once per test binary.
 
+#include <string>
+
 #include "stride/backends/solver.hpp"
 #include "stride/mpc/controller.hpp"
+#include "stride/problem/config_error.hpp"
 
 namespace stride::mpc::testing {
 
@@ -36,6 +39,16 @@ inline const backends::SolveResult& short_plan() {
     return offline_plan(short_task(), short_options(), *solver, {});
   }();
   return plan;
+}
+
+/// The key check_options refuses `o` for on `task`, or "(accepted)".
+inline std::string refused_key(const problem::ProblemConfig& task, const MpcOptions& o) {
+  try {
+    check_options(task, o);
+  } catch (const problem::ConfigError& e) {
+    return e.key();
+  }
+  return "(accepted)";
 }
 
 }  // namespace stride::mpc::testing

@@ -79,14 +79,7 @@ TEST(Feedback, ItsDefaultGainsGiveEachJointItsFrequencyAndDamping) {
 
 TEST(Feedback, BadGainsAreRefusedNamingTheKey) {
   const problem::ProblemConfig task = short_task();
-  const auto refused_key = [&](const MpcOptions& o) {
-    try {
-      check_options(task, o);
-    } catch (const problem::ConfigError& e) {
-      return e.key();
-    }
-    return std::string("(accepted)");
-  };
+  const auto refused_key = [&](const MpcOptions& o) { return testing::refused_key(task, o); };
   MpcOptions o = short_options();
   o.feedback_kp = std::vector<double>{1, 2, 3};
   EXPECT_EQ(refused_key(o), "mpc.feedback.kp");

@@ -107,8 +107,9 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
   out.preparation_wall_s = controller.preparation_wall_s();
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> unit(0.0, 1.0);
-  // A feedback reads the state at every plant step, with its own measurement noise (a stream of
-  // its own, so the steps' measurements are those of a run without it).
+  // A feedback reads the state at every plant step, with measurement noise from an engine of
+  // its own. (The normal distribution, which caches every second draw, is shared with the steps':
+  // their noise is not that of a run without the feedback, though the same for the same seed.)
   std::mt19937_64 feedback_rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
   std::vector<double> fq, fqd;
   Simulation sim(task, o, [&](double t, const PlantState& state) {

@@ -255,6 +255,7 @@ int run_mpc_command(const MpcCommandOptions& o) {
                        {"iterations", plan.iterations},
                        {"N", tracked.N},
                        {"grid", mpc::reference_grid_name(rc.mpc.reference)}};
+  const mpc::FeedbackGains gains = mpc::feedback_gains(task, rc.mpc);
   s["mpc"] = {{"control_period", rc.mpc.control_period},
               {"horizon", rc.mpc.horizon},
               {"intervals", rc.mpc.intervals},
@@ -263,9 +264,7 @@ int run_mpc_command(const MpcCommandOptions& o) {
               {"shrinking", mpc::shrinking_name(rc.mpc.shrinking)},
               {"terminal_weight", rc.mpc.terminal_weight},
               {"step_start", mpc::step_start_name(rc.mpc.step_start)},
-              {"feedback",
-               {{"kp", mpc::feedback_gains(task, rc.mpc).kp},
-                {"kd", mpc::feedback_gains(task, rc.mpc).kd}}},
+              {"feedback", {{"kp", gains.kp}, {"kd", gains.kd}}},
               {"final_tolerance", {{"q", widths(box.q)}, {"qd", widths(box.qd)}}},
               {"final_coordinates", mpc::final_coordinates_name(rc.mpc.final_coordinates)},
               {"reference", mpc::reference_grid_name(rc.mpc.reference)},

@@ -34,6 +34,13 @@ ProblemConfig small() {
   return c;
 }
 
+/// `c` with its final-state cost taken away (its box and targets kept).
+ProblemConfig without_final_cost(ProblemConfig c) {
+  c.q_final_weight.reset();
+  c.qd_final_weight.reset();
+  return c;
+}
+
 /// The closed form: sum_i wq_i (q_i[N] - qf_i)^2 + wqd_i (qd_i[N] - qdf_i)^2.
 double closed_form(const ProblemConfig& c, const Layout& L, std::span<const double> x) {
   const std::size_t N = L.intervals();
@@ -48,9 +55,7 @@ double closed_form(const ProblemConfig& c, const Layout& L, std::span<const doub
 
 TEST(FinalCost, AddsItsClosedFormToJAndNothingToTheConstraints) {
   const ProblemConfig plain = with_final_cost(small());
-  ProblemConfig without = plain;
-  without.q_final_weight.reset();
-  without.qd_final_weight.reset();
+  const ProblemConfig without = without_final_cost(plain);
   CollocationNlp a(plain), b(without);
   ASSERT_TRUE(plain.has_final_cost());
   ASSERT_FALSE(without.has_final_cost());
@@ -88,9 +93,7 @@ TEST(FinalCost, ItsHessianIsTwiceTheWeightsOnTheFinalNodesDiagonal) {
   // With sigma = 1 and no constraint weights, the Lagrangian Hessian is J's; the difference
   // made by the cost is diag(2 w) on the final node's variables.
   const ProblemConfig plain = with_final_cost(small());
-  ProblemConfig without = plain;
-  without.q_final_weight.reset();
-  without.qd_final_weight.reset();
+  const ProblemConfig without = without_final_cost(plain);
   CollocationNlp a(plain), b(without);
   const Layout& L = a.layout();
   const std::size_t N = L.intervals();
@@ -152,9 +155,7 @@ TEST(FinalCost, IsARecordingOfItsOwnAndItsWeightsAndTargetsAreParameters) {
   second.qd_final = {0.0, 0.5, -0.5};
   second.distance = 2.0;
   second.q_final.reset();
-  ProblemConfig none = first;
-  none.q_final_weight.reset();
-  none.qd_final_weight.reset();
+  const ProblemConfig none = without_final_cost(first);
   EXPECT_TRUE(CollocationNlp::same_recording(first, second));
   EXPECT_FALSE(CollocationNlp::same_recording(first, none));
   CollocationNlp reused(first);

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "exit_codes.hpp"
 #include "interrupt.hpp"
@@ -50,7 +52,12 @@ void write_steps(const fs::path& path, const std::vector<mpc::StepLog>& steps) {
   std::ofstream out(path);
   out << "t,horizon,intervals,iterations,status,used,wall_ms,solve_ms,eval_ms,linear_solver_ms,"
          "factorizations,inertia_corrections,applied_at,overrun,objective,violation,"
-         "start_violation,fixed_intervals,rollout_intervals,rollout_ms\n";
+         "start_violation,fixed_intervals,rollout_intervals,rollout_ms";
+  // The observer's estimate, one column per coordinate, where it ran.
+  std::size_t forces = 0;
+  for (const mpc::StepLog& s : steps) forces = std::max(forces, s.disturbance.size());
+  for (std::size_t i = 0; i < forces; ++i) out << ",disturbance_" << i;
+  out << "\n";
   char buf[256];
   for (const mpc::StepLog& s : steps) {
     std::snprintf(
@@ -62,7 +69,12 @@ void write_steps(const fs::path& path, const std::vector<mpc::StepLog>& steps) {
         static_cast<long long>(s.factorizations), s.inertia_corrections, s.applied_at,
         s.overrun ? 1 : 0, s.objective, s.violation, s.start_violation, s.fixed_intervals,
         s.rollout_intervals, 1e3 * s.rollout_s);
-    out << buf;
+    out << std::string_view(buf, std::strlen(buf) - 1);  // its newline after the forces
+    for (std::size_t i = 0; i < forces; ++i) {
+      std::snprintf(buf, sizeof buf, ",%.6g", i < s.disturbance.size() ? s.disturbance[i] : 0.0);
+      out << buf;
+    }
+    out << "\n";
   }
 }
 

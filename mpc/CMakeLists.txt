@@ -1,6 +1,7 @@
 stride_library(mpc
   src/closed_loop.cpp
   src/controller.cpp
+  src/disturbance_observer.cpp
   src/horizon_shift.cpp
   src/mpc_keys.cpp
   src/task_criterion.cpp

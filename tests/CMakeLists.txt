@@ -34,6 +34,7 @@ stride_add_test(stride_problem_tests
   problem/transcription_test.cpp
   problem/least_squares_test.cpp
   problem/final_cost_test.cpp
+  problem/generalized_force_test.cpp
 )
 target_link_libraries(stride_problem_tests PRIVATE stride::problem Eigen3::Eigen)
 
@@ -61,5 +62,6 @@ stride_add_test(stride_strategies_tests strategies/continuation_test.cpp
 target_link_libraries(stride_strategies_tests PRIVATE stride::strategies)
 
 stride_add_test(stride_mpc_tests mpc/plant_test.cpp mpc/controller_test.cpp
-                mpc/task_criterion_test.cpp mpc/step_levers_test.cpp)
+                mpc/task_criterion_test.cpp mpc/step_levers_test.cpp
+                mpc/disturbance_observer_test.cpp)
 target_link_libraries(stride_mpc_tests PRIVATE stride::mpc)

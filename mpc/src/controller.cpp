@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "plan.hpp"
+#include "stride/mpc/disturbance_observer.hpp"
 #include "stride/mpc/horizon_shift.hpp"
 #include "stride/mpc/rollout.hpp"
 #include "stride/mpc/task_criterion.hpp"
@@ -450,6 +451,10 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
   if (!(o.feedback_damping >= 0 && std::isfinite(o.feedback_damping))) {
     throw ConfigError("mpc.feedback.damping", number(o.feedback_damping), "a finite number >= 0");
   }
+  if (!(o.disturbance_gain >= 0 && o.disturbance_gain <= 1)) {
+    throw ConfigError("mpc.disturbance.gain", number(o.disturbance_gain),
+                      "a number in [0, 1] (0: no disturbance observer)");
+  }
   per_actuated("mpc.feedback.kp", o.feedback_kp);
   per_actuated("mpc.feedback.kd", o.feedback_kd);
   per_coordinate("mpc.final_tolerance.q", o.final_tolerance_q);
@@ -540,6 +545,8 @@ struct Controller::State {
   std::optional<Plan> current, pending;
   /// The controller's model stepped on the horizons' interval (StepStart::kRollout).
   std::unique_ptr<Plant> model;
+  /// What the model is missing (MpcOptions::disturbance_gain), fed every command and measurement.
+  std::unique_ptr<DisturbanceObserver> observer;
   FeedbackGains gains;
   double pending_at = 0;
   double preparation_wall_s = 0;
@@ -593,6 +600,11 @@ void Controller::prepare(const backends::SolveResult& plan) {
     // The receding horizon's interval, the longest a step meets (a plant steps at most its step).
     s.model = std::make_unique<Plant>(s.task, std::min(s.o.horizon, s.task.T) / s.o.intervals);
   }
+  s.observer.reset();
+  if (s.o.disturbance_gain > 0) {
+    s.observer =
+        std::make_unique<DisturbanceObserver>(s.task, s.o.plant_step, s.o.disturbance_gain);
+  }
   s.current = s.reference;
   s.pending.reset();
   s.preparation_wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -603,9 +615,10 @@ double Controller::preparation_wall_s() const { return s_->preparation_wall_s; }
 bool Controller::has_feedback() const { return !s_->gains.kp.empty(); }
 
 Command Controller::command(double t, std::span<const double> q, std::span<const double> qd) {
-  Command c = command(t);
-  if (!has_feedback()) return c;
-  const State& s = *s_;
+  if (!has_feedback()) return command(t);
+  if (!prepared()) throw std::logic_error("stride::mpc::Controller::command before prepare");
+  Command c = planned(t);
+  State& s = *s_;
   check_state("command", s.task.model.dof(), q, qd);
   std::vector<double> q_plan, qd_plan;
   state_at(s.current->trajectory(), t, q_plan, qd_plan);
@@ -617,6 +630,7 @@ Command Controller::command(double t, std::span<const double> q, std::span<const
                         -s.task.u_max[j], s.task.u_max[j]);
   }
   c.until = t;
+  if (s.observer) s.observer->commanded(t, c.u);
   return c;
 }
 
@@ -627,10 +641,16 @@ bool Controller::replans_at(double t) const {
   return t < s_->task.T - kSameTime && s_->task.T - t >= s_->o.min_horizon;
 }
 
-Command Controller::command(double t) {
-  if (!prepared()) throw std::logic_error("stride::mpc::Controller::command before prepare");
+Command Controller::planned(double t) {
   Command c = command_of(s_->in_force(t), t);
   if (s_->pending) c.until = std::min(c.until, s_->pending_at);
+  return c;
+}
+
+Command Controller::command(double t) {
+  if (!prepared()) throw std::logic_error("stride::mpc::Controller::command before prepare");
+  Command c = planned(t);
+  if (s_->observer) s_->observer->commanded(t, c.u);
   return c;
 }
 
@@ -651,9 +671,14 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
   HorizonGrids::Grid& grid = s.grids->at(to);
   problem::CollocationNlp& nlp = *grid.nlp;
   const problem::Layout& layout = nlp.layout();
-  const problem::ProblemConfig config =
+  problem::ProblemConfig config =
       horizon_config(task, o, grid.intervals, to, q, qd, *s.reference,
                      fixed_controls(task, applied, grid.intervals, to, takeover_lead(o)));
+  if (s.observer) {
+    s.observer->measured(t, q, qd);
+    config.generalized_force = s.observer->estimate();
+    if (s.model) s.model->set_generalized_force(s.observer->estimate());
+  }
   nlp.reconfigure(config);
   backends::WarmStart start = moved_onto(applied, *s.reference, config, layout, to);
   int rollout_intervals = 0;
@@ -688,6 +713,7 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
   log.factorizations = r.linear_solver.factorizations;
   log.inertia_corrections = r.linear_solver.inertia_corrections;
   log.rollout_intervals = rollout_intervals;
+  if (config.generalized_force && s.observer) log.disturbance = *config.generalized_force;
   log.rollout_s = rollout_s;
   log.overrun = wall > o.control_period;
   log.objective = r.objective;

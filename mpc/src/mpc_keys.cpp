@@ -88,6 +88,13 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .default_note = "from mpc.feedback.frequency and mpc.feedback.damping"},
           [](auto& o) -> auto& { return o.feedback_kd; }),
       key<O>(
+          {.name = "disturbance.gain",
+           .meaning = "above 0, the steps plan with an estimated constant generalized force per "
+                      "coordinate (what the model is missing), each measurement moving it by this "
+                      "share of the force that explains the motion since the last",
+           .range = closed(0, 1)},
+          [](auto& o) -> auto& { return o.disturbance_gain; }),
+      key<O>(
           {.name = "step_start",
            .kind = ValueKind::kWord,
            .meaning = "where a step starts: the last plan moved onto its horizon (shift), or "

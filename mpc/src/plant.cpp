@@ -78,6 +78,19 @@ Plant::Plant(const problem::ProblemConfig& config, double step)
 Plant::~Plant() = default;
 Plant::Plant(Plant&&) noexcept = default;
 
+void Plant::set_generalized_force(std::span<const double> force) {
+  const std::size_t n = window_.dof(), m = window_.actuated();
+  if (force.size() != n) {
+    throw std::invalid_argument(
+        "stride::mpc::Plant::set_generalized_force: " + std::to_string(force.size()) +
+        " values, the model has " + std::to_string(n) + " coordinates");
+  }
+  config_.generalized_force.emplace(force.begin(), force.end());
+  for (std::size_t i = 0; i < n; ++i) {
+    params_[problem::generalized_force_parameter(m, i)] = force[i];
+  }
+}
+
 PlantState Plant::at_rest(std::span<const double> q) const {
   if (q.size() != window_.dof()) {
     throw std::invalid_argument("stride::mpc::Plant::at_rest: q holds " + std::to_string(q.size()) +

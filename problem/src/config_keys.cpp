@@ -140,6 +140,16 @@ std::vector<Key<ProblemConfig>> make_problem_keys() {
            .optional = true,
            .default_note = "none"},
           [](auto& c) -> auto& { return c.qd_final_weight; }),
+      key<C>(
+          {.name = "generalized_force",
+           .kind = K::kNumbers,
+           .meaning = "a constant generalized force on each coordinate (N or N m), added to the "
+                      "dynamics beside the controls and contact forces",
+           .range = closed(-1e12, 1e12),
+           .sizing = Sizing::kPerCoordinate,
+           .optional = true,
+           .default_note = "none"},
+          [](auto& c) -> auto& { return c.generalized_force; }),
       per_dof(
           "q_lower", "lower bounds of q (-.inf: none)", extended(),
           [](auto& c) -> auto& { return c.q_lower; }),

@@ -6,7 +6,8 @@
 namespace stride::problem {
 
 std::vector<double> parameter_vector(const ProblemConfig& c) {
-  std::vector<double> p(u_max_parameter(c.u_max.size()));
+  const std::size_t n = c.q_initial.size(), m = c.u_max.size();
+  std::vector<double> p(generalized_force_parameter(m, n), 0.0);
   const auto set = [&](Param which, double value) { p[parameter_index(which)] = value; };
   set(Param::kStep, c.step());
   set(Param::kGravity, c.gravity);
@@ -20,7 +21,11 @@ std::vector<double> parameter_vector(const ProblemConfig& c) {
   set(Param::kWeightSliding, c.weights.sliding);
   set(Param::kWeightControlRate, c.weights.control_rate);
   set(Param::kWeightForceRate, c.weights.force_rate);
-  for (std::size_t j = 0; j < c.u_max.size(); ++j) p[u_max_parameter(j)] = c.u_max[j];
+  for (std::size_t j = 0; j < m; ++j) p[u_max_parameter(j)] = c.u_max[j];
+  if (c.generalized_force) {
+    for (std::size_t i = 0; i < n; ++i)
+      p[generalized_force_parameter(m, i)] = (*c.generalized_force)[i];
+  }
   return p;
 }
 

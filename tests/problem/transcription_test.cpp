@@ -83,14 +83,21 @@ TEST(Transcription, ParametersAndTheCouplingWindowAreFoundByName) {
   c.u_max.back() = 7.0;
   c.contact.kappa = 1234;
   c.weights.force_rate = 0.5;
+  c.generalized_force = std::vector<double>{-4.0, 0.5, 0.25};
   const std::vector<double> p = parameter_vector(c);
   const std::size_t m = c.model.num_actuated(), contacts = c.model.contacts.size();
-  ASSERT_EQ(p.size(), parameter_index(Param::kCount) + m);
+  const std::size_t n = c.model.dof();
+  ASSERT_EQ(p.size(), parameter_index(Param::kCount) + m + n);
   const Parameters<double> P(p);
   EXPECT_EQ(P[Param::kKappa], 1234);
   EXPECT_EQ(P[Param::kWeightForceRate], 0.5);
   EXPECT_EQ(P[Param::kStep], c.step());
   EXPECT_EQ(P.u_max(m - 1), 7.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(P.generalized_force(m, i), (*c.generalized_force)[i]);
+  }
+  c.generalized_force.reset();  // absent: zeros
+  EXPECT_EQ(parameter_vector(c)[generalized_force_parameter(m, 0)], 0.0);
 
   const Layout L(c);
   const CouplingWindow W(m, contacts);

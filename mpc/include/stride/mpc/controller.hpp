@@ -175,6 +175,10 @@ struct MpcOptions {
   double feedback_frequency = 20;  // rad/s
   double feedback_damping = 0.7;
   std::optional<std::vector<double>> feedback_kp{}, feedback_kd{};
+  /// Above 0, the steps plan with an estimate of what the model is missing, a constant
+  /// generalized force per coordinate (disturbance_observer.hpp), each measurement moving it by
+  /// this share of the force that explains the motion since the last; 0: none.
+  double disturbance_gain = 0;
   /// The grid of the offline plan the controller tracks (controller_grid_task).
   /// Measured on the whole-task criterion with final_coordinates = kTask: the controller's
   /// grid met 18 of 40 runs of issue M's table and 7 of 36 off it, the task's 3 of 36 off it
@@ -270,6 +274,9 @@ struct StepLog {
   /// step's iterate leaves unmet; and that of its start (the last plan moved onto the horizon,
   /// from the measurement).
   double violation = 0, start_violation = 0;
+  /// The generalized force per coordinate the step planned with (MpcOptions::disturbance_gain;
+  /// empty without an observer).
+  std::vector<double> disturbance{};
 };
 
 /// A plan of `grid` exactly as configured (its N over [0, T]) by `--strategy auto`: what an
@@ -350,6 +357,9 @@ class Controller {
   const MpcOptions& options() const;
 
  private:
+  /// The plan in force's control at t, unrecorded.
+  Command planned(double t);
+
   struct State;
   std::unique_ptr<State> s_;
 };

@@ -75,6 +75,11 @@ class Plant {
   /// An instantaneous impulse: qd += M(q)^-1 J(q)^T impulse, J the Jacobian of the link's origin.
   void push(PlantState& s, const Push& p) const;
 
+  /// The constant generalized force on each coordinate (ProblemConfig::generalized_force) from
+  /// now on: what an observer estimates the model is missing. Throws std::invalid_argument
+  /// unless it holds one entry per coordinate.
+  void set_generalized_force(std::span<const double> force);
+
   /// Mass matrix M(q), row-major n x n.
   std::vector<double> mass_matrix(std::span<const double> q) const;
   /// Kinetic plus gravitational potential energy (the contact's elastic energy not included).

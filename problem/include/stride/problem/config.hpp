@@ -58,6 +58,11 @@ struct ProblemConfig {
   /// close to the final state as the plant can get (a soft terminal set, mpc/).
   std::optional<std::vector<double>> q_final_weight;
   std::optional<std::vector<double>> qd_final_weight;
+  /// A constant generalized force on each coordinate (N on a prismatic one, N m on a revolute
+  /// one), added to the dynamics beside the controls and the contact forces (absent: none).
+  /// Why: a controller's model estimates what it does not model (a slope, a friction, a mass it
+  /// has wrong) as such a force and plans with it (offset-free MPC, mpc/).
+  std::optional<std::vector<double>> generalized_force;
   std::vector<double> q_lower{-kInf, -std::numbers::pi / 2, -std::numbers::pi + 0.05};
   std::vector<double> q_upper{kInf, std::numbers::pi / 2, 0.0};
   std::vector<double> qd_max{20.0, 20.0, 20.0};  // |qd_i| <= qd_max_i

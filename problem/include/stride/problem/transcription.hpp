@@ -91,8 +91,9 @@ class CouplingWindow {
 std::vector<std::uint32_t> coupling_inputs(const Layout& layout, std::size_t k);
 
 /// The scalars of the parameter vector shared by every stage tape, in its order; the u_max of
-/// each actuated joint follow them (u_max_parameter). A new parameter is an entry here and its
-/// value in parameter_vector().
+/// each actuated joint follow them (u_max_parameter), then the generalized force on each
+/// coordinate (generalized_force_parameter). A new parameter is an entry here and its value in
+/// parameter_vector().
 enum class Param : std::size_t {
   kStep,     // h = T / N (s)
   kGravity,  // g (m/s^2)
@@ -112,6 +113,10 @@ enum class Param : std::size_t {
 constexpr std::size_t parameter_index(Param p) { return static_cast<std::size_t>(p); }
 /// The position of actuated joint j's u_max in the parameter vector.
 constexpr std::size_t u_max_parameter(std::size_t j) { return parameter_index(Param::kCount) + j; }
+/// The position of coordinate i's generalized force, in a model of `actuated` actuated joints.
+constexpr std::size_t generalized_force_parameter(std::size_t actuated, std::size_t i) {
+  return u_max_parameter(actuated) + i;
+}
 
 /// A parameter vector read by name: P[Param::kKappa], P.u_max(j).
 template <class T>
@@ -120,6 +125,9 @@ class Parameters {
   explicit Parameters(std::span<const T> values) : values_(values) {}
   const T& operator[](Param p) const { return values_[parameter_index(p)]; }
   const T& u_max(std::size_t j) const { return values_[u_max_parameter(j)]; }
+  const T& generalized_force(std::size_t actuated, std::size_t i) const {
+    return values_[generalized_force_parameter(actuated, i)];
+  }
 
  private:
   std::span<const T> values_;
@@ -200,6 +208,7 @@ std::vector<T> stage_function(const PlanarChain& chain, std::span<const T> z,
     const T r = z[L.u(0, j)] / P.u_max(j);
     control = control + r * r;
   }
+  for (std::size_t i = 0; i < n; ++i) Q[i] = Q[i] + P.generalized_force(m, i);
   T accel = T(0.0);
   for (std::size_t i = 0; i < n; ++i) {
     out[L.kinematic_row(0, i)] = z[L.q(1, i)] - z[L.q(0, i)] - h * qdbar[i];

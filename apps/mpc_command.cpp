@@ -52,7 +52,7 @@ void write_steps(const fs::path& path, const std::vector<mpc::StepLog>& steps) {
   std::ofstream out(path);
   out << "t,horizon,intervals,iterations,status,used,wall_ms,solve_ms,eval_ms,linear_solver_ms,"
          "factorizations,inertia_corrections,applied_at,overrun,objective,violation,"
-         "start_violation,fixed_intervals,rollout_intervals,rollout_ms";
+         "start_violation,fixed_intervals,rollout_intervals,rollout_ms,observer_ms";
   // The observer's estimate, one column per coordinate, where it ran.
   std::size_t forces = 0;
   for (const mpc::StepLog& s : steps) forces = std::max(forces, s.disturbance.size());
@@ -70,6 +70,8 @@ void write_steps(const fs::path& path, const std::vector<mpc::StepLog>& steps) {
         s.overrun ? 1 : 0, s.objective, s.violation, s.start_violation, s.fixed_intervals,
         s.rollout_intervals, 1e3 * s.rollout_s);
     out << std::string_view(buf, std::strlen(buf) - 1);  // its newline after the forces
+    std::snprintf(buf, sizeof buf, ",%.4f", 1e3 * s.observer_s);
+    out << buf;
     for (std::size_t i = 0; i < forces; ++i) {
       std::snprintf(buf, sizeof buf, ",%.6g", i < s.disturbance.size() ? s.disturbance[i] : 0.0);
       out << buf;

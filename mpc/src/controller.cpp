@@ -674,8 +674,11 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
   problem::ProblemConfig config =
       horizon_config(task, o, grid.intervals, to, q, qd, *s.reference,
                      fixed_controls(task, applied, grid.intervals, to, takeover_lead(o)));
+  double observer_s = 0;
   if (s.observer) {
+    const auto o0 = Clock::now();
     s.observer->measured(t, q, qd);
+    observer_s = std::chrono::duration<double>(Clock::now() - o0).count();
     config.generalized_force = s.observer->estimate();
     if (s.model) s.model->set_generalized_force(s.observer->estimate());
   }
@@ -714,6 +717,7 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
   log.inertia_corrections = r.linear_solver.inertia_corrections;
   log.rollout_intervals = rollout_intervals;
   if (config.generalized_force && s.observer) log.disturbance = *config.generalized_force;
+  log.observer_s = observer_s;
   log.rollout_s = rollout_s;
   log.overrun = wall > o.control_period;
   log.objective = r.objective;

@@ -177,7 +177,12 @@ struct MpcOptions {
   std::optional<std::vector<double>> feedback_kp{}, feedback_kd{};
   /// Above 0, the steps plan with an estimate of what the model is missing, a constant
   /// generalized force per coordinate (disturbance_observer.hpp), each measurement moving it by
-  /// this share of the force that explains the motion since the last; 0: none.
+  /// this share of the force that explains the motion since the last; 0: none. Measured at 0.1
+  /// (an exponential mean over about 10 periods): the development table met 19 of 36 runs
+  /// against 14 of 36 without (slopes 8 of 8 against 4 of 8), but the held-out table 21 of 56
+  /// against 32 of 56 (slopes 7 of 8 against 2 of 8; masses, friction x1.3, stiffness x2 and the
+  /// shank push lost, every step dearer: the model changes each period, and a push's impulse is
+  /// read as a force for the next 10): not the default (docs/experiments.md, MPC off its table).
   double disturbance_gain = 0;
   /// The grid of the offline plan the controller tracks (controller_grid_task).
   /// Measured on the whole-task criterion with final_coordinates = kTask: the controller's
@@ -277,6 +282,7 @@ struct StepLog {
   /// The generalized force per coordinate the step planned with (MpcOptions::disturbance_gain;
   /// empty without an observer).
   std::vector<double> disturbance{};
+  double observer_s = 0;  // the observer's update (part of wall_s)
 };
 
 /// A plan of `grid` exactly as configured (its N over [0, T]) by `--strategy auto`: what an

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "collocation_points.hpp"
+#include "derivative_checks.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/fd_check.hpp"
 #include "stride/problem/least_squares.hpp"
@@ -132,19 +133,7 @@ TEST(FinalCost, DerivativesMatchFiniteDifferencesWithThePatterns) {
     c.qd_final_weight = std::vector<double>(n, 0.25);
     c.q_final_tolerance = std::vector<double>(n, ProblemConfig::kInf);
     CollocationNlp nlp(c);
-    const std::vector<double> x = random_point(nlp, 9);
-    std::mt19937 rng(10);
-    std::uniform_real_distribution<double> d(-1, 1);
-    std::vector<double> lambda(nlp.num_constraints());
-    for (double& l : lambda) l = d(rng);
-    const FdReport r = check_with_finite_differences(
-        nlp, x, 0.7, lambda, {.first_order_floor = 1e-4, .second_order_floor = 1e-3});
-    EXPECT_TRUE(r.failed_evaluation.empty()) << r.failed_evaluation;
-    EXPECT_LT(r.gradient.error, 1e-5) << r.gradient.where;
-    EXPECT_LT(r.jacobian.error, 1e-5) << r.jacobian.where;
-    EXPECT_LT(r.hessian.error, 1e-4) << r.hessian.where;
-    EXPECT_LT(r.jacobian_outside.error, 1e-6) << r.jacobian_outside.where;
-    EXPECT_LT(r.hessian_outside.error, 1e-5) << r.hessian_outside.where;
+    testing::expect_exact_derivatives(nlp, random_point(nlp, 9), 10);
   }
 }
 

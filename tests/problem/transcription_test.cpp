@@ -10,6 +10,7 @@
 #include <set>
 
 #include "collocation_points.hpp"
+#include "derivative_checks.hpp"
 #include "prr_closed_form.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/fd_check.hpp"
@@ -270,25 +271,7 @@ TEST_P(Derivatives, JacobianAndLagrangianHessianMatchFiniteDifferences) {
   // transcription, on a short grid.
   const ProblemConfig c = GetParam() == 1 ? testing::short_cart(12) : ProblemConfig{};
   CollocationNlp nlp{c};
-  const std::size_t m = nlp.num_constraints();
-  const auto x0 = random_point(nlp, 7);
-  std::mt19937 rng(8);
-  std::uniform_real_distribution<double> d(-1, 1);
-  std::vector<double> lambda(m);
-  for (auto& l : lambda) l = d(rng);
-  const double sigma = 0.7;
-  // The spec's contact is stiff (tanh(Vt / 5e-3)): third derivatives near 1e9. Fourth-order
-  // central differences keep both the truncation and the round-off error far below the
-  // tolerance. Every column; relative errors with small floors, so entries near zero count too;
-  // nothing outside the patterns.
-  const FdReport r = check_with_finite_differences(
-      nlp, x0, sigma, lambda, {.first_order_floor = 1e-4, .second_order_floor = 1e-3});
-  EXPECT_TRUE(r.failed_evaluation.empty()) << r.failed_evaluation;
-  EXPECT_LT(r.jacobian.error, 1e-5) << r.jacobian.where;
-  EXPECT_LT(r.gradient.error, 1e-5) << r.gradient.where;
-  EXPECT_LT(r.hessian.error, 1e-4) << r.hessian.where;
-  EXPECT_LT(r.jacobian_outside.error, 1e-6) << r.jacobian_outside.where;
-  EXPECT_LT(r.hessian_outside.error, 1e-5) << r.hessian_outside.where;
+  testing::expect_exact_derivatives(nlp, random_point(nlp, 7), 8);
 }
 
 INSTANTIATE_TEST_SUITE_P(Chains, Derivatives, ::testing::Values(0, 1), [](const auto& info) {

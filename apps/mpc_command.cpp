@@ -3,10 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <string_view>
 
 #include "exit_codes.hpp"
 #include "interrupt.hpp"
@@ -62,15 +60,13 @@ void write_steps(const fs::path& path, const std::vector<mpc::StepLog>& steps) {
   for (const mpc::StepLog& s : steps) {
     std::snprintf(
         buf, sizeof buf,
-        "%.6f,%.6f,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%lld,%d,%.6f,%d,%.10g,%.3g,%.3g,%d,%d,%.4f\n",
+        "%.6f,%.6f,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%lld,%d,%.6f,%d,%.10g,%.3g,%.3g,%d,%d,%.4f,%.4f",
         s.time, s.horizon, s.intervals, s.iterations,
         std::string(backends::status_name(s.status)).c_str(), s.used ? 1 : 0, 1e3 * s.wall_s,
         1e3 * s.solve_s, 1e3 * s.eval_s, 1e3 * s.linear_solver_s,
         static_cast<long long>(s.factorizations), s.inertia_corrections, s.applied_at,
         s.overrun ? 1 : 0, s.objective, s.violation, s.start_violation, s.fixed_intervals,
-        s.rollout_intervals, 1e3 * s.rollout_s);
-    out << std::string_view(buf, std::strlen(buf) - 1);  // its newline after the forces
-    std::snprintf(buf, sizeof buf, ",%.4f", 1e3 * s.observer_s);
+        s.rollout_intervals, 1e3 * s.rollout_s, 1e3 * s.observer_s);
     out << buf;
     for (std::size_t i = 0; i < forces; ++i) {
       std::snprintf(buf, sizeof buf, ",%.6g", i < s.disturbance.size() ? s.disturbance[i] : 0.0);

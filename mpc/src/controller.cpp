@@ -716,7 +716,7 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
   log.factorizations = r.linear_solver.factorizations;
   log.inertia_corrections = r.linear_solver.inertia_corrections;
   log.rollout_intervals = rollout_intervals;
-  if (config.generalized_force && s.observer) log.disturbance = *config.generalized_force;
+  if (s.observer) log.disturbance = s.observer->estimate();
   log.observer_s = observer_s;
   log.rollout_s = rollout_s;
   log.overrun = wall > o.control_period;

@@ -107,6 +107,10 @@ nlohmann::json task_json(const problem::ProblemConfig& task, const mpc::ClosedLo
           {"criterion", mpc::criterion_text(task)}};
 }
 
+nlohmann::json median_max(const std::vector<double>& v) {
+  return {{"median", quantile(v, 0.5)}, {"max", quantile(v, 1.0)}};
+}
+
 nlohmann::json steps_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {
   std::vector<double> wall, iterations;
   int overruns = 0, unused = 0;
@@ -117,19 +121,35 @@ nlohmann::json steps_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {
     unused += !s.used;
   }
   const double covered = static_cast<double>(r.steps.size()) * rc.mpc.control_period;
-  return {
-      {"count", r.steps.size()},
-      {"wall_ms",
-       {{"median", quantile(wall, 0.5)},
-        {"p99", quantile(wall, 0.99)},
-        {"max", quantile(wall, 1.0)}}},
-      {"iterations", {{"median", quantile(iterations, 0.5)}, {"max", quantile(iterations, 1.0)}}},
-      {"overruns", overruns},
-      {"plans_not_used", unused},
-      {"compute_wall_s", r.compute_wall_s},
-      {"preparation_wall_s", r.preparation_wall_s},
-      // Simulated time the steps served per second of their compute: >= 1 keeps up.
-      {"real_time_factor", r.compute_wall_s > 0 ? covered / r.compute_wall_s : 0.0}};
+  return {{"count", r.steps.size()},
+          {"wall_ms",
+           {{"median", quantile(wall, 0.5)},
+            {"p99", quantile(wall, 0.99)},
+            {"max", quantile(wall, 1.0)}}},
+          {"iterations", median_max(iterations)},
+          {"overruns", overruns},
+          {"plans_not_used", unused},
+          {"compute_wall_s", r.compute_wall_s},
+          {"preparation_wall_s", r.preparation_wall_s},
+          // Simulated time the steps served per second of their compute: >= 1 keeps up.
+          {"real_time_factor", r.compute_wall_s > 0 ? covered / r.compute_wall_s : 0.0}};
+}
+
+nlohmann::json replans_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {
+  std::vector<double> wall, iterations;
+  int used = 0, late = 0;
+  for (const mpc::ReplanLog& p : r.replans) {
+    wall.push_back(1e3 * p.wall_s);
+    iterations.push_back(p.iterations);
+    used += p.used;
+    late += p.wall_s > p.taken_at - p.measured_at;  // a robot would have waited for it
+  }
+  return {{"period", rc.mpc.replan_period},
+          {"count", r.replans.size()},
+          {"used", used},
+          {"longer_than_period", late},
+          {"wall_ms", median_max(wall)},
+          {"iterations", median_max(iterations)}};
 }
 
 /// An open-loop baseline: a plan on a grid of N intervals, replayed on the plant.
@@ -289,6 +309,7 @@ int run_mpc_command(const MpcCommandOptions& o) {
     // Stopped before T, the task was not carried out, whatever the errors where it stopped.
     if (closed.interrupted) s["closed_loop"]["met"] = false;
     s["steps"] = steps_json(rc, closed);
+    if (rc.mpc.replan_period > 0) s["replans"] = replans_json(rc, closed);
   } else {
     s["closed_loop"] = {
         {"ran", false},

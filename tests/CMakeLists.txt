@@ -63,5 +63,5 @@ target_link_libraries(stride_strategies_tests PRIVATE stride::strategies)
 
 stride_add_test(stride_mpc_tests mpc/plant_test.cpp mpc/controller_test.cpp
                 mpc/task_criterion_test.cpp mpc/step_levers_test.cpp
-                mpc/disturbance_observer_test.cpp)
+                mpc/disturbance_observer_test.cpp mpc/reference_replan_test.cpp)
 target_link_libraries(stride_mpc_tests PRIVATE stride::mpc)

@@ -159,6 +159,7 @@ ClosedLoopResult run_mpc(const problem::ProblemConfig& task, const MpcOptions& o
       break;
     }
   }
+  out.replans = controller.replans();
   if (!out.interrupted && sim.ok()) sim.run_to(task.T);
   // The last sample is at the time reached; one at a period boundary is already there.
   if (out.interrupted && !out.trajectory.empty() &&

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "plan.hpp"
+#include "reference_replanner.hpp"
 #include "stride/mpc/disturbance_observer.hpp"
 #include "stride/mpc/horizon_shift.hpp"
 #include "stride/mpc/rollout.hpp"
@@ -140,36 +141,6 @@ double start_violation(problem::Nlp& nlp, std::vector<double> x) {
 
 bool finite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
-}
-
-/// The warm start of horizon `to` (of `layout`, configured as `config`): the last plan moved onto
-/// it, primal and dual, the reference filling in past the last plan's end (a receding horizon
-/// moved on).
-backends::WarmStart moved_onto(const Plan& last, const Plan& reference,
-                               const problem::ProblemConfig& config, const problem::Layout& layout,
-                               const Horizon& to) {
-  backends::WarmStart start;
-  const Trajectory ref = reference.trajectory();
-  const Trajectory ref_lambda{reference.layout, reference.lambda, reference.horizon};
-  const Trajectory ref_zl{reference.layout, reference.z_lower, reference.horizon};
-  const Trajectory ref_zu{reference.layout, reference.z_upper, reference.horizon};
-  const bool ref_duals = reference.lambda.size() == reference.layout.num_constraints() &&
-                         reference.z_lower.size() == reference.layout.num_variables() &&
-                         reference.z_upper.size() == reference.layout.num_variables();
-  start.x = shift_variables(last.trajectory(), layout, to, &ref);
-  strategies::project_contact_forces(config, start.x);
-  if (last.lambda.size() == last.layout.num_constraints()) {
-    start.lambda = shift_constraints({last.layout, last.lambda, last.horizon}, layout, to,
-                                     ref_duals ? &ref_lambda : nullptr);
-  }
-  if (last.z_lower.size() == last.layout.num_variables() &&
-      last.z_upper.size() == last.layout.num_variables()) {
-    start.z_lower = shift_variables({last.layout, last.z_lower, last.horizon}, layout, to,
-                                    ref_duals ? &ref_zl : nullptr);
-    start.z_upper = shift_variables({last.layout, last.z_upper, last.horizon}, layout, to,
-                                    ref_duals ? &ref_zu : nullptr);
-  }
-  return start;
 }
 
 /// The horizon of a step at t: to the reference's state at t + H or to the task's end.
@@ -451,6 +422,14 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
   if (!(o.feedback_damping >= 0 && std::isfinite(o.feedback_damping))) {
     throw ConfigError("mpc.feedback.damping", number(o.feedback_damping), "a finite number >= 0");
   }
+  if (!(o.replan_period >= 0 && std::isfinite(o.replan_period))) {
+    throw ConfigError("mpc.replan.period", number(o.replan_period),
+                      "a finite number >= 0 (s; 0: the offline plan throughout)");
+  }
+  if (o.replan_max_iterations < 1) {
+    throw ConfigError("mpc.replan.max_iterations", std::to_string(o.replan_max_iterations),
+                      "an integer >= 1");
+  }
   if (!(o.disturbance_gain >= 0 && o.disturbance_gain <= 1)) {
     throw ConfigError("mpc.disturbance.gain", number(o.disturbance_gain),
                       "a number in [0, 1] (0: no disturbance observer)");
@@ -487,6 +466,13 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
                        number(o.feedback_frequency) +
                        " rad/s): held that long it lags (lower the step, or the frequency)");
   }
+  if (o.replan_period > 0 && 2 * o.replan_period + o.horizon >= task.T) {
+    warnings.push_back("mpc.replan.period = " + number(o.replan_period) +
+                       " has no effect: a re-plan is taken one period after its measurement "
+                       "(the first at twice the period) and only while the horizon (mpc.horizon "
+                       "= " +
+                       number(o.horizon) + ") ends before problem.T = " + number(task.T));
+  }
   if (o.horizon > task.T) {
     warnings.push_back("mpc.horizon = " + number(o.horizon) + " is longer than problem.T = " +
                        number(task.T) + ": every step plans to T (a shrinking horizon)");
@@ -518,19 +504,6 @@ backends::SolveResult offline_plan(const problem::ProblemConfig& task, const Mpc
   return solve_plan(reference_task(task, o), solver, base);
 }
 
-Command command_of(const Plan& plan, double t) {
-  Command c;
-  c.u = control_at(plan.trajectory(), t + kSameTime);
-  c.until = std::numeric_limits<double>::infinity();
-  const Horizon& h = plan.horizon;
-  const double step = h.step(plan.layout);
-  const double k = std::floor((t + kSameTime - h.start) / step);
-  if (k >= 0 && k + 1 < static_cast<double>(plan.layout.intervals())) {
-    c.until = h.start + (k + 1) * step;
-  }
-  return c;
-}
-
 struct Controller::State {
   State(const problem::ProblemConfig& t, const MpcOptions& options, backends::Solver& s,
         const backends::SolveOptions& b)
@@ -547,6 +520,9 @@ struct Controller::State {
   std::unique_ptr<Plant> model;
   /// What the model is missing (MpcOptions::disturbance_gain), fed every command and measurement.
   std::unique_ptr<DisturbanceObserver> observer;
+  /// The reference re-planned beside the steps (MpcOptions::replan_period).
+  std::unique_ptr<ReferenceReplanner> replanner;
+  std::vector<ReplanLog> replans;
   FeedbackGains gains;
   double pending_at = 0;
   double preparation_wall_s = 0;
@@ -605,6 +581,11 @@ void Controller::prepare(const backends::SolveResult& plan) {
     s.observer =
         std::make_unique<DisturbanceObserver>(s.task, s.o.plant_step, s.o.disturbance_gain);
   }
+  s.replanner.reset();
+  s.replans.clear();
+  if (s.o.replan_period > 0) {
+    s.replanner = std::make_unique<ReferenceReplanner>(s.task, s.o, s.solver.name(), s.base);
+  }
   s.current = s.reference;
   s.pending.reset();
   s.preparation_wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -636,6 +617,7 @@ Command Controller::command(double t, std::span<const double> q, std::span<const
 
 const problem::ProblemConfig& Controller::task() const { return s_->task; }
 const MpcOptions& Controller::options() const { return s_->o; }
+const std::vector<ReplanLog>& Controller::replans() const { return s_->replans; }
 
 bool Controller::replans_at(double t) const {
   return t < s_->task.T - kSameTime && s_->task.T - t >= s_->o.min_horizon;
@@ -665,6 +647,16 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
   const double share = deadlines ? kStepDeadlineShare : kStepTimeShare;
   const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : share * o.control_period;
 
+  // A re-plan due now is taken before the step's clock starts: waiting for it is the simulation
+  // keeping the steps independent of the machine's speed, not the step's work (its own wall
+  // time is logged against the period it had).
+  if (s.replanner) {
+    std::optional<Plan> fresh;
+    if (std::optional<ReplanLog> taken = s.replanner->take(t, fresh)) {
+      if (fresh) *s.reference = std::move(*fresh);
+      s.replans.push_back(*taken);
+    }
+  }
   const auto wall0 = Clock::now();
   const Plan& applied = s.in_force(t);
   const Horizon to = s.grids->horizon(t);
@@ -681,6 +673,10 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
     observer_s = std::chrono::duration<double>(Clock::now() - o0).count();
     config.generalized_force = s.observer->estimate();
     if (s.model) s.model->set_generalized_force(s.observer->estimate());
+  }
+  if (s.replanner && !s.replanner->running() && s.replanner->starts_at(t)) {
+    s.replanner->start(t, q, qd, applied, *s.reference,
+                       s.observer ? s.observer->estimate() : std::vector<double>{});
   }
   nlp.reconfigure(config);
   backends::WarmStart start = moved_onto(applied, *s.reference, config, layout, to);

@@ -95,6 +95,19 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .range = closed(0, 1)},
           [](auto& o) -> auto& { return o.disturbance_gain; }),
       key<O>(
+          {.name = "replan.period",
+           .meaning = "above 0, the reference re-planned every this many seconds: the task from "
+                      "the measured state to T, on a thread of its own, taken one period later "
+                      "while the horizon recedes (0: the offline plan throughout)",
+           .range = at_least(0, "s")},
+          [](auto& o) -> auto& { return o.replan_period; }),
+      key<O>(
+          {.name = "replan.max_iterations",
+           .kind = ValueKind::kInteger,
+           .meaning = "each re-plan's iteration cap; a re-plan not converged by then is not used",
+           .range = closed(1, 1000000)},
+          [](auto& o) -> auto& { return o.replan_max_iterations; }),
+      key<O>(
           {.name = "step_start",
            .kind = ValueKind::kWord,
            .meaning = "where a step starts: the last plan moved onto its horizon (shift), or "

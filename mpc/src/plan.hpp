@@ -23,4 +23,11 @@ struct Plan {
 /// of the interval holding t, or never after its last interval starts.
 Command command_of(const Plan& plan, double t);
 
+/// The warm start of horizon `to` (of `layout`, configured as `config`): the last plan moved onto
+/// it, primal and dual, the reference filling in past the last plan's end (a receding horizon
+/// moved on).
+backends::WarmStart moved_onto(const Plan& last, const Plan& reference,
+                               const problem::ProblemConfig& config, const problem::Layout& layout,
+                               const Horizon& to);
+
 }  // namespace stride::mpc

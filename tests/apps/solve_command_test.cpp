@@ -138,6 +138,34 @@ TEST(MpcCommand, WritesTheClosedLoopTheReplayAndTheStepLog) {
   for (const auto& file : s["outputs"]) EXPECT_TRUE(fs::exists(out / file.get<std::string>()));
 }
 
+/// A run that re-plans its reference says how its re-plans went; one that does not has no such
+/// block.
+TEST(MpcCommand, ReportsTheReferencesReplansWhenThereAreAny) {
+  const std::string task =
+      "mpc --quiet --no-pictures --set problem.T=2 --set problem.distance=1 --set problem.N=80 "
+      "--set mpc.horizon=0.5 --set mpc.intervals=20 --set mpc.control_period=0.025 "
+      "--set mpc.delay=none --set mpc.max_iterations=50 --set mpc.max_step_seconds=10 "
+      "--set mpc.plant.step=0.005 ";
+  const fs::path out = scratch("mpc_replans");
+  const CommandRun r = run(task + "--set mpc.replan.period=0.25 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  const nlohmann::json& p = s["replans"];
+  EXPECT_DOUBLE_EQ(p["period"].get<double>(), 0.25);
+  EXPECT_EQ(p["count"].get<int>(), 4) << p.dump(2);  // at 0.25, 0.5, 0.75, 1.0 s
+  EXPECT_EQ(p["used"].get<int>(), 4);
+  EXPECT_GT(p["wall_ms"]["max"].get<double>(), 0);
+  EXPECT_GE(p["iterations"]["median"].get<double>(), 1);
+  EXPECT_TRUE(p.contains("longer_than_period"));
+
+  const fs::path plain = scratch("mpc_no_replans");
+  ASSERT_EQ(run(task + "--out " + plain.string()).code, 0);
+  nlohmann::json q;
+  std::ifstream(plain / "summary.json") >> q;
+  EXPECT_FALSE(q.contains("replans"));
+}
+
 /// A closed loop that never ran is not reported as one: no copy of the open loop, no file listed
 /// that is not there.
 TEST(MpcCommand, AnOfflinePlanThatFailsRunsNoClosedLoopAndSaysSo) {

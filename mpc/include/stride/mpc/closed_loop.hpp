@@ -23,6 +23,7 @@ struct Sample {
 
 struct ClosedLoopResult {
   std::vector<StepLog> steps;
+  std::vector<ReplanLog> replans;  // the reference's (MpcOptions::replan_period)
   std::vector<Sample> trajectory;  // every control period, and at T
   bool plant_ok = true;
   std::string failure;  // the plant's, when it failed

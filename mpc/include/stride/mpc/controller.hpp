@@ -184,6 +184,17 @@ struct MpcOptions {
   /// shank push lost, every step dearer: the model changes each period, and a push's impulse is
   /// read as a force for the next 10): not the default (docs/experiments.md, MPC off its table).
   double disturbance_gain = 0;
+  /// Above 0, the reference is re-planned every this many seconds (reference_replanner.hpp): the
+  /// task from the measured state to T on the controller's intervals, with the disturbance
+  /// estimate, on a thread of its own, each taken one period after its measurement while the
+  /// horizon still recedes; 0: the offline plan throughout. Measured every 0.25 s: the
+  /// development table met 7 of 36 runs (10 with the observer) against 14 of 36: a re-planned
+  /// reference is a new terminal state a few mm from the one the plan in force reaches, which
+  /// the steps cannot end on within their budget; not the default (docs/experiments.md, MPC off
+  /// its table).
+  double replan_period = 0;
+  /// Each re-plan's iteration cap: a re-plan that has not converged by then is not used.
+  std::int64_t replan_max_iterations = 100;
   /// The grid of the offline plan the controller tracks (controller_grid_task).
   /// Measured on the whole-task criterion with final_coordinates = kTask: the controller's
   /// grid met 18 of 40 runs of issue M's table and 7 of 36 off it, the task's 3 of 36 off it
@@ -285,6 +296,19 @@ struct StepLog {
   double observer_s = 0;  // the observer's update (part of wall_s)
 };
 
+/// One re-plan of the reference (MpcOptions::replan_period), as the steps took it.
+struct ReplanLog {
+  double measured_at = 0;  // the state it started from (s)
+  double taken_at = 0;     // the measurement from which the steps tracked it (s)
+  int intervals = 0;
+  int iterations = 0;
+  backends::SolveStatus status = backends::SolveStatus::kConverged;
+  bool used = false;  // it replaced the reference
+  /// Its own compute time (recording, analysis, solve), on its thread: above the period it had
+  /// (taken_at - measured_at), a robot would have had to wait for it.
+  double wall_s = 0;
+};
+
 /// A plan of `grid` exactly as configured (its N over [0, T]) by `--strategy auto`: what an
 /// open-loop baseline replays.
 backends::SolveResult solve_plan(const problem::ProblemConfig& grid, backends::Solver& solver,
@@ -361,6 +385,8 @@ class Controller {
 
   const problem::ProblemConfig& task() const;
   const MpcOptions& options() const;
+  /// The reference's re-plans taken so far (MpcOptions::replan_period).
+  const std::vector<ReplanLog>& replans() const;
 
  private:
   /// The plan in force's control at t, unrecorded.

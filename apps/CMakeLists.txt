@@ -32,8 +32,6 @@ add_library(stride_app STATIC
   solve_command.cpp
   solve_progress.cpp
   solve_summary.cpp
-  strategy_registry.cpp
-  strategy_run.cpp
   study.cpp
   study_grid.cpp
   study_ensemble.cpp

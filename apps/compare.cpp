@@ -14,12 +14,11 @@
 #include "output_dir.hpp"
 #include "plot_runner.hpp"
 #include "plot_script.hpp"
-#include "strategy_registry.hpp"
-#include "strategy_run.hpp"
 #include "stride/backends/kkt_check.hpp"
 #include "stride/backends/solver.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/config_error.hpp"
+#include "stride/strategies/registry.hpp"
 #include "trajectory_io.hpp"
 
 namespace stride::apps {
@@ -78,7 +77,8 @@ Suite suite_from_options(const CompareOptions& o) {
   check_distinct(o.backends, "--backends", "solver");
   check_distinct(o.strategies, "--strategies", "strategy");
   for (const std::string& st : o.strategies) {
-    if (!find_strategy(st)) throw ConfigError("--strategies", st, strategy_names_text());
+    if (!strategies::find_strategy(st))
+      throw ConfigError("--strategies", st, strategies::strategy_names_text());
   }
   for (const std::string& st : o.strategies) {
     for (const auto& name : o.backends) {
@@ -149,7 +149,8 @@ Outcome solve_by_strategy(const Entrant& e, const Instance& i, double time_limit
   problem::RecordingPool recordings;
   (void)recordings.get(rc.problem);
   so.cpu_deadline_s = backends::thread_cpu_seconds() + time_limit;
-  const StrategyRun run = run_strategy(rc, so, {}, nullptr, &recordings);
+  const strategies::StrategyRun run =
+      strategies::run_strategy(strategy_request(rc, so, nullptr, &recordings));
   Outcome out;
   out.result = run.result.answer().result;
   out.wall_s = run.wall_s();

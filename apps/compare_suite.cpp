@@ -7,7 +7,7 @@
 #include <set>
 
 #include "key_yaml.hpp"
-#include "strategy_registry.hpp"
+#include "stride/strategies/registry.hpp"
 
 namespace stride::apps {
 namespace {
@@ -129,7 +129,7 @@ Entrant read_entrant(const YAML::Node& n, std::size_t i) {
     // section may depend on the problem it runs on.
     if (!(st.IsScalar() || st.IsMap()) || (st.IsScalar() && st.Scalar().empty())) {
       throw ConfigError(key + ".strategy", scalar_text(st),
-                        "a strategy (" + strategy_names_text() +
+                        "a strategy (" + strategies::strategy_names_text() +
                             ") or a strategy section, e.g. {type: two-stage, stage1: {N: 20}}");
     }
     e.strategy = yaml_text(st);

@@ -8,9 +8,9 @@
 #include "key_yaml.hpp"
 #include "run_config.hpp"
 #include "run_keys.hpp"
-#include "strategy_registry.hpp"
 #include "stride/mpc/mpc_keys.hpp"
 #include "stride/problem/config_keys.hpp"
+#include "stride/strategies/registry.hpp"
 
 namespace stride::apps {
 namespace {
@@ -90,10 +90,12 @@ std::string to_yaml(const RunConfig& r) {
   e << YAML::Key << "strategy" << YAML::Value << YAML::BeginMap;
   write_keys(e, run_keys(), r, "strategy.");
   // The stages in full: read back over the problem, they give the same stages.
-  if (strategy_kind(r.strategy) == StrategyKind::kTwoStage && r.preliminary.size() == 1) {
+  if (strategies::strategy_kind(r.strategy.type) == strategies::StrategyKind::kTwoStage &&
+      r.preliminary.size() == 1) {
     e << YAML::Key << "stage1" << YAML::Value;
     problem_map(e, r.preliminary[0], r.model_name);
-  } else if (strategy_kind(r.strategy) == StrategyKind::kContinuation) {
+  } else if (strategies::strategy_kind(r.strategy.type) ==
+             strategies::StrategyKind::kContinuation) {
     e << YAML::Key << "stages" << YAML::Value << YAML::BeginSeq;
     for (const ProblemConfig& stage : r.preliminary) problem_map(e, stage, r.model_name);
     e << YAML::EndSeq;

@@ -14,9 +14,9 @@
 
 #include "key_yaml.hpp"
 #include "run_keys.hpp"
-#include "strategy_registry.hpp"
 #include "stride/mpc/mpc_keys.hpp"
 #include "stride/problem/config_keys.hpp"
+#include "stride/strategies/registry.hpp"
 
 namespace stride::apps {
 namespace {
@@ -136,14 +136,12 @@ problem::ProblemConfig stage_problem(const problem::ProblemConfig& base,
 /// The stages before the problem: two-stage's first (the paper's best cell unless
 /// strategy.stage1 overrides it), continuation's list.
 void read_stages(const YAML::Node& n, RunConfig& r) {
-  const StrategyKind kind = strategy_kind(r.strategy);
-  if (kind == StrategyKind::kTwoStage) {
-    problem::ProblemConfig first = r.problem;  // the paper's best cell by default
-    first.N = std::max(2, r.problem.N / 2);
-    first.contact.kappa = r.problem.contact.kappa / 2;
-    first.contact.vhat = 2 * r.problem.contact.vhat;
+  const strategies::Preliminary kind =
+      strategies::strategy_info(strategies::strategy_kind(r.strategy.type)).preliminary;
+  if (kind == strategies::Preliminary::kDefault) {
+    const problem::ProblemConfig first = strategies::two_stage_first(r.problem);
     r.preliminary = {n["stage1"] ? stage_problem(first, n["stage1"], "strategy.stage1") : first};
-  } else if (kind == StrategyKind::kContinuation) {
+  } else if (kind == strategies::Preliminary::kListed) {
     if (!n["stages"] || !n["stages"].IsSequence() || n["stages"].size() == 0) {
       bad("strategy.stages", n["stages"], "a non-empty list of problem overrides");
     }
@@ -312,9 +310,10 @@ RunConfig parse_run_config(YAML::Node root, const std::vector<std::string>& over
   }
   check_memory(r.problem, "problem.N");
   for (std::size_t i = 0; i < r.preliminary.size(); ++i) {
-    check_memory(r.preliminary[i], strategy_kind(r.strategy) == StrategyKind::kTwoStage
-                                       ? "strategy.stage1.N"
-                                       : "strategy.stages[" + std::to_string(i) + "].N");
+    check_memory(r.preliminary[i],
+                 strategies::strategy_kind(r.strategy.type) == strategies::StrategyKind::kTwoStage
+                     ? "strategy.stage1.N"
+                     : "strategy.stages[" + std::to_string(i) + "].N");
   }
   return r;
 }
@@ -374,6 +373,19 @@ RunConfig parse_run_config_text(const std::string& text, const std::string& name
     throw ConfigError("config", name,
                       std::string("a configuration of known shape (") + e.what() + ")");
   }
+}
+
+strategies::StrategyRequest strategy_request(const RunConfig& rc,
+                                             const backends::SolveOptions& solve,
+                                             const strategies::StartPoint* start,
+                                             problem::RecordingPool* recordings) {
+  return {.problem = rc.problem,
+          .preliminary = rc.preliminary,
+          .options = rc.strategy,
+          .backend = rc.backend,
+          .solve = solve,
+          .start = start,
+          .recordings = recordings};
 }
 
 }  // namespace stride::apps

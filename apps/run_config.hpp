@@ -11,6 +11,7 @@
 #include "stride/backends/solver.hpp"
 #include "stride/mpc/controller.hpp"
 #include "stride/problem/config.hpp"
+#include "stride/strategies/registry.hpp"
 
 namespace YAML {
 class Node;
@@ -22,13 +23,9 @@ using problem::ConfigError;
 
 struct RunConfig {
   problem::ProblemConfig problem;
-  /// strategy.type, a name of strategy_table(); `preliminary`: the stages before the problem.
-  std::string strategy = "single";
-  // strategy.warm_start_mode; "ipopt" is the fastest (docs/experiments.md, two-stage warm-start
-  // modes).
-  std::string warm_start_mode = "ipopt";
-  bool physical_transfer = false;  // strategy.physical_transfer (continuation stages)
-  bool predict = false;            // strategy.predict (continuation stages)
+  /// strategy.*: its type, a name of strategies::strategy_table(), and how its stages are handed
+  /// on; `preliminary`: the stages before the problem (strategies::Preliminary).
+  strategies::StrategyOptions strategy;
   std::vector<problem::ProblemConfig> preliminary;
   std::string backend = "ipopt";
   backends::OptionMap ipopt, slsqp, ceres;
@@ -57,6 +54,13 @@ RunConfig load_run_config(const std::string& path, const std::vector<std::string
 /// plant step above the period, a push on a link the model lacks or after T). The reader calls it
 /// when the section is given; `stride mpc` also when it is not (the defaults against the problem).
 void check_mpc(const RunConfig& r);
+
+/// The request that runs `rc`'s strategy with `solve` for every solve, from `start` (null: the
+/// naive guess), recording into `recordings` (null: the run's own). It refers to `rc`.
+strategies::StrategyRequest strategy_request(const RunConfig& rc,
+                                             const backends::SolveOptions& solve,
+                                             const strategies::StartPoint* start = nullptr,
+                                             problem::RecordingPool* recordings = nullptr);
 
 /// When setting up `c`'s NLP (recording, patterns, colouring) is expected to take more than a
 /// few seconds, a line saying so, for the user to read before a long silence; otherwise empty.

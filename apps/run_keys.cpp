@@ -1,6 +1,5 @@
 #include "run_keys.hpp"
 
-#include "strategy_registry.hpp"
 #include "stride/mpc/mpc_keys.hpp"
 
 namespace stride::apps {
@@ -48,31 +47,12 @@ std::vector<Key<RunConfig>> make_run_keys() {
            .default_note = "(none)"},
           [](const R& r) { return path_value(r.warm_start); },
           [](R& r, const KeyValue& v) { set_path(r.warm_start, v); }),
-      problem::key<R>(
-          {.name = "strategy.type",
-           .kind = ValueKind::kWord,
-           .meaning = strategy_how_text(),
-           .words = strategy_names()},
-          [](auto& r) -> auto& { return r.strategy; }),
-      problem::key<R>(
-          {.name = "strategy.warm_start_mode",
-           .kind = ValueKind::kWord,
-           .meaning = "what a stage hands the next",
-           .words = {"primal", "primal-dual", "ipopt"}},
-          [](auto& r) -> auto& { return r.warm_start_mode; }),
-      problem::key<R>(
-          {.name = "strategy.physical_transfer",
-           .kind = ValueKind::kFlag,
-           .meaning = "continuation: recompute contact forces and scale multipliers "
-                      "when the grid changes"},
-          [](auto& r) -> auto& { return r.physical_transfer; }),
-      problem::key<R>(
-          {.name = "strategy.predict",
-           .kind = ValueKind::kFlag,
-           .meaning = "continuation: start a stage from the secant of the two "
-                      "before it"},
-          [](auto& r) -> auto& { return r.predict; }),
   };
+  // The strategy's own (strategies/registry.hpp).
+  for (const Key<strategies::StrategyOptions>& k : strategies::strategy_keys()) {
+    keys.push_back(problem::lifted<R>(
+        k, "strategy.", [](auto& r) -> auto& { return r.strategy; }));
+  }
   // The MPC's own (mpc/mpc_keys.hpp), and among them, after the step's other Ipopt settings, the
   // run's tolerance of a step (RunConfig's: solver.ipopt.tol overrides it).
   for (const Key<mpc::MpcOptions>& k : mpc::mpc_keys()) {

@@ -13,11 +13,10 @@
 #include "run_config.hpp"
 #include "solve_progress.hpp"
 #include "solve_summary.hpp"
-#include "strategy_registry.hpp"
-#include "strategy_run.hpp"
 #include "stride/strategies/auto_strategy.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "stride/strategies/race.hpp"
+#include "stride/strategies/registry.hpp"
 #include "trajectory_io.hpp"
 
 namespace stride::apps {
@@ -74,9 +73,9 @@ backends::SolveOptions solve_options(const RunConfig& rc, const SolveCommandOpti
 /// Each stage announced (quiet: to the long-run report). A race's two threads would interleave
 /// their iteration tables, so each says only which stage it starts and, when one runs long,
 /// where it is.
-StrategyCallbacks callbacks_of(const SolveCommandOptions& o, LongRunReport& long_run,
-                               std::vector<LongRunReport>& long_runs) {
-  StrategyCallbacks cb;
+strategies::StrategyCallbacks callbacks_of(const SolveCommandOptions& o, LongRunReport& long_run,
+                                           std::vector<LongRunReport>& long_runs) {
+  strategies::StrategyCallbacks cb;
   cb.on_stage_start = [&](const strategies::Stage& st) {
     if (o.quiet) {
       long_run.start(st.label);
@@ -110,12 +109,13 @@ int run_solve(const SolveCommandOptions& o) {
 
   LongRunReport long_run(o.report_every_s);
   const backends::SolveOptions so = solve_options(rc, o, long_run);
-  const StrategyKind kind = strategy_kind(rc.strategy);
+  const strategies::StrategyKind kind = strategies::strategy_kind(rc.strategy.type);
   std::vector<LongRunReport> long_runs(2, long_run);
   const strategies::StartPoint* start = input->warm ? &*input->warm : nullptr;
   // Every grid recorded once: by the strategy, and reconfigured for writing its stages' outputs.
   problem::RecordingPool recordings;
-  StrategyRun run = run_strategy(rc, so, callbacks_of(o, long_run, long_runs), start, &recordings);
+  strategies::StrategyRun run = strategies::run_strategy(
+      strategy_request(rc, so, start, &recordings), callbacks_of(o, long_run, long_runs));
   const std::optional<strategies::RaceResult>& race = run.race;
   const strategies::StrategyResult& sr = run.result;
 
@@ -133,8 +133,8 @@ int run_solve(const SolveCommandOptions& o) {
   // What this run used, in full: `stride solve <dir>/config.yaml` runs it again.
   std::ofstream((root / "config.yaml").string()) << to_yaml(rc);
   // A single solve writes its files at the top; a strategy of several, a directory per solve.
-  const bool one_solve =
-      !race && kind != StrategyKind::kAuto && rc.preliminary.empty() && sr.stages.size() == 1;
+  const bool one_solve = !race && kind != strategies::StrategyKind::kAuto &&
+                         rc.preliminary.empty() && sr.stages.size() == 1;
   if (one_solve) {
     const strategies::StageResult& only = sr.stages.back();
     write_solve(root, recordings.get(only.config), rc, only, rc.warm_start, o.pictures);

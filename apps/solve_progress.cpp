@@ -95,7 +95,8 @@ void print_results(const RunConfig& rc, const strategies::StrategyResult& sr,
                 race->concurrent ? "" : " (in turn: this linear solver cannot run two at once)");
   } else if (sr.stages.size() > 1) {
     std::printf("stride solve: %s strategy, %zu stages: %d iterations, %.2f s wall, %.2f s cpu\n",
-                rc.strategy.c_str(), sr.stages.size(), sr.iterations(), sr.wall_s(), sr.cpu_s());
+                rc.strategy.type.c_str(), sr.stages.size(), sr.iterations(), sr.wall_s(),
+                sr.cpu_s());
   }
   if (!sr.answer_note.empty()) std::printf("stride solve: %s\n", sr.answer_note.c_str());
   std::printf("  results in %s\n", out.c_str());

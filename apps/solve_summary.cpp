@@ -198,8 +198,8 @@ void write_strategy(const fs::path& root, const RunConfig& rc, const strategies:
   const backends::SolveResult& r = sr.answer().result;
   nlohmann::json top;
   top["stride_version"] = STRIDE_VERSION;
-  top["strategy"] = rc.strategy;
-  top["warm_start_mode"] = rc.warm_start_mode;
+  top["strategy"] = rc.strategy.type;
+  top["warm_start_mode"] = rc.strategy.warm_start_mode;
   top["converged"] = sr.converged();
   top["stopped_early"] = sr.stopped_early;
   top["status"] = std::string(backends::status_name(r.status));

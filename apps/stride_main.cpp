@@ -15,7 +15,7 @@
 #include "exit_codes.hpp"
 #include "mpc_command.hpp"
 #include "solve_command.hpp"
-#include "strategy_registry.hpp"
+#include "stride/strategies/registry.hpp"
 #include "study.hpp"
 
 namespace {
@@ -88,8 +88,8 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--print-config", solve.print_config,
                       "print the effective configuration (the file and every --set applied) as "
                       "YAML and exit; every key is in docs/config.md");
-  solve_cmd->add_option("--strategy", solve.strategy, stride::apps::strategy_help_text())
-      ->check(CLI::IsMember(stride::apps::strategy_names()));
+  solve_cmd->add_option("--strategy", solve.strategy, stride::strategies::strategy_help_text())
+      ->check(CLI::IsMember(stride::strategies::strategy_names()));
 
   stride::apps::MpcCommandOptions mpc;
   CLI::App* mpc_cmd = app.add_subcommand(
@@ -209,7 +209,8 @@ int main(int argc, char** argv) {
           ->add_option("--strategies", compare.strategies,
                        "strategies each backend also runs from the naive guess, as entrants "
                        "<backend>-<strategy>: " +
-                           stride::apps::strategy_names_text() + " (single: the plain solver)")
+                           stride::strategies::strategy_names_text() +
+                           " (single: the plain solver)")
           ->delimiter(',')
           ->capture_default_str();
   CLI::Option* compare_ensemble =

@@ -130,7 +130,8 @@ void write_ensemble_section(std::ostream& md, const std::vector<json>& results, 
       ++auto_cells;
       auto_met += verdict == "met";
     }
-    if (r.value("strategy", "") == strategy_info(StrategyKind::kRace).name &&
+    if (r.value("strategy", "") ==
+            strategies::strategy_info(strategies::StrategyKind::kRace).name &&
         e.contains("wall_s") && s.contains("wall_s")) {
       // Two threads: the wall time is what a race buys, its CPU time what it costs.
       const json& single_wall = s["wall_s"]["median"];

@@ -352,7 +352,7 @@ std::vector<std::string> cell_sets(const Cell& c, const Grid& g, const RunConfig
          "strategy.stage1.contact.kappa=" + num(base.problem.contact.kappa * c.kappa_factor, 17),
          "strategy.stage1.contact.vhat=" + num(base.problem.contact.vhat * c.vhat_factor, 17)});
   } else {
-    a.push_back("strategy.type=" + std::string(strategy_info(c.strategy()).name));
+    a.push_back("strategy.type=" + std::string(strategies::strategy_info(c.strategy()).name));
   }
   return a;
 }

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "run_config.hpp"
-#include "strategy_registry.hpp"
+#include "stride/strategies/registry.hpp"
 
 namespace YAML {
 class Node;
@@ -43,11 +43,11 @@ struct Cell {
   std::string backend{};
 
   /// The strategy the flags above stand for.
-  StrategyKind strategy() const {
-    return race        ? StrategyKind::kRace
-           : automatic ? StrategyKind::kAuto
-           : two_stage ? StrategyKind::kTwoStage
-                       : StrategyKind::kSingle;
+  strategies::StrategyKind strategy() const {
+    return race        ? strategies::StrategyKind::kRace
+           : automatic ? strategies::StrategyKind::kAuto
+           : two_stage ? strategies::StrategyKind::kTwoStage
+                       : strategies::StrategyKind::kSingle;
   }
 };
 

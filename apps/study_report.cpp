@@ -46,10 +46,11 @@ std::string cell_text(const json& r) {
 /// "single", "two-stage", "auto" or "race" (rows written before the field: from the flags).
 std::string strategy_of(const json& r) {
   if (r.contains("strategy")) return r["strategy"].get<std::string>();
-  const StrategyKind kind = r.value("automatic", false)  ? StrategyKind::kAuto
-                            : r["two_stage"].get<bool>() ? StrategyKind::kTwoStage
-                                                         : StrategyKind::kSingle;
-  return std::string(strategy_info(kind).name);
+  const strategies::StrategyKind kind =
+      r.value("automatic", false)  ? strategies::StrategyKind::kAuto
+      : r["two_stage"].get<bool>() ? strategies::StrategyKind::kTwoStage
+                                   : strategies::StrategyKind::kSingle;
+  return std::string(strategies::strategy_info(kind).name);
 }
 
 /// An auto cell against the single-stage cell it names in `against`.
@@ -124,9 +125,11 @@ void write_custom_auto_section(std::ostream& md, const std::vector<json>& result
       better += c.dj <= 0;
     }
     table << "| " << num(a["slope"].get<double>(), 5)
-          << (strategy_of(a) == strategy_info(StrategyKind::kRace).name ? " (race)" : "") << " | "
-          << c.single << " | " << cell_text(a) << " | " << c.ratio_text() << " | " << c.dj_text()
-          << " |\n";
+          << (strategy_of(a) == strategies::strategy_info(strategies::StrategyKind::kRace).name
+                  ? " (race)"
+                  : "")
+          << " | " << c.single << " | " << cell_text(a) << " | " << c.ratio_text() << " | "
+          << c.dj_text() << " |\n";
   }
   if (!rows) return;
   md << "\n"

@@ -22,7 +22,7 @@ json cell_fields(const Cell& c) {
           {"kappa_factor", c.kappa_factor},
           {"vhat_factor", c.vhat_factor},
           {"automatic", c.automatic},
-          {"strategy", std::string(strategy_info(c.strategy()).name)},
+          {"strategy", std::string(strategies::strategy_info(c.strategy()).name)},
           {"against", c.against},
           {"backend", c.backend}};
 }

@@ -58,7 +58,7 @@ add_dependencies(stride_apps_tests stride)
 
 stride_add_test(stride_strategies_tests strategies/continuation_test.cpp
   strategies/predictor_test.cpp strategies/transfer_test.cpp strategies/grid_transfer_test.cpp
-  strategies/race_test.cpp)
+  strategies/race_test.cpp strategies/registry_test.cpp)
 target_link_libraries(stride_strategies_tests PRIVATE stride::strategies)
 
 stride_add_test(stride_mpc_tests mpc/plant_test.cpp mpc/controller_test.cpp

@@ -143,7 +143,7 @@ TEST(CompareSuite, AModelNamesItsOwnStartsAndAStrategyEntrantItsSection) {
   ASSERT_TRUE(t.solvers[2].runs_strategy());
   const RunConfig rc = entrant_config(suite_instances(t)[3], t.solvers[2]);  // prr, N = 8
   EXPECT_EQ(rc.backend, "ceres");
-  EXPECT_EQ(rc.strategy, "two-stage");
+  EXPECT_EQ(rc.strategy.type, "two-stage");
   ASSERT_EQ(rc.preliminary.size(), 1u);
   EXPECT_EQ(rc.preliminary[0].N, 4);
   EXPECT_EQ(rc.problem.N, 8);

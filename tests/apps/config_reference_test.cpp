@@ -75,10 +75,10 @@ std::vector<RunConfig> samples() {
 void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(a.problem, b.problem);
   EXPECT_EQ(a.preliminary, b.preliminary);
-  EXPECT_EQ(a.strategy, b.strategy);
-  EXPECT_EQ(a.warm_start_mode, b.warm_start_mode);
-  EXPECT_EQ(a.physical_transfer, b.physical_transfer);
-  EXPECT_EQ(a.predict, b.predict);
+  EXPECT_EQ(a.strategy.type, b.strategy.type);
+  EXPECT_EQ(a.strategy.warm_start_mode, b.strategy.warm_start_mode);
+  EXPECT_EQ(a.strategy.physical_transfer, b.strategy.physical_transfer);
+  EXPECT_EQ(a.strategy.predict, b.strategy.predict);
   EXPECT_EQ(a.backend, b.backend);
   EXPECT_EQ(a.ipopt, b.ipopt);
   EXPECT_EQ(a.slsqp, b.slsqp);

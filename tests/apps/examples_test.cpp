@@ -41,7 +41,7 @@ TEST(Examples, EveryConfigurationReads) {
 TEST(Examples, ReferenceIsTheDefaultProblem) {
   const RunConfig r = load_run_config((kExamples / "reference.yaml").string(), {});
   EXPECT_EQ(r.problem, RunConfig{}.problem);
-  EXPECT_EQ(r.strategy, "single");
+  EXPECT_EQ(r.strategy.type, "single");
 }
 
 TEST(Examples, TheHeelToeWalkerDefinedInYamlSolvesWithBothContacts) {
@@ -106,7 +106,7 @@ TEST(Examples, PrintConfigShowsTheEffectiveConfigurationAndSolvesNothing) {
   ASSERT_EQ(code, 0) << output;
   const RunConfig printed = parse_run_config_text(output, "printed", {});
   EXPECT_EQ(printed.problem.N, 60);
-  EXPECT_EQ(printed.strategy, "two-stage");
+  EXPECT_EQ(printed.strategy.type, "two-stage");
   ASSERT_EQ(printed.preliminary.size(), 1u);
   EXPECT_EQ(printed.preliminary[0].N, 30);                  // the default first stage, N/2
   EXPECT_EQ(output.find("results in"), std::string::npos);  // nothing was solved

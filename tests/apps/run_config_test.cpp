@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "strategy_registry.hpp"
 #include "stride/strategies/auto_strategy.hpp"
+#include "stride/strategies/registry.hpp"
 #include "temp_dir.hpp"
 
 namespace stride::apps {
@@ -149,7 +149,7 @@ TEST(RunConfig, ALongSetUpIsAnnouncedAndAShortOneIsNot) {
 
 /// The registry's phrase for auto quotes auto's own bounds; it must move when they do.
 TEST(StrategyRegistry, AutosPhraseQuotesItsBounds) {
-  const std::string how(strategy_info(StrategyKind::kAuto).how);
+  const std::string how(strategies::strategy_info(strategies::StrategyKind::kAuto).how);
   EXPECT_NE(how.find("above N = " + std::to_string(strategies::kAutoLargestContinuationN)),
             std::string::npos)
       << how;
@@ -158,15 +158,15 @@ TEST(StrategyRegistry, AutosPhraseQuotesItsBounds) {
 }
 
 TEST(StrategyRegistry, EveryStrategyIsAcceptedByNameAndTheListsComeFromTheTable) {
-  EXPECT_EQ(strategy_names_text(), "single, two-stage, continuation, auto or race");
-  ASSERT_EQ(strategy_names().size(), strategy_table().size());
-  for (const StrategyInfo& s : strategy_table()) {
-    EXPECT_EQ(find_strategy(s.name), &s);
-    EXPECT_EQ(&strategy_info(s.kind), &s);
-    EXPECT_NE(strategy_help_text().find(s.help), std::string::npos) << s.name;
-    EXPECT_NE(strategy_how_text().find(s.how), std::string::npos) << s.name;
+  EXPECT_EQ(strategies::strategy_names_text(), "single, two-stage, continuation, auto or race");
+  ASSERT_EQ(strategies::strategy_names().size(), strategies::strategy_table().size());
+  for (const strategies::StrategyInfo& s : strategies::strategy_table()) {
+    EXPECT_EQ(strategies::find_strategy(s.name), &s);
+    EXPECT_EQ(&strategies::strategy_info(s.kind), &s);
+    EXPECT_NE(strategies::strategy_help_text().find(s.help), std::string::npos) << s.name;
+    EXPECT_NE(strategies::strategy_how_text().find(s.how), std::string::npos) << s.name;
     const std::string set = "strategy.type=" + std::string(s.name);
-    if (s.kind == StrategyKind::kContinuation) {  // needs its stages
+    if (s.kind == strategies::StrategyKind::kContinuation) {  // needs its stages
       try {
         load_run_config("", {set});
         FAIL() << "continuation without stages";
@@ -175,17 +175,18 @@ TEST(StrategyRegistry, EveryStrategyIsAcceptedByNameAndTheListsComeFromTheTable)
       }
       continue;
     }
-    EXPECT_EQ(load_run_config("", {set}).strategy, s.name);
+    EXPECT_EQ(load_run_config("", {set}).strategy.type, s.name);
   }
   try {
     load_run_config("", {"strategy.type=fastest"});
     FAIL() << "an unknown strategy";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "strategy.type");
-    EXPECT_NE(std::string(e.what()).find(strategy_names_text()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(strategies::strategy_names_text()), std::string::npos)
+        << e.what();
   }
-  EXPECT_EQ(find_strategy("fastest"), nullptr);
-  EXPECT_THROW(strategy_kind("fastest"), std::invalid_argument);
+  EXPECT_EQ(strategies::find_strategy("fastest"), nullptr);
+  EXPECT_THROW(strategies::strategy_kind("fastest"), std::invalid_argument);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <stride/ad/recorder.hpp>
 #include <stride/backends/solver.hpp>
 #include <stride/problem/collocation_nlp.hpp>
+#include <stride/strategies/registry.hpp>
 #include <vector>
 
 int main() {
@@ -37,7 +38,18 @@ int main() {
   for (int k = 0; k < 3; ++k) {
     if (std::fabs(h[k] - expect[k]) > 1e-14) return 1;
   }
+  // A strategy by its name, through the registry, as `stride solve --strategy two-stage` runs it.
+  namespace st = stride::strategies;
+  st::StrategyOptions two_stage;
+  two_stage.type = "two-stage";
+  const std::vector<stride::problem::ProblemConfig> first{st::two_stage_first(config)};
+  const st::StrategyRun run =
+      st::run_strategy({.problem = config, .preliminary = first, .options = two_stage});
+  std::printf("%s by %s: %d iterations over %zu stages\n",
+              run.result.converged() ? "converged" : "not converged", two_stage.type.c_str(),
+              run.result.iterations(), run.result.stages.size());
   std::printf(
-      "consumer: find_package(stride) works; Hessian exact, the reference problem solved\n");
-  return result.converged() ? 0 : 1;
+      "consumer: find_package(stride) works; Hessian exact, the reference problem solved, a "
+      "strategy run by name\n");
+  return result.converged() && run.result.converged() ? 0 : 1;
 }

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "key_yaml.hpp"
+#include "stride/problem/near_miss.hpp"
 #include "stride/strategies/registry.hpp"
 
 namespace stride::apps {
@@ -35,7 +36,8 @@ void check_keys(const YAML::Node& map, const std::string& where,
     if (std::find(known.begin(), known.end(), k) == known.end()) {
       std::string list;
       for (const auto& x : known) list += (list.empty() ? "" : ", ") + x;
-      throw ConfigError(where + k, "(present)", "a known key: " + list);
+      throw ConfigError(where + k, "(present)",
+                        "a known key: " + list + problem::did_you_mean(k, known));
     }
   }
 }

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "stride/problem/near_miss.hpp"
+
 namespace stride::apps {
 namespace {
 
@@ -120,10 +122,14 @@ void check_known(const YAML::Node& map, const std::string& where,
     }
     if (!below.count(k)) {
       std::string list;
-      for (const auto& [s, rest] : below) list += (list.empty() ? "" : ", ") + s;
-      throw ConfigError(
-          key, yaml_text(kv.second),
-          "a known key; " + (where.empty() ? std::string("top level") : where) + " has: " + list);
+      std::vector<std::string> known;
+      for (const auto& [s, rest] : below) {
+        list += (list.empty() ? "" : ", ") + s;
+        known.push_back(s);
+      }
+      throw ConfigError(key, yaml_text(kv.second),
+                        "a known key; " + (where.empty() ? std::string("top level") : where) +
+                            " has: " + list + problem::did_you_mean(k, known));
     }
   }
   for (const auto& [segment, rest] : below) {

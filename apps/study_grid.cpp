@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "key_yaml.hpp"
+#include "stride/problem/near_miss.hpp"
 #include "study_report.hpp"
 
 namespace stride::apps {
@@ -113,11 +114,14 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
   if (!root.IsMap()) throw ConfigError("--grid", name, "a YAML map");
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
-    if (k != "base" && k != "reference" && k != "slopes" && k != "N1" && k != "kappa_factor" &&
-        k != "vhat_factor" && k != "auto" && k != "race" && k != "ensemble" && k != "backends") {
+    static const std::vector<std::string> known{"base",         "reference",   "slopes", "N1",
+                                                "kappa_factor", "vhat_factor", "auto",   "race",
+                                                "ensemble",     "backends"};
+    if (std::find(known.begin(), known.end(), k) == known.end()) {
       throw ConfigError("grid." + k, "(present)",
                         "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, "
-                        "auto, race, ensemble, backends");
+                        "auto, race, ensemble, backends" +
+                            problem::did_you_mean(k, known));
     }
   }
   if (root["base"]) {
@@ -310,7 +314,10 @@ Ensemble read_ensemble(const YAML::Node& n, const std::string& key, Ensemble e) 
       } else if (k == "parameter") {
         e.parameter = kv.second.as<std::string>();
       } else {
-        throw ConfigError(key + "." + k, "(present)", "a known key: instances, scale, parameter");
+        static const std::vector<std::string> known{"instances", "scale", "parameter"};
+        throw ConfigError(
+            key + "." + k, "(present)",
+            "a known key: instances, scale, parameter" + problem::did_you_mean(k, known));
       }
     } catch (const YAML::Exception&) {
       throw ConfigError(key + "." + k, scalar_text(kv.second),

@@ -3,6 +3,7 @@ stride_library(problem
   src/config.cpp
   src/config_keys.cpp
   src/key_table.cpp
+  src/near_miss.cpp
   src/least_squares_objective.cpp
   src/fd_check.cpp
   src/multibody.cpp

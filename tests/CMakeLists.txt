@@ -29,6 +29,7 @@ target_include_directories(stride_linalg_tests PRIVATE ${PROJECT_SOURCE_DIR}/lin
 stride_add_test(stride_problem_tests
   problem/config_test.cpp
   problem/key_table_test.cpp
+  problem/near_miss_test.cpp
   problem/contact_test.cpp
   problem/multibody_test.cpp
   problem/transcription_test.cpp

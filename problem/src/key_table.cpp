@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "stride/problem/near_miss.hpp"
+
 namespace stride::problem {
 namespace {
 
@@ -173,7 +175,11 @@ ConfigError value_error(const KeySpec& k, const KeyValue& v, const std::string& 
       }
     }
   }
-  return ConfigError(full_name, value_text(v), k.allowed());
+  std::string allowed = k.allowed();
+  if (const auto* word = std::get_if<std::string>(&v); word && k.kind == ValueKind::kWord) {
+    allowed += did_you_mean(*word, k.words);
+  }
+  return ConfigError(full_name, value_text(v), allowed);
 }
 
 std::string number_text(double x) {

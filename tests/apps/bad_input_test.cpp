@@ -78,6 +78,7 @@ void make_inputs(const fs::path& d) {
   write(d / "grid_many.yaml", many + "]\n");
   write(d / "grid_n1.yaml", "N1: [100000000]\nkappa_factor: [1]\nvhat_factor: [1]\n");
   write(d / "grid_base.yaml", "base: {N: 0}\n");
+  write(d / "grid_misspelt.yaml", "slope: [0.1]\n");
   write(d / "grid_list.yaml", "- 1\n- 2\n");
   write(d / "grid_stage.yaml", "N1: [8]\nkappa_factor: [1e308]\nvhat_factor: [1]\n");
   write(d / "not_a_study/readme.txt", "x");
@@ -213,6 +214,9 @@ const BadInput kCases[] = {
     {"StudyTooManyCells", "study --grid {dir}/grid_many.yaml", "cells"},
     {"StudyStageTooFine", "study --grid {dir}/grid_n1.yaml", "grid.N1"},
     {"StudyBaseInvalid", "study --grid {dir}/grid_base.yaml", "problem.N"},
+    {"StudyAKeyMisspelt", "study --grid {dir}/grid_misspelt.yaml",
+     "grid.slope = (present): allowed: a known key: base, reference, slopes, N1, kappa_factor, "
+     "vhat_factor, auto, race, ensemble, backends (did you mean slopes?)"},
     {"StudyGridAList", "study --grid {dir}/grid_list.yaml", "--grid"},
     {"StudyGridADirectory", "study --grid {dir}/mine", "--grid"},
     {"StudyCellInvalid", "study --grid {dir}/grid_stage.yaml", "strategy.stage1.contact.kappa"},

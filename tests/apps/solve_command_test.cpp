@@ -400,6 +400,13 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, SolveBadInput,
     ::testing::Values(
         BadInput{"--set problem.colour=red", "problem.colour"},
+        // A near miss is named, with the key or word meant.
+        BadInput{"--set problem.slop=0.1",
+                 "problem.slop = 0.1: allowed: a known key; problem has: "},
+        BadInput{"--set problem.slop=0.1", "(did you mean slope?)"},
+        BadInput{"--set problem.contact.kapa=1", "(did you mean kappa?)"},
+        BadInput{"--set strategy.type=two-stag", "(did you mean two-stage?)"},
+        BadInput{"--set solver.bakend=ipopt", "(did you mean backend?)"},
         BadInput{"--set problem.N=many", "problem.N"},
         BadInput{"--set problem.contact.kappa=-1", "problem.contact.kappa"},
         BadInput{"--set problem.q_initial=[0,3,0]", "problem.q_initial[1]"},

@@ -52,7 +52,7 @@ void problem_map(YAML::Emitter& e, const ProblemConfig& c, const std::string& mo
   e << YAML::EndMap;
 }
 
-void options_map(YAML::Emitter& e, const char* name, const backends::OptionMap& m) {
+void options_map(YAML::Emitter& e, const std::string& name, const backends::OptionMap& m) {
   if (m.empty()) return;
   e << YAML::Key << name << YAML::Value << YAML::BeginMap;
   for (const auto& [key, value] : m) {
@@ -78,9 +78,9 @@ std::string to_yaml(const RunConfig& r) {
 
   e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
   write_keys(e, run_keys(), r, "solver.");
-  options_map(e, "ipopt", r.ipopt);
-  options_map(e, "slsqp", r.slsqp);
-  options_map(e, "ceres", r.ceres);
+  for (const std::string& name : backends::backend_names()) {
+    options_map(e, name, r.backend_options(name));
+  }
   e << YAML::EndMap;
 
   for (const auto& k : run_keys()) {

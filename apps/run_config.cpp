@@ -103,7 +103,7 @@ void read_backend_options(const YAML::Node& n, RunConfig& r) {
     const std::string key = "solver." + name;
     if (!n[name]) continue;
     if (!n[name].IsMap()) bad(key, n[name], "a map of " + name + " options");
-    backends::OptionMap& map = name == "ipopt" ? r.ipopt : name == "slsqp" ? r.slsqp : r.ceres;
+    backends::OptionMap& map = r.solver_options[name];
     for (const auto& kv : n[name]) {
       const std::string k = kv.first.as<std::string>();
       map[k] = option_value(kv.second, key + "." + k);
@@ -386,6 +386,12 @@ strategies::StrategyRequest strategy_request(const RunConfig& rc,
           .solve = solve,
           .start = start,
           .recordings = recordings};
+}
+
+const backends::OptionMap& RunConfig::backend_options(const std::string& name) const {
+  static const backends::OptionMap none;
+  const auto it = solver_options.find(name.empty() ? backend : name);
+  return it == solver_options.end() ? none : it->second;
 }
 
 }  // namespace stride::apps

@@ -5,6 +5,7 @@
 // problem/config_keys.hpp (problem.*), run_keys.hpp (solver.*, warm_start, strategy.*) and each
 // backend's Solver::options() (solver.<backend>.*); docs/config.md lists them all.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,12 +29,10 @@ struct RunConfig {
   strategies::StrategyOptions strategy;
   std::vector<problem::ProblemConfig> preliminary;
   std::string backend = "ipopt";
-  backends::OptionMap ipopt, slsqp, ceres;
-  /// The option map of a backend (default: the selected one).
-  const backends::OptionMap& backend_options(const std::string& name = "") const {
-    const std::string& b = name.empty() ? backend : name;
-    return b == "slsqp" ? slsqp : b == "ceres" ? ceres : ipopt;
-  }
+  /// solver.<backend>: the options given for each backend (backends::backend_names()), by name.
+  std::map<std::string, backends::OptionMap> solver_options;
+  /// The options given for a backend (default: the selected one; none given: an empty map).
+  const backends::OptionMap& backend_options(const std::string& name = "") const;
   std::string option_file;
   bool solver_log = false;
   std::string warm_start;  // path to a trajectory.csv, empty: the naive guess

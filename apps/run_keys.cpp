@@ -78,9 +78,12 @@ const std::vector<Key<RunConfig>>& run_keys() {
 }
 
 const std::vector<std::string>& run_map_keys() {
-  static const std::vector<std::string> keys{"problem",      "solver.ipopt",    "solver.slsqp",
-                                             "solver.ceres", "strategy.stage1", "strategy.stages",
-                                             "mpc.pushes"};
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k{"problem"};
+    for (const std::string& name : backends::backend_names()) k.push_back("solver." + name);
+    for (const char* rest : {"strategy.stage1", "strategy.stages", "mpc.pushes"}) k.push_back(rest);
+    return k;
+  }();
   return keys;
 }
 

@@ -80,9 +80,9 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(a.strategy.physical_transfer, b.strategy.physical_transfer);
   EXPECT_EQ(a.strategy.predict, b.strategy.predict);
   EXPECT_EQ(a.backend, b.backend);
-  EXPECT_EQ(a.ipopt, b.ipopt);
-  EXPECT_EQ(a.slsqp, b.slsqp);
-  EXPECT_EQ(a.ceres, b.ceres);
+  EXPECT_EQ(a.backend_options("ipopt"), b.backend_options("ipopt"));
+  EXPECT_EQ(a.backend_options("slsqp"), b.backend_options("slsqp"));
+  EXPECT_EQ(a.backend_options("ceres"), b.backend_options("ceres"));
   EXPECT_EQ(a.option_file, b.option_file);
   EXPECT_EQ(a.solver_log, b.solver_log);
   EXPECT_EQ(a.warm_start, b.warm_start);
@@ -113,9 +113,9 @@ TEST(ConfigYaml, OptionTypesSurvive) {
   const RunConfig r = samples()[1];
   const RunConfig back = parse_run_config_text(to_yaml(r), "written", {});
   // 1.0 stays a real number and 77 an integer: Ipopt tells the two apart.
-  EXPECT_TRUE(std::holds_alternative<double>(back.ipopt.at("bound_push")));
-  EXPECT_TRUE(std::holds_alternative<std::int64_t>(back.ipopt.at("max_iter")));
-  EXPECT_TRUE(std::holds_alternative<std::string>(back.ipopt.at("mu_strategy")));
+  EXPECT_TRUE(std::holds_alternative<double>(back.backend_options("ipopt").at("bound_push")));
+  EXPECT_TRUE(std::holds_alternative<std::int64_t>(back.backend_options("ipopt").at("max_iter")));
+  EXPECT_TRUE(std::holds_alternative<std::string>(back.backend_options("ipopt").at("mu_strategy")));
 }
 
 TEST(ConfigReference, TableNamesExactlyTheKeysTheReaderTakes) {

@@ -34,7 +34,7 @@ TEST(RunConfig, DefaultsAreTheSpec) {
   EXPECT_EQ(r.problem.N, 200);
   EXPECT_DOUBLE_EQ(r.problem.contact.kappa, 1e4);
   EXPECT_EQ(r.backend, "ipopt");
-  EXPECT_TRUE(r.ipopt.empty());
+  EXPECT_TRUE(r.solver_options.empty());
 }
 
 TEST(RunConfig, KeysWorkInAFileAndWithSet) {
@@ -59,9 +59,9 @@ warm_start: earlier/trajectory.csv
   EXPECT_DOUBLE_EQ(r.problem.contact.vhat, 0.01);
   EXPECT_DOUBLE_EQ(r.problem.contact.f0, 25);
   EXPECT_DOUBLE_EQ(r.problem.contact.mu, 0.8);
-  EXPECT_EQ(std::get<std::string>(r.ipopt.at("mu_strategy")), "adaptive");
-  EXPECT_EQ(std::get<std::int64_t>(r.ipopt.at("max_iter")), 100);
-  EXPECT_DOUBLE_EQ(std::get<double>(r.ipopt.at("tol")), 1e-7);
+  EXPECT_EQ(std::get<std::string>(r.backend_options("ipopt").at("mu_strategy")), "adaptive");
+  EXPECT_EQ(std::get<std::int64_t>(r.backend_options("ipopt").at("max_iter")), 100);
+  EXPECT_DOUBLE_EQ(std::get<double>(r.backend_options("ipopt").at("tol")), 1e-7);
   // A relative path in a file is beside the file; one given with --set is the shell's.
   EXPECT_EQ(r.warm_start,
             (std::filesystem::absolute(path).parent_path() / "earlier/trajectory.csv").string());
@@ -78,7 +78,7 @@ warm_start: earlier/trajectory.csv
   EXPECT_DOUBLE_EQ(r.problem.contact.vhat, 0.02);
   EXPECT_DOUBLE_EQ(r.problem.contact.f0, 10);
   EXPECT_DOUBLE_EQ(r.problem.contact.mu, 0.5);
-  EXPECT_DOUBLE_EQ(std::get<double>(r.ipopt.at("mumps_pivtol")), 1e-8);
+  EXPECT_DOUBLE_EQ(std::get<double>(r.backend_options("ipopt").at("mumps_pivtol")), 1e-8);
   EXPECT_EQ(r.warm_start, "other.csv");
 }
 

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "stride/problem/near_miss.hpp"
+
 namespace stride::backends {
 
 double thread_cpu_seconds() {
@@ -47,8 +49,9 @@ OptionProblem unknown_option(const std::string& backend, const std::string& name
                              const OptionValue& v, const std::vector<std::string>& known) {
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-  return {"solver." + backend + "." + name, option_text(v),
-          "a known option; solver." + backend + " has: " + list};
+  return {
+      "solver." + backend + "." + name, option_text(v),
+      "a known option; solver." + backend + " has: " + list + problem::did_you_mean(name, known)};
 }
 
 std::vector<OptionProblem> option_file_problem(const std::string& backend,

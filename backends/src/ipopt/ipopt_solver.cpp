@@ -21,6 +21,7 @@
 #include "../backend_support.hpp"
 #include "option_file.hpp"
 #include "stride/backends/solver.hpp"
+#include "stride/problem/near_miss.hpp"
 #include "stride_linear_solver.hpp"
 
 namespace stride::backends {
@@ -346,11 +347,20 @@ bool set_option(Ipopt::OptionsList& list, const std::string& key, const OptionVa
   return list.SetStringValue(key, std::get<std::string>(v));
 }
 
-/// What a rejected option of `key` may be, for the message.
-std::string allowed_values(const std::string& key) {
+/// What a rejected option of `key` may be, for the message; a name neither Ipopt (`app`'s
+/// registered options) nor stride knows is followed by the nearest that is.
+std::string allowed_values(const std::string& key, Ipopt::IpoptApplication& app) {
   if (const problem::Key<StrideSide>* k = stride_side_key(key)) return k->allowed();
-  return "an Ipopt option of Ipopt's type and range (Ipopt rejected it: unknown name, wrong type "
-         "or out of range)";
+  std::string text =
+      "an Ipopt option of Ipopt's type and range (Ipopt rejected it: unknown name, wrong type "
+      "or out of range)";
+  const Ipopt::RegisteredOptions::RegOptionsList& registered =
+      app.RegOptions()->RegisteredOptionsList();
+  if (registered.count(key)) return text;
+  std::vector<std::string> names;
+  for (const auto& [name, option] : registered) names.push_back(name);
+  for (const auto& k : stride_side_table()) names.push_back(k.name);
+  return text + problem::did_you_mean(key, names);
 }
 
 SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
@@ -456,7 +466,7 @@ class IpoptSolver final : public Solver {
     std::vector<OptionProblem> problems;
     for (const auto& [key, value] : options) {
       if (!set_option(*app->Options(), key, value, side)) {
-        problems.push_back({"solver.ipopt." + key, option_text(value), allowed_values(key)});
+        problems.push_back({"solver.ipopt." + key, option_text(value), allowed_values(key, *app)});
       }
     }
     return problems;
@@ -537,7 +547,7 @@ class IpoptSolver final : public Solver {
       if (!set_option(opts, key, value, side)) {
         result.status = SolveStatus::kInvalidOption;
         result.message = "solver.ipopt." + key + " = " + option_text(value) +
-                         ": allowed: " + allowed_values(key);
+                         ": allowed: " + allowed_values(key, *app);
         return result;
       }
     }

@@ -199,7 +199,7 @@ void write_strategy(const fs::path& root, const RunConfig& rc, const strategies:
   nlohmann::json top;
   top["stride_version"] = STRIDE_VERSION;
   top["strategy"] = rc.strategy.type;
-  top["warm_start_mode"] = rc.strategy.warm_start_mode;
+  top["warm_start_mode"] = std::string(strategies::mode_name(rc.strategy.warm_start_mode));
   top["converged"] = sr.converged();
   top["stopped_early"] = sr.stopped_early;
   top["status"] = std::string(backends::status_name(r.status));

@@ -30,6 +30,7 @@ stride_add_test(stride_problem_tests
   problem/config_test.cpp
   problem/key_table_test.cpp
   problem/near_miss_test.cpp
+  problem/enum_words_test.cpp
   problem/contact_test.cpp
   problem/multibody_test.cpp
   problem/transcription_test.cpp

@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "mpc_words.hpp"
 #include "plan.hpp"
 #include "reference_replanner.hpp"
 #include "stride/mpc/disturbance_observer.hpp"
@@ -313,7 +314,7 @@ FeedbackGains feedback_gains(const problem::ProblemConfig& task, const MpcOption
 }
 
 const char* reference_grid_name(ReferenceGrid g) {
-  return g == ReferenceGrid::kController ? "controller" : "task";
+  return problem::word_of(kReferenceGridWords, g);
 }
 
 problem::ProblemConfig controller_grid_task(const problem::ProblemConfig& task,
@@ -329,7 +330,7 @@ problem::ProblemConfig reference_task(const problem::ProblemConfig& task, const 
 }
 
 const char* final_coordinates_name(FinalCoordinates f) {
-  return f == FinalCoordinates::kTask ? "task" : "travel";
+  return problem::word_of(kFinalCoordinatesWords, f);
 }
 
 std::vector<int> grid_intervals(const problem::ProblemConfig& task, const MpcOptions& o) {
@@ -338,27 +339,13 @@ std::vector<int> grid_intervals(const problem::ProblemConfig& task, const MpcOpt
   return {n.begin(), n.end()};
 }
 
-const char* delay_name(Delay d) {
-  switch (d) {
-    case Delay::kNone:
-      return "none";
-    case Delay::kPeriod:
-      return "period";
-    case Delay::kMeasured:
-      break;
-  }
-  return "measured";
-}
+const char* delay_name(Delay d) { return problem::word_of(kDelayWords, d); }
 
-const char* step_limit_name(StepLimit s) {
-  return s == StepLimit::kDeadline ? "deadline" : "time_limit";
-}
+const char* step_limit_name(StepLimit s) { return problem::word_of(kStepLimitWords, s); }
 
-const char* step_start_name(StepStart s) { return s == StepStart::kRollout ? "rollout" : "shift"; }
+const char* step_start_name(StepStart s) { return problem::word_of(kStepStartWords, s); }
 
-const char* shrinking_name(Shrinking s) {
-  return s == Shrinking::kShorterIntervals ? "shorter_intervals" : "fewer_intervals";
-}
+const char* shrinking_name(Shrinking s) { return problem::word_of(kShrinkingWords, s); }
 
 std::vector<std::string> check_options(const problem::ProblemConfig& task, const MpcOptions& o) {
   using problem::ConfigError;

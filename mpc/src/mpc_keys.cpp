@@ -1,5 +1,7 @@
 #include "stride/mpc/mpc_keys.hpp"
 
+#include "mpc_words.hpp"
+
 namespace stride::mpc {
 namespace {
 
@@ -45,18 +47,11 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .meaning = "each step's iteration cap; a capped step's iterate is used",
            .range = closed(1, 1000000)},
           [](auto& o) -> auto& { return o.max_iterations; }),
-      key<O>(
+      problem::enum_key<O>(
           {.name = "shrinking",
-           .kind = ValueKind::kWord,
            .meaning = "once the horizon reaches T: fewer_intervals (each keeps its length) or "
-                      "shorter_intervals (as many, each shorter: the old default)",
-           .words = {"fewer_intervals", "shorter_intervals"}},
-          [](const O& o) -> KeyValue { return std::string(shrinking_name(o.shrinking)); },
-          [](O& o, const KeyValue& v) {
-            o.shrinking = std::get<std::string>(v) == "shorter_intervals"
-                              ? Shrinking::kShorterIntervals
-                              : Shrinking::kFewerIntervals;
-          }),
+                      "shorter_intervals (as many, each shorter: the old default)"},
+          kShrinkingWords, [](auto& o) -> auto& { return o.shrinking; }),
       key<O>(
           {.name = "feedback.frequency",
            .meaning = "a feedback on the actuated joints around the plan in force, at every "
@@ -107,18 +102,12 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .meaning = "each re-plan's iteration cap; a re-plan not converged by then is not used",
            .range = closed(1, 1000000)},
           [](auto& o) -> auto& { return o.replan_max_iterations; }),
-      key<O>(
+      problem::enum_key<O>(
           {.name = "step_start",
-           .kind = ValueKind::kWord,
            .meaning = "where a step starts: the last plan moved onto its horizon (shift), or "
                       "that plan's states re-simulated from the measurement through its controls "
-                      "on the model (rollout)",
-           .words = {"shift", "rollout"}},
-          [](const O& o) -> KeyValue { return std::string(step_start_name(o.step_start)); },
-          [](O& o, const KeyValue& v) {
-            o.step_start =
-                std::get<std::string>(v) == "rollout" ? StepStart::kRollout : StepStart::kShift;
-          }),
+                      "on the model (rollout)"},
+          kStepStartWords, [](auto& o) -> auto& { return o.step_start; }),
       key<O>(
           {.name = "final_tolerance.q",
            .kind = ValueKind::kNumbers,
@@ -141,17 +130,11 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .default_note = "a fifth of the task criterion's tolerance on mpc.final_coordinates "
                            "(0.01 on the travelling coordinate), .inf on the others"},
           [](auto& o) -> auto& { return o.final_tolerance_qd; }),
-      key<O>(
+      problem::enum_key<O>(
           {.name = "reference",
-           .kind = ValueKind::kWord,
            .meaning = "the grid of the offline plan the controller tracks: the task's "
-                      "(problem.N) or the controller's (intervals of a step's length)",
-           .words = {"task", "controller"}},
-          [](const O& o) -> KeyValue { return std::string(reference_grid_name(o.reference)); },
-          [](O& o, const KeyValue& v) {
-            o.reference = std::get<std::string>(v) == "controller" ? ReferenceGrid::kController
-                                                                   : ReferenceGrid::kTask;
-          }),
+                      "(problem.N) or the controller's (intervals of a step's length)"},
+          kReferenceGridWords, [](auto& o) -> auto& { return o.reference; }),
       key<O>(
           {.name = "terminal_box",
            .meaning = "a receding horizon ends within this many times the task criterion's "
@@ -165,39 +148,25 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
                       "of the final box's at T) instead of a bound (0)",
            .range = closed(0, 1e6)},
           [](auto& o) -> auto& { return o.terminal_weight; }),
-      key<O>(
+      problem::enum_key<O>(
           {.name = "final_coordinates",
-           .kind = ValueKind::kWord,
            .meaning = "the coordinates the default final box holds (a tenth of the task "
                       "criterion's position tolerance, a fifth of its rate tolerance): the "
-                      "travelling one, or every one the criterion judges",
-           .words = {"travel", "task"}},
-          [](const O& o) -> KeyValue {
-            return std::string(final_coordinates_name(o.final_coordinates));
-          },
-          [](O& o, const KeyValue& v) {
-            o.final_coordinates = std::get<std::string>(v) == "task" ? FinalCoordinates::kTask
-                                                                     : FinalCoordinates::kTravel;
-          }),
+                      "travelling one, or every one the criterion judges"},
+          kFinalCoordinatesWords, [](auto& o) -> auto& { return o.final_coordinates; }),
       key<O>(
           {.name = "max_step_seconds",
            .meaning = "each step's time budget, kept as mpc.step_limit says; 0: 0.7 of the "
                       "control period (time_limit) or 0.85 (deadline)",
            .range = at_least(0, "s")},
           [](auto& o) -> auto& { return o.max_step_seconds; }),
-      key<O>(
+      problem::enum_key<O>(
           {.name = "step_limit",
-           .kind = ValueKind::kWord,
            .meaning = "time_limit: the solver's time limit, checked between iterations (a step "
                       "can end one iteration past it); deadline: a step stops before an "
                       "iteration that, as long as its longest, would end past it (Ipopt; no "
-                      "overrun, fewer iterations)",
-           .words = {"time_limit", "deadline"}},
-          [](const O& o) -> KeyValue { return std::string(step_limit_name(o.step_limit)); },
-          [](O& o, const KeyValue& v) {
-            o.step_limit = std::get<std::string>(v) == "deadline" ? StepLimit::kDeadline
-                                                                  : StepLimit::kTimeLimit;
-          }),
+                      "overrun, fewer iterations)"},
+          kStepLimitWords, [](auto& o) -> auto& { return o.step_limit; }),
       key<O>(
           {.name = "initial_barrier",
            .meaning = "where each step's barrier starts (Ipopt's mu_init)",
@@ -216,21 +185,13 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .meaning = "each step refines its linear solves only when their residual asks for it "
                       "(Ipopt's min_refinement_steps 0; false: Ipopt's default, 1)"},
           [](auto& o) -> auto& { return o.refinement_on_demand; }),
-      key<O>(
+      problem::enum_key<O>(
           {.name = "delay",
-           .kind = ValueKind::kWord,
            .meaning = "period: a plan applies one control period after its measurement (when its "
                       "solve is done, if later), its controls until then fixed to those the plant "
                       "is given; measured: when its solve is done (its first controls are ones "
-                      "the plant never gets); none: at its measurement (the ideal controller)",
-           .words = {"period", "measured", "none"}},
-          [](const O& o) -> KeyValue { return std::string(delay_name(o.delay)); },
-          [](O& o, const KeyValue& v) {
-            const std::string& w = std::get<std::string>(v);
-            o.delay = w == "none"     ? Delay::kNone
-                      : w == "period" ? Delay::kPeriod
-                                      : Delay::kMeasured;
-          }),
+                      "the plant never gets); none: at its measurement (the ideal controller)"},
+          kDelayWords, [](auto& o) -> auto& { return o.delay; }),
       key<O>(
           {.name = "seed",
            .kind = ValueKind::kInteger,

@@ -4,22 +4,10 @@
 
 namespace stride::strategies {
 
-std::string_view mode_name(WarmStartMode m) {
-  switch (m) {
-    case WarmStartMode::kPrimal:
-      return "primal";
-    case WarmStartMode::kPrimalDual:
-      return "primal-dual";
-    case WarmStartMode::kIpopt:
-      return "ipopt";
-  }
-  return "primal";
-}
+std::string_view mode_name(WarmStartMode m) { return problem::word_of(kWarmStartModeWords, m); }
 
 WarmStartMode parse_mode(const std::string& name) {
-  if (name == "primal") return WarmStartMode::kPrimal;
-  if (name == "primal-dual") return WarmStartMode::kPrimalDual;
-  if (name == "ipopt") return WarmStartMode::kIpopt;
+  if (const auto m = problem::value_of(kWarmStartModeWords, name)) return *m;
   throw std::invalid_argument("warm start mode '" + name +
                               "': allowed: primal, primal-dual, ipopt");
 }

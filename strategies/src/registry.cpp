@@ -13,15 +13,15 @@ namespace {
 StrategyRun run_listed(const StrategyRequest& r, const StrategyCallbacks& callbacks) {
   const std::unique_ptr<backends::Solver> solver = backends::make_solver(r.backend);
   StrategyRun run;
-  run.result = run_continuation(listed_stages(r), *solver, parse_mode(r.options.warm_start_mode),
-                                r.start, callbacks.on_stage_start, r.recordings);
+  run.result = run_continuation(listed_stages(r), *solver, r.options.warm_start_mode, r.start,
+                                callbacks.on_stage_start, r.recordings);
   return run;
 }
 
 StrategyRun run_auto_entry(const StrategyRequest& r, const StrategyCallbacks& callbacks) {
   const std::unique_ptr<backends::Solver> solver = backends::make_solver(r.backend);
   StrategyRun run;
-  run.result = run_auto(r.problem, *solver, parse_mode(r.options.warm_start_mode), r.solve,
+  run.result = run_auto(r.problem, *solver, r.options.warm_start_mode, r.solve,
                         callbacks.on_stage_start, r.start, r.recordings);
   return run;
 }
@@ -30,8 +30,8 @@ StrategyRun run_race_entry(const StrategyRequest& r, const StrategyCallbacks& ca
   const std::string backend = r.backend;
   StrategyRun run;
   run.race = run_race(
-      r.problem, [&] { return backends::make_solver(backend); },
-      parse_mode(r.options.warm_start_mode), r.solve, callbacks.race, r.start);
+      r.problem, [&] { return backends::make_solver(backend); }, r.options.warm_start_mode, r.solve,
+      callbacks.race, r.start);
   run.result = run.race->won().result;
   return run;
 }

@@ -15,12 +15,9 @@ std::vector<Key<StrategyOptions>> make_strategy_keys() {
            .meaning = strategy_how_text(),
            .words = strategy_names()},
           [](auto& o) -> auto& { return o.type; }),
-      problem::key<O>(
-          {.name = "warm_start_mode",
-           .kind = ValueKind::kWord,
-           .meaning = "what a stage hands the next",
-           .words = {"primal", "primal-dual", "ipopt"}},
-          [](auto& o) -> auto& { return o.warm_start_mode; }),
+      problem::enum_key<O>(
+          {.name = "warm_start_mode", .meaning = "what a stage hands the next"},
+          kWarmStartModeWords, [](auto& o) -> auto& { return o.warm_start_mode; }),
       problem::key<O>(
           {.name = "physical_transfer",
            .kind = ValueKind::kFlag,

@@ -16,6 +16,7 @@
 //   kIpopt       kPrimalDual, and the start kept close (SolveOptions::warm_start_near_solution:
 //                for Ipopt, the warm-start pushes and small mu_init its documentation advises).
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -25,6 +26,7 @@
 
 #include "stride/backends/solver.hpp"
 #include "stride/problem/collocation_nlp.hpp"
+#include "stride/problem/enum_words.hpp"
 
 namespace stride::strategies {
 
@@ -37,6 +39,13 @@ struct WarmStartGuard {
   std::optional<std::int64_t> iteration_limit{};
   bool adaptive_barrier = false;  // SolveOptions::adaptive_barrier
 };
+
+/// The configuration's words for the modes (strategy.warm_start_mode), in the order docs list them.
+inline constexpr std::array<problem::EnumWord<WarmStartMode>, 3> kWarmStartModeWords{{
+    {WarmStartMode::kPrimal, "primal"},
+    {WarmStartMode::kPrimalDual, "primal-dual"},
+    {WarmStartMode::kIpopt, "ipopt"},
+}};
 
 std::string_view mode_name(WarmStartMode m);
 /// "primal", "primal-dual", "ipopt"; throws std::invalid_argument otherwise.

@@ -30,8 +30,8 @@ enum class Preliminary {
 /// The strategy.* values besides the stages (strategy_keys()).
 struct StrategyOptions {
   std::string type = "single";  // a name of strategy_table()
-  /// "ipopt" is the fastest (docs/experiments.md, two-stage warm-start modes).
-  std::string warm_start_mode = "ipopt";
+  /// kIpopt is the fastest (docs/experiments.md, two-stage warm-start modes).
+  WarmStartMode warm_start_mode = WarmStartMode::kIpopt;
   bool physical_transfer = false;  // the listed stages' Stage::physical_transfer
   bool predict = false;            // the listed stages' Stage::predict
 };

@@ -156,8 +156,10 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
           kFinalCoordinatesWords, [](auto& o) -> auto& { return o.final_coordinates; }),
       key<O>(
           {.name = "max_step_seconds",
-           .meaning = "each step's time budget, kept as mpc.step_limit says; 0: 0.7 of the "
-                      "control period (time_limit) or 0.85 (deadline)",
+           .meaning = "each step's time budget, kept as mpc.step_limit says; 0: " +
+                      problem::number_text(kStepTimeShare) +
+                      " of the control period (time_limit) or " +
+                      problem::number_text(kStepDeadlineShare) + " (deadline)",
            .range = at_least(0, "s")},
           [](auto& o) -> auto& { return o.max_step_seconds; }),
       problem::enum_key<O>(

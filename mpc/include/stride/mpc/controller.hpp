@@ -56,11 +56,9 @@ enum class Shrinking {
 /// "fewer_intervals" or "shorter_intervals" (the configuration's words).
 const char* shrinking_name(Shrinking s);
 
-/// The default time limit of a step, as a share of the control period. Ipopt checks its limit
-/// between iterations, so a step ends up to one iteration after it (one with inertia
-/// corrections: 3-5 ms at 150 intervals). At 50 Hz, 0.7 (14 ms): step p99 16.5-19.9 ms nominal,
-/// 33 of the 40 scenario runs met; the whole period (20 ms): p99 22-25 ms, 30 of 40
-/// (docs/experiments.md, MPC).
+/// The default time limit of a step, as a share of the control period: Ipopt checks its limit
+/// between iterations, so a step ends up to one iteration after it, and 0.7 keeps that inside
+/// the period (measured against the whole period: docs/experiments.md, MPC).
 inline constexpr double kStepTimeShare = 0.7;
 
 /// Which coordinates the default final box holds (final_box).
@@ -103,10 +101,8 @@ enum class StepLimit {
   /// runs, so a step can end one iteration (3-5 ms with inertia corrections) past its budget.
   kTimeLimit,
   /// A deadline (SolveOptions::deadline_s, where the solver has one): the step stops before an
-  /// iteration that, as long as the longest so far, would end past it. At 50 Hz with 17 ms: no
-  /// overrun in 40 scenario runs and every run's step p99 at most 17.5 ms, but 37 of 40 runs met
-  /// the task (the time limit: 39 of 40 in three draws, p99 up to 20-27 ms in the worst run of a
-  /// scenario; docs/experiments.md, MPC).
+  /// iteration that, as long as the longest so far, would end past it. No overrun, but fewer runs
+  /// met the task than under the time limit (docs/experiments.md, MPC).
   kDeadline,
 };
 
@@ -114,8 +110,8 @@ enum class StepLimit {
 const char* step_limit_name(StepLimit s);
 
 /// The default budget of a step under StepLimit::kDeadline, as a share of the control period:
-/// the deadline already leaves room for the iteration it would not start (17 ms at 50 Hz; 19 ms
-/// met 36 of 40 runs, p99 at most 19.5 ms).
+/// the deadline already leaves room for the iteration it would not start (docs/experiments.md,
+/// MPC).
 inline constexpr double kStepDeadlineShare = 0.85;
 
 struct MpcOptions {
@@ -123,15 +119,11 @@ struct MpcOptions {
   /// The horizon (s); at least the task's T: always to the end (shrinking).
   double horizon = 1.5;
   /// Intervals of every horizon: 150 over 1.5 s is a 10 ms step, near enough to the plant's
-  /// motion through contact that a step re-solves in a few iterations (at 30 ms the model's
-  /// contact timing is so far from the plant's that 20 iterations a step did not keep up:
-  /// docs/experiments.md, MPC).
+  /// contact timing that a step re-solves in a few iterations (docs/experiments.md, MPC).
   int intervals = 150;
-  /// Below this much of the task left, the last plan is kept. With fewer intervals as the horizon
-  /// shrinks a short horizon is cheap (0.06 s: 6 intervals), and re-planning that late is what
-  /// keeps a plant with other masses from drifting in the end (0.2 held: masses +20 % 1 of 4
-  /// met; 0.06: 4 of 4). With shorter intervals it was 0.2: a short horizon of 150 intervals had
-  /// steps of a fraction of a millisecond, stiffer than the plan needs.
+  /// Below this much of the task left, the last plan is kept. A short horizon of fewer intervals
+  /// is cheap, and re-planning that late keeps a plant with other masses from drifting in the
+  /// end (docs/experiments.md, MPC).
   double min_horizon = 0.06;  // s
   /// Per step (SolveOptions::iteration_cap): a capped step's iterate is used (real-time
   /// iteration), so the cap bounds the step's time.
@@ -141,8 +133,8 @@ struct MpcOptions {
   /// per coordinate (ProblemConfig::q_final_tolerance; zeros: exactly on it, the old default).
   /// Absent: final_box's default, a share of the task's criterion (final_coordinates says which).
   std::optional<std::vector<double>> final_tolerance_q, final_tolerance_qd;
-  /// kTask: the whole-task criterion judges every coordinate, and a box on the travelling one
-  /// alone met none of 76 runs by it (docs/experiments.md, MPC off its table).
+  /// kTask: the whole-task criterion judges every coordinate, which a box on the travelling one
+  /// alone does not meet (docs/experiments.md, MPC off its table).
   FinalCoordinates final_coordinates = FinalCoordinates::kTask;
   /// A receding horizon ends within this many times the task criterion's tolerances of the
   /// reference's state (task_criterion.hpp), per coordinate; 0: exactly on it. Why: a plant the
@@ -168,51 +160,40 @@ struct MpcOptions {
   /// actuated joint replace them; a frequency of 0 and no gains: no feedback. Why: between
   /// re-plans, and through steps that end capped far from converged, the plant drifts from the
   /// plan under a model mismatch until the next step starts from a state the plan cannot reach; a
-  /// joint loop (the inner loop of a legged robot's controller) holds it near the plan.
-  /// 20 rad/s and 0.7 (the PRR's hip 500 N m/rad and 35 N m s/rad, its knee 100 and 7): the
-  /// development table met 14 of 36 runs, 7 of 36 without (fixed gains of 300 and 20 on both
-  /// joints: 15 of 36; docs/experiments.md, MPC off its table).
+  /// joint loop (the inner loop of a legged robot's controller) holds it near the plan; gains
+  /// from the inertia keep a light joint stable (measured: docs/experiments.md, MPC off its
+  /// table).
   double feedback_frequency = 20;  // rad/s
   double feedback_damping = 0.7;
   std::optional<std::vector<double>> feedback_kp{}, feedback_kd{};
   /// Above 0, the steps plan with an estimate of what the model is missing, a constant
   /// generalized force per coordinate (disturbance_observer.hpp), each measurement moving it by
-  /// this share of the force that explains the motion since the last; 0: none. Measured at 0.1
-  /// (an exponential mean over about 10 periods): the development table met 19 of 36 runs
-  /// against 14 of 36 without (slopes 8 of 8 against 4 of 8), but the held-out table 21 of 56
-  /// against 32 of 56 (slopes 7 of 8 against 2 of 8; masses, friction x1.3, stiffness x2 and the
-  /// shank push lost, every step dearer: the model changes each period, and a push's impulse is
-  /// read as a force for the next 10): not the default (docs/experiments.md, MPC off its table).
+  /// this share of the force that explains the motion since the last; 0: none, the default: it
+  /// fixes the slopes and loses the held-out table as a whole, every step dearer
+  /// (docs/experiments.md, MPC off its table).
   double disturbance_gain = 0;
   /// Above 0, the reference is re-planned every this many seconds (reference_replanner.hpp): the
   /// task from the measured state to T on the controller's intervals, with the disturbance
   /// estimate, on a thread of its own, each taken one period after its measurement while the
-  /// horizon still recedes; 0: the offline plan throughout. Measured every 0.25 s: the
-  /// development table met 7 of 36 runs (10 with the observer) against 14 of 36: a re-planned
-  /// reference is a new terminal state a few mm from the one the plan in force reaches, which
-  /// the steps cannot end on within their budget; not the default (docs/experiments.md, MPC off
-  /// its table).
+  /// horizon still recedes; 0: the offline plan throughout, the default: a re-planned reference
+  /// is a new terminal state, which the steps cannot end on within their budget
+  /// (docs/experiments.md, MPC off its table).
   double replan_period = 0;
   /// Each re-plan's iteration cap: a re-plan that has not converged by then is not used.
   std::int64_t replan_max_iterations = 100;
-  /// The grid of the offline plan the controller tracks (controller_grid_task).
-  /// Measured on the whole-task criterion with final_coordinates = kTask: the controller's
-  /// grid met 18 of 40 runs of issue M's table and 7 of 36 off it, the task's 3 of 36 off it
-  /// (docs/experiments.md, MPC off its table).
+  /// The grid of the offline plan the controller tracks (controller_grid_task): the controller's
+  /// own, which a plan interpolated from a coarser grid does not match (docs/experiments.md, MPC
+  /// off its table).
   ReferenceGrid reference = ReferenceGrid::kController;
   /// Where each step's barrier starts (SolveOptions::initial_barrier): the last plan is nearly
-  /// optimal, and a barrier restarted at 1e-4 leaves it (median 38 iterations a step against 5 at
-  /// 1e-6 with the plant as the model; 1e-8 and 1e-9 lost steps: docs/experiments.md, MPC).
+  /// optimal, and a barrier restarted higher leaves it (docs/experiments.md, MPC).
   double initial_barrier = 1e-6;
   /// Where each step's barrier ends (SolveOptions::final_barrier; 0: the solver's default, 0).
-  /// 1e-6 (the initial barrier) stops a converged step at that barrier instead of 1-2 more
-  /// iterations taking it below the tolerance: step median 3.9-6.3 ms instead of 6.3-9.4 on the
-  /// scenario table, 39 and 37 of 40 met; off it the walker met 5 of 8 runs and pi/15 1 of 2.
-  /// Counting every run measured, ending at 0 met 129 of 133 and 1e-6 84 of 92: 0 stays the
-  /// default (docs/experiments.md, MPC).
+  /// Ending at the initial barrier makes steps cheaper but met the task less often off the table
+  /// it was measured on (docs/experiments.md, MPC).
   double final_barrier = 0;
-  /// SolveOptions::refinement_on_demand for every step: an iteration 1.50 ms instead of 1.71,
-  /// step p99 16.1-16.7 ms instead of 18.2-18.9 (nominal, 2 instances; docs/experiments.md, MPC).
+  /// SolveOptions::refinement_on_demand for every step: one back-solve less an iteration
+  /// (docs/experiments.md, MPC).
   bool refinement_on_demand = true;
   /// Each step's time budget; 0: kStepTimeShare (time limit) or kStepDeadlineShare (deadline)
   /// of the control period.
@@ -223,8 +204,7 @@ struct MpcOptions {
   std::vector<Push> pushes{};
   double noise_q = 0, noise_qd = 0;  // standard deviations of the measurement noise
   std::uint64_t seed = 1;
-  /// kPeriod: 78 of 80 scenario runs met the task in two draws, against 33-38 of 40 in four
-  /// draws under kMeasured (docs/experiments.md, MPC).
+  /// kPeriod: a plan's first controls are the plant's (docs/experiments.md, MPC).
   Delay delay = Delay::kPeriod;
 };
 

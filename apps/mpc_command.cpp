@@ -203,7 +203,7 @@ int run_mpc_command(const MpcCommandOptions& o) {
     return exit_status(ExitCode::kBadInput);
   }
   backends::SolveOptions step = base;
-  if (rc.backend == "ipopt" && !step.options.count("tol")) step.defaults["tol"] = rc.mpc_tolerance;
+  if (rc.backend == "ipopt" && !step.options.count("tol")) step.defaults["tol"] = rc.mpc.tolerance;
   mpc::ClosedLoopResult closed;
   const bool plan_fits = plan.x.size() == problem::Layout(tracked).num_variables();
   const bool closed_ran = plan.converged() && !StopOnSigint::requested();

@@ -40,7 +40,6 @@ struct RunConfig {
   std::string model_name = "prr";
   /// The mpc section (`stride mpc`); written out only when given (or when an mpc run writes it).
   mpc::MpcOptions mpc;
-  double mpc_tolerance = 1e-6;  // mpc.tolerance: each step's optimality tolerance (Ipopt's tol)
   bool mpc_given = false;
 };
 

@@ -53,19 +53,10 @@ std::vector<Key<RunConfig>> make_run_keys() {
     keys.push_back(problem::lifted<R>(
         k, "strategy.", [](auto& r) -> auto& { return r.strategy; }));
   }
-  // The MPC's own (mpc/mpc_keys.hpp), and among them, after the step's other Ipopt settings, the
-  // run's tolerance of a step (RunConfig's: solver.ipopt.tol overrides it).
+  // The MPC's own (mpc/mpc_keys.hpp).
   for (const Key<mpc::MpcOptions>& k : mpc::mpc_keys()) {
     keys.push_back(problem::lifted<R>(
         k, "mpc.", [](auto& r) -> auto& { return r.mpc; }));
-    if (k.name == "refinement_on_demand") {
-      keys.push_back(problem::key<R>(
-          {.name = "mpc.tolerance",
-           .meaning = "each step's optimality tolerance (Ipopt's tol, unless "
-                      "solver.ipopt.tol is given)",
-           .range = problem::left_open(0, 1)},
-          [](auto& r) -> auto& { return r.mpc_tolerance; }));
-    }
   }
   return keys;
 }

@@ -7,13 +7,14 @@ for a fixed set of commands, then compare two captures.
 `capture` copies BIN to a fixed path first, so that the help texts (which name the binary) are
 comparable, and runs: every command's --help, config-reference, --print-config of each strategy
 and each example, three refusals, one small solve per strategy (N = 20), a continuation, a
-two-backend comparison at N = 10 and a six-cell study at N = 10. `diff` compares every file:
-text byte for byte; JSON with the keys that hold times (cpu, wall, time, _s, ms) left out; CSV
-with the columns that hold times (cpu_s, wall_s, tau: the performance profile's time ratio) left
-out; the logs and Markdown tables (which print times) are not compared, their data being the
-CSVs and JSONs. The race's losing entrant is stopped by timing (its iterations differ between
-two runs of one binary), so solve_race's summary is compared without its entrants. Exit 1 when
-anything else differs.
+two-backend comparison at N = 10, a six-cell study at N = 10 and a short closed loop of the
+ideal controller. `diff` compares every file: text byte for byte; JSON with the keys that hold
+times or judge them (cpu, wall, time, _s, ms, overrun) left out; CSV with the columns that hold
+times (cpu_s, wall_s, *_ms, overrun, tau: the performance profile's time ratio) left out; the
+logs and Markdown tables (which print times) are not compared, their data being the CSVs and
+JSONs. The race's losing entrant is stopped by timing (its iterations differ between two runs of
+one binary), so solve_race's summary is compared without its entrants. Exit 1 when anything
+else differs.
 """
 import csv
 import json
@@ -25,8 +26,9 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 FIXED_BINARY = pathlib.Path("/tmp/stride-outputs-identical/stride")
-TIME_WORDS = ("cpu", "wall", "time", "_s", "ms")
-TIME_COLUMNS = {"cpu_s", "wall_s", "tau"}
+TIME_WORDS = ("cpu", "wall", "time", "_s", "ms", "overrun")
+TIME_COLUMNS = {"cpu_s", "wall_s", "tau", "overrun"}
+TIME_COLUMN_ENDINGS = ("_ms",)
 STRATEGIES = ("single", "two-stage", "auto", "race")
 
 
@@ -67,6 +69,15 @@ def capture(binary, out):
     run(out, "study.log", ["study", "--grid", str(ROOT / "bench/grids/small_n.yaml"), "--set",
                            "problem.N=10", "--ensemble", "1", "--jobs", "2", "--out",
                            str(out / "study")])
+    # The ideal controller (no delay, no binding time limit): a closed loop that does not depend
+    # on the machine's speed.
+    run(out, "mpc.log", ["mpc", "--quiet", "--no-pictures", "--set", "problem.T=2", "--set",
+                         "problem.distance=1", "--set", "problem.N=80", "--set", "mpc.horizon=0.5",
+                         "--set", "mpc.intervals=20", "--set", "mpc.control_period=0.025",
+                         "--set", "mpc.delay=none", "--set", "mpc.max_iterations=50", "--set",
+                         "mpc.max_step_seconds=10", "--set", "mpc.plant.step=0.005", "--out",
+                         str(out / "mpc")])
+    run(out, "print_mpc.yaml", ["mpc", "--print-config"])
     for f in out.rglob("*"):
         if f.suffix in (".png", ".html"):
             f.unlink()
@@ -93,7 +104,8 @@ def load_csv(f):
     rows = list(csv.reader(f.open()))
     if not rows:
         return rows
-    keep = [i for i, h in enumerate(rows[0]) if h not in TIME_COLUMNS]
+    keep = [i for i, h in enumerate(rows[0])
+            if h not in TIME_COLUMNS and not h.endswith(TIME_COLUMN_ENDINGS)]
     return [[r[i] for i in keep if i < len(r)] for r in rows]
 
 

@@ -187,6 +187,12 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .meaning = "each step refines its linear solves only when their residual asks for it "
                       "(Ipopt's min_refinement_steps 0; false: Ipopt's default, 1)"},
           [](auto& o) -> auto& { return o.refinement_on_demand; }),
+      key<O>(
+          {.name = "tolerance",
+           .meaning = "each step's optimality tolerance (Ipopt's tol, unless "
+                      "solver.ipopt.tol is given)",
+           .range = problem::left_open(0, 1)},
+          [](auto& o) -> auto& { return o.tolerance; }),
       problem::enum_key<O>(
           {.name = "delay",
            .meaning = "period: a plan applies one control period after its measurement (when its "

@@ -88,7 +88,7 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(a.warm_start, b.warm_start);
   EXPECT_EQ(a.model_name, b.model_name);
   EXPECT_EQ(a.mpc_given, b.mpc_given);
-  EXPECT_EQ(a.mpc_tolerance, b.mpc_tolerance);
+  EXPECT_EQ(a.mpc.tolerance, b.mpc.tolerance);
   EXPECT_EQ(a.mpc.horizon, b.mpc.horizon);
   EXPECT_EQ(a.mpc.noise_q, b.mpc.noise_q);
   EXPECT_EQ(a.mpc.delay, b.mpc.delay);

@@ -195,6 +195,9 @@ struct MpcOptions {
   /// SolveOptions::refinement_on_demand for every step: one back-solve less an iteration
   /// (docs/experiments.md, MPC).
   bool refinement_on_demand = true;
+  /// Each step's optimality tolerance (Ipopt's tol, unless the backend's options give one): a
+  /// step starts near its solution (the steps were measured with 1e-6: docs/experiments.md, MPC).
+  double tolerance = 1e-6;
   /// Each step's time budget; 0: kStepTimeShare (time limit) or kStepDeadlineShare (deadline)
   /// of the control period.
   double max_step_seconds = 0;

@@ -14,6 +14,13 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_solution.py 
 add_library(stride_app STATIC
   ad_demo.cpp
   check_derivatives_command.cpp
+  cli_ad_demo.cpp
+  cli_compare.cpp
+  cli_config_reference.cpp
+  cli_mpc.cpp
+  cli_solve.cpp
+  cli_study.cpp
+  command_line.cpp
   compare.cpp
   compare_report.cpp
   compare_starts.cpp

@@ -1,0 +1,54 @@
+#include <memory>
+
+#include "command_line.hpp"
+#include "solve_command.hpp"
+#include "stride/strategies/registry.hpp"
+
+namespace stride::apps {
+
+Command add_solve_command(CLI::App& app) {
+  struct Options {
+    SolveCommandOptions solve;
+    bool no_pictures = false;
+  };
+  auto o = std::make_shared<Options>();
+  SolveCommandOptions& solve = o->solve;
+  CLI::App* cmd = app.add_subcommand(
+      "solve", "Solve the problem (default: the spec's reference problem) and write its results");
+  cmd->add_option("config", solve.config, "YAML configuration file")->check(CLI::ExistingFile);
+  cmd->add_option("--set", solve.sets,
+                  "override a key, e.g. --set problem.N=100 (keys: stride config-reference)")
+      ->type_name("KEY=VALUE");
+  cmd->add_option("--out", solve.out, "output directory")->capture_default_str();
+  cmd->add_flag("--quiet", solve.quiet, "no per-iteration progress lines");
+  cmd->add_option("--report-every", solve.report_every_s,
+                  "with --quiet: every this many seconds of a long solve, a line saying where "
+                  "it is (stage, iteration, restoration phase); 0: never")
+      ->check(number_check(true))
+      ->capture_default_str();
+  cmd->add_flag("--no-pictures", o->no_pictures,
+                "skip trajectory.png and frames.png (the CSVs and animation.html stay)");
+  cmd->add_flag("--print-config", solve.print_config,
+                "print the effective configuration (the file and every --set applied) as "
+                "YAML and exit; every key is in docs/config.md");
+  cmd->add_option("--strategy", solve.strategy, strategies::strategy_help_text())
+      ->check(CLI::IsMember(strategies::strategy_names()));
+  return {cmd, [o] {
+            o->solve.pictures = !o->no_pictures;
+            return run_solve(o->solve);
+          }};
+}
+
+Command add_check_derivatives_command(CLI::App& app) {
+  auto o = std::make_shared<SolveCommandOptions>();
+  o->out.clear();
+  CLI::App* cmd = app.add_subcommand(
+      "check-derivatives",
+      "Compare the NLP's derivatives with finite differences at the initial and a random point");
+  cmd->add_option("config", o->config, "YAML configuration file")->check(CLI::ExistingFile);
+  cmd->add_option("--set", o->sets, "override a key (keys: stride config-reference)")
+      ->type_name("KEY=VALUE");
+  return {cmd, [o] { return run_check_derivatives(*o); }};
+}
+
+}  // namespace stride::apps

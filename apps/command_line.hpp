@@ -1,0 +1,28 @@
+#pragma once
+// The command line, one file per command: each adds its subcommand, with its options, to the
+// `stride` application, and returns it with what running it does; main() parses and runs the one
+// chosen. A new command is one file and one line in main().
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace stride::apps {
+
+struct Command {
+  CLI::App* cli = nullptr;  // the subcommand: chosen when *cli is true after parsing
+  std::function<int()> run;
+};
+
+Command add_ad_demo_command(CLI::App& app);
+Command add_solve_command(CLI::App& app);
+Command add_mpc_command(CLI::App& app);
+Command add_check_derivatives_command(CLI::App& app);
+Command add_study_command(CLI::App& app);  // its `merge` subcommand included
+Command add_compare_command(CLI::App& app);
+Command add_config_reference_command(CLI::App& app);
+
+/// CLI11's PositiveNumber and NonNegativeNumber name their bound in full ("not in range
+/// 0.000000 to 17976931348623157...", 309 digits): the same checks, said in a line.
+CLI::Validator number_check(bool zero_allowed);
+
+}  // namespace stride::apps

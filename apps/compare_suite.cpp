@@ -370,8 +370,9 @@ const std::vector<Entrant>& builtin_entrants() {
       {"ipopt-lbfgs", "ipopt", OptionMap{{"hessian_approximation", std::string("limited-memory")}}},
       {"slsqp", "slsqp", {}},
       {"ceres", "ceres", {}},
-      // The adapters' settings before issue J. SLSQP's best point is stride's own rule now
-      // (NLopt 2.7.1 returned the infeasible point of least objective).
+      // The adapters' settings before they were tuned (docs/experiments.md, solver comparison at
+      // its best). SLSQP's best point is stride's own rule now (NLopt 2.7.1 returned the infeasible
+      // point of least objective).
       {"slsqp-plain", "slsqp",
        OptionMap{{"stop_rule", std::string("nlopt")},
                  {"scaling_max_gradient", 0.0},

@@ -15,7 +15,8 @@ using nlohmann::json;
 
 namespace {
 
-/// Issue I's targets for `--strategy auto`, as fractions of the single stage's median CPU time.
+/// The targets for `--strategy auto` (docs/experiments.md, the auto strategy), as fractions of the
+/// single stage's median CPU time.
 constexpr double kAutoMedianTarget = 0.2, kAutoP90Target = 0.35, kAutoWorstTarget = 1.0;
 
 bool has_ensemble(const std::vector<json>& results) {

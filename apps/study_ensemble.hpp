@@ -1,7 +1,7 @@
 #pragma once
 // The ensembles of a study in its report: per cell, how many instances converged and the
 // median, 90th percentile and worst of CPU time, iterations and objective; each strategy's
-// spread against the single stage's median of the same slope, with issue I's targets for
+// spread against the single stage's median of the same slope, with auto's targets for
 // `--strategy auto` judged; and ensemble.csv, one row per instance.
 
 #include <filesystem>

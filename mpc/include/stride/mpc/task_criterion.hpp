@@ -1,12 +1,13 @@
 #pragma once
 // When a run has carried out its task: the whole final state the task fixes, within stated
 // tolerances, not the travelling coordinate alone. The travelling coordinate (and any other
-// prismatic one) within 2 cm and 5 cm/s: 2 cm of 3 m, 0.05 m/s at T (issue M's test). A revolute
-// joint within the angle that moves the chain beyond it by those 2 cm at its far end (2 cm over
-// its reach, the lengths of its link and the links after it), and the rate that moves it by
-// 5 cm/s: for the PRR 0.02 rad and 0.05 rad/s at the hip (1 m), 0.04 and 0.1 at the knee.
-// A coordinate the task leaves free (an infinite ProblemConfig::q_final_tolerance) is not judged;
-// one the task gives a tolerance of its own is judged within the larger of the two.
+// prismatic one) within 2 cm and 5 cm/s: 2 cm of 3 m, 0.05 m/s at T (the MPC test of
+// docs/experiments.md). A revolute joint within the angle that moves the chain beyond it by
+// those 2 cm at its far end (2 cm over its reach, the lengths of its link and the links after
+// it), and the rate that moves it by 5 cm/s: for the PRR 0.02 rad and 0.05 rad/s at the hip
+// (1 m), 0.04 and 0.1 at the knee. A coordinate the task leaves free (an infinite
+// ProblemConfig::q_final_tolerance) is not judged; one the task gives a tolerance of its own is
+// judged within the larger of the two.
 
 #include <span>
 #include <string>

@@ -3,7 +3,7 @@
 // result kept (`--strategy race`: run_auto against the kappa/4 schedule).
 //
 // Why: a solve of this problem is one draw from a heavy tail, and the instances where one
-// schedule goes astray are seldom those where another does (docs/experiments.md, issue I). Two
+// schedule goes astray are seldom those where another does (docs/experiments.md, the race). Two
 // schedules on two cores cut the tail of the wall time; they about double the CPU time, so
 // `auto` stays the frugal default and the race is asked for.
 //

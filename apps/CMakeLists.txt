@@ -23,6 +23,7 @@ add_library(stride_app STATIC
   command_line.cpp
   compare.cpp
   compare_report.cpp
+  compare_run.cpp
   compare_starts.cpp
   compare_suite.cpp
   config_reference.cpp

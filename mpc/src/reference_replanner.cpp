@@ -26,6 +26,9 @@ ReferenceReplanner::ReferenceReplanner(const problem::ProblemConfig& task, const
   base_.on_iteration = nullptr;
   base_.on_kkt_matrix = nullptr;
   base_.solver_log = false;
+  // A budget on the calling thread's CPU clock means nothing on the re-plan's thread; a re-plan
+  // is bounded by its iteration cap.
+  base_.cpu_deadline_s.reset();
 }
 
 ReferenceReplanner::~ReferenceReplanner() {

@@ -10,11 +10,14 @@
 #include <vector>
 
 #include "exit_codes.hpp"
-#include "output_dir.hpp"
+#include "stride/io/output_dir.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/fd_check.hpp"
 
 namespace stride::apps {
+
+using io::OutputDir;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;

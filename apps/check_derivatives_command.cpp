@@ -5,12 +5,16 @@
 #include <random>
 
 #include "exit_codes.hpp"
-#include "run_config.hpp"
 #include "solve_command.hpp"
+#include "stride/config/run_config.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/fd_check.hpp"
 
 namespace stride::apps {
+
+using config::load_run_config;
+using config::RunConfig;
+using problem::ConfigError;
 
 int run_check_derivatives(const SolveCommandOptions& o) {
   RunConfig rc;

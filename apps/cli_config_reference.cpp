@@ -1,10 +1,12 @@
 #include <cstdio>
 
 #include "command_line.hpp"
-#include "config_reference.hpp"
 #include "exit_codes.hpp"
+#include "stride/config/config_reference.hpp"
 
 namespace stride::apps {
+
+using config::config_reference_markdown;
 
 Command add_config_reference_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("config-reference",

@@ -7,6 +7,8 @@
 
 namespace stride::apps {
 
+using config::Ensemble;
+
 Command add_study_command(CLI::App& app) {
   struct Options {
     StudyOptions study;

@@ -5,21 +5,46 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "compare_report.hpp"
-#include "compare_run.hpp"
-#include "compare_suite.hpp"
 #include "exit_codes.hpp"
-#include "interrupt.hpp"
-#include "output_dir.hpp"
-#include "plot_runner.hpp"
-#include "plot_script.hpp"
 #include "stride/backends/solver.hpp"
+#include "stride/compare/report.hpp"
+#include "stride/compare/run.hpp"
+#include "stride/compare/suite.hpp"
+#include "stride/io/interrupt.hpp"
+#include "stride/io/output_dir.hpp"
+#include "stride/io/plot_runner.hpp"
+#include "stride/io/trajectory_io.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/config_error.hpp"
 #include "stride/strategies/registry.hpp"
-#include "trajectory_io.hpp"
 
 namespace stride::apps {
+
+using compare::builtin_entrants;
+using compare::check_start_kinds;
+using compare::check_suite;
+using compare::CompareRow;
+using compare::Entrant;
+using compare::fixed_text;
+using compare::Instance;
+using compare::load_suite;
+using compare::run_suite;
+using compare::safe_name_from;
+using compare::sci_text;
+using compare::Suite;
+using compare::suite_instances;
+using compare::SuiteModel;
+using compare::SuiteObserver;
+using compare::SuiteProgress;
+using compare::SuiteRun;
+using compare::write_compare_report;
+using config::Ensemble;
+using io::OutputDir;
+using io::plot_compare;
+using io::StopOnSigint;
+using io::write_trajectory;
+using problem::ConfigError;
+
 namespace {
 
 /// Refuses a list that names something twice: counted twice, it would weigh twice.
@@ -165,7 +190,7 @@ int run_compare(const CompareOptions& o) {
     return exit_status(ExitCode::kInterrupted);
   }
   write_compare_report(out.root(), suite, rows);
-  const std::string skipped = run_plot_script(kComparePlotScript, out.root());
+  const std::string skipped = plot_compare(out.root());
   if (StopOnSigint::requested()) {
     std::fprintf(stderr, "stride compare: interrupted while writing its report; %s not written\n",
                  o.out.c_str());

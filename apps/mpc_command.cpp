@@ -7,18 +7,31 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.hpp"
-#include "interrupt.hpp"
-#include "output_dir.hpp"
-#include "plot_runner.hpp"
-#include "plot_script.hpp"
-#include "run_config.hpp"
+#include "stride/config/run_config.hpp"
+#include "stride/io/interrupt.hpp"
+#include "stride/io/output_dir.hpp"
+#include "stride/io/plot_runner.hpp"
+#include "stride/io/trajectory_io.hpp"
 #include "stride/mpc/closed_loop.hpp"
 #include "stride/mpc/task_criterion.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/problem/names.hpp"
-#include "trajectory_io.hpp"
 
 namespace stride::apps {
+
+using config::check_mpc;
+using config::load_run_config;
+using config::RunConfig;
+using config::to_yaml;
+using io::open_output_dir;
+using io::OutputDir;
+using io::plot_mpc;
+using io::StopOnSigint;
+using io::trajectory_columns;
+using io::write_animation;
+using io::write_trajectory;
+using problem::ConfigError;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -344,8 +357,7 @@ int run_mpc_command(const MpcCommandOptions& o) {
                   {"controls", controls}};
   s["outputs"] = outputs;
   std::ofstream((root / "summary.json").string()) << s.dump(2) << "\n";
-  const std::string skipped =
-      o.pictures ? run_plot_script(kMpcPlotScript, root) : "not asked for (--no-pictures)";
+  const std::string skipped = o.pictures ? plot_mpc(root) : "not asked for (--no-pictures)";
   if (skipped.empty()) {
     s["outputs"].push_back("mpc.png");
   } else {

@@ -8,18 +8,32 @@
 #include <optional>
 
 #include "exit_codes.hpp"
-#include "interrupt.hpp"
-#include "output_dir.hpp"
-#include "run_config.hpp"
 #include "solve_progress.hpp"
-#include "solve_summary.hpp"
+#include "stride/config/run_config.hpp"
+#include "stride/io/interrupt.hpp"
+#include "stride/io/output_dir.hpp"
+#include "stride/io/solve_summary.hpp"
+#include "stride/io/trajectory_io.hpp"
 #include "stride/strategies/auto_strategy.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "stride/strategies/race.hpp"
 #include "stride/strategies/registry.hpp"
-#include "trajectory_io.hpp"
 
 namespace stride::apps {
+
+using config::load_run_config;
+using config::RunConfig;
+using config::setup_notice;
+using config::strategy_request;
+using config::to_yaml;
+using io::open_output_dir;
+using io::OutputDir;
+using io::read_trajectory;
+using io::StopOnSigint;
+using io::write_solve;
+using io::write_strategy;
+using problem::ConfigError;
+
 namespace {
 
 /// What a solve runs on: the configuration (--strategy and --set applied) and its warm start.

@@ -6,6 +6,9 @@
 #include "stride/problem/transcription.hpp"
 
 namespace stride::apps {
+
+using config::RunConfig;
+
 namespace {
 
 /// The solver's name as people write it, for the progress lines.

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <string>
 
-#include "run_config.hpp"
 #include "stride/backends/solver.hpp"
+#include "stride/config/run_config.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "stride/strategies/race.hpp"
 
@@ -38,7 +38,7 @@ void print_stage(const std::string& prefix, const strategies::Stage& st);
 
 /// Every solve's result, the strategy's or the race's totals, the answer's note and where the
 /// results are.
-void print_results(const RunConfig& rc, const strategies::StrategyResult& sr,
+void print_results(const config::RunConfig& rc, const strategies::StrategyResult& sr,
                    const strategies::RaceResult* race, const std::string& out);
 
 }  // namespace stride::apps

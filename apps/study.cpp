@@ -11,17 +11,34 @@
 #include <thread>
 
 #include "exit_codes.hpp"
-#include "interrupt.hpp"
-#include "output_dir.hpp"
-#include "plot_runner.hpp"
-#include "plot_script.hpp"
-#include "run_config.hpp"
-#include "study_grid.hpp"
-#include "study_report.hpp"
-#include "study_results.hpp"
-#include "study_runner.hpp"
+#include "stride/config/run_config.hpp"
+#include "stride/io/interrupt.hpp"
+#include "stride/io/output_dir.hpp"
+#include "stride/io/plot_runner.hpp"
+#include "stride/study/grid.hpp"
+#include "stride/study/report.hpp"
+#include "stride/study/results.hpp"
+#include "stride/study/runner.hpp"
 
 namespace stride::apps {
+
+using config::Ensemble;
+using config::EnsembleOverride;
+using config::load_run_config;
+using config::num;
+using config::RunConfig;
+using io::OutputDir;
+using io::plot_study;
+using io::StopOnSigint;
+using problem::ConfigError;
+using study::Cell;
+using study::ensemble_cell_result;
+using study::Grid;
+using study::make_grid;
+using study::PoolResult;
+using study::run_cells;
+using study::shard_cells;
+using study::write_report;
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -100,7 +117,7 @@ int run_study(const StudyOptions& o) {
     results.push_back(ensemble_cell_result(c, cells_dir, repeat, ensemble));
   }
   write_report(out, results, grid.paper && o.shard.empty());
-  const std::string skipped = run_plot_script(kStudyPlotScript, out);
+  const std::string skipped = plot_study(out);
   if (StopOnSigint::requested()) {
     std::fprintf(stderr, "stride study: interrupted while writing its report; %s not written\n",
                  o.out.c_str());
@@ -264,7 +281,7 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
   }
   OutputDir output(out);
   write_report(output.root(), results, paper && grid.paper);
-  const std::string skipped = run_plot_script(kStudyPlotScript, output.root());
+  const std::string skipped = plot_study(output.root());
   try {
     output.commit();
   } catch (const ConfigError& e) {

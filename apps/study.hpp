@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "study_grid.hpp"
+#include "stride/study/grid.hpp"
 
 namespace stride::apps {
 
@@ -21,7 +21,7 @@ struct StudyOptions {
   bool cell_pictures = false;     // each cell's trajectory.png and frames.png
   /// Instances per cell, their relative perturbation and its parameter (study_grid.hpp's
   /// Ensemble); 0 or empty: the grid file's, or one instance.
-  EnsembleOverride ensemble{};
+  config::EnsembleOverride ensemble{};
   /// The backend axis: every cell on each of these (empty: the grid file's, or none).
   std::vector<std::string> backends{};
 };

@@ -6,12 +6,12 @@
 #include <cstdint>
 #include <string>
 
-#include "compare_suite.hpp"
+#include "stride/compare/suite.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    (void)stride::apps::parse_suite(text, "fuzz", "", {});
+    (void)stride::compare::parse_suite(text, "fuzz", "", {});
   } catch (const stride::problem::ConfigError&) {
     // the expected answer to a bad input
   }

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "run_config.hpp"
+#include "stride/config/run_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);
@@ -23,8 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   try {
-    const stride::apps::RunConfig rc = stride::apps::parse_run_config_text(yaml, "fuzz", sets);
-    (void)stride::apps::to_yaml(rc);
+    const stride::config::RunConfig rc = stride::config::parse_run_config_text(yaml, "fuzz", sets);
+    (void)stride::config::to_yaml(rc);
   } catch (const stride::problem::ConfigError&) {
     // the expected answer to a bad input
   }

@@ -6,13 +6,13 @@
 #include <cstdint>
 #include <string>
 
-#include "study_grid.hpp"
+#include "stride/study/grid.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const stride::apps::Grid g = stride::apps::parse_grid(text, "fuzz", {});
-    (void)stride::apps::shard_cells(g.cells, "1/2");
+    const stride::study::Grid g = stride::study::parse_grid(text, "fuzz", {});
+    (void)stride::study::shard_cells(g.cells, "1/2");
   } catch (const stride::problem::ConfigError&) {
     // the expected answer to a bad input
   }

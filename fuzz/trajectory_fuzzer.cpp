@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "stride/io/trajectory_io.hpp"
 #include "stride/problem/transcription.hpp"
 #include "stride/strategies/grid_transfer.hpp"
-#include "trajectory_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       data[0] % 2 ? stride::problem::cart_double_pendulum() : stride::problem::prr_chain();
   std::istringstream in(std::string(reinterpret_cast<const char*>(data) + 1, size - 1));
   try {
-    const stride::strategies::StartPoint s = stride::apps::parse_trajectory(in, "fuzz", model);
+    const stride::strategies::StartPoint s = stride::io::parse_trajectory(in, "fuzz", model);
     if (s.x.size() != s.layout.num_variables()) throw std::logic_error("start of the wrong size");
     // Moved onto a grid of its own, as a strategy would.
     const stride::problem::Layout to(model.dof(), model.num_actuated(), model.contacts.size(), 7);

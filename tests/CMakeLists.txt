@@ -47,12 +47,20 @@ target_link_libraries(stride_backends_tests PRIVATE stride::backends stride::lin
 # The analysis cache's test reaches its private header.
 target_include_directories(stride_backends_tests PRIVATE ${PROJECT_SOURCE_DIR}/backends/src)
 
-stride_add_test(stride_apps_tests apps/run_config_test.cpp apps/solve_command_test.cpp
+stride_add_test(stride_config_tests config/run_config_test.cpp config/config_reference_test.cpp)
+target_link_libraries(stride_config_tests PRIVATE stride::config)
+target_compile_definitions(stride_config_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+stride_add_test(stride_compare_tests compare/run_test.cpp compare/suite_test.cpp
+  compare/performance_profile_test.cpp)
+target_link_libraries(stride_compare_tests PRIVATE stride::compare)
+target_compile_definitions(stride_compare_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+stride_add_test(stride_apps_tests apps/solve_command_test.cpp
   apps/study_test.cpp apps/compare_test.cpp apps/output_dir_test.cpp apps/warm_start_test.cpp
   apps/option_file_test.cpp apps/fd_check_test.cpp apps/bad_input_test.cpp
-  apps/exit_codes_test.cpp apps/config_reference_test.cpp apps/examples_test.cpp
-  apps/study_report_test.cpp apps/study_ensemble_test.cpp apps/compare_suite_test.cpp apps/compare_run_test.cpp
-  apps/performance_profile_test.cpp)
+  apps/exit_codes_test.cpp apps/examples_test.cpp
+  apps/study_report_test.cpp apps/study_ensemble_test.cpp)
 target_link_libraries(stride_apps_tests PRIVATE stride_app)
 target_compile_definitions(stride_apps_tests PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>"
                                                      STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,11 +10,17 @@
 #include <sstream>
 
 #include "run_command.hpp"
-#include "run_config.hpp"
-#include "study_grid.hpp"
+#include "stride/config/run_config.hpp"
+#include "stride/study/grid.hpp"
 #include "temp_dir.hpp"
 
 namespace stride::apps {
+
+using config::load_run_config;
+using config::parse_run_config_text;
+using config::RunConfig;
+using study::make_grid;
+
 namespace {
 
 namespace fs = std::filesystem;

@@ -1,7 +1,7 @@
 // --out never takes what stride did not write: a directory holding anything else is refused
 // (exit 2, the directory named, nothing touched), an earlier stride output is replaced whole.
 
-#include "output_dir.hpp"
+#include "stride/io/output_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using stride::apps::OutputDir;
+using stride::io::OutputDir;
 using stride::testing::quote;
 using stride::testing::run_stride;
 using stride::testing::TempDir;

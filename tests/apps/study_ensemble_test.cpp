@@ -13,18 +13,18 @@
 #include <vector>
 
 #include "run_command.hpp"
-#include "study_grid.hpp"
-#include "study_results.hpp"
+#include "stride/study/grid.hpp"
+#include "stride/study/results.hpp"
 #include "temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using stride::apps::ConfigError;
-using stride::apps::EnsembleOverride;
-using stride::apps::Grid;
-using stride::apps::parse_grid;
+using stride::config::EnsembleOverride;
+using stride::problem::ConfigError;
+using stride::study::Grid;
+using stride::study::parse_grid;
 using stride::testing::TempDir;
 
 const char* kSweep = "base: {N: 16}\nslopes: [0.05, 0.1]\nauto: true\n";
@@ -40,16 +40,16 @@ std::string error_key(const std::string& text, const EnsembleOverride& o = {}) {
 }
 
 std::string last_set(const Grid& g, std::size_t cell, int k) {
-  const auto base = stride::apps::load_run_config("", g.base_sets);
-  return stride::apps::instance_sets(g.cells[cell], g, base, k).back();
+  const auto base = stride::config::load_run_config("", g.base_sets);
+  return stride::study::instance_sets(g.cells[cell], g, base, k).back();
 }
 
 TEST(StudyEnsemble, OneInstanceIsTheCellItselfAndAddsNoOverride) {
   const Grid g = parse_grid(kSweep, "test.yaml", {});
   EXPECT_EQ(g.ensemble.instances, 1);
-  const auto base = stride::apps::load_run_config("", g.base_sets);
-  EXPECT_EQ(stride::apps::instance_sets(g.cells[0], g, base, 0),
-            stride::apps::cell_sets(g.cells[0], g, base));
+  const auto base = stride::config::load_run_config("", g.base_sets);
+  EXPECT_EQ(stride::study::instance_sets(g.cells[0], g, base, 0),
+            stride::study::cell_sets(g.cells[0], g, base));
 }
 
 TEST(StudyEnsemble, InstanceKMovesTheSlopeByKTimesTheScaleRelative) {
@@ -65,9 +65,9 @@ TEST(StudyEnsemble, InstanceKMovesTheSlopeByKTimesTheScaleRelative) {
   EXPECT_EQ(std::stod(set.substr(14)), 0.1 * (1 + 2e-12)) << set;
   EXPECT_NE(std::stod(set.substr(14)), 0.1);
   // Instance 0 solves the nominal cell: no extra override.
-  const auto base = stride::apps::load_run_config("", g.base_sets);
-  EXPECT_EQ(stride::apps::instance_sets(g.cells[2], g, base, 0),
-            stride::apps::cell_sets(g.cells[2], g, base));
+  const auto base = stride::config::load_run_config("", g.base_sets);
+  EXPECT_EQ(stride::study::instance_sets(g.cells[2], g, base, 0),
+            stride::study::cell_sets(g.cells[2], g, base));
 }
 
 TEST(StudyEnsemble, AnyRealParameterAndScaleFromTheFileOrTheCommandLine) {
@@ -91,16 +91,16 @@ TEST(StudyEnsemble, AnyRealParameterAndScaleFromTheFileOrTheCommandLine) {
 }
 
 TEST(StudyEnsemble, ThePapersGridTakesAnEnsembleFromTheCommandLine) {
-  const Grid g = stride::apps::make_grid("paper", {}, EnsembleOverride{3});
+  const Grid g = stride::study::make_grid("paper", {}, EnsembleOverride{3});
   EXPECT_EQ(g.ensemble.instances, 3);
-  const auto base = stride::apps::load_run_config("", g.base_sets);
+  const auto base = stride::config::load_run_config("", g.base_sets);
   for (const auto& c : g.cells) {
     EXPECT_EQ(c.nominal_value, c.slope) << c.id;  // the slope each cell solves
-    const std::string set = stride::apps::instance_sets(c, g, base, 2).back();
+    const std::string set = stride::study::instance_sets(c, g, base, 2).back();
     ASSERT_EQ(set.rfind("problem.slope=", 0), 0u) << c.id;
     EXPECT_EQ(std::stod(set.substr(14)), c.slope * (1 + 2e-12)) << c.id;
   }
-  EXPECT_EQ(stride::apps::make_grid("paper", {}).ensemble.instances, 1);
+  EXPECT_EQ(stride::study::make_grid("paper", {}).ensemble.instances, 1);
 }
 
 TEST(StudyEnsemble, BadEnsemblesAreErrorsNamingTheKey) {
@@ -130,7 +130,7 @@ TEST(StudyEnsemble, BadEnsemblesAreErrorsNamingTheKey) {
 }
 
 TEST(StudyEnsemble, SpreadIsTheMedianTheNearestRankP90AndTheWorst) {
-  const auto s = [](std::vector<double> v) { return stride::apps::spread(std::move(v)); };
+  const auto s = [](std::vector<double> v) { return stride::study::spread(std::move(v)); };
   const json ten = s({10, 9, 8, 7, 6, 5, 4, 3, 2, 1});
   EXPECT_EQ(ten["median"], 5.5);
   EXPECT_EQ(ten["p90"], 9.0);
@@ -151,13 +151,13 @@ TEST(StudyEnsemble, SpreadIsTheMedianTheNearestRankP90AndTheWorst) {
 }
 
 TEST(StudyEnsemble, InstancesWriteIntoTheirOwnSiblingFolders) {
-  stride::apps::Cell c;
+  stride::study::Cell c;
   c.id = "slope1_auto";
   const fs::path cells = "/x/cells";
-  EXPECT_EQ(stride::apps::run_dir(cells, c, 0, 0), cells / "slope1_auto");
-  EXPECT_EQ(stride::apps::run_dir(cells, c, 1, 0), cells / "slope1_auto.run2");
-  EXPECT_EQ(stride::apps::run_dir(cells, c, 0, 3), cells / "slope1_auto.i3");
-  EXPECT_EQ(stride::apps::run_dir(cells, c, 2, 3), cells / "slope1_auto.i3.run3");
+  EXPECT_EQ(stride::study::run_dir(cells, c, 0, 0), cells / "slope1_auto");
+  EXPECT_EQ(stride::study::run_dir(cells, c, 1, 0), cells / "slope1_auto.run2");
+  EXPECT_EQ(stride::study::run_dir(cells, c, 0, 3), cells / "slope1_auto.i3");
+  EXPECT_EQ(stride::study::run_dir(cells, c, 2, 3), cells / "slope1_auto.i3.run3");
 }
 
 /// id -> every instance's (status, iterations, objective): everything but the timings.

@@ -1,0 +1,252 @@
+#include "stride/io/solve_summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <type_traits>
+
+#include "stride/backends/kkt_check.hpp"
+#include "stride/io/plot_runner.hpp"
+#include "stride/io/trajectory_io.hpp"
+#include "stride/problem/config_keys.hpp"
+
+namespace stride::io {
+
+using config::RunConfig;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json timing_json(const backends::EvalTiming& t) {
+  return {{"wall_s", t.wall_s}, {"calls", t.calls}};
+}
+
+nlohmann::json option_json(const backends::OptionMap& m) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& kv : m) std::visit([&](const auto& x) { j[kv.first] = x; }, kv.second);
+  return j;
+}
+
+nlohmann::json json_value(const problem::KeyValue& v) {
+  return std::visit(
+      [](const auto& x) -> nlohmann::json {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::monostate>) {
+          return nullptr;
+        } else {
+          return x;
+        }
+      },
+      v);
+}
+
+/// Every problem key (problem_keys(): a dotted one nested), the effective q_final and the step h.
+nlohmann::json parameters_json(const problem::ProblemConfig& c) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& k : problem::problem_keys()) {
+    nlohmann::json* at = &j;
+    std::string name = k.name;
+    for (auto dot = name.find('.'); dot != std::string::npos; dot = name.find('.')) {
+      at = &(*at)[name.substr(0, dot)];
+      name.erase(0, dot + 1);
+    }
+    (*at)[name] = json_value(k.get(c));
+  }
+  j["q_final"] = c.final_configuration();
+  j["h"] = c.step();
+  return j;
+}
+
+std::string make_pictures(const fs::path& dir) { return plot_solution(dir); }
+
+/// The common first-order test at the returned point, as stride compare applies it to every
+/// backend: whether the point is a KKT point whatever the solver said.
+nlohmann::json kkt_json(problem::CollocationNlp& nlp, const std::vector<double>& x) {
+  if (x.size() != nlp.num_variables()) return {{"evaluated", false}, {"passed", false}};
+  const backends::KktReport k = backends::kkt_check(nlp, x);
+  const auto number = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  return {{"evaluated", k.evaluated},
+          {"passed", k.passed()},
+          {"stationarity", number(k.stationarity)},
+          {"complementarity", number(k.complementarity)},
+          {"residual", number(k.residual())},
+          {"tolerance", backends::kKktTolerance},
+          {"violation", number(k.violation)},
+          {"most_violated", k.most_violated}};
+}
+
+}  // namespace
+
+nlohmann::json write_solve(const fs::path& dir, problem::CollocationNlp& nlp, const RunConfig& rc,
+                           const strategies::StageResult& stage, const std::string& warm_start,
+                           bool pictures) {
+  const problem::ProblemConfig& pc = stage.config;
+  const backends::SolveResult& r = stage.result;
+  fs::create_directories(dir);
+  nlohmann::json s;
+  s["stride_version"] = STRIDE_VERSION;
+  // The spec's benchmark is the PRR robot; any other model is named as the config names it.
+  s["problem"] = rc.model_name == "prr" ? "prr-benchmark" : rc.model_name;
+  s["status"] = std::string(backends::status_name(r.status));
+  s["converged"] = r.converged();
+  s["interrupted"] = r.status == backends::SolveStatus::kInterrupted;
+  s["solver_message"] = r.message;
+  s["backend"] = r.backend;
+  s["iterations"] = r.iterations;
+  s["outer_iterations"] = r.outer_iterations;              // penalty backends (Ceres): outer loops
+  s["restoration_iterations"] = r.restoration_iterations;  // Ipopt: where long solves go
+  s["objective"] = r.objective;
+  s["constraint_violation"] = r.constraint_violation;
+  s["bound_violation"] = r.bound_violation;
+  s["kkt"] = kkt_json(nlp, r.x);
+  s["wall_s"] = r.timings.wall_s;
+  s["cpu_s"] = r.timings.cpu_s;
+  // Building the NLP the solve ran on (recording and colouring, or reconfiguring a recorded one
+  // when a strategy only changed parameters) is part of what a solve costs.
+  s["setup_s"] = stage.setup_s;
+  s["setup_cpu_s"] = stage.setup_cpu_s;
+  s["total_cpu_s"] = r.timings.cpu_s + stage.setup_cpu_s;
+  s["eval_wall_s"] = r.timings.eval_wall_s();
+  s["solver_wall_s"] = r.timings.solver_wall_s();
+  s["eval"] = {{"f", timing_json(r.timings.f)},
+               {"grad_f", timing_json(r.timings.grad)},
+               {"g", timing_json(r.timings.g)},
+               {"jac_g", timing_json(r.timings.jac)},
+               {"hess", timing_json(r.timings.hess)}};
+  if (!r.linear_solver.name.empty()) {
+    const backends::LinearSolverReport& ls = r.linear_solver;
+    // -1: not counted by that solver (MUMPS runs inside Ipopt, out of our sight).
+    s["linear_solver"] = {{"name", ls.name},
+                          {"factorization_wall_s", ls.factorization_wall_s},
+                          {"backsolve_wall_s", ls.backsolve_wall_s},
+                          {"factorizations", ls.factorizations},
+                          {"solves", ls.solves},
+                          {"singular_factorizations", ls.singular},
+                          {"delayed_pivots", ls.delayed_pivots},
+                          {"analyses", ls.analyses},
+                          {"analyses_reused", ls.analyses_reused},
+                          {"inertia_corrections", ls.inertia_corrections}};
+  }
+  s["failed_evaluations"] = r.failed_evaluations;
+  s["last_failure"] = r.last_failure;
+  s["n_variables"] = nlp.num_variables();
+  s["n_constraints"] = nlp.num_constraints();
+  s["jac_nnz"] = nlp.jacobian_pattern().nnz();
+  s["hess_nnz"] = nlp.hessian_pattern().nnz();
+  s["parameters"] = parameters_json(pc);
+  s["solver"] = {{"backend", rc.backend},
+                 {"options", option_json(rc.backend_options())},
+                 {"option_file", rc.option_file}};
+  s["warm_start"] = warm_start;
+  s["model"] = {{"dof", pc.model.dof()},
+                {"actuated", pc.model.num_actuated()},
+                {"contacts", pc.model.contacts.size()},
+                {"chain_points", pc.model.dof() + 1}};
+  s["outputs"] = {"summary.json",   "trajectory.csv", "skeleton.csv",
+                  "animation.html", "trajectory.png", "frames.png"};
+  std::ofstream((dir / "summary.json").string()) << s.dump(2) << "\n";  // the pictures read it
+  write_trajectory((dir / "trajectory.csv").string(), nlp, r.x);
+  write_skeleton((dir / "skeleton.csv").string(), nlp, r.x);
+  write_animation((dir / "animation.html").string(), nlp, r.x);
+  const std::string skipped = pictures ? make_pictures(dir) : "not asked for (--no-pictures)";
+  if (!skipped.empty()) {
+    s["skipped_pictures"] = {"trajectory.png", "frames.png"};
+    s["skipped_reason"] = skipped;
+    s["outputs"] = {"summary.json", "trajectory.csv", "skeleton.csv", "animation.html"};
+    std::ofstream((dir / "summary.json").string()) << s.dump(2) << "\n";
+    if (pictures) {
+      std::fprintf(stderr, "stride solve: skipped trajectory.png and frames.png: %s\n",
+                   skipped.c_str());
+    }
+  }
+  return s;
+}
+
+namespace {
+
+/// summary.json's account of a race: who won, and what each entrant did.
+nlohmann::json race_json(const strategies::RaceResult& race) {
+  nlohmann::json entrants = nlohmann::json::array();
+  for (const auto& e : race.entrants) {
+    const auto& stages = e.result.stages;
+    entrants.push_back({{"name", e.name},
+                        {"converged", e.result.converged()},
+                        {"status", stages.empty() ? "none"
+                                                  : std::string(backends::status_name(
+                                                        e.result.answer().result.status))},
+                        {"stopped_by_race", e.stopped},
+                        {"solves", stages.size()},
+                        {"iterations", e.result.iterations()},
+                        {"work", e.work},
+                        {"objective", stages.empty() ? 0.0 : e.result.answer().result.objective},
+                        {"wall_s", e.wall_s},
+                        {"cpu_s", e.result.cpu_s()}});
+  }
+  return {{"winner", race.won().name},
+          {"wall_s", race.wall_s},
+          {"cpu_s", race.cpu_s()},
+          {"concurrent", race.concurrent},
+          {"work_model", "iterations on N intervals count (N + 30) / (target N + 30)"},
+          {"entrants", entrants}};
+}
+
+}  // namespace
+
+void write_strategy(const fs::path& root, const RunConfig& rc, const strategies::StrategyResult& sr,
+                    const strategies::RaceResult* race, problem::RecordingPool& recordings,
+                    bool pictures) {
+  const backends::SolveResult& r = sr.answer().result;
+  nlohmann::json top;
+  top["stride_version"] = STRIDE_VERSION;
+  top["strategy"] = rc.strategy.type;
+  top["warm_start_mode"] = std::string(strategies::mode_name(rc.strategy.warm_start_mode));
+  top["converged"] = sr.converged();
+  top["stopped_early"] = sr.stopped_early;
+  top["status"] = std::string(backends::status_name(r.status));
+  top["objective"] = r.objective;
+  top["constraint_violation"] = r.constraint_violation;
+  top["total_wall_s"] = race ? race->wall_s : sr.wall_s();
+  top["total_cpu_s"] = race ? race->cpu_s() : sr.cpu_s();
+  top["total_iterations"] = sr.iterations();
+  if (race) top["race"] = race_json(*race);
+  top["stages"] = nlohmann::json::array();
+  for (const auto& st : sr.stages) {
+    problem::CollocationNlp& stage_nlp = recordings.get(st.config);
+    const nlohmann::json written =
+        write_solve(root / st.label, stage_nlp, rc, st,
+                    &st == &sr.stages.front() ? rc.warm_start : "", pictures);
+    if (&st == &sr.answer()) top["kkt"] = written["kkt"];
+    top["stages"].push_back({{"label", st.label},
+                             {"N", st.config.N},
+                             {"kappa", st.config.contact.kappa},
+                             {"vhat", st.config.contact.vhat},
+                             {"slope", st.config.slope},
+                             {"status", std::string(backends::status_name(st.result.status))},
+                             {"iterations", st.result.iterations},
+                             {"restoration_iterations", st.result.restoration_iterations},
+                             {"factorizations", st.result.linear_solver.factorizations},
+                             {"objective", st.result.objective},
+                             {"wall_s", st.result.timings.wall_s},
+                             {"cpu_s", st.result.timings.cpu_s},
+                             {"setup_s", st.setup_s},
+                             {"setup_cpu_s", st.setup_cpu_s},
+                             {"predicted", st.predicted},
+                             {"dir", st.label}});
+  }
+  // The answer's result at the top, where a single solve writes its own: a user looks there
+  // first, not in stage11/ (summary.json stays the chain's).
+  const std::string& last = sr.answer().label;
+  top["final_stage"] = last;
+  if (!sr.answer_note.empty()) top["answer_note"] = sr.answer_note;
+  for (const char* file :
+       {"trajectory.csv", "skeleton.csv", "animation.html", "trajectory.png", "frames.png"}) {
+    if (fs::exists(root / last / file)) {
+      fs::copy_file(root / last / file, root / file, fs::copy_options::overwrite_existing);
+    }
+  }
+  std::ofstream((root / "summary.json").string()) << top.dump(2) << "\n";
+}
+
+}  // namespace stride::io

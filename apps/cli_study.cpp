@@ -55,6 +55,9 @@ Command add_study_command(CLI::App& app) {
   cmd->add_flag("--cell-pictures", study.cell_pictures,
                 "draw trajectory.png and frames.png of every cell (off: a plotting process "
                 "beside the solves would disturb their timings)");
+  cmd->add_flag("--in-process", study.in_process,
+                "run the solves on threads of this process instead of a `stride solve` process "
+                "each (the same results; a solve that crashes then takes the study with it)");
   o->merge = cmd->add_subcommand("merge", "Join shard outputs into one report");
   o->merge->add_option("dirs", o->merge_dirs, "study output directories")->required();
   o->merge->add_option("--out", o->merge_out, "output directory")->capture_default_str();

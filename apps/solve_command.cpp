@@ -12,8 +12,7 @@
 #include "stride/config/run_config.hpp"
 #include "stride/io/interrupt.hpp"
 #include "stride/io/output_dir.hpp"
-#include "stride/io/solve_summary.hpp"
-#include "stride/io/trajectory_io.hpp"
+#include "stride/io/solve_run.hpp"
 #include "stride/strategies/auto_strategy.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "stride/strategies/race.hpp"
@@ -28,10 +27,7 @@ using config::strategy_request;
 using config::to_yaml;
 using io::open_output_dir;
 using io::OutputDir;
-using io::read_trajectory;
 using io::StopOnSigint;
-using io::write_solve;
-using io::write_strategy;
 using problem::ConfigError;
 
 namespace {
@@ -56,9 +52,7 @@ std::optional<SolveInput> read_input(const SolveCommandOptions& o, int& exit_cod
       return std::nullopt;
     }
     OutputDir::check(o.out);  // before any solving: a refusal comes at once
-    if (!in.rc.warm_start.empty()) {
-      in.warm = read_trajectory(in.rc.warm_start, in.rc.problem.model, in.rc.problem.T);
-    }
+    in.warm = io::read_warm_start(in.rc);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "stride solve: %s\n", e.what());
     exit_code = exit_status(ExitCode::kBadInput);
@@ -71,11 +65,7 @@ std::optional<SolveInput> read_input(const SolveCommandOptions& o, int& exit_cod
 /// (or, quiet, the long-run report).
 backends::SolveOptions solve_options(const RunConfig& rc, const SolveCommandOptions& o,
                                      LongRunReport& long_run) {
-  backends::SolveOptions so;
-  so.options = rc.backend_options();
-  so.option_file = rc.option_file;
-  so.solver_log = rc.solver_log;
-  so.stop = &StopOnSigint::flag();
+  backends::SolveOptions so = io::solve_options_of(rc, &StopOnSigint::flag());
   if (o.quiet) {
     so.on_iteration = [&long_run](const backends::IterationInfo& i) { long_run(i); };
   } else {
@@ -123,7 +113,6 @@ int run_solve(const SolveCommandOptions& o) {
 
   LongRunReport long_run(o.report_every_s);
   const backends::SolveOptions so = solve_options(rc, o, long_run);
-  const strategies::StrategyKind kind = strategies::strategy_kind(rc.strategy.type);
   std::vector<LongRunReport> long_runs(2, long_run);
   const strategies::StartPoint* start = input->warm ? &*input->warm : nullptr;
   // Every grid recorded once: by the strategy, and reconfigured for writing its stages' outputs.
@@ -134,8 +123,7 @@ int run_solve(const SolveCommandOptions& o) {
   const strategies::StrategyResult& sr = run.result;
 
   const backends::SolveResult& r = sr.answer().result;
-  if (r.status == backends::SolveStatus::kInvalidOption ||
-      r.status == backends::SolveStatus::kRefused) {
+  if (io::refused(run)) {
     std::fprintf(stderr, "stride solve: %s\n", r.message.c_str());
     return exit_status(ExitCode::kBadInput);
   }
@@ -143,18 +131,7 @@ int run_solve(const SolveCommandOptions& o) {
   const std::unique_ptr<OutputDir> made = open_output_dir(o.out, "solve");
   if (!made) return exit_status(ExitCode::kBadInput);
   OutputDir& out = *made;
-  const std::filesystem::path root = out.file("");
-  // What this run used, in full: `stride solve <dir>/config.yaml` runs it again.
-  std::ofstream((root / "config.yaml").string()) << to_yaml(rc);
-  // A single solve writes its files at the top; a strategy of several, a directory per solve.
-  const bool one_solve = !race && kind != strategies::StrategyKind::kAuto &&
-                         rc.preliminary.empty() && sr.stages.size() == 1;
-  if (one_solve) {
-    const strategies::StageResult& only = sr.stages.back();
-    write_solve(root, recordings.get(only.config), rc, only, rc.warm_start, o.pictures);
-  } else {
-    write_strategy(root, rc, sr, race ? &*race : nullptr, recordings, o.pictures);
-  }
+  io::write_run(out.file(""), rc, run, recordings, o.pictures);
   out.commit();
 
   print_results(rc, sr, race ? &*race : nullptr, o.out);

@@ -32,25 +32,40 @@ using io::plot_study;
 using io::StopOnSigint;
 using problem::ConfigError;
 using study::Cell;
+using study::cell_result;
 using study::ensemble_cell_result;
 using study::Grid;
 using study::make_grid;
 using study::PoolResult;
-using study::run_cells;
 using study::shard_cells;
 using study::write_report;
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+namespace {
+
+/// A line per finished solve: a bar, the count, the run's directory, its CPU time and status.
+void print_progress(const study::SolveDone& d) {
+  const json r = cell_result(d.cell, d.dir);
+  const int width = 30, filled = static_cast<int>(width * d.done / d.total);
+  std::printf("[%s%s] %3zu/%zu %-24s %s %s\n", std::string(filled, '#').c_str(),
+              std::string(width - filled, '.').c_str(), d.done, d.total,
+              d.dir.filename().string().c_str(),
+              r.contains("cpu_s") ? (num(r["cpu_s"].get<double>(), 4) + " s cpu").c_str() : "",
+              r["status"].get<std::string>().c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
 int run_study(const StudyOptions& o) {
   const StopOnSigint stop_on_sigint;
   Grid grid;
   std::vector<Cell> cells;
-  RunConfig base;
   try {
     grid = make_grid(o.grid, o.sets, o.ensemble, o.backends);
-    base = load_run_config("", grid.base_sets);
+    (void)load_run_config("", grid.base_sets);  // a bad base is refused before anything runs
     cells = shard_cells(grid.cells, o.shard);
     if (o.repeat < 1) {
       throw ConfigError("--repeat", std::to_string(o.repeat), "1 or more solves per cell");
@@ -102,8 +117,15 @@ int run_study(const StudyOptions& o) {
   }
   std::fflush(stdout);
   const fs::path cells_dir = out / "cells";
-  const PoolResult pool =
-      run_cells(exe, cells, grid, base, repeat, jobs, cells_dir, o.cell_pictures);
+  study::RunnerOptions runner;
+  runner.runner = o.in_process ? study::CellRunner::kInProcess : study::CellRunner::kProcess;
+  runner.exe = exe;
+  runner.jobs = jobs;
+  runner.pictures = o.cell_pictures;
+  runner.stop = &StopOnSigint::flag();
+  runner.on_done = print_progress;
+  const study::StudyRun run = study::run_study(grid, cells, repeat, cells_dir, runner);
+  const PoolResult& pool = run.pool;
   if (pool.outcome == PoolResult::kSpawnFailed) return exit_status(ExitCode::kFailed);
   if (StopOnSigint::requested()) {
     std::fprintf(stderr,
@@ -112,10 +134,7 @@ int run_study(const StudyOptions& o) {
                  pool.done, pool.total, pool.stopped, o.out.c_str());
     return exit_status(ExitCode::kInterrupted);
   }
-  std::vector<json> results;
-  for (const auto& c : cells) {
-    results.push_back(ensemble_cell_result(c, cells_dir, repeat, ensemble));
-  }
+  const std::vector<json>& results = run.results;
   write_report(out, results, grid.paper && o.shard.empty());
   const std::string skipped = plot_study(out);
   if (StopOnSigint::requested()) {

@@ -19,6 +19,7 @@ struct StudyOptions {
   int repeat = 1;                 // solves per cell; the cell reports its median-CPU run
   std::vector<std::string> sets;  // overrides of the base problem, key=value
   bool cell_pictures = false;     // each cell's trajectory.png and frames.png
+  bool in_process = false;        // solves on threads of this process (study/runner.hpp)
   /// Instances per cell, their relative perturbation and its parameter (study_grid.hpp's
   /// Ensemble); 0 or empty: the grid file's, or one instance.
   config::EnsembleOverride ensemble{};

@@ -14,6 +14,7 @@ stride_library(io
   src/interrupt.cpp
   src/output_dir.cpp
   src/plot_runner.cpp
+  src/solve_run.cpp
   src/solve_summary.cpp
   src/trajectory_io.cpp
 )

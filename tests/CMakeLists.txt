@@ -56,6 +56,9 @@ stride_add_test(stride_compare_tests compare/run_test.cpp compare/suite_test.cpp
 target_link_libraries(stride_compare_tests PRIVATE stride::compare)
 target_compile_definitions(stride_compare_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+stride_add_test(stride_study_tests study/runner_test.cpp)
+target_link_libraries(stride_study_tests PRIVATE stride::study)
+
 stride_add_test(stride_apps_tests apps/solve_command_test.cpp
   apps/study_test.cpp apps/compare_test.cpp apps/output_dir_test.cpp apps/warm_start_test.cpp
   apps/option_file_test.cpp apps/fd_check_test.cpp apps/bad_input_test.cpp

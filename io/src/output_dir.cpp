@@ -13,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <system_error>
@@ -110,6 +111,7 @@ class OutputLocks {
 
   /// Gives `target` up (its OutputDir is done with it).
   void release(const fs::path& target) {
+    const std::lock_guard<std::mutex> lock(mutex_);
     const auto it = held_.find(target.string() + ".lock");
     if (it == held_.end()) return;
     drop(it->first, it->second);
@@ -119,6 +121,7 @@ class OutputLocks {
   /// Claims `target`; throws ConfigError while another process holds it. Nothing happens when
   /// its parent does not exist yet (the OutputDir that creates it claims it then).
   void claim(const fs::path& target) {
+    const std::lock_guard<std::mutex> lock(mutex_);
     const std::string path = target.string() + ".lock";
     if (held_.count(path)) return;
     for (int attempt = 0; attempt < 16; ++attempt) {
@@ -159,6 +162,7 @@ class OutputLocks {
     if (held.created) ::unlink(path.c_str());  // before the unlock: no one can lock it meanwhile
     ::close(held.fd);
   }
+  std::mutex mutex_;  // a study's in-process solves claim their outputs from several threads
   std::map<std::string, Held> held_;
 };
 
@@ -192,8 +196,12 @@ OutputDir::OutputDir(fs::path target) : target_(normalised(target)) {
   }
   temp_ = pattern;
   // mkdtemp's directory is private (0700); an output is as readable as any file the user makes.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
+  // Read once: umask can only be read by setting it, which no two threads may do at once.
+  static const mode_t mask = [] {
+    const mode_t m = ::umask(0);
+    ::umask(m);
+    return m;
+  }();
   fs::permissions(temp_, static_cast<fs::perms>(0777 & ~mask), fs::perm_options::replace);
 }
 

@@ -91,6 +91,27 @@ TEST(Study, ResultsDoNotDependOnJobsAndShardsMergeIntoTheWhole) {
   }
 }
 
+TEST(Study, TheInProcessRunnerGivesTheProcessRunnersResults) {
+  TempDir t("study_in_process");
+  const std::string grid = grid_file(t);
+  const fs::path processes = fresh(t, "processes"), threads = fresh(t, "threads");
+  std::string out;
+  ASSERT_EQ(run("study --grid " + grid + " --jobs 2 --out " + processes.string(), &out), 0) << out;
+  ASSERT_EQ(run("study --grid " + grid + " --jobs 2 --in-process --out " + threads.string(), &out),
+            0)
+      << out;
+  EXPECT_EQ(outcome(threads), outcome(processes));
+  EXPECT_EQ(outcome(threads).size(), 3u);
+  // Each cell's solve writes the same files either way; only the process runner keeps a log.
+  for (const char* f : {"summary.json", "trajectory.csv", "config.yaml"}) {
+    EXPECT_TRUE(fs::exists(threads / "cells" / "slope1_single" / f)) << f;
+  }
+  EXPECT_EQ(read_text(threads / "cells" / "slope1_single" / "trajectory.csv"),
+            read_text(processes / "cells" / "slope1_single" / "trajectory.csv"));
+  EXPECT_TRUE(fs::exists(processes / "cells" / "slope1_single.log"));
+  EXPECT_FALSE(fs::exists(threads / "cells" / "slope1_single.log"));
+}
+
 TEST(Study, RepeatedRunsReportTheirMedianAndAgreeInEverythingButTime) {
   TempDir t("study");
   const std::string grid = grid_file(t);

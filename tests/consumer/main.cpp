@@ -1,13 +1,21 @@
 // The README's library example, built against an installed stride (find_package) by
 // scripts/run-tests.sh; a test checks that the README shows exactly the lines between the
 // markers, so the README's code cannot rot.
+#include <stdlib.h>
+
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stride/ad/derivatives.hpp>
 #include <stride/ad/recorder.hpp>
 #include <stride/backends/solver.hpp>
+#include <stride/compare/run.hpp>
+#include <stride/compare/suite.hpp>
 #include <stride/problem/collocation_nlp.hpp>
 #include <stride/strategies/registry.hpp>
+#include <stride/study/grid.hpp>
+#include <stride/study/report.hpp>
+#include <stride/study/runner.hpp>
 #include <vector>
 
 int main() {
@@ -48,8 +56,41 @@ int main() {
   std::printf("%s by %s: %d iterations over %zu stages\n",
               run.result.converged() ? "converged" : "not converged", two_stage.type.c_str(),
               run.result.iterations(), run.result.stages.size());
+
+  // A two-cell study in-process (no `stride` binary): its solves on two threads, its report.
+  namespace study = stride::study;
+  std::string scratch = (std::filesystem::temp_directory_path() / "stride_consumer_XXXXXX");
+  if (!mkdtemp(scratch.data())) return 1;
+  const study::Grid grid =
+      study::parse_grid("base: {N: 10}\nslopes: [0.05, 0.1]\n", "two.yaml", {});
+  study::RunnerOptions runner;
+  runner.jobs = 2;
+  const study::StudyRun cells = study::run_study(grid, grid.cells, 1, scratch + "/cells", runner);
+  study::write_report(scratch, cells.results, false);
+  bool study_converged = cells.results.size() == 2;
+  for (const auto& r : cells.results)
+    study_converged = study_converged && r["status"] == "converged";
+  const bool report = std::filesystem::exists(scratch + "/study.md");
+  std::printf("study: %zu cells, %s, report %s\n", cells.results.size(),
+              study_converged ? "all converged" : "NOT all converged",
+              report ? "written" : "MISSING");
+
+  // A one-problem comparison: Ipopt and SLSQP on the PRR at N = 10, judged by one KKT test.
+  namespace cmp = stride::compare;
+  const cmp::Suite suite =
+      cmp::parse_suite("models:\n  prr: {}\nN: [10]\nstarts: [naive]\nsolvers: [ipopt, slsqp]\n",
+                       "one.yaml", "", {});
+  const cmp::SuiteRun compared = cmp::run_suite(suite, cmp::suite_instances(suite));
+  for (const cmp::CompareRow& row : compared.rows) {
+    std::printf("compare: %s %s, KKT test %s\n", row.solver.c_str(), row.status.c_str(),
+                row.kkt_passed ? "passed" : "failed");
+  }
+  std::filesystem::remove_all(scratch);
   std::printf(
       "consumer: find_package(stride) works; Hessian exact, the reference problem solved, a "
-      "strategy run by name\n");
-  return result.converged() && run.result.converged() ? 0 : 1;
+      "strategy run by name, a study and a comparison run in-process\n");
+  return result.converged() && run.result.converged() && study_converged && report &&
+                 compared.rows.size() == 2 && !compared.interrupted
+             ? 0
+             : 1;
 }

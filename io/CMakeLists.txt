@@ -16,6 +16,7 @@ stride_library(io
   src/plot_runner.cpp
   src/solve_run.cpp
   src/solve_summary.cpp
+  src/summary_json.cpp
   src/trajectory_io.cpp
 )
 target_include_directories(stride_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

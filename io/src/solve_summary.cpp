@@ -18,10 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::json timing_json(const backends::EvalTiming& t) {
-  return {{"wall_s", t.wall_s}, {"calls", t.calls}};
-}
-
 nlohmann::json option_json(const backends::OptionMap& m) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& kv : m) std::visit([&](const auto& x) { j[kv.first] = x; }, kv.second);
@@ -61,101 +57,103 @@ std::string make_pictures(const fs::path& dir) { return plot_solution(dir); }
 
 /// The common first-order test at the returned point, as stride compare applies it to every
 /// backend: whether the point is a KKT point whatever the solver said.
-nlohmann::json kkt_json(problem::CollocationNlp& nlp, const std::vector<double>& x) {
-  if (x.size() != nlp.num_variables()) return {{"evaluated", false}, {"passed", false}};
+KktSummary kkt_summary(problem::CollocationNlp& nlp, const std::vector<double>& x) {
+  KktSummary s;
+  if (x.size() != nlp.num_variables()) return s;
   const backends::KktReport k = backends::kkt_check(nlp, x);
-  const auto number = [](double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  const auto finite = [](double v) {
+    return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
   };
-  return {{"evaluated", k.evaluated},
-          {"passed", k.passed()},
-          {"stationarity", number(k.stationarity)},
-          {"complementarity", number(k.complementarity)},
-          {"residual", number(k.residual())},
-          {"tolerance", backends::kKktTolerance},
-          {"violation", number(k.violation)},
-          {"most_violated", k.most_violated}};
+  s.evaluated = k.evaluated;
+  s.passed = k.passed();
+  s.detail =
+      KktSummary::Detail{finite(k.stationarity), finite(k.complementarity), finite(k.residual()),
+                         finite(k.violation),    backends::kKktTolerance,   k.most_violated};
+  return s;
+}
+
+EvalCount eval_count(const backends::EvalTiming& t) { return {t.wall_s, t.calls}; }
+
+/// The summary of one solve, before its pictures are drawn.
+SolveSummary solve_summary(problem::CollocationNlp& nlp, const RunConfig& rc,
+                           const strategies::StageResult& stage, const std::string& warm_start) {
+  const problem::ProblemConfig& pc = stage.config;
+  const backends::SolveResult& r = stage.result;
+  SolveSummary s;
+  s.stride_version = STRIDE_VERSION;
+  // The spec's benchmark is the PRR robot; any other model is named as the config names it.
+  s.problem = rc.model_name == "prr" ? "prr-benchmark" : rc.model_name;
+  s.status = std::string(backends::status_name(r.status));
+  s.converged = r.converged();
+  s.interrupted = r.status == backends::SolveStatus::kInterrupted;
+  s.solver_message = r.message;
+  s.backend = r.backend;
+  s.iterations = r.iterations;
+  s.outer_iterations = r.outer_iterations;
+  s.restoration_iterations = r.restoration_iterations;
+  s.objective = r.objective;
+  s.constraint_violation = r.constraint_violation;
+  s.bound_violation = r.bound_violation;
+  s.kkt = kkt_summary(nlp, r.x);
+  s.wall_s = r.timings.wall_s;
+  s.cpu_s = r.timings.cpu_s;
+  // Building the NLP the solve ran on (recording and colouring, or reconfiguring a recorded one
+  // when a strategy only changed parameters) is part of what a solve costs.
+  s.setup_s = stage.setup_s;
+  s.setup_cpu_s = stage.setup_cpu_s;
+  s.total_cpu_s = r.timings.cpu_s + stage.setup_cpu_s;
+  s.eval_wall_s = r.timings.eval_wall_s();
+  s.solver_wall_s = r.timings.solver_wall_s();
+  s.f = eval_count(r.timings.f);
+  s.grad_f = eval_count(r.timings.grad);
+  s.g = eval_count(r.timings.g);
+  s.jac_g = eval_count(r.timings.jac);
+  s.hess = eval_count(r.timings.hess);
+  if (const backends::LinearSolverReport& ls = r.linear_solver; !ls.name.empty()) {
+    s.linear_solver = LinearSolverSummary{ls.name,
+                                          ls.factorization_wall_s,
+                                          ls.backsolve_wall_s,
+                                          ls.factorizations,
+                                          ls.solves,
+                                          ls.singular,
+                                          ls.delayed_pivots,
+                                          ls.analyses,
+                                          ls.analyses_reused,
+                                          ls.inertia_corrections};
+  }
+  s.failed_evaluations = r.failed_evaluations;
+  s.last_failure = r.last_failure;
+  s.n_variables = nlp.num_variables();
+  s.n_constraints = nlp.num_constraints();
+  s.jac_nnz = nlp.jacobian_pattern().nnz();
+  s.hess_nnz = nlp.hessian_pattern().nnz();
+  s.parameters = parameters_json(pc);
+  s.solver = {rc.backend, option_json(rc.backend_options()), rc.option_file};
+  s.warm_start = warm_start;
+  s.model = {pc.model.dof(), pc.model.num_actuated(), pc.model.contacts.size(), pc.model.dof() + 1};
+  s.outputs = {"summary.json",   "trajectory.csv", "skeleton.csv",
+               "animation.html", "trajectory.png", "frames.png"};
+  return s;
 }
 
 }  // namespace
 
-nlohmann::json write_solve(const fs::path& dir, problem::CollocationNlp& nlp, const RunConfig& rc,
-                           const strategies::StageResult& stage, const std::string& warm_start,
-                           bool pictures) {
-  const problem::ProblemConfig& pc = stage.config;
-  const backends::SolveResult& r = stage.result;
+SolveSummary write_solve(const fs::path& dir, problem::CollocationNlp& nlp, const RunConfig& rc,
+                         const strategies::StageResult& stage, const std::string& warm_start,
+                         bool pictures) {
+  const std::vector<double>& x = stage.result.x;
   fs::create_directories(dir);
-  nlohmann::json s;
-  s["stride_version"] = STRIDE_VERSION;
-  // The spec's benchmark is the PRR robot; any other model is named as the config names it.
-  s["problem"] = rc.model_name == "prr" ? "prr-benchmark" : rc.model_name;
-  s["status"] = std::string(backends::status_name(r.status));
-  s["converged"] = r.converged();
-  s["interrupted"] = r.status == backends::SolveStatus::kInterrupted;
-  s["solver_message"] = r.message;
-  s["backend"] = r.backend;
-  s["iterations"] = r.iterations;
-  s["outer_iterations"] = r.outer_iterations;              // penalty backends (Ceres): outer loops
-  s["restoration_iterations"] = r.restoration_iterations;  // Ipopt: where long solves go
-  s["objective"] = r.objective;
-  s["constraint_violation"] = r.constraint_violation;
-  s["bound_violation"] = r.bound_violation;
-  s["kkt"] = kkt_json(nlp, r.x);
-  s["wall_s"] = r.timings.wall_s;
-  s["cpu_s"] = r.timings.cpu_s;
-  // Building the NLP the solve ran on (recording and colouring, or reconfiguring a recorded one
-  // when a strategy only changed parameters) is part of what a solve costs.
-  s["setup_s"] = stage.setup_s;
-  s["setup_cpu_s"] = stage.setup_cpu_s;
-  s["total_cpu_s"] = r.timings.cpu_s + stage.setup_cpu_s;
-  s["eval_wall_s"] = r.timings.eval_wall_s();
-  s["solver_wall_s"] = r.timings.solver_wall_s();
-  s["eval"] = {{"f", timing_json(r.timings.f)},
-               {"grad_f", timing_json(r.timings.grad)},
-               {"g", timing_json(r.timings.g)},
-               {"jac_g", timing_json(r.timings.jac)},
-               {"hess", timing_json(r.timings.hess)}};
-  if (!r.linear_solver.name.empty()) {
-    const backends::LinearSolverReport& ls = r.linear_solver;
-    // -1: not counted by that solver (MUMPS runs inside Ipopt, out of our sight).
-    s["linear_solver"] = {{"name", ls.name},
-                          {"factorization_wall_s", ls.factorization_wall_s},
-                          {"backsolve_wall_s", ls.backsolve_wall_s},
-                          {"factorizations", ls.factorizations},
-                          {"solves", ls.solves},
-                          {"singular_factorizations", ls.singular},
-                          {"delayed_pivots", ls.delayed_pivots},
-                          {"analyses", ls.analyses},
-                          {"analyses_reused", ls.analyses_reused},
-                          {"inertia_corrections", ls.inertia_corrections}};
-  }
-  s["failed_evaluations"] = r.failed_evaluations;
-  s["last_failure"] = r.last_failure;
-  s["n_variables"] = nlp.num_variables();
-  s["n_constraints"] = nlp.num_constraints();
-  s["jac_nnz"] = nlp.jacobian_pattern().nnz();
-  s["hess_nnz"] = nlp.hessian_pattern().nnz();
-  s["parameters"] = parameters_json(pc);
-  s["solver"] = {{"backend", rc.backend},
-                 {"options", option_json(rc.backend_options())},
-                 {"option_file", rc.option_file}};
-  s["warm_start"] = warm_start;
-  s["model"] = {{"dof", pc.model.dof()},
-                {"actuated", pc.model.num_actuated()},
-                {"contacts", pc.model.contacts.size()},
-                {"chain_points", pc.model.dof() + 1}};
-  s["outputs"] = {"summary.json",   "trajectory.csv", "skeleton.csv",
-                  "animation.html", "trajectory.png", "frames.png"};
-  std::ofstream((dir / "summary.json").string()) << s.dump(2) << "\n";  // the pictures read it
-  write_trajectory((dir / "trajectory.csv").string(), nlp, r.x);
-  write_skeleton((dir / "skeleton.csv").string(), nlp, r.x);
-  write_animation((dir / "animation.html").string(), nlp, r.x);
+  SolveSummary s = solve_summary(nlp, rc, stage, warm_start);
+  write_summary_file(dir / "summary.json", s);  // the pictures read it
+  write_trajectory((dir / "trajectory.csv").string(), nlp, x);
+  write_skeleton((dir / "skeleton.csv").string(), nlp, x);
+  write_animation((dir / "animation.html").string(), nlp, x);
   const std::string skipped = pictures ? make_pictures(dir) : "not asked for (--no-pictures)";
   if (!skipped.empty()) {
-    s["skipped_pictures"] = {"trajectory.png", "frames.png"};
-    s["skipped_reason"] = skipped;
-    s["outputs"] = {"summary.json", "trajectory.csv", "skeleton.csv", "animation.html"};
-    std::ofstream((dir / "summary.json").string()) << s.dump(2) << "\n";
+    s.skipped_pictures = {"trajectory.png", "frames.png"};
+    s.skipped_reason = skipped;
+    s.outputs = {"summary.json", "trajectory.csv", "skeleton.csv", "animation.html"};
+    write_summary_file(dir / "summary.json", s);
     if (pictures) {
       std::fprintf(stderr, "stride solve: skipped trajectory.png and frames.png: %s\n",
                    skipped.c_str());
@@ -167,29 +165,42 @@ nlohmann::json write_solve(const fs::path& dir, problem::CollocationNlp& nlp, co
 namespace {
 
 /// summary.json's account of a race: who won, and what each entrant did.
-nlohmann::json race_json(const strategies::RaceResult& race) {
-  nlohmann::json entrants = nlohmann::json::array();
+RaceSummary race_summary(const strategies::RaceResult& race) {
+  RaceSummary s{race.won().name,
+                race.wall_s,
+                race.cpu_s(),
+                race.concurrent,
+                "iterations on N intervals count (N + 30) / (target N + 30)",
+                {}};
   for (const auto& e : race.entrants) {
     const auto& stages = e.result.stages;
-    entrants.push_back({{"name", e.name},
-                        {"converged", e.result.converged()},
-                        {"status", stages.empty() ? "none"
-                                                  : std::string(backends::status_name(
-                                                        e.result.answer().result.status))},
-                        {"stopped_by_race", e.stopped},
-                        {"solves", stages.size()},
-                        {"iterations", e.result.iterations()},
-                        {"work", e.work},
-                        {"objective", stages.empty() ? 0.0 : e.result.answer().result.objective},
-                        {"wall_s", e.wall_s},
-                        {"cpu_s", e.result.cpu_s()}});
+    s.entrants.push_back(
+        {e.name, e.result.converged(),
+         stages.empty() ? "none"
+                        : std::string(backends::status_name(e.result.answer().result.status)),
+         e.stopped, stages.size(), e.result.iterations(), e.work,
+         stages.empty() ? 0.0 : e.result.answer().result.objective, e.wall_s, e.result.cpu_s()});
   }
-  return {{"winner", race.won().name},
-          {"wall_s", race.wall_s},
-          {"cpu_s", race.cpu_s()},
-          {"concurrent", race.concurrent},
-          {"work_model", "iterations on N intervals count (N + 30) / (target N + 30)"},
-          {"entrants", entrants}};
+  return s;
+}
+
+StageSummary stage_summary(const strategies::StageResult& st) {
+  return {st.label,
+          st.config.N,
+          st.config.contact.kappa,
+          st.config.contact.vhat,
+          st.config.slope,
+          std::string(backends::status_name(st.result.status)),
+          st.result.iterations,
+          st.result.restoration_iterations,
+          st.result.linear_solver.factorizations,
+          st.result.objective,
+          st.result.timings.wall_s,
+          st.result.timings.cpu_s,
+          st.setup_s,
+          st.setup_cpu_s,
+          st.predicted,
+          st.label};
 }
 
 }  // namespace
@@ -198,55 +209,39 @@ void write_strategy(const fs::path& root, const RunConfig& rc, const strategies:
                     const strategies::RaceResult* race, problem::RecordingPool& recordings,
                     bool pictures) {
   const backends::SolveResult& r = sr.answer().result;
-  nlohmann::json top;
-  top["stride_version"] = STRIDE_VERSION;
-  top["strategy"] = rc.strategy.type;
-  top["warm_start_mode"] = std::string(strategies::mode_name(rc.strategy.warm_start_mode));
-  top["converged"] = sr.converged();
-  top["stopped_early"] = sr.stopped_early;
-  top["status"] = std::string(backends::status_name(r.status));
-  top["objective"] = r.objective;
-  top["constraint_violation"] = r.constraint_violation;
-  top["total_wall_s"] = race ? race->wall_s : sr.wall_s();
-  top["total_cpu_s"] = race ? race->cpu_s() : sr.cpu_s();
-  top["total_iterations"] = sr.iterations();
-  if (race) top["race"] = race_json(*race);
-  top["stages"] = nlohmann::json::array();
+  StrategySummary top;
+  top.stride_version = STRIDE_VERSION;
+  top.strategy = rc.strategy.type;
+  top.warm_start_mode = std::string(strategies::mode_name(rc.strategy.warm_start_mode));
+  top.converged = sr.converged();
+  top.stopped_early = sr.stopped_early;
+  top.status = std::string(backends::status_name(r.status));
+  top.objective = r.objective;
+  top.constraint_violation = r.constraint_violation;
+  top.total_wall_s = race ? race->wall_s : sr.wall_s();
+  top.total_cpu_s = race ? race->cpu_s() : sr.cpu_s();
+  top.total_iterations = sr.iterations();
+  if (race) top.race = race_summary(*race);
   for (const auto& st : sr.stages) {
     problem::CollocationNlp& stage_nlp = recordings.get(st.config);
-    const nlohmann::json written =
+    const SolveSummary written =
         write_solve(root / st.label, stage_nlp, rc, st,
                     &st == &sr.stages.front() ? rc.warm_start : "", pictures);
-    if (&st == &sr.answer()) top["kkt"] = written["kkt"];
-    top["stages"].push_back({{"label", st.label},
-                             {"N", st.config.N},
-                             {"kappa", st.config.contact.kappa},
-                             {"vhat", st.config.contact.vhat},
-                             {"slope", st.config.slope},
-                             {"status", std::string(backends::status_name(st.result.status))},
-                             {"iterations", st.result.iterations},
-                             {"restoration_iterations", st.result.restoration_iterations},
-                             {"factorizations", st.result.linear_solver.factorizations},
-                             {"objective", st.result.objective},
-                             {"wall_s", st.result.timings.wall_s},
-                             {"cpu_s", st.result.timings.cpu_s},
-                             {"setup_s", st.setup_s},
-                             {"setup_cpu_s", st.setup_cpu_s},
-                             {"predicted", st.predicted},
-                             {"dir", st.label}});
+    if (&st == &sr.answer()) top.kkt = written.kkt;
+    top.stages.push_back(stage_summary(st));
   }
   // The answer's result at the top, where a single solve writes its own: a user looks there
   // first, not in stage11/ (summary.json stays the chain's).
   const std::string& last = sr.answer().label;
-  top["final_stage"] = last;
-  if (!sr.answer_note.empty()) top["answer_note"] = sr.answer_note;
+  top.final_stage = last;
+  if (!sr.answer_note.empty()) top.answer_note = sr.answer_note;
   for (const char* file :
        {"trajectory.csv", "skeleton.csv", "animation.html", "trajectory.png", "frames.png"}) {
     if (fs::exists(root / last / file)) {
       fs::copy_file(root / last / file, root / file, fs::copy_options::overwrite_existing);
     }
   }
-  std::ofstream((root / "summary.json").string()) << top.dump(2) << "\n";
+  write_summary_file(root / "summary.json", top);
 }
 
 }  // namespace stride::io

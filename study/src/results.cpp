@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "stride/io/summary.hpp"
+
 namespace stride::study {
 
 using config::Ensemble;
@@ -48,40 +50,36 @@ json cell_result_from(const Cell& c, const fs::path& dir) {
     return r;
   }
   auto ok = [](const std::string& st) { return st == "converged" || st == "acceptable"; };
-  // The common first-order test at the answer (summaries written before it: absent).
-  if (s.contains("kkt")) r["kkt_passed"] = s["kkt"].value("passed", false);
+  if (!c.automatic && !c.two_stage) {
+    const auto one = s.get<io::SolveSummary>();
+    r["status"] = one.status;
+    r["converged"] = one.converged;
+    // The common first-order test at the answer (summaries written before it: absent).
+    if (s.contains("kkt")) r["kkt_passed"] = one.kkt.passed;
+    // The solve and the building of its NLP, as the strategies' totals count them.
+    r["cpu_s"] = one.total_cpu_s;
+    r["wall_s"] = one.total_wall_s();
+    r["iterations"] = one.iterations;
+    r["objective"] = one.objective;
+    return r;
+  }
+  const auto top = s.get<io::StrategySummary>();
+  if (top.kkt) r["kkt_passed"] = top.kkt->passed;
+  r["status"] = top.status;
+  r["converged"] = top.converged;
+  r["cpu_s"] = top.total_cpu_s;
+  r["wall_s"] = top.total_wall_s;
+  r["iterations"] = top.total_iterations;
+  r["objective"] = top.objective;
+  // The stage rows and the race go into study.json as the summary wrote them.
   if (c.automatic) {
-    r["status"] = s["status"];
-    r["converged"] = s["converged"];
-    r["stages"] = s["stages"].size();
-    r["cpu_s"] = s["total_cpu_s"];
-    r["wall_s"] = s["total_wall_s"];
-    r["iterations"] = s["total_iterations"];
-    r["objective"] = s["objective"];
-    if (s.contains("race")) r["race"] = s["race"];
+    r["stages"] = top.stages.size();
+    if (top.race) r["race"] = s["race"];
     return r;
   }
-  if (!c.two_stage) {
-    r["status"] = s["status"];
-    r["converged"] = s["converged"];
-    // The solve and the building of its NLP, as the strategies' totals count them (summaries
-    // written before set-up was counted hold only the solve's).
-    r["cpu_s"] = s.contains("total_cpu_s") ? s["total_cpu_s"] : s["cpu_s"];
-    r["wall_s"] = s["wall_s"].get<double>() + s.value("setup_s", 0.0);
-    r["iterations"] = s["iterations"];
-    r["objective"] = s["objective"];
-    return r;
-  }
-  const json& st = s["stages"];
-  r["status"] = s["status"];
-  r["converged"] = s["converged"];
-  r["stage1_failed"] = !ok(st[0]["status"].get<std::string>());
-  r["stage1"] = st[0];
-  if (st.size() > 1) r["stage2"] = st[1];
-  r["cpu_s"] = s["total_cpu_s"];
-  r["wall_s"] = s["total_wall_s"];
-  r["iterations"] = s["total_iterations"];
-  r["objective"] = s["objective"];
+  r["stage1_failed"] = !ok(top.stages.at(0).status);
+  r["stage1"] = s["stages"][0];
+  if (top.stages.size() > 1) r["stage2"] = s["stages"][1];
   return r;
 }
 

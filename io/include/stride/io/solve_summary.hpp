@@ -4,10 +4,10 @@
 // run's own summary.json, and the answer's files at the top.
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "stride/config/run_config.hpp"
+#include "stride/io/summary.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 #include "stride/strategies/continuation.hpp"
 #include "stride/strategies/race.hpp"
@@ -17,9 +17,9 @@ namespace stride::io {
 /// One solve's files in `dir` (created), the NLP it ran on giving the sizes and judging the
 /// point by the common first-order test (backends::kkt_check: summary.json's `kkt`); its
 /// summary.json as written. `pictures` off: no plotting (--no-pictures).
-nlohmann::json write_solve(const std::filesystem::path& dir, problem::CollocationNlp& nlp,
-                           const config::RunConfig& rc, const strategies::StageResult& stage,
-                           const std::string& warm_start, bool pictures);
+SolveSummary write_solve(const std::filesystem::path& dir, problem::CollocationNlp& nlp,
+                         const config::RunConfig& rc, const strategies::StageResult& stage,
+                         const std::string& warm_start, bool pictures);
 
 /// A run of several solves in `root`: each solve's files in the directory its label names, the
 /// run's summary.json (the strategy, the race when `race`, every stage, the answer), and the

@@ -13,9 +13,9 @@ namespace {
 
 /// The solver's name as people write it, for the progress lines.
 std::string backend_label(const std::string& backend) {
-  if (backend == "ipopt") return "Ipopt";
-  if (backend == "slsqp") return "SLSQP";
-  if (backend == "ceres") return "Ceres";
+  for (const backends::BackendInfo& b : backends::backend_table()) {
+    if (b.name == backend) return b.display_name;
+  }
   return backend;
 }
 

@@ -19,6 +19,20 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+SolveStart start_solve(const problem::Nlp& nlp, const SolveOptions& options,
+                       const std::string& backend) {
+  SolveStart start{{}, std::chrono::steady_clock::now(), thread_cpu_seconds()};
+  start.result.backend = backend;
+  check_warm_start(nlp, options.warm_start, backend);
+  return start;
+}
+
+SolveResult refuse_option(SolveResult result, std::string message) {
+  result.status = SolveStatus::kInvalidOption;
+  result.message = std::move(message);
+  return result;
+}
+
 std::string option_text(const OptionValue& v) {
   std::ostringstream os;
   std::visit([&](const auto& x) { os << x; }, v);

@@ -12,6 +12,19 @@
 
 namespace stride::backends {
 
+/// What every solve() opens with: the result named after its backend, the clocks started, the
+/// warm start checked (std::invalid_argument when it does not fit the NLP).
+struct SolveStart {
+  SolveResult result;
+  std::chrono::steady_clock::time_point wall0;
+  double cpu0 = 0;
+};
+SolveStart start_solve(const problem::Nlp& nlp, const SolveOptions& options,
+                       const std::string& backend);
+
+/// `result` ended before solving because of an option: kInvalidOption, `message` saying which.
+SolveResult refuse_option(SolveResult result, std::string message);
+
 /// An option's value as the user would write it (messages).
 std::string option_text(const OptionValue& v);
 

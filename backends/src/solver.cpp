@@ -60,17 +60,36 @@ OptionValue parse_option_value(const std::string& s) {
   return s;
 }
 
-std::vector<std::string> backend_names() { return {"ipopt", "slsqp", "ceres"}; }
+const std::vector<BackendInfo>& backend_table() {
+  static const std::vector<BackendInfo> table{
+      {"ipopt", "Ipopt", make_ipopt_solver, "max_cpu_time"},
+      {"slsqp", "SLSQP", make_slsqp_solver, "max_time"},
+      {"ceres", "Ceres", make_ceres_solver, "max_time"},
+  };
+  return table;
+}
+
+const BackendInfo& backend_info(const std::string& backend) {
+  for (const BackendInfo& b : backend_table()) {
+    if (b.name == backend) return b;
+  }
+  std::string known;
+  for (const BackendInfo& b : backend_table()) known += (known.empty() ? "" : ", ") + b.name;
+  throw std::invalid_argument("backend '" + backend + "': allowed: " + known);
+}
+
+std::vector<std::string> backend_names() {
+  std::vector<std::string> names;
+  for (const BackendInfo& b : backend_table()) names.push_back(b.name);
+  return names;
+}
 
 std::string time_limit_option(const std::string& backend) {
-  return backend == "ipopt" ? "max_cpu_time" : "max_time";
+  return backend_info(backend).time_limit_option;
 }
 
 std::unique_ptr<Solver> make_solver(const std::string& backend) {
-  if (backend == "ipopt") return make_ipopt_solver();
-  if (backend == "slsqp") return make_slsqp_solver();
-  if (backend == "ceres") return make_ceres_solver();
-  throw std::invalid_argument("backend '" + backend + "': allowed: ipopt, slsqp, ceres");
+  return backend_info(backend).make();
 }
 
 double bound_violation(std::span<const double> v, std::span<const double> lower,

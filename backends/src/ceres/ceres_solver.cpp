@@ -700,16 +700,13 @@ class CeresSolver final : public Solver {
   std::string name() const override { return "ceres"; }
 
   SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) override {
-    SolveResult result;
-    result.backend = name();
-    const auto wall0 = Clock::now();
-    const double cpu0 = thread_cpu_seconds();
-    check_warm_start(nlp, options.warm_start, name());
+    SolveStart start = start_solve(nlp, options, name());
+    SolveResult result = std::move(start.result);
+    const auto wall0 = start.wall0;
+    const double cpu0 = start.cpu0;
     AlOptions o;
-    if (const std::string e = read_options(options, o); !e.empty()) {
-      result.status = SolveStatus::kInvalidOption;
-      result.message = e;
-      return result;
+    if (std::string e = read_options(options, o); !e.empty()) {
+      return refuse_option(std::move(result), std::move(e));
     }
 
     Shared s;

@@ -453,6 +453,135 @@ std::string linear_solver_of(const SolveOptions& options) {
   return chosen;
 }
 
+/// Sets the solve's options on `opts`: the spec's settings, stride's defaults, the solver-neutral
+/// requests, `defaults`, the option file's, then the user's (each later one wins), then the
+/// iteration cap. Empty when all were taken, else why not (the solve is then kInvalidOption).
+std::string set_solve_options(Ipopt::IpoptApplication& app, const SolveOptions& options,
+                              StrideSide& side) {
+  Ipopt::OptionsList& opts = *app.Options();
+  opts.SetStringValue("hessian_approximation", "exact");
+  opts.SetStringValue("linear_solver",
+                      side.linear_solver == "stride" ? "ma57" : side.linear_solver);
+  for (const auto& [key, value] : stride_ipopt_defaults()) set_option(opts, key, value, side);
+  opts.SetStringValue("sb", "yes");
+  opts.SetIntegerValue("print_level", options.solver_log ? 5 : 0);
+  const WarmStart* w = options.warm_start;
+  if (w && !w->lambda.empty() && !w->z_lower.empty() && !w->z_upper.empty()) {
+    opts.SetStringValue("warm_start_init_point", "yes");
+  }
+  // The solver-neutral requests, as Ipopt options; `defaults` and later win over them.
+  if (options.iteration_limit) opts.SetIntegerValue("max_iter", *options.iteration_limit);
+  if (options.adaptive_barrier) opts.SetStringValue("mu_strategy", "adaptive");
+  if (options.warm_start_near_solution) {
+    opts.SetNumericValue("warm_start_bound_push", 1e-9);
+    opts.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+    opts.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+    opts.SetNumericValue("mu_init", 1e-4);
+  }
+  if (options.initial_barrier) opts.SetNumericValue("mu_init", *options.initial_barrier);
+  if (options.final_barrier) opts.SetNumericValue("mu_target", *options.final_barrier);
+  if (options.refinement_on_demand) opts.SetIntegerValue("min_refinement_steps", 0);
+  for (const auto& [key, value] : options.defaults) {
+    if (!set_option(opts, key, value, side)) {
+      return "Ipopt rejected stride's own option " + key + " = " + option_text(value);
+    }
+  }
+  if (!options.option_file.empty()) {
+    std::vector<FileOption> from_file;
+    std::string error;
+    if (!read_ipopt_option_file(options.option_file, from_file, error)) {
+      return "solver.option_file = " + error;
+    }
+    for (const FileOption& o : from_file) {
+      if (!set_option(opts, o.name, o.value, side)) {
+        return "solver.option_file = " + options.option_file + ":" + std::to_string(o.line) +
+               ": Ipopt rejected option " + o.name + " = " + option_text(o.value) +
+               " (unknown name, wrong type or out of range)";
+      }
+    }
+  }
+  for (const auto& [key, value] : options.options) {
+    if (!set_option(opts, key, value, side)) {
+      return "solver.ipopt." + key + " = " + option_text(value) +
+             ": allowed: " + allowed_values(key, app);
+    }
+  }
+  if (options.iteration_cap) {
+    Ipopt::Index limit = 0;
+    opts.GetIntegerValue("max_iter", limit, "");
+    opts.SetIntegerValue("max_iter", static_cast<Ipopt::Index>(
+                                         std::min<std::int64_t>(limit, *options.iteration_cap)));
+  }
+  return {};
+}
+
+/// The linear solver's account of the solve: stride's session counts its own; MUMPS runs inside
+/// Ipopt, out of sight (-1: not counted). Ipopt's timers give the factorization and back-solve
+/// times (its MUMPS interface times only the symbolic phase and the solves).
+void report_linear_solver(const std::optional<ipopt_linear_solver::Session>& session,
+                          const std::string& linear_solver, Ipopt::IpoptApplication& app,
+                          SolveResult& result) {
+  if (session) {
+    const int corrections = result.linear_solver.inertia_corrections;
+    result.linear_solver = session->report();
+    result.linear_solver.inertia_corrections = corrections;
+  } else {
+    result.linear_solver.name = linear_solver;
+    result.linear_solver.factorizations = -1;
+    result.linear_solver.solves = -1;
+    result.linear_solver.delayed_pivots = -1;
+    result.linear_solver.analyses = -1;
+    result.linear_solver.analyses_reused = -1;
+    result.linear_solver.singular = -1;
+  }
+  if (const Ipopt::SmartPtr<Ipopt::IpoptData> data = app.IpoptDataObject(); IsValid(data)) {
+    result.linear_solver.factorization_wall_s =
+        session ? data->TimingStats().LinearSystemFactorization().TotalWallclockTime() : -1;
+    result.linear_solver.backsolve_wall_s =
+        data->TimingStats().LinearSystemBackSolve().TotalWallclockTime();
+  }
+}
+
+/// The result's status and message: Ipopt's, unless stride's adapter ended the solve (a failed
+/// evaluation, the deadline, the progress guard).
+void set_status(Ipopt::ApplicationReturnStatus status, const NlpAdapter& adapter,
+                const SolveOptions& options, SolveResult& result) {
+  result.status = map_status(status);
+  result.message = ipopt_status_text(status);
+  if (adapter.aborted()) {
+    result.status = SolveStatus::kEvaluationError;
+    result.message += ": " + result.last_failure;
+  } else if (adapter.deadline_hit()) {
+    result.status = SolveStatus::kTimeLimit;
+    result.message = "stopped at the deadline (" + option_text(*options.deadline_s) +
+                     " s): the next iteration would have ended past it";
+  } else if (adapter.guard_tripped()) {
+    result.status = SolveStatus::kMaxIterations;
+    result.message = "stopped by the progress guard: primal infeasibility above " +
+                     option_text(options.progress_guard->primal_infeasibility) + " for " +
+                     std::to_string(options.progress_guard->iterations) + " iterations";
+  }
+}
+
+/// With linear_solver = stride: stride's LDLT registered as Ipopt's MA57, its session (counts,
+/// the analysis cache) in `session` for this solve.
+void open_stride_session(const StrideSide& side, const SolveOptions& options,
+                         std::optional<ipopt_linear_solver::Session>& session) {
+  if (side.linear_solver != "stride") return;
+  ipopt_linear_solver::register_with_ipopt();
+  linalg::LdltOptions ldlt;
+  ldlt.zero_pivot_tolerance = side.zero_pivot_tolerance;
+  session.emplace(ldlt, options.on_kkt_matrix, options.analysis_cache);
+  // Ipopt's own banner below names the MA57 interface it calls through.
+  if (options.solver_log) {
+    std::printf(
+        "stride: Ipopt's \"linear solver ma57\" below is stride's own sparse LDLT "
+        "(linear_solver = stride), called through Ipopt's MA57 interface; no HSL "
+        "code runs\n");
+    std::fflush(stdout);
+  }
+}
+
 class IpoptSolver final : public Solver {
  public:
   std::vector<BackendOption> options() const override {
@@ -483,143 +612,30 @@ class IpoptSolver final : public Solver {
   }
 
   SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) override {
-    SolveResult result;
-    result.backend = name();
-    const auto wall0 = Clock::now();
-    const double cpu0 = thread_cpu_seconds();
-
-    check_warm_start(nlp, options.warm_start, name());
+    SolveStart start = start_solve(nlp, options, name());
+    SolveResult result = std::move(start.result);
     // Declared before the application, so released after it is gone (with MUMPS in it).
     std::unique_lock<std::mutex> mumps_lock(mumps_mutex(), std::defer_lock);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    Ipopt::OptionsList& opts = *app->Options();
-    // The spec's settings, stride's defaults, the option file's, then `options`: each later
-    // one wins.
-    opts.SetStringValue("hessian_approximation", "exact");
     StrideSide side;
-    opts.SetStringValue("linear_solver",
-                        side.linear_solver == "stride" ? "ma57" : side.linear_solver);
-    for (const auto& [key, value] : stride_ipopt_defaults()) set_option(opts, key, value, side);
-    opts.SetStringValue("sb", "yes");
-    opts.SetIntegerValue("print_level", options.solver_log ? 5 : 0);
-    const WarmStart* w = options.warm_start;
-    if (w && !w->lambda.empty() && !w->z_lower.empty() && !w->z_upper.empty()) {
-      opts.SetStringValue("warm_start_init_point", "yes");
-    }
-    // The solver-neutral requests, as Ipopt options; `defaults` and later win over them.
-    if (options.iteration_limit) opts.SetIntegerValue("max_iter", *options.iteration_limit);
-    if (options.adaptive_barrier) opts.SetStringValue("mu_strategy", "adaptive");
-    if (options.warm_start_near_solution) {
-      opts.SetNumericValue("warm_start_bound_push", 1e-9);
-      opts.SetNumericValue("warm_start_slack_bound_push", 1e-9);
-      opts.SetNumericValue("warm_start_mult_bound_push", 1e-9);
-      opts.SetNumericValue("mu_init", 1e-4);
-    }
-    if (options.initial_barrier) opts.SetNumericValue("mu_init", *options.initial_barrier);
-    if (options.final_barrier) opts.SetNumericValue("mu_target", *options.final_barrier);
-    if (options.refinement_on_demand) opts.SetIntegerValue("min_refinement_steps", 0);
-    for (const auto& [key, value] : options.defaults) {
-      if (!set_option(opts, key, value, side)) {
-        result.status = SolveStatus::kInvalidOption;
-        result.message = "Ipopt rejected stride's own option " + key + " = " + option_text(value);
-        return result;
-      }
-    }
-    if (!options.option_file.empty()) {
-      std::vector<FileOption> from_file;
-      std::string error;
-      if (!read_ipopt_option_file(options.option_file, from_file, error)) {
-        result.status = SolveStatus::kInvalidOption;
-        result.message = "solver.option_file = " + error;
-        return result;
-      }
-      for (const FileOption& o : from_file) {
-        if (!set_option(opts, o.name, o.value, side)) {
-          result.status = SolveStatus::kInvalidOption;
-          result.message = "solver.option_file = " + options.option_file + ":" +
-                           std::to_string(o.line) + ": Ipopt rejected option " + o.name + " = " +
-                           option_text(o.value) + " (unknown name, wrong type or out of range)";
-          return result;
-        }
-      }
-    }
-    for (const auto& [key, value] : options.options) {
-      if (!set_option(opts, key, value, side)) {
-        result.status = SolveStatus::kInvalidOption;
-        result.message = "solver.ipopt." + key + " = " + option_text(value) +
-                         ": allowed: " + allowed_values(key, *app);
-        return result;
-      }
-    }
-    if (options.iteration_cap) {
-      Ipopt::Index limit = 0;
-      opts.GetIntegerValue("max_iter", limit, "");
-      opts.SetIntegerValue("max_iter", static_cast<Ipopt::Index>(
-                                           std::min<std::int64_t>(limit, *options.iteration_cap)));
+    if (std::string e = set_solve_options(*app, options, side); !e.empty()) {
+      return refuse_option(std::move(result), std::move(e));
     }
     // No file here: Ipopt would otherwise read ./ipopt.opt silently. Initialize after the
     // options are set: it configures the console log from them.
     const Ipopt::ApplicationReturnStatus init = app->Initialize(std::string());
     if (init != Ipopt::Solve_Succeeded) {
-      result.status = SolveStatus::kInvalidOption;
-      result.message = "Ipopt could not initialise: " + ipopt_status_text(init);
-      return result;
+      return refuse_option(std::move(result),
+                           "Ipopt could not initialise: " + ipopt_status_text(init));
     }
 
     if (side.linear_solver == "mumps") mumps_lock.lock();
     std::optional<ipopt_linear_solver::Session> session;
-    if (side.linear_solver == "stride") {
-      ipopt_linear_solver::register_with_ipopt();
-      linalg::LdltOptions ldlt;
-      ldlt.zero_pivot_tolerance = side.zero_pivot_tolerance;
-      session.emplace(ldlt, options.on_kkt_matrix, options.analysis_cache);
-      // Ipopt's own banner below names the MA57 interface it calls through.
-      if (options.solver_log) {
-        std::printf(
-            "stride: Ipopt's \"linear solver ma57\" below is stride's own sparse LDLT "
-            "(linear_solver = stride), called through Ipopt's MA57 interface; no HSL "
-            "code runs\n");
-        std::fflush(stdout);
-      }
-    }
-    Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, options, result, wall0);
+    open_stride_session(side, options, session);
+    Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(nlp, options, result, start.wall0);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
-    if (session) {
-      const int corrections = result.linear_solver.inertia_corrections;
-      result.linear_solver = session->report();
-      result.linear_solver.inertia_corrections = corrections;
-    } else {
-      result.linear_solver.name = side.linear_solver;
-      result.linear_solver.factorizations = -1;
-      result.linear_solver.solves = -1;
-      result.linear_solver.delayed_pivots = -1;
-      result.linear_solver.analyses = -1;
-      result.linear_solver.analyses_reused = -1;
-      result.linear_solver.singular = -1;
-    }
-    if (const Ipopt::SmartPtr<Ipopt::IpoptData> data = app->IpoptDataObject(); IsValid(data)) {
-      // Ipopt 3.11's MUMPS interface times only the symbolic phase and the solves.
-      result.linear_solver.factorization_wall_s =
-          session ? data->TimingStats().LinearSystemFactorization().TotalWallclockTime() : -1;
-      result.linear_solver.backsolve_wall_s =
-          data->TimingStats().LinearSystemBackSolve().TotalWallclockTime();
-    }
-
-    result.status = map_status(status);
-    result.message = ipopt_status_text(status);
-    if (adapter->aborted()) {
-      result.status = SolveStatus::kEvaluationError;
-      result.message += ": " + result.last_failure;
-    } else if (adapter->deadline_hit()) {
-      result.status = SolveStatus::kTimeLimit;
-      result.message = "stopped at the deadline (" + option_text(*options.deadline_s) +
-                       " s): the next iteration would have ended past it";
-    } else if (adapter->guard_tripped()) {
-      result.status = SolveStatus::kMaxIterations;
-      result.message = "stopped by the progress guard: primal infeasibility above " +
-                       option_text(options.progress_guard->primal_infeasibility) + " for " +
-                       std::to_string(options.progress_guard->iterations) + " iterations";
-    }
+    report_linear_solver(session, side.linear_solver, *app, result);
+    set_status(status, *adapter, options, result);
     const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
     result.iterations = IsValid(stats) ? stats->IterationCount() : adapter->last_iteration();
     if (result.x.empty()) {  // Ipopt stopped before finalize_solution
@@ -630,8 +646,8 @@ class IpoptSolver final : public Solver {
     // internally.
     finish_result(nlp, result);
     label_by_violation(result);
-    result.timings.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-    result.timings.cpu_s = thread_cpu_seconds() - cpu0;
+    result.timings.wall_s = std::chrono::duration<double>(Clock::now() - start.wall0).count();
+    result.timings.cpu_s = thread_cpu_seconds() - start.cpu0;
     return result;
   }
 };

@@ -303,9 +303,24 @@ std::unique_ptr<Solver> make_slsqp_solver();
 /// Solver::options() (docs/config.md, solver.ceres.*).
 std::unique_ptr<Solver> make_ceres_solver();
 
-/// "ipopt", "slsqp" or "ceres"; std::invalid_argument otherwise.
+/// A backend as the rest of stride knows it: one entry of backend_table(). A new backend is its
+/// adapter (a Solver) and one entry.
+struct BackendInfo {
+  std::string name;          // solver.backend, solver.<name>.* (e.g. "ipopt")
+  std::string display_name;  // as people write it, in progress lines (e.g. "Ipopt")
+  std::unique_ptr<Solver> (*make)();
+  /// Its time limit option, in seconds: what a strategy's or a comparison's budget sets.
+  std::string time_limit_option;
+};
+
+/// Every backend, in a stable order: ipopt, slsqp, ceres.
+const std::vector<BackendInfo>& backend_table();
+/// The entry of `backend`; std::invalid_argument naming the known ones otherwise.
+const BackendInfo& backend_info(const std::string& backend);
+
+/// backend_info(backend).make(): "ipopt", "slsqp" or "ceres"; std::invalid_argument otherwise.
 std::unique_ptr<Solver> make_solver(const std::string& backend);
-/// The backends make_solver knows, in a stable order.
+/// The backends' names, in the table's order.
 std::vector<std::string> backend_names();
 /// The name of a backend's time limit option, in seconds ("max_cpu_time" for Ipopt, "max_time"
 /// for SLSQP and Ceres).

@@ -186,6 +186,109 @@ Residuals residuals_of(const ad::SparsityPattern& jp, const Point& p, const std:
   return out;
 }
 
+/// The largest violation of a constraint's or a variable's bounds at x, and what it belongs to.
+void measure_violation(problem::Nlp& nlp, std::span<const double> x, const std::vector<double>& g,
+                       KktReport& report) {
+  report.violation = 0;
+  const auto side_violation = [](double v, double lo, double up) {
+    return std::isnan(v) ? INFINITY : std::max({0.0, lo - v, v - up});
+  };
+  for (std::size_t r = 0; r < g.size(); ++r) {
+    const double v = side_violation(g[r], nlp.constraint_lower()[r], nlp.constraint_upper()[r]);
+    if (v > report.violation) {
+      report.violation = v;
+      report.most_violated = nlp.constraint_name(r);
+    }
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double v = side_violation(x[i], nlp.variable_lower()[i], nlp.variable_upper()[i]);
+    if (v > report.violation) {
+      report.violation = v;
+      report.most_violated = nlp.variable_name(i);
+    }
+  }
+}
+
+/// The best multipliers found, and their residuals.
+struct Multipliers {
+  std::vector<double> mu;
+  Residuals residuals;
+};
+
+/// Least-squares multipliers by rounds of an active-set refinement: each round solves the
+/// augmented system with the wrong-signed multipliers of the last round fixed at zero, and
+/// releases the fixed ones whose release would lower the residual. The best sign-feasible
+/// round wins.
+Multipliers best_multipliers(const ad::SparsityPattern& jp, const Point& p, std::size_t m,
+                             std::size_t n_bounds, const KktOptions& options, int& rounds) {
+  const std::size_t n = p.grad.size(), columns = p.columns.size();
+  const AugmentedSystem system(jp, p, options.regularization);
+  linalg::LdltOptions lo;
+  lo.pivot_tolerance = 0.01;  // accuracy over sparsity: a test, solved a few times
+  linalg::SparseLdlt ldlt(lo);
+  ldlt.analyse(system.size(), system.rows(), system.cols());
+
+  std::vector<char> fixed(columns, 0);
+  Multipliers best{std::vector<double>(columns, 0.0), {}};
+  best.residuals = residuals_of(jp, p, best.mu, m, n_bounds, options.s_max);  // no multipliers
+  for (int round = 0; round < options.max_rounds && columns > 0; ++round) {
+    const std::vector<double> values = system.values(fixed);
+    const linalg::LdltStatus status = ldlt.factorize(values);
+    ++rounds;
+    if (status != linalg::LdltStatus::kOk && status != linalg::LdltStatus::kSingular) break;
+    std::vector<double> rhs(static_cast<std::size_t>(system.size()), 0.0);
+    std::copy(p.grad.begin(), p.grad.end(), rhs.begin());
+    ldlt.solve_refined(rhs.data());
+    std::vector<double> mu(columns);
+    bool negative = false;
+    for (std::size_t c = 0; c < columns; ++c) {
+      mu[c] = fixed[c] ? 0.0 : -rhs[n + c];
+      if (!std::isfinite(mu[c])) mu[c] = 0;
+      if (p.columns[c].signed_ && mu[c] < 0) negative = true;
+    }
+    // The sign-feasible version of this round's multipliers is a candidate as it is.
+    std::vector<double> clamped = mu;
+    for (std::size_t c = 0; c < columns; ++c) {
+      if (p.columns[c].signed_) clamped[c] = std::max(0.0, clamped[c]);
+    }
+    const Residuals here = residuals_of(jp, p, clamped, m, n_bounds, options.s_max);
+    if (here.worst() < best.residuals.worst()) best = {clamped, here};
+    // Next round: the wrong-signed fixed at zero, the fixed whose release would help released.
+    const std::vector<double> r = stationarity_residual(jp, p, clamped);
+    bool changed = negative;
+    for (std::size_t c = 0; c < columns; ++c) {
+      if (!p.columns[c].signed_) continue;
+      if (!fixed[c] && mu[c] < 0) {
+        fixed[c] = 1;
+      } else if (fixed[c] && !negative && column_dot(jp, p, c, r) < -kReleaseSlope) {
+        fixed[c] = 0;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  return best;
+}
+
+/// The multipliers by the problem's rows and variables, as Ipopt reports them.
+void report_multipliers(const Point& p, const std::vector<double>& mu, std::size_t m, std::size_t n,
+                        KktReport& report) {
+  report.lambda.assign(m, 0.0);
+  report.z_lower.assign(n, 0.0);
+  report.z_upper.assign(n, 0.0);
+  for (std::size_t c = 0; c < p.columns.size(); ++c) {
+    const Column& col = p.columns[c];
+    if (col.of == Column::Of::kRow) {
+      report.lambda[col.index] += col.sign * mu[c];
+    } else if (!col.signed_) {
+      // A fixed variable's free multiplier, split as Ipopt reports one: z_lower - z_upper.
+      (mu[c] < 0 ? report.z_lower[col.index] : report.z_upper[col.index]) += std::abs(mu[c]);
+    } else {
+      (col.sign > 0 ? report.z_upper : report.z_lower)[col.index] += mu[c];
+    }
+  }
+}
+
 }  // namespace
 
 double KktReport::residual() const { return std::max(stationarity, complementarity); }
@@ -219,24 +322,7 @@ KktReport kkt_check(problem::Nlp& nlp, std::span<const double> x, const KktOptio
     return report;
   }
   report.evaluated = true;
-  report.violation = 0;
-  const auto side_violation = [](double v, double lo, double up) {
-    return std::isnan(v) ? INFINITY : std::max({0.0, lo - v, v - up});
-  };
-  for (std::size_t r = 0; r < m; ++r) {
-    const double v = side_violation(g[r], nlp.constraint_lower()[r], nlp.constraint_upper()[r]);
-    if (v > report.violation) {
-      report.violation = v;
-      report.most_violated = nlp.constraint_name(r);
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const double v = side_violation(x[i], nlp.variable_lower()[i], nlp.variable_upper()[i]);
-    if (v > report.violation) {
-      report.violation = v;
-      report.most_violated = nlp.variable_name(i);
-    }
-  }
+  measure_violation(nlp, x, g, report);
 
   // The problem's own scaling: at its initial point, whatever x is.
   const GradientScaling scaling = gradient_scaling(nlp, nlp.initial_point(), options.max_gradient);
@@ -252,71 +338,12 @@ KktReport kkt_check(problem::Nlp& nlp, std::span<const double> x, const KktOptio
   const std::size_t columns = p.columns.size();
   report.columns = static_cast<int>(columns);
 
-  const AugmentedSystem system(jp, p, options.regularization);
-  linalg::LdltOptions lo;
-  lo.pivot_tolerance = 0.01;  // accuracy over sparsity: a test, solved a few times
-  linalg::SparseLdlt ldlt(lo);
-  ldlt.analyse(system.size(), system.rows(), system.cols());
-
-  std::vector<char> fixed(columns, 0);
-  std::vector<double> best_mu(columns, 0.0);
-  Residuals best = residuals_of(jp, p, best_mu, m, n_bounds, options.s_max);  // no multipliers
-  for (int round = 0; round < options.max_rounds && columns > 0; ++round) {
-    const std::vector<double> values = system.values(fixed);
-    const linalg::LdltStatus status = ldlt.factorize(values);
-    ++report.rounds;
-    if (status != linalg::LdltStatus::kOk && status != linalg::LdltStatus::kSingular) break;
-    std::vector<double> rhs(static_cast<std::size_t>(system.size()), 0.0);
-    std::copy(p.grad.begin(), p.grad.end(), rhs.begin());
-    ldlt.solve_refined(rhs.data());
-    std::vector<double> mu(columns);
-    bool negative = false;
-    for (std::size_t c = 0; c < columns; ++c) {
-      mu[c] = fixed[c] ? 0.0 : -rhs[n + c];
-      if (!std::isfinite(mu[c])) mu[c] = 0;
-      if (p.columns[c].signed_ && mu[c] < 0) negative = true;
-    }
-    // The sign-feasible version of this round's multipliers is a candidate as it is.
-    std::vector<double> clamped = mu;
-    for (std::size_t c = 0; c < columns; ++c) {
-      if (p.columns[c].signed_) clamped[c] = std::max(0.0, clamped[c]);
-    }
-    const Residuals here = residuals_of(jp, p, clamped, m, n_bounds, options.s_max);
-    if (here.worst() < best.worst()) best = here, best_mu = clamped;
-    // Next round: the wrong-signed fixed at zero, the fixed whose release would help released.
-    const std::vector<double> r = stationarity_residual(jp, p, clamped);
-    bool changed = negative;
-    for (std::size_t c = 0; c < columns; ++c) {
-      if (!p.columns[c].signed_) continue;
-      if (!fixed[c] && mu[c] < 0) {
-        fixed[c] = 1;
-      } else if (fixed[c] && !negative && column_dot(jp, p, c, r) < -kReleaseSlope) {
-        fixed[c] = 0;
-        changed = true;
-      }
-    }
-    if (!changed) break;
-  }
-
-  report.stationarity = best.stationarity;
-  report.complementarity = best.complementarity;
-  report.s_d = best.s_d;
-  report.s_c = best.s_c;
-  report.lambda.assign(m, 0.0);
-  report.z_lower.assign(n, 0.0);
-  report.z_upper.assign(n, 0.0);
-  for (std::size_t c = 0; c < columns; ++c) {
-    const Column& col = p.columns[c];
-    if (col.of == Column::Of::kRow) {
-      report.lambda[col.index] += col.sign * best_mu[c];
-    } else if (!col.signed_) {
-      // A fixed variable's free multiplier, split as Ipopt reports one: z_lower - z_upper.
-      (best_mu[c] < 0 ? report.z_lower[col.index] : report.z_upper[col.index]) +=
-          std::abs(best_mu[c]);
-    } else {
-      (col.sign > 0 ? report.z_upper : report.z_lower)[col.index] += best_mu[c];
-    }
-  }
+  const Multipliers best = best_multipliers(jp, p, m, n_bounds, options, report.rounds);
+  report.stationarity = best.residuals.stationarity;
+  report.complementarity = best.residuals.complementarity;
+  report.s_d = best.residuals.s_d;
+  report.s_c = best.residuals.s_c;
+  report_multipliers(p, best.mu, m, n, report);
   return report;
 }
 

@@ -347,9 +347,14 @@ const char* step_start_name(StepStart s) { return problem::word_of(kStepStartWor
 
 const char* shrinking_name(Shrinking s) { return problem::word_of(kShrinkingWords, s); }
 
-std::vector<std::string> check_options(const problem::ProblemConfig& task, const MpcOptions& o) {
-  using problem::ConfigError;
-  const auto number = [](double x) { return problem::number_text(x); };
+namespace {
+
+using problem::ConfigError;
+
+std::string number(double x) { return problem::number_text(x); }
+
+/// The period, the horizon and its intervals, the plant's step and the iteration cap.
+void check_timing(const problem::ProblemConfig& task, const MpcOptions& o) {
   if (!(o.control_period > 0 && o.control_period < task.T)) {
     throw ConfigError("mpc.control_period", number(o.control_period),
                       "a number in (0, problem.T = " + number(task.T) + ")");
@@ -380,6 +385,33 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
   if (o.max_iterations < 1) {
     throw ConfigError("mpc.max_iterations", std::to_string(o.max_iterations), "an integer >= 1");
   }
+}
+
+/// The feedback's, the observer's and the re-planner's numbers.
+void check_gains(const MpcOptions& o) {
+  if (!(o.feedback_frequency >= 0 && std::isfinite(o.feedback_frequency))) {
+    throw ConfigError("mpc.feedback.frequency", number(o.feedback_frequency),
+                      "a finite number >= 0 (rad/s; 0: no feedback unless gains are given)");
+  }
+  if (!(o.feedback_damping >= 0 && std::isfinite(o.feedback_damping))) {
+    throw ConfigError("mpc.feedback.damping", number(o.feedback_damping), "a finite number >= 0");
+  }
+  if (!(o.replan_period >= 0 && std::isfinite(o.replan_period))) {
+    throw ConfigError("mpc.replan.period", number(o.replan_period),
+                      "a finite number >= 0 (s; 0: the offline plan throughout)");
+  }
+  if (o.replan_max_iterations < 1) {
+    throw ConfigError("mpc.replan.max_iterations", std::to_string(o.replan_max_iterations),
+                      "an integer >= 1");
+  }
+  if (!(o.disturbance_gain >= 0 && o.disturbance_gain <= 1)) {
+    throw ConfigError("mpc.disturbance.gain", number(o.disturbance_gain),
+                      "a number in [0, 1] (0: no disturbance observer)");
+  }
+}
+
+/// The lists: one gain per actuated joint, one tolerance per coordinate, pushes on links.
+void check_lists(const problem::ProblemConfig& task, const MpcOptions& o) {
   const std::size_t dof = task.model.dof();
   const auto per_coordinate = [&](const char* key, const std::optional<std::vector<double>>& v) {
     if (v && v->size() != dof) {
@@ -402,25 +434,6 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
       }
     }
   };
-  if (!(o.feedback_frequency >= 0 && std::isfinite(o.feedback_frequency))) {
-    throw ConfigError("mpc.feedback.frequency", number(o.feedback_frequency),
-                      "a finite number >= 0 (rad/s; 0: no feedback unless gains are given)");
-  }
-  if (!(o.feedback_damping >= 0 && std::isfinite(o.feedback_damping))) {
-    throw ConfigError("mpc.feedback.damping", number(o.feedback_damping), "a finite number >= 0");
-  }
-  if (!(o.replan_period >= 0 && std::isfinite(o.replan_period))) {
-    throw ConfigError("mpc.replan.period", number(o.replan_period),
-                      "a finite number >= 0 (s; 0: the offline plan throughout)");
-  }
-  if (o.replan_max_iterations < 1) {
-    throw ConfigError("mpc.replan.max_iterations", std::to_string(o.replan_max_iterations),
-                      "an integer >= 1");
-  }
-  if (!(o.disturbance_gain >= 0 && o.disturbance_gain <= 1)) {
-    throw ConfigError("mpc.disturbance.gain", number(o.disturbance_gain),
-                      "a number in [0, 1] (0: no disturbance observer)");
-  }
   per_actuated("mpc.feedback.kp", o.feedback_kp);
   per_actuated("mpc.feedback.kd", o.feedback_kd);
   per_coordinate("mpc.final_tolerance.q", o.final_tolerance_q);
@@ -436,6 +449,11 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
                         "a time in [0, problem.T = " + number(task.T) + "]");
     }
   }
+}
+
+/// Settings that are allowed but do not do what they seem to.
+std::vector<std::string> option_warnings(const problem::ProblemConfig& task, const MpcOptions& o) {
+  const double span = std::min(o.horizon, task.T);
   std::vector<std::string> warnings;
   if (o.terminal_weight > 0 && o.terminal_box > 0) {
     warnings.push_back("mpc.terminal_box = " + number(o.terminal_box) +
@@ -476,6 +494,15 @@ std::vector<std::string> check_options(const problem::ProblemConfig& task, const
                        " s); the reference may be too coarse to track (raise problem.N)");
   }
   return warnings;
+}
+
+}  // namespace
+
+std::vector<std::string> check_options(const problem::ProblemConfig& task, const MpcOptions& o) {
+  check_timing(task, o);
+  check_gains(o);
+  check_lists(task, o);
+  return option_warnings(task, o);
 }
 
 backends::SolveResult solve_plan(const problem::ProblemConfig& grid, backends::Solver& solver,

@@ -650,27 +650,60 @@ Command Controller::command(double t) {
   return c;
 }
 
+namespace {
+
+/// The solve's account in a step's log: its iterations, status, times and answer.
+void log_result(const backends::SolveResult& r, StepLog& log) {
+  log.iterations = r.iterations;
+  log.status = r.status;
+  log.solve_s = r.timings.wall_s;
+  log.eval_s = r.timings.eval_wall_s();
+  log.linear_solver_s = r.linear_solver.factorization_wall_s + r.linear_solver.backsolve_wall_s;
+  log.factorizations = r.linear_solver.factorizations;
+  log.inertia_corrections = r.linear_solver.inertia_corrections;
+  log.objective = r.objective;
+  log.violation = r.constraint_violation;
+}
+
+/// A step's solve options with its time cap: a deadline (which stops before an iteration that
+/// would not fit) where asked for and supported, else the backend's time limit (which stops
+/// after it) unless the options set one.
+backends::SolveOptions capped(backends::SolveOptions so, const MpcOptions& o,
+                              const backends::Solver& solver) {
+  const bool deadlines = o.step_limit == StepLimit::kDeadline && solver.capabilities().deadline;
+  const double share = deadlines ? kStepDeadlineShare : kStepTimeShare;
+  const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : share * o.control_period;
+  const std::string time_limit = backends::time_limit_option(solver.name());
+  if (deadlines) {
+    so.deadline_s = time_cap;
+  } else if (!so.options.count(time_limit)) {
+    so.options[time_limit] = time_cap;
+  }
+  return so;
+}
+
+}  // namespace
+
+void Controller::take_due_replan(double t) {
+  State& s = *s_;
+  if (!s.replanner) return;
+  std::optional<Plan> fresh;
+  if (std::optional<ReplanLog> taken = s.replanner->take(t, fresh)) {
+    if (fresh) *s.reference = std::move(*fresh);
+    s.replans.push_back(*taken);
+  }
+}
+
 StepLog Controller::step(double t, std::span<const double> q, std::span<const double> qd) {
   if (!prepared()) throw std::logic_error("stride::mpc::Controller::step before prepare");
   State& s = *s_;
   check_state("step", s.task.model.dof(), q, qd);
   const problem::ProblemConfig& task = s.task;
   const MpcOptions& o = s.o;
-  // A deadline stops a step before an iteration that would not fit; a time limit after it.
-  const bool deadlines = o.step_limit == StepLimit::kDeadline && s.solver.capabilities().deadline;
-  const double share = deadlines ? kStepDeadlineShare : kStepTimeShare;
-  const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : share * o.control_period;
-
   // A re-plan due now is taken before the step's clock starts: waiting for it is the simulation
   // keeping the steps independent of the machine's speed, not the step's work (its own wall
   // time is logged against the period it had).
-  if (s.replanner) {
-    std::optional<Plan> fresh;
-    if (std::optional<ReplanLog> taken = s.replanner->take(t, fresh)) {
-      if (fresh) *s.reference = std::move(*fresh);
-      s.replans.push_back(*taken);
-    }
-  }
+  take_due_replan(t);
   const auto wall0 = Clock::now();
   const Plan& applied = s.in_force(t);
   const Horizon to = s.grids->horizon(t);
@@ -680,11 +713,11 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
   problem::ProblemConfig config =
       horizon_config(task, o, grid.intervals, to, q, qd, *s.reference,
                      fixed_controls(task, applied, grid.intervals, to, takeover_lead(o)));
-  double observer_s = 0;
+  StepLog log;
   if (s.observer) {
     const auto o0 = Clock::now();
     s.observer->measured(t, q, qd);
-    observer_s = std::chrono::duration<double>(Clock::now() - o0).count();
+    log.observer_s = std::chrono::duration<double>(Clock::now() - o0).count();
     config.generalized_force = s.observer->estimate();
     if (s.model) s.model->set_generalized_force(s.observer->estimate());
   }
@@ -694,53 +727,33 @@ StepLog Controller::step(double t, std::span<const double> q, std::span<const do
   }
   nlp.reconfigure(config);
   backends::WarmStart start = moved_onto(applied, *s.reference, config, layout, to);
-  int rollout_intervals = 0;
-  double rollout_s = 0;
   if (s.model) {
     const auto r0 = Clock::now();
-    rollout_intervals = static_cast<int>(roll_out(*s.model, config, layout, start.x).intervals);
-    rollout_s = std::chrono::duration<double>(Clock::now() - r0).count();
+    log.rollout_intervals = static_cast<int>(roll_out(*s.model, config, layout, start.x).intervals);
+    log.rollout_s = std::chrono::duration<double>(Clock::now() - r0).count();
   }
-  backends::SolveOptions so = step_options(s.base, o, start, grid.cache);
-  const std::string time_limit = backends::time_limit_option(s.solver.name());
-  if (deadlines) {
-    so.deadline_s = time_cap;
-  } else if (!so.options.count(time_limit)) {
-    so.options[time_limit] = time_cap;
-  }
-  const backends::SolveResult r = s.solver.solve(nlp, so);
+  const backends::SolveResult r =
+      s.solver.solve(nlp, capped(step_options(s.base, o, start, grid.cache), o, s.solver));
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 
-  StepLog log;
   log.time = t;
   log.horizon = to.length;
   log.intervals = grid.intervals;
   log.fixed_intervals =
       static_cast<int>(config.u_fixed.size() / std::max<std::size_t>(layout.actuated(), 1));
-  log.iterations = r.iterations;
-  log.status = r.status;
+  log_result(r, log);
   log.wall_s = wall;
-  log.solve_s = r.timings.wall_s;
-  log.eval_s = r.timings.eval_wall_s();
-  log.linear_solver_s = r.linear_solver.factorization_wall_s + r.linear_solver.backsolve_wall_s;
-  log.factorizations = r.linear_solver.factorizations;
-  log.inertia_corrections = r.linear_solver.inertia_corrections;
-  log.rollout_intervals = rollout_intervals;
   if (s.observer) log.disturbance = s.observer->estimate();
-  log.observer_s = observer_s;
-  log.rollout_s = rollout_s;
   log.overrun = wall > o.control_period;
-  log.objective = r.objective;
-  log.violation = r.constraint_violation;
   // What the step started from, for the log (how far a capped iterate got): measured after the
   // step's clock stopped, since no control depends on it.
   log.start_violation = start_violation(nlp, start.x);
   // A capped solve's iterate is the real-time iteration's answer; a failed one is not used.
   // (Only those that violate the dynamics no more than the step's start: fewer runs met the
   // task, docs/experiments.md, MPC.)
-  const bool capped = r.status == backends::SolveStatus::kMaxIterations ||
-                      r.status == backends::SolveStatus::kTimeLimit;
-  log.used = (r.converged() || capped) && r.x.size() == layout.num_variables() && finite(r.x);
+  const bool capped_end = r.status == backends::SolveStatus::kMaxIterations ||
+                          r.status == backends::SolveStatus::kTimeLimit;
+  log.used = (r.converged() || capped_end) && r.x.size() == layout.num_variables() && finite(r.x);
   const double delay = o.delay == Delay::kNone ? 0.0 : std::max(wall, takeover_lead(o));
   log.applied_at = t + delay;
   if (log.used) {

@@ -346,6 +346,31 @@ StrategyResult gentler_ground(const problem::ProblemConfig& target, backends::So
   return out;
 }
 
+/// What became of the direct solve against the chain's answer, for the run's answer note.
+std::string direct_verdict(bool direct_wins, const backends::SolveResult& kept,
+                           const backends::SolveResult& cold, const std::string& kept_label,
+                           const std::optional<std::int64_t>& budget) {
+  std::string verdict;
+  if (direct_wins) {
+    verdict = "kept, objective " + number(cold.objective) +
+              (kept.converged() ? " against the chain's " + number(kept.objective)
+                                : std::string(" (the chain failed)"));
+  } else if (kept.converged()) {
+    verdict = "the chain's " + kept_label + " kept, objective " + number(kept.objective);
+    if (cold.converged()) {
+      verdict += " against " + number(cold.objective);
+    } else if (budget && cold.status == backends::SolveStatus::kMaxIterations) {
+      verdict +=
+          " (the direct solve stopped at its budget of " + std::to_string(*budget) + " iterations)";
+    } else {
+      verdict += " (the direct solve failed)";
+    }
+  } else {
+    verdict = "it failed too";
+  }
+  return verdict;
+}
+
 }  // namespace
 
 StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& solver,
@@ -396,26 +421,8 @@ StrategyResult run_auto(const problem::ProblemConfig& target, backends::Solver& 
   const bool direct_wins =
       cold.converged() && (!kept.converged() || cold.objective < kept.objective);
   if (!direct_wins) out.answer_index = chain_end;
-  std::string verdict;
-  if (direct_wins) {
-    verdict = "kept, objective " + number(cold.objective) +
-              (kept.converged() ? " against the chain's " + number(kept.objective)
-                                : std::string(" (the chain failed)"));
-  } else if (kept.converged()) {
-    verdict =
-        "the chain's " + out.stages[chain_end].label + " kept, objective " + number(kept.objective);
-    if (cold.converged()) {
-      verdict += " against " + number(cold.objective);
-    } else if (budget && cold.status == backends::SolveStatus::kMaxIterations) {
-      verdict +=
-          " (the direct solve stopped at its budget of " + std::to_string(*budget) + " iterations)";
-    } else {
-      verdict += " (the direct solve failed)";
-    }
-  } else {
-    verdict = "it failed too";
-  }
-  out.answer_note = "direct solve tried (" + why + "): " + verdict;
+  out.answer_note = "direct solve tried (" + why + "): " +
+                    direct_verdict(direct_wins, kept, cold, out.stages[chain_end].label, budget);
   if (out.converged() || target.slope == 0) return out;
   const std::size_t failed_answer = out.answer_index.value_or(out.stages.size() - 1);
   const StrategyResult gentle = gentler_ground(target, solver, mode, options, on_stage_start, pool);

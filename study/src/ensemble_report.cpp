@@ -73,14 +73,8 @@ std::string auto_verdict(const json& e, double median, double p90, double worst,
   return missed.empty() ? "met" : "missed: " + missed;
 }
 
-}  // namespace
-
-void write_ensemble_section(std::ostream& md, const std::vector<json>& results, bool paper,
-                            const char* heading) {
-  const char* h = heading;
-  if (!has_ensemble(results)) return;
-  std::map<std::string, const json*> by_id;
-  for (const auto& r : results) by_id[r["id"].get<std::string>()] = &r;
+/// The table of every cell's spread over its instances.
+void write_spread_table(std::ostream& md, const std::vector<json>& results, const char* h) {
   const json* first = nullptr;
   for (const auto& r : results) {
     if (r.contains("ensemble")) {
@@ -111,9 +105,22 @@ void write_ensemble_section(std::ostream& md, const std::vector<json>& results, 
       md << "| | " << e["missing"].get<int>() << " instance(s) left no result | | | |\n";
     }
   }
+}
 
+/// The comparisons with the single stage of the same slope: a row per cell, and for race cells
+/// a row of the wall-time table; how many auto cells met every target.
+struct AgainstSingle {
   std::ostringstream table, race_table;
   int auto_cells = 0, auto_met = 0;
+};
+
+void compare_with_single(const std::vector<json>& results, bool paper, AgainstSingle& a) {
+  std::map<std::string, const json*> by_id;
+  for (const auto& r : results) by_id[r["id"].get<std::string>()] = &r;
+  std::ostringstream& table = a.table;
+  std::ostringstream& race_table = a.race_table;
+  int& auto_cells = a.auto_cells;
+  int& auto_met = a.auto_met;
   for (const auto& r : results) {
     if (!r.contains("ensemble") || (!r["two_stage"].get<bool>() && !r.value("automatic", false)))
       continue;
@@ -150,6 +157,20 @@ void write_ensemble_section(std::ostream& md, const std::vector<json>& results, 
           << " | " << ratio_text(worst) << " | " << figure(j, 4) << " (" << figure(single_j, 4)
           << ") | " << verdict << " |\n";
   }
+}
+
+}  // namespace
+
+void write_ensemble_section(std::ostream& md, const std::vector<json>& results, bool paper,
+                            const char* heading) {
+  const char* h = heading;
+  if (!has_ensemble(results)) return;
+  write_spread_table(md, results, h);
+  AgainstSingle against;
+  compare_with_single(results, paper, against);
+  const std::ostringstream& table = against.table;
+  const std::ostringstream& race_table = against.race_table;
+  const int auto_cells = against.auto_cells, auto_met = against.auto_met;
   if (table.str().empty()) return;
   md << "\n### Against the single stage's median\n\nEach cell's median, 90th percentile and worst "
         "CPU time over the median CPU time of the single stage of the same slope, and its median "

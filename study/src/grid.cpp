@@ -118,17 +118,13 @@ void set_ensemble(Grid& g, Ensemble e, const EnsembleOverride& o) {
   }
 }
 
-/// A grid file's cells.
-Grid grid_from_yaml(YAML::Node root, const std::string& name,
-                    const std::vector<std::string>& sets) {
-  Grid g;
-  g.base_sets = sets;
-  if (!root.IsMap()) throw ConfigError("--grid", name, "a YAML map");
+/// Refuses a key a grid file does not have, suggesting the nearest.
+void check_grid_keys(const YAML::Node& root) {
+  static const std::vector<std::string> known{"base",         "reference",   "slopes", "N1",
+                                              "kappa_factor", "vhat_factor", "auto",   "race",
+                                              "ensemble",     "backends"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
-    static const std::vector<std::string> known{"base",         "reference",   "slopes", "N1",
-                                                "kappa_factor", "vhat_factor", "auto",   "race",
-                                                "ensemble",     "backends"};
     if (std::find(known.begin(), known.end(), k) == known.end()) {
       throw ConfigError("grid." + k, "(present)",
                         "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, "
@@ -136,18 +132,10 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
                             problem::did_you_mean(k, known));
     }
   }
-  if (root["base"]) {
-    if (!root["base"].IsMap()) throw ConfigError("grid.base", "(not a map)", "problem overrides");
-    std::vector<std::string> sets;
-    flatten(root["base"], "problem", sets);
-    g.base_sets.insert(g.base_sets.begin(), sets.begin(), sets.end());
-  }
-  const RunConfig base = load_run_config("", g.base_sets);  // validates the base
-  const std::vector<double> slopes = root["slopes"] ? read_list(root["slopes"], "grid.slopes")
-                                                    : std::vector<double>{base.problem.slope};
-  const bool reference = read_flag(root, "reference", true);
-  const bool automatic = read_flag(root, "auto", false);
-  const bool race = read_flag(root, "race", false);
+}
+
+/// Each slope gives a valid problem.
+void check_slopes(const RunConfig& base, const std::vector<double>& slopes) {
   for (std::size_t s = 0; s < slopes.size(); ++s) {
     ProblemConfig c = base.problem;
     c.slope = slopes[s];
@@ -157,55 +145,73 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
       throw ConfigError("grid.slopes[" + std::to_string(s) + "]", e.value(), e.allowed());
     }
   }
+}
+
+/// The kinds of cell a grid file asks for at every slope.
+struct CellKinds {
+  bool reference = true, automatic = false, race = false;
+  std::vector<double> N1, kappa_factor, vhat_factor;  // the two-stage axes (all or none)
+
+  double per_slope() const {
+    return (reference ? 1.0 : 0.0) + (automatic ? 1.0 : 0.0) + (race ? 1.0 : 0.0) +
+           static_cast<double>(N1.size() * kappa_factor.size() * vhat_factor.size());
+  }
+};
+
+// By value, as grid_from_yaml: a missing key then reads as an undefined node, which read_list
+// names; through a const node yaml-cpp throws an invalid-node error instead.
+CellKinds read_kinds(YAML::Node root, const std::string& name) {
+  CellKinds k;
+  k.reference = read_flag(root, "reference", true);
+  k.automatic = read_flag(root, "auto", false);
+  k.race = read_flag(root, "race", false);
   // The two-stage axes come together or not at all (a sweep of single and auto solves).
   const bool two_stage = root["N1"] || root["kappa_factor"] || root["vhat_factor"];
-  std::vector<double> N1, kf, vf;
   if (two_stage) {
-    N1 = read_list(root["N1"], "grid.N1");
-    kf = read_list(root["kappa_factor"], "grid.kappa_factor");
-    vf = read_list(root["vhat_factor"], "grid.vhat_factor");
+    k.N1 = read_list(root["N1"], "grid.N1");
+    k.kappa_factor = read_list(root["kappa_factor"], "grid.kappa_factor");
+    k.vhat_factor = read_list(root["vhat_factor"], "grid.vhat_factor");
   }
-  if (!reference && !automatic && !race && !two_stage) {
+  if (!k.reference && !k.automatic && !k.race && !two_stage) {
     throw ConfigError("--grid", name,
                       "at least one kind of cell: reference: true, auto: true, race: true, or the "
                       "two-stage axes N1, kappa_factor, vhat_factor");
   }
-  const double per_slope = (reference ? 1.0 : 0.0) + (automatic ? 1.0 : 0.0) + (race ? 1.0 : 0.0) +
-                           static_cast<double>(N1.size() * kf.size() * vf.size());
-  if (per_slope * static_cast<double>(slopes.size()) > kMaxCells) {
-    throw ConfigError("--grid",
-                      name + " (" + num(per_slope * static_cast<double>(slopes.size())) + " cells)",
-                      "at most " + std::to_string(kMaxCells) + " cells (slopes x kinds of cell)");
+  return k;
+}
+
+/// The cells of one slope (the s-th, from 0), in the report's order.
+void add_slope_cells(Grid& g, std::size_t s, double slope, const CellKinds& kinds) {
+  const std::string table = "slope" + std::to_string(s + 1);
+  if (kinds.reference) g.cells.push_back({table + "_single", table, slope, false});
+  if (kinds.automatic) {
+    g.cells.push_back({table + "_auto", table, slope, false, 0, 1, 1, true, table + "_single"});
   }
-  for (std::size_t s = 0; s < slopes.size(); ++s) {
-    const std::string table = "slope" + std::to_string(s + 1);
-    if (reference) g.cells.push_back({table + "_single", table, slopes[s], false});
-    if (automatic) {
-      g.cells.push_back(
-          {table + "_auto", table, slopes[s], false, 0, 1, 1, true, table + "_single"});
+  if (kinds.race) {
+    g.cells.push_back(
+        {table + "_race", table, slope, false, 0, 1, 1, true, table + "_single", true});
+  }
+  for (double n1 : kinds.N1) {
+    if (!(n1 >= 2 && n1 <= ProblemConfig::kMaxIntervals) || n1 != std::floor(n1)) {
+      throw ConfigError("grid.N1", num(n1),
+                        "integers in [2, " + std::to_string(ProblemConfig::kMaxIntervals) + "]");
     }
-    if (race) {
-      g.cells.push_back(
-          {table + "_race", table, slopes[s], false, 0, 1, 1, true, table + "_single", true});
-    }
-    for (double n1 : N1) {
-      if (!(n1 >= 2 && n1 <= ProblemConfig::kMaxIntervals) || n1 != std::floor(n1)) {
-        throw ConfigError("grid.N1", num(n1),
-                          "integers in [2, " + std::to_string(ProblemConfig::kMaxIntervals) + "]");
-      }
-      for (double k : kf) {
-        if (!(k > 0 && std::isfinite(k)))
-          throw ConfigError("grid.kappa_factor", num(k), "finite numbers > 0");
-        for (double v : vf) {
-          if (!(v > 0 && std::isfinite(v)))
-            throw ConfigError("grid.vhat_factor", num(v), "finite numbers > 0");
-          g.cells.push_back({table + "_N" + num(n1) + "_k" + num(k) + "_v" + num(v), table,
-                             slopes[s], true, static_cast<int>(n1), k, v});
-        }
+    for (double k : kinds.kappa_factor) {
+      if (!(k > 0 && std::isfinite(k)))
+        throw ConfigError("grid.kappa_factor", num(k), "finite numbers > 0");
+      for (double v : kinds.vhat_factor) {
+        if (!(v > 0 && std::isfinite(v)))
+          throw ConfigError("grid.vhat_factor", num(v), "finite numbers > 0");
+        g.cells.push_back({table + "_N" + num(n1) + "_k" + num(k) + "_v" + num(v), table, slope,
+                           true, static_cast<int>(n1), k, v});
       }
     }
   }
-  g.ensemble = read_ensemble(root["ensemble"], "grid.ensemble");
+}
+
+/// The grid file's backend axis (none: empty).
+std::vector<std::string> read_backends(YAML::Node root) {
+  std::vector<std::string> names;
   if (const YAML::Node b = root["backends"]) {
     if (!b.IsSequence() || b.size() == 0) {
       throw ConfigError("grid.backends", b.IsScalar() ? b.as<std::string>() : "(not a list)",
@@ -213,9 +219,38 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
     }
     for (const auto& x : b) {
       if (!x.IsScalar()) throw ConfigError("grid.backends", "(not a name)", "backend names");
-      g.backends.push_back(x.as<std::string>());
+      names.push_back(x.as<std::string>());
     }
   }
+  return names;
+}
+
+/// A grid file's cells.
+Grid grid_from_yaml(YAML::Node root, const std::string& name,
+                    const std::vector<std::string>& sets) {
+  Grid g;
+  g.base_sets = sets;
+  if (!root.IsMap()) throw ConfigError("--grid", name, "a YAML map");
+  check_grid_keys(root);
+  if (root["base"]) {
+    if (!root["base"].IsMap()) throw ConfigError("grid.base", "(not a map)", "problem overrides");
+    std::vector<std::string> base_sets;
+    flatten(root["base"], "problem", base_sets);
+    g.base_sets.insert(g.base_sets.begin(), base_sets.begin(), base_sets.end());
+  }
+  const RunConfig base = load_run_config("", g.base_sets);  // validates the base
+  const std::vector<double> slopes = root["slopes"] ? read_list(root["slopes"], "grid.slopes")
+                                                    : std::vector<double>{base.problem.slope};
+  const CellKinds kinds = read_kinds(root, name);
+  check_slopes(base, slopes);
+  const double cells = kinds.per_slope() * static_cast<double>(slopes.size());
+  if (cells > kMaxCells) {
+    throw ConfigError("--grid", name + " (" + num(cells) + " cells)",
+                      "at most " + std::to_string(kMaxCells) + " cells (slopes x kinds of cell)");
+  }
+  for (std::size_t s = 0; s < slopes.size(); ++s) add_slope_cells(g, s, slopes[s], kinds);
+  g.ensemble = read_ensemble(root["ensemble"], "grid.ensemble");
+  g.backends = read_backends(root);
   return g;
 }
 

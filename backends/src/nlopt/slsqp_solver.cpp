@@ -487,6 +487,44 @@ void label(const Runs& runs, const Context& c, const SlsqpOptions& o, SolveResul
   result.message = os.str();
 }
 
+/// NLopt's SLSQP set up on the free variables: their units (by the Hessian's diagonal, or 1),
+/// bounds, the objective and the constraints with their tolerances, and the stopping rule.
+/// `x_free` and the bounds are scaled into those units in place.
+void configure_nlopt(Context& c, const SlsqpOptions& o, problem::Nlp& nlp,
+                     const std::vector<double>& x, const WarmStart* w, std::vector<double>& x_free,
+                     std::vector<double>& lower_free, std::vector<double>& upper_free) {
+  const std::size_t n_free = c.free.size();
+  c.opt = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n_free));
+  c.unit.assign(n_free, 1.0);
+  if (o.variable_scaling == "hessian") {
+    c.unit = hessian_units(nlp, x, c.objective_scale, w, c.free);
+  }
+  for (std::size_t i = 0; i < n_free; ++i) {
+    x_free[i] *= c.unit[i], lower_free[i] *= c.unit[i], upper_free[i] *= c.unit[i];
+  }
+  nlopt_set_lower_bounds(c.opt, lower_free.data());
+  nlopt_set_upper_bounds(c.opt, upper_free.data());
+  nlopt_set_min_objective(c.opt, objective_trampoline, &c);
+  const auto tolerances = [&](const Rows& rows) {
+    std::vector<double> tol(rows.row.size());
+    for (std::size_t i = 0; i < tol.size(); ++i) tol[i] = o.constraint_tol * rows.scale[i];
+    return tol;
+  };
+  if (!c.equalities.row.empty()) {
+    const std::vector<double> tol = tolerances(c.equalities);
+    nlopt_add_equality_mconstraint(c.opt, static_cast<unsigned>(tol.size()), equality_trampoline,
+                                   &c, tol.data());
+  }
+  if (!c.inequalities.row.empty()) {
+    const std::vector<double> tol = tolerances(c.inequalities);
+    nlopt_add_inequality_mconstraint(c.opt, static_cast<unsigned>(tol.size()),
+                                     inequality_trampoline, &c, tol.data());
+  }
+  const bool tolerances_on = o.stop_rule != "no_tolerances";
+  nlopt_set_ftol_rel(c.opt, tolerances_on ? o.ftol_rel : 0.0);
+  nlopt_set_xtol_rel(c.opt, tolerances_on ? o.xtol_rel : 0.0);
+}
+
 class SlsqpSolver final : public Solver {
  public:
   std::vector<BackendOption> options() const override { return describe_options(slsqp_table()); }
@@ -556,35 +594,7 @@ class SlsqpSolver final : public Solver {
     c.jac.resize(nlp.jacobian_pattern().nnz());
     c.grad.resize(n);
 
-    c.opt = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n_free));
-    c.unit.assign(n_free, 1.0);
-    if (o.variable_scaling == "hessian") {
-      c.unit = hessian_units(nlp, result.x, c.objective_scale, w, c.free);
-    }
-    for (std::size_t i = 0; i < n_free; ++i) {
-      x_free[i] *= c.unit[i], lower_free[i] *= c.unit[i], upper_free[i] *= c.unit[i];
-    }
-    nlopt_set_lower_bounds(c.opt, lower_free.data());
-    nlopt_set_upper_bounds(c.opt, upper_free.data());
-    nlopt_set_min_objective(c.opt, objective_trampoline, &c);
-    const auto tolerances = [&](const Rows& rows) {
-      std::vector<double> tol(rows.row.size());
-      for (std::size_t i = 0; i < tol.size(); ++i) tol[i] = o.constraint_tol * rows.scale[i];
-      return tol;
-    };
-    if (!c.equalities.row.empty()) {
-      const std::vector<double> tol = tolerances(c.equalities);
-      nlopt_add_equality_mconstraint(c.opt, static_cast<unsigned>(tol.size()), equality_trampoline,
-                                     &c, tol.data());
-    }
-    if (!c.inequalities.row.empty()) {
-      const std::vector<double> tol = tolerances(c.inequalities);
-      nlopt_add_inequality_mconstraint(c.opt, static_cast<unsigned>(tol.size()),
-                                       inequality_trampoline, &c, tol.data());
-    }
-    const bool tolerances_on = o.stop_rule != "no_tolerances";
-    nlopt_set_ftol_rel(c.opt, tolerances_on ? o.ftol_rel : 0.0);
-    nlopt_set_xtol_rel(c.opt, tolerances_on ? o.xtol_rel : 0.0);
+    configure_nlopt(c, o, nlp, result.x, w, x_free, lower_free, upper_free);
 
     const Runs runs = run_slsqp(c, o, x_free, wall0);
     nlopt_destroy(c.opt);

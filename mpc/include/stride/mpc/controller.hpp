@@ -375,6 +375,9 @@ class Controller {
   /// The plan in force's control at t, unrecorded.
   Command planned(double t);
 
+  /// A re-plan due at `t` put in force (before the step's clock starts).
+  void take_due_replan(double t);
+
   struct State;
   std::unique_ptr<State> s_;
 };

@@ -20,7 +20,7 @@ Command add_ad_demo_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the random evaluation point")->capture_default_str();
-  cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+  add_out(cmd, o->out);
   return {cmd, [o] { return run_ad_demo(*o); }};
 }
 

@@ -17,15 +17,12 @@ Command add_compare_command(CLI::App& app) {
       "compare",
       "The same NLP instances, from the same starts, through every solver (Ipopt, SLSQP, Ceres): "
       "a suite file's, or one configuration's at several sizes");
-  CLI::Option* config = cmd->add_option("config", compare.config, "YAML configuration file")
-                            ->check(CLI::ExistingFile);
+  CLI::Option* config = add_config_file(cmd, compare.config);
   CLI::Option* suite = cmd->add_option("--suite", compare.suite,
                                        "a suite file: models, N, starts, ensemble, solvers, "
                                        "time_limit (bench/suites/solvers.yaml)");
-  cmd->add_option("--set", compare.sets,
-                  "override a key, problem or solver options (keys: stride config-reference)")
-      ->type_name("KEY=VALUE");
-  cmd->add_option("--out", compare.out, "output directory")->capture_default_str();
+  add_sets(cmd, compare.sets, ", problem or solver options");
+  add_out(cmd, compare.out);
   CLI::Option* sizes = cmd->add_option("--sizes", compare.sizes, "grid sizes N")
                            ->delimiter(',')
                            ->check(CLI::Range(2, 100000))

@@ -16,12 +16,9 @@ Command add_mpc_command(CLI::App& app) {
       "mpc",
       "Drive the task on a simulated plant by model predictive control (the mpc section of the "
       "configuration), against the offline optimum replayed open loop");
-  cmd->add_option("config", mpc.config, "YAML configuration file")->check(CLI::ExistingFile);
-  cmd->add_option("--set", mpc.sets,
-                  "override a key, e.g. --set mpc.plant.mass_scale=1.2 (keys: stride "
-                  "config-reference)")
-      ->type_name("KEY=VALUE");
-  cmd->add_option("--out", mpc.out, "output directory")->capture_default_str();
+  add_config_file(cmd, mpc.config);
+  add_sets(cmd, mpc.sets, ", e.g. --set mpc.plant.mass_scale=1.2");
+  add_out(cmd, mpc.out);
   cmd->add_flag("--quiet", mpc.quiet, "no progress line per second of simulated time");
   cmd->add_flag("--no-pictures", o->no_pictures, "skip mpc.png");
   cmd->add_flag("--print-config", mpc.print_config,

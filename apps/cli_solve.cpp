@@ -15,11 +15,9 @@ Command add_solve_command(CLI::App& app) {
   SolveCommandOptions& solve = o->solve;
   CLI::App* cmd = app.add_subcommand(
       "solve", "Solve the problem (default: the spec's reference problem) and write its results");
-  cmd->add_option("config", solve.config, "YAML configuration file")->check(CLI::ExistingFile);
-  cmd->add_option("--set", solve.sets,
-                  "override a key, e.g. --set problem.N=100 (keys: stride config-reference)")
-      ->type_name("KEY=VALUE");
-  cmd->add_option("--out", solve.out, "output directory")->capture_default_str();
+  add_config_file(cmd, solve.config);
+  add_sets(cmd, solve.sets, ", e.g. --set problem.N=100");
+  add_out(cmd, solve.out);
   cmd->add_flag("--quiet", solve.quiet, "no per-iteration progress lines");
   cmd->add_option("--report-every", solve.report_every_s,
                   "with --quiet: every this many seconds of a long solve, a line saying where "
@@ -45,9 +43,8 @@ Command add_check_derivatives_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "check-derivatives",
       "Compare the NLP's derivatives with finite differences at the initial and a random point");
-  cmd->add_option("config", o->config, "YAML configuration file")->check(CLI::ExistingFile);
-  cmd->add_option("--set", o->sets, "override a key (keys: stride config-reference)")
-      ->type_name("KEY=VALUE");
+  add_config_file(cmd, o->config);
+  add_sets(cmd, o->sets, "");
   return {cmd, [o] { return run_check_derivatives(*o); }};
 }
 

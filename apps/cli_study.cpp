@@ -21,7 +21,7 @@ Command add_study_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "study", "The paper's computational study (Tables 2-6) or a grid of one's own");
   cmd->add_option("--grid", study.grid, "paper, or a YAML grid file")->capture_default_str();
-  cmd->add_option("--out", study.out, "output directory")->capture_default_str();
+  add_out(cmd, study.out);
   cmd->add_option("--jobs", study.jobs,
                   "solves at a time (default: the number of cores); concurrent solves slow "
                   "each other by up to a third, so use 1 when the timings are the point")
@@ -35,9 +35,7 @@ Command add_study_command(CLI::App& app) {
   cmd->add_option("--repeat", study.repeat,
                   "solve each cell this many times and report its median-CPU run")
       ->capture_default_str();
-  cmd->add_option("--set", study.sets,
-                  "override a key of the base problem (keys: stride config-reference)")
-      ->type_name("KEY=VALUE");
+  add_sets(cmd, study.sets, " of the base problem");
   cmd->add_option("--ensemble", study.ensemble.instances,
                   "solve each cell on this many instances, the parameter moved by k times the "
                   "scale (relative), k = 0..K-1, and report their median, 90th percentile and "
@@ -60,7 +58,7 @@ Command add_study_command(CLI::App& app) {
                 "each (the same results; a solve that crashes then takes the study with it)");
   o->merge = cmd->add_subcommand("merge", "Join shard outputs into one report");
   o->merge->add_option("dirs", o->merge_dirs, "study output directories")->required();
-  o->merge->add_option("--out", o->merge_out, "output directory")->capture_default_str();
+  add_out(o->merge, o->merge_out);
   return {cmd, [o] {
             if (*o->merge) return run_study_merge(o->merge_dirs, o->merge_out);
             return run_study(o->study);

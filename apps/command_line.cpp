@@ -6,6 +6,20 @@
 
 namespace stride::apps {
 
+CLI::Option* add_config_file(CLI::App* cmd, std::string& config) {
+  return cmd->add_option("config", config, "YAML configuration file")->check(CLI::ExistingFile);
+}
+
+CLI::Option* add_sets(CLI::App* cmd, std::vector<std::string>& sets, const std::string& what) {
+  return cmd
+      ->add_option("--set", sets, "override a key" + what + " (keys: stride config-reference)")
+      ->type_name("KEY=VALUE");
+}
+
+CLI::Option* add_out(CLI::App* cmd, std::string& out) {
+  return cmd->add_option("--out", out, "output directory")->capture_default_str();
+}
+
 CLI::Validator number_check(bool zero_allowed) {
   return CLI::Validator(
       [zero_allowed](std::string& text) {

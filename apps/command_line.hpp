@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace stride::apps {
 
@@ -20,6 +22,14 @@ Command add_check_derivatives_command(CLI::App& app);
 Command add_study_command(CLI::App& app);  // its `merge` subcommand included
 Command add_compare_command(CLI::App& app);
 Command add_config_reference_command(CLI::App& app);
+
+/// The options the commands share, spelled once. The positional YAML configuration file:
+CLI::Option* add_config_file(CLI::App* cmd, std::string& config);
+/// --set KEY=VALUE, repeatable; `what` follows "override a key" in its help (e.g. ", e.g. --set
+/// problem.N=100").
+CLI::Option* add_sets(CLI::App* cmd, std::vector<std::string>& sets, const std::string& what);
+/// --out DIR, its default shown.
+CLI::Option* add_out(CLI::App* cmd, std::string& out);
 
 /// CLI11's PositiveNumber and NonNegativeNumber name their bound in full ("not in range
 /// 0.000000 to 17976931348623157...", 309 digits): the same checks, said in a line.

@@ -104,11 +104,8 @@ SolveSummary solve_summary(problem::CollocationNlp& nlp, const RunConfig& rc,
   s.total_cpu_s = r.timings.cpu_s + stage.setup_cpu_s;
   s.eval_wall_s = r.timings.eval_wall_s();
   s.solver_wall_s = r.timings.solver_wall_s();
-  s.f = eval_count(r.timings.f);
-  s.grad_f = eval_count(r.timings.grad);
-  s.g = eval_count(r.timings.g);
-  s.jac_g = eval_count(r.timings.jac);
-  s.hess = eval_count(r.timings.hess);
+  s.eval = {eval_count(r.timings.f), eval_count(r.timings.grad), eval_count(r.timings.g),
+            eval_count(r.timings.jac), eval_count(r.timings.hess)};
   if (const backends::LinearSolverReport& ls = r.linear_solver; !ls.name.empty()) {
     s.linear_solver = LinearSolverSummary{ls.name,
                                           ls.factorization_wall_s,

@@ -1,5 +1,8 @@
-// summary.json's one to_json/from_json pair per type (summary.hpp). Keys are spelled here only.
+// summary.json's one to_json/from_json pair per type (summary.hpp). Each type's keys are listed
+// once, in its `fields` function, which both directions walk: a key cannot be written under one
+// name and read under another.
 #include <fstream>
+#include <type_traits>
 
 #include "stride/io/summary.hpp"
 
@@ -9,17 +12,205 @@ using nlohmann::json;
 
 namespace {
 
-/// `v` from `j[key]` when it is there and not null; otherwise `v` keeps its default.
-template <class T>
-void read(const json& j, const char* key, T& v) {
-  const auto it = j.find(key);
-  if (it != j.end() && !it->is_null()) it->get_to(v);
+/// Writes each field under its key; an absent optional is left out.
+struct Writer {
+  json& j;
+  template <class T>
+  void operator()(const char* key, const T& v) const {
+    j[key] = v;
+  }
+  template <class T>
+  void operator()(const char* key, const std::optional<T>& v) const {
+    if (v) j[key] = *v;
+  }
+};
+
+/// Reads each field that is there and not null; the others keep their defaults.
+struct Reader {
+  const json& j;
+  template <class T>
+  void operator()(const char* key, T& v) const {
+    const auto it = j.find(key);
+    if (it != j.end() && !it->is_null()) it->get_to(v);
+  }
+  template <class T>
+  void operator()(const char* key, std::optional<T>& v) const {
+    const auto it = j.find(key);
+    if (it != j.end() && !it->is_null()) v = it->get<T>();
+  }
+};
+
+template <class S, class T>
+constexpr bool is = std::is_same_v<std::remove_const_t<S>, T>;
+
+template <class S, class F>
+requires is<S, EvalCount>
+void fields(S& s, F&& f) {
+  f("wall_s", s.wall_s);
+  f("calls", s.calls);
+}
+
+template <class S, class F>
+requires is<S, SolveSummary::Eval>
+void fields(S& s, F&& f) {
+  f("f", s.f);
+  f("grad_f", s.grad_f);
+  f("g", s.g);
+  f("jac_g", s.jac_g);
+  f("hess", s.hess);
+}
+
+template <class S, class F>
+requires is<S, LinearSolverSummary>
+void fields(S& s, F&& f) {
+  f("name", s.name);
+  f("factorization_wall_s", s.factorization_wall_s);
+  f("backsolve_wall_s", s.backsolve_wall_s);
+  f("factorizations", s.factorizations);
+  f("solves", s.solves);
+  f("singular_factorizations", s.singular_factorizations);
+  f("delayed_pivots", s.delayed_pivots);
+  f("analyses", s.analyses);
+  f("analyses_reused", s.analyses_reused);
+  f("inertia_corrections", s.inertia_corrections);
+}
+
+template <class S, class F>
+requires is<S, SolveSummary::Solver>
+void fields(S& s, F&& f) {
+  f("backend", s.backend);
+  f("options", s.options);
+  f("option_file", s.option_file);
+}
+
+template <class S, class F>
+requires is<S, SolveSummary::Model>
+void fields(S& s, F&& f) {
+  f("dof", s.dof);
+  f("actuated", s.actuated);
+  f("contacts", s.contacts);
+  f("chain_points", s.chain_points);
+}
+
+template <class S, class F>
+requires is<S, SolveSummary>
+void fields(S& s, F&& f) {
+  f("stride_version", s.stride_version);
+  f("problem", s.problem);
+  f("status", s.status);
+  f("converged", s.converged);
+  f("interrupted", s.interrupted);
+  f("solver_message", s.solver_message);
+  f("backend", s.backend);
+  f("iterations", s.iterations);
+  f("outer_iterations", s.outer_iterations);              // penalty backends (Ceres): outer loops
+  f("restoration_iterations", s.restoration_iterations);  // Ipopt: where long solves go
+  f("objective", s.objective);
+  f("constraint_violation", s.constraint_violation);
+  f("bound_violation", s.bound_violation);
+  f("kkt", s.kkt);
+  f("wall_s", s.wall_s);
+  f("cpu_s", s.cpu_s);
+  f("setup_s", s.setup_s);
+  f("setup_cpu_s", s.setup_cpu_s);
+  f("total_cpu_s", s.total_cpu_s);
+  f("eval_wall_s", s.eval_wall_s);
+  f("solver_wall_s", s.solver_wall_s);
+  f("eval", s.eval);
+  f("linear_solver", s.linear_solver);
+  f("failed_evaluations", s.failed_evaluations);
+  f("last_failure", s.last_failure);
+  f("n_variables", s.n_variables);
+  f("n_constraints", s.n_constraints);
+  f("jac_nnz", s.jac_nnz);
+  f("hess_nnz", s.hess_nnz);
+  f("parameters", s.parameters);
+  f("solver", s.solver);
+  f("warm_start", s.warm_start);
+  f("model", s.model);
+  f("outputs", s.outputs);
+  f("skipped_pictures", s.skipped_pictures);
+  f("skipped_reason", s.skipped_reason);
+}
+
+template <class S, class F>
+requires is<S, StageSummary>
+void fields(S& s, F&& f) {
+  f("label", s.label);
+  f("N", s.N);
+  f("kappa", s.kappa);
+  f("vhat", s.vhat);
+  f("slope", s.slope);
+  f("status", s.status);
+  f("iterations", s.iterations);
+  f("restoration_iterations", s.restoration_iterations);
+  f("factorizations", s.factorizations);
+  f("objective", s.objective);
+  f("wall_s", s.wall_s);
+  f("cpu_s", s.cpu_s);
+  f("setup_s", s.setup_s);
+  f("setup_cpu_s", s.setup_cpu_s);
+  f("predicted", s.predicted);
+  f("dir", s.dir);
+}
+
+template <class S, class F>
+requires is<S, RaceSummary::Entrant>
+void fields(S& s, F&& f) {
+  f("name", s.name);
+  f("converged", s.converged);
+  f("status", s.status);
+  f("stopped_by_race", s.stopped_by_race);
+  f("solves", s.solves);
+  f("iterations", s.iterations);
+  f("work", s.work);
+  f("objective", s.objective);
+  f("wall_s", s.wall_s);
+  f("cpu_s", s.cpu_s);
+}
+
+template <class S, class F>
+requires is<S, RaceSummary>
+void fields(S& s, F&& f) {
+  f("winner", s.winner);
+  f("wall_s", s.wall_s);
+  f("cpu_s", s.cpu_s);
+  f("concurrent", s.concurrent);
+  f("work_model", s.work_model);
+  f("entrants", s.entrants);
+}
+
+template <class S, class F>
+requires is<S, StrategySummary>
+void fields(S& s, F&& f) {
+  f("stride_version", s.stride_version);
+  f("strategy", s.strategy);
+  f("warm_start_mode", s.warm_start_mode);
+  f("converged", s.converged);
+  f("stopped_early", s.stopped_early);
+  f("status", s.status);
+  f("objective", s.objective);
+  f("constraint_violation", s.constraint_violation);
+  f("total_wall_s", s.total_wall_s);
+  f("total_cpu_s", s.total_cpu_s);
+  f("total_iterations", s.total_iterations);
+  f("race", s.race);
+  f("stages", s.stages);
+  f("kkt", s.kkt);
+  f("final_stage", s.final_stage);
+  f("answer_note", s.answer_note);
 }
 
 template <class T>
-void read(const json& j, const char* key, std::optional<T>& v) {
-  const auto it = j.find(key);
-  if (it != j.end() && !it->is_null()) v = it->get<T>();
+void write_fields(json& j, const T& s) {
+  j = json::object();
+  fields(s, Writer{j});
+}
+
+template <class T>
+void read_fields(const json& j, T& s) {
+  s = {};
+  fields(s, Reader{j});
 }
 
 template <class T>
@@ -27,45 +218,24 @@ json or_null(const std::optional<T>& v) {
   return v ? json(*v) : json(nullptr);
 }
 
-json eval_json(const EvalCount& e) { return {{"wall_s", e.wall_s}, {"calls", e.calls}}; }
-
-void read_eval(const json& j, const char* key, EvalCount& e) {
-  const auto it = j.find(key);
-  if (it == j.end() || !it->is_object()) return;
-  read(*it, "wall_s", e.wall_s);
-  read(*it, "calls", e.calls);
-}
-
-json linear_solver_json(const LinearSolverSummary& l) {
-  return {{"name", l.name},
-          {"factorization_wall_s", l.factorization_wall_s},
-          {"backsolve_wall_s", l.backsolve_wall_s},
-          {"factorizations", l.factorizations},
-          {"solves", l.solves},
-          {"singular_factorizations", l.singular_factorizations},
-          {"delayed_pivots", l.delayed_pivots},
-          {"analyses", l.analyses},
-          {"analyses_reused", l.analyses_reused},
-          {"inertia_corrections", l.inertia_corrections}};
-}
-
-LinearSolverSummary linear_solver_of(const json& j) {
-  LinearSolverSummary l;
-  read(j, "name", l.name);
-  read(j, "factorization_wall_s", l.factorization_wall_s);
-  read(j, "backsolve_wall_s", l.backsolve_wall_s);
-  read(j, "factorizations", l.factorizations);
-  read(j, "solves", l.solves);
-  read(j, "singular_factorizations", l.singular_factorizations);
-  read(j, "delayed_pivots", l.delayed_pivots);
-  read(j, "analyses", l.analyses);
-  read(j, "analyses_reused", l.analyses_reused);
-  read(j, "inertia_corrections", l.inertia_corrections);
-  return l;
-}
-
 }  // namespace
 
+// The nested types, found by nlohmann's lookup (they live in this namespace).
+void to_json(json& j, const EvalCount& s) { write_fields(j, s); }
+void from_json(const json& j, EvalCount& s) { read_fields(j, s); }
+void to_json(json& j, const SolveSummary::Eval& s) { write_fields(j, s); }
+void from_json(const json& j, SolveSummary::Eval& s) { read_fields(j, s); }
+void to_json(json& j, const LinearSolverSummary& s) { write_fields(j, s); }
+void from_json(const json& j, LinearSolverSummary& s) { read_fields(j, s); }
+void to_json(json& j, const SolveSummary::Solver& s) { write_fields(j, s); }
+void from_json(const json& j, SolveSummary::Solver& s) { read_fields(j, s); }
+void to_json(json& j, const SolveSummary::Model& s) { write_fields(j, s); }
+void from_json(const json& j, SolveSummary::Model& s) { read_fields(j, s); }
+void to_json(json& j, const RaceSummary::Entrant& s) { write_fields(j, s); }
+void from_json(const json& j, RaceSummary::Entrant& s) { read_fields(j, s); }
+
+// The short record (the point did not fit the NLP) has no detail; a full one has them all, its
+// numbers null where they were not finite.
 void to_json(json& j, const KktSummary& s) {
   j = {{"evaluated", s.evaluated}, {"passed", s.passed}};
   if (!s.detail) return;
@@ -80,240 +250,37 @@ void to_json(json& j, const KktSummary& s) {
 
 void from_json(const json& j, KktSummary& s) {
   s = {};
-  read(j, "evaluated", s.evaluated);
-  read(j, "passed", s.passed);
+  const Reader read{j};
+  read("evaluated", s.evaluated);
+  read("passed", s.passed);
   if (!j.contains("tolerance")) return;
   KktSummary::Detail& d = s.detail.emplace();
-  read(j, "stationarity", d.stationarity);
-  read(j, "complementarity", d.complementarity);
-  read(j, "residual", d.residual);
-  read(j, "tolerance", d.tolerance);
-  read(j, "violation", d.violation);
-  read(j, "most_violated", d.most_violated);
+  read("stationarity", d.stationarity);
+  read("complementarity", d.complementarity);
+  read("residual", d.residual);
+  read("tolerance", d.tolerance);
+  read("violation", d.violation);
+  read("most_violated", d.most_violated);
 }
 
-void to_json(json& j, const SolveSummary& s) {
-  j = json::object();
-  j["stride_version"] = s.stride_version;
-  j["problem"] = s.problem;
-  j["status"] = s.status;
-  j["converged"] = s.converged;
-  j["interrupted"] = s.interrupted;
-  j["solver_message"] = s.solver_message;
-  j["backend"] = s.backend;
-  j["iterations"] = s.iterations;
-  j["outer_iterations"] = s.outer_iterations;              // penalty backends (Ceres): outer loops
-  j["restoration_iterations"] = s.restoration_iterations;  // Ipopt: where long solves go
-  j["objective"] = s.objective;
-  j["constraint_violation"] = s.constraint_violation;
-  j["bound_violation"] = s.bound_violation;
-  j["kkt"] = s.kkt;
-  j["wall_s"] = s.wall_s;
-  j["cpu_s"] = s.cpu_s;
-  j["setup_s"] = s.setup_s;
-  j["setup_cpu_s"] = s.setup_cpu_s;
-  j["total_cpu_s"] = s.total_cpu_s;
-  j["eval_wall_s"] = s.eval_wall_s;
-  j["solver_wall_s"] = s.solver_wall_s;
-  j["eval"] = {{"f", eval_json(s.f)},
-               {"grad_f", eval_json(s.grad_f)},
-               {"g", eval_json(s.g)},
-               {"jac_g", eval_json(s.jac_g)},
-               {"hess", eval_json(s.hess)}};
-  if (s.linear_solver) j["linear_solver"] = linear_solver_json(*s.linear_solver);
-  j["failed_evaluations"] = s.failed_evaluations;
-  j["last_failure"] = s.last_failure;
-  j["n_variables"] = s.n_variables;
-  j["n_constraints"] = s.n_constraints;
-  j["jac_nnz"] = s.jac_nnz;
-  j["hess_nnz"] = s.hess_nnz;
-  j["parameters"] = s.parameters;
-  j["solver"] = {{"backend", s.solver.backend},
-                 {"options", s.solver.options},
-                 {"option_file", s.solver.option_file}};
-  j["warm_start"] = s.warm_start;
-  j["model"] = {{"dof", s.model.dof},
-                {"actuated", s.model.actuated},
-                {"contacts", s.model.contacts},
-                {"chain_points", s.model.chain_points}};
-  j["outputs"] = s.outputs;
-  if (s.skipped_pictures) j["skipped_pictures"] = *s.skipped_pictures;
-  if (s.skipped_reason) j["skipped_reason"] = *s.skipped_reason;
-}
+void to_json(json& j, const SolveSummary& s) { write_fields(j, s); }
 
 void from_json(const json& j, SolveSummary& s) {
-  s = {};
-  j.at("status").get_to(s.status);
-  read(j, "stride_version", s.stride_version);
-  read(j, "problem", s.problem);
-  read(j, "converged", s.converged);
-  read(j, "interrupted", s.interrupted);
-  read(j, "solver_message", s.solver_message);
-  read(j, "backend", s.backend);
-  read(j, "iterations", s.iterations);
-  read(j, "outer_iterations", s.outer_iterations);
-  read(j, "restoration_iterations", s.restoration_iterations);
-  read(j, "objective", s.objective);
-  read(j, "constraint_violation", s.constraint_violation);
-  read(j, "bound_violation", s.bound_violation);
-  read(j, "kkt", s.kkt);
-  read(j, "wall_s", s.wall_s);
-  read(j, "cpu_s", s.cpu_s);
-  read(j, "setup_s", s.setup_s);
-  read(j, "setup_cpu_s", s.setup_cpu_s);
-  s.total_cpu_s = s.cpu_s + s.setup_cpu_s;
-  read(j, "total_cpu_s", s.total_cpu_s);
-  read(j, "eval_wall_s", s.eval_wall_s);
-  read(j, "solver_wall_s", s.solver_wall_s);
-  if (const auto e = j.find("eval"); e != j.end()) {
-    read_eval(*e, "f", s.f);
-    read_eval(*e, "grad_f", s.grad_f);
-    read_eval(*e, "g", s.g);
-    read_eval(*e, "jac_g", s.jac_g);
-    read_eval(*e, "hess", s.hess);
-  }
-  if (const auto l = j.find("linear_solver"); l != j.end()) s.linear_solver = linear_solver_of(*l);
-  read(j, "failed_evaluations", s.failed_evaluations);
-  read(j, "last_failure", s.last_failure);
-  read(j, "n_variables", s.n_variables);
-  read(j, "n_constraints", s.n_constraints);
-  read(j, "jac_nnz", s.jac_nnz);
-  read(j, "hess_nnz", s.hess_nnz);
-  read(j, "parameters", s.parameters);
-  if (const auto v = j.find("solver"); v != j.end()) {
-    read(*v, "backend", s.solver.backend);
-    read(*v, "options", s.solver.options);
-    read(*v, "option_file", s.solver.option_file);
-  }
-  read(j, "warm_start", s.warm_start);
-  if (const auto m = j.find("model"); m != j.end()) {
-    read(*m, "dof", s.model.dof);
-    read(*m, "actuated", s.model.actuated);
-    read(*m, "contacts", s.model.contacts);
-    read(*m, "chain_points", s.model.chain_points);
-  }
-  read(j, "outputs", s.outputs);
-  read(j, "skipped_pictures", s.skipped_pictures);
-  read(j, "skipped_reason", s.skipped_reason);
+  (void)j.at("status");  // a summary has one
+  read_fields(j, s);
+  // Summaries written before set-up was counted hold only the solve's time.
+  if (!j.contains("total_cpu_s")) s.total_cpu_s = s.cpu_s + s.setup_cpu_s;
 }
 
-void to_json(json& j, const StageSummary& s) {
-  j = {{"label", s.label},
-       {"N", s.N},
-       {"kappa", s.kappa},
-       {"vhat", s.vhat},
-       {"slope", s.slope},
-       {"status", s.status},
-       {"iterations", s.iterations},
-       {"restoration_iterations", s.restoration_iterations},
-       {"factorizations", s.factorizations},
-       {"objective", s.objective},
-       {"wall_s", s.wall_s},
-       {"cpu_s", s.cpu_s},
-       {"setup_s", s.setup_s},
-       {"setup_cpu_s", s.setup_cpu_s},
-       {"predicted", s.predicted},
-       {"dir", s.dir}};
-}
-
-void from_json(const json& j, StageSummary& s) {
-  s = {};
-  read(j, "label", s.label);
-  read(j, "N", s.N);
-  read(j, "kappa", s.kappa);
-  read(j, "vhat", s.vhat);
-  read(j, "slope", s.slope);
-  read(j, "status", s.status);
-  read(j, "iterations", s.iterations);
-  read(j, "restoration_iterations", s.restoration_iterations);
-  read(j, "factorizations", s.factorizations);
-  read(j, "objective", s.objective);
-  read(j, "wall_s", s.wall_s);
-  read(j, "cpu_s", s.cpu_s);
-  read(j, "setup_s", s.setup_s);
-  read(j, "setup_cpu_s", s.setup_cpu_s);
-  read(j, "predicted", s.predicted);
-  read(j, "dir", s.dir);
-}
-
-void to_json(json& j, const RaceSummary& s) {
-  json entrants = json::array();
-  for (const RaceSummary::Entrant& e : s.entrants) {
-    entrants.push_back({{"name", e.name},
-                        {"converged", e.converged},
-                        {"status", e.status},
-                        {"stopped_by_race", e.stopped_by_race},
-                        {"solves", e.solves},
-                        {"iterations", e.iterations},
-                        {"work", e.work},
-                        {"objective", e.objective},
-                        {"wall_s", e.wall_s},
-                        {"cpu_s", e.cpu_s}});
-  }
-  j = {{"winner", s.winner},         {"wall_s", s.wall_s},         {"cpu_s", s.cpu_s},
-       {"concurrent", s.concurrent}, {"work_model", s.work_model}, {"entrants", entrants}};
-}
-
-void from_json(const json& j, RaceSummary& s) {
-  s = {};
-  read(j, "winner", s.winner);
-  read(j, "wall_s", s.wall_s);
-  read(j, "cpu_s", s.cpu_s);
-  read(j, "concurrent", s.concurrent);
-  read(j, "work_model", s.work_model);
-  for (const json& e : j.value("entrants", json::array())) {
-    RaceSummary::Entrant& x = s.entrants.emplace_back();
-    read(e, "name", x.name);
-    read(e, "converged", x.converged);
-    read(e, "status", x.status);
-    read(e, "stopped_by_race", x.stopped_by_race);
-    read(e, "solves", x.solves);
-    read(e, "iterations", x.iterations);
-    read(e, "work", x.work);
-    read(e, "objective", x.objective);
-    read(e, "wall_s", x.wall_s);
-    read(e, "cpu_s", x.cpu_s);
-  }
-}
-
-void to_json(json& j, const StrategySummary& s) {
-  j = json::object();
-  j["stride_version"] = s.stride_version;
-  j["strategy"] = s.strategy;
-  j["warm_start_mode"] = s.warm_start_mode;
-  j["converged"] = s.converged;
-  j["stopped_early"] = s.stopped_early;
-  j["status"] = s.status;
-  j["objective"] = s.objective;
-  j["constraint_violation"] = s.constraint_violation;
-  j["total_wall_s"] = s.total_wall_s;
-  j["total_cpu_s"] = s.total_cpu_s;
-  j["total_iterations"] = s.total_iterations;
-  if (s.race) j["race"] = *s.race;
-  j["stages"] = s.stages;
-  if (s.kkt) j["kkt"] = *s.kkt;
-  j["final_stage"] = s.final_stage;
-  if (s.answer_note) j["answer_note"] = *s.answer_note;
-}
+void to_json(json& j, const StageSummary& s) { write_fields(j, s); }
+void from_json(const json& j, StageSummary& s) { read_fields(j, s); }
+void to_json(json& j, const RaceSummary& s) { write_fields(j, s); }
+void from_json(const json& j, RaceSummary& s) { read_fields(j, s); }
+void to_json(json& j, const StrategySummary& s) { write_fields(j, s); }
 
 void from_json(const json& j, StrategySummary& s) {
-  s = {};
-  j.at("status").get_to(s.status);
-  read(j, "stride_version", s.stride_version);
-  read(j, "strategy", s.strategy);
-  read(j, "warm_start_mode", s.warm_start_mode);
-  read(j, "converged", s.converged);
-  read(j, "stopped_early", s.stopped_early);
-  read(j, "objective", s.objective);
-  read(j, "constraint_violation", s.constraint_violation);
-  read(j, "total_wall_s", s.total_wall_s);
-  read(j, "total_cpu_s", s.total_cpu_s);
-  read(j, "total_iterations", s.total_iterations);
-  read(j, "race", s.race);
-  read(j, "stages", s.stages);
-  read(j, "kkt", s.kkt);
-  read(j, "final_stage", s.final_stage);
-  read(j, "answer_note", s.answer_note);
+  (void)j.at("status");
+  read_fields(j, s);
 }
 
 void write_summary_file(const std::filesystem::path& path, const json& summary) {

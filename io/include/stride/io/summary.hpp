@@ -53,7 +53,9 @@ struct SolveSummary {
   /// The solve's wall and CPU time; setting up its NLP; total_cpu_s = cpu_s + setup_cpu_s.
   double wall_s = 0, cpu_s = 0, setup_s = 0, setup_cpu_s = 0, total_cpu_s = 0;
   double eval_wall_s = 0, solver_wall_s = 0;
-  EvalCount f, grad_f, g, jac_g, hess;
+  struct Eval {
+    EvalCount f, grad_f, g, jac_g, hess;
+  } eval;
   std::optional<LinearSolverSummary> linear_solver;
   int failed_evaluations = 0;
   std::string last_failure;

@@ -1,13 +1,14 @@
 """Function lengths of stride's C++ sources (issue P's target: none over 80 lines in apps/, mpc/,
 strategies/, study/, compare/, backends/).
 
-    python3 bench/function_lengths.py [--over 80] [FOLDER ...]
+    python3 bench/function_lengths.py [--over 80] [--tables NAME,...] [FOLDER ...]
 
 A function is a body opened by `{` after a parameter list `)` (with qualifiers such as const,
 override, noexcept or a trailing return type) outside any other function body; its length runs
 from the line its signature starts on to its closing brace. Lambdas and local classes count in
 the function that holds them. Comments and string literals are blanked first, so braces inside
-them do not count. Prints `lines file:line name` for each function over the limit, longest
+them do not count. `--tables` names functions that are tables of keys or options (data, not
+logic), which are listed but do not fail the check. Prints `lines file:line name` for each function over the limit, longest
 first, and exits 1 when there is any.
 """
 import pathlib
@@ -96,6 +97,11 @@ def main(argv):
         k = argv.index("--over")
         over = int(argv[k + 1])
         argv = argv[:k] + argv[k + 2:]
+    tables = set()
+    if "--tables" in argv:
+        k = argv.index("--tables")
+        tables = set(argv[k + 1].split(","))
+        argv = argv[:k] + argv[k + 2:]
     folders = argv or DEFAULT
     found = []
     for folder in folders:
@@ -105,8 +111,8 @@ def main(argv):
                     if length > over:
                         found.append((length, f"{p.relative_to(ROOT)}:{start}", name))
     for length, where, name in sorted(found, reverse=True):
-        print(f"{length:4d} {where} {name}")
-    return 1 if found else 0
+        print(f"{length:4d} {where} {name}" + (" (a table)" if name in tables else ""))
+    return 1 if any(name not in tables for _, _, name in found) else 0
 
 
 if __name__ == "__main__":

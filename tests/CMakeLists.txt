@@ -81,3 +81,12 @@ stride_add_test(stride_mpc_tests mpc/plant_test.cpp mpc/controller_test.cpp
                 mpc/task_criterion_test.cpp mpc/step_levers_test.cpp
                 mpc/disturbance_observer_test.cpp mpc/reference_replan_test.cpp)
 target_link_libraries(stride_mpc_tests PRIVATE stride::mpc)
+
+# The house's shape: no include up the one-way order (docs/design.md), no function over 80 lines
+# but the tables of keys and options.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME House.NoIncludeUpTheOrder COMMAND Python3::Interpreter
+         ${PROJECT_SOURCE_DIR}/bench/house.py)
+add_test(NAME House.NoFunctionOver80LinesButTables COMMAND Python3::Interpreter
+         ${PROJECT_SOURCE_DIR}/bench/function_lengths.py --tables
+         make_mpc_keys,ceres_table,slsqp_table)

@@ -49,7 +49,7 @@ void BM_Solve(benchmark::State& state, const std::string& backend, const std::st
   for (auto _ : state) {
     CollocationNlp nlp(config);
     SolveOptions o;
-    o.options[stride::backends::time_limit_option(backend)] = kTimeLimit;
+    o.time_limit_s = kTimeLimit;
     o.warm_start = warm;
     r = stride::backends::make_solver(backend)->solve(nlp, o);
   }

@@ -27,6 +27,11 @@ SolveStart start_solve(const problem::Nlp& nlp, const SolveOptions& options,
   return start;
 }
 
+double capped_time_limit(double max_time, const std::optional<double>& time_limit_s) {
+  if (!time_limit_s) return max_time;
+  return max_time > 0 ? std::min(max_time, *time_limit_s) : *time_limit_s;
+}
+
 SolveResult refuse_option(SolveResult result, std::string message) {
   result.status = SolveStatus::kInvalidOption;
   result.message = std::move(message);

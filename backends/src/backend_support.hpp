@@ -4,6 +4,7 @@
 // bookkeeping at the returned point (objective and violations recomputed there).
 
 #include <chrono>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ SolveStart start_solve(const problem::Nlp& nlp, const SolveOptions& options,
 
 /// `result` ended before solving because of an option: kInvalidOption, `message` saying which.
 SolveResult refuse_option(SolveResult result, std::string message);
+
+/// A max_time option (0: none) under SolveOptions::time_limit_s: the smaller of the two.
+double capped_time_limit(double max_time, const std::optional<double>& time_limit_s);
 
 /// An option's value as the user would write it (messages).
 std::string option_text(const OptionValue& v);

@@ -15,13 +15,13 @@ using config::strategy_request;
 namespace {
 
 /// The options of one entrant's solves: the configuration's own options for its backend, then
-/// the entrant's, then the time limit unless either set one.
+/// the entrant's, under the suite's time limit (which an option may only tighten).
 backends::SolveOptions entrant_options(const Entrant& e, const RunConfig& config, double time_limit,
                                        const std::atomic<bool>* stop) {
   backends::SolveOptions so;
   so.options = config.backend_options(e.backend);
   for (const auto& [key, value] : e.options) so.options[key] = value;
-  so.options.try_emplace(backends::time_limit_option(e.backend), time_limit);
+  so.time_limit_s = time_limit;
   so.stop = stop;
   return so;
 }

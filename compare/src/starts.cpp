@@ -50,7 +50,7 @@ Start made_start(const std::string& kind, const RunConfig& config, double time_l
   problem::CollocationNlp nlp(neighbour);
   backends::SolveOptions options;
   options.options = config.backend_options("ipopt");
-  options.options.try_emplace(backends::time_limit_option("ipopt"), time_limit);
+  options.time_limit_s = time_limit;
   backends::SolveResult made = backends::make_ipopt_solver()->solve(nlp, options);
   s.status = std::string(backends::status_name(made.status));
   if (made.x.size() != nlp.num_variables()) return s;  // nothing to start from: the naive guess

@@ -666,18 +666,17 @@ void log_result(const backends::SolveResult& r, StepLog& log) {
 }
 
 /// A step's solve options with its time cap: a deadline (which stops before an iteration that
-/// would not fit) where asked for and supported, else the backend's time limit (which stops
-/// after it) unless the options set one.
+/// would not fit) where asked for and supported, else a time limit (which stops after it; an
+/// option of the backend's may only tighten it).
 backends::SolveOptions capped(backends::SolveOptions so, const MpcOptions& o,
                               const backends::Solver& solver) {
   const bool deadlines = o.step_limit == StepLimit::kDeadline && solver.capabilities().deadline;
   const double share = deadlines ? kStepDeadlineShare : kStepTimeShare;
   const double time_cap = o.max_step_seconds > 0 ? o.max_step_seconds : share * o.control_period;
-  const std::string time_limit = backends::time_limit_option(solver.name());
   if (deadlines) {
     so.deadline_s = time_cap;
-  } else if (!so.options.count(time_limit)) {
-    so.options[time_limit] = time_cap;
+  } else {
+    so.time_limit_s = time_cap;
   }
   return so;
 }

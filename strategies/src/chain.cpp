@@ -142,15 +142,6 @@ struct SetupTime {
   double wall_s = 0, cpu_s = 0;
 };
 
-/// The options' own time limit for `solver` in seconds (infinite: none given).
-double own_time_limit(const backends::Solver& solver, const backends::SolveOptions& options) {
-  const auto it = options.options.find(backends::time_limit_option(solver.name()));
-  if (it == options.options.end()) return INFINITY;
-  if (const auto* d = std::get_if<double>(&it->second)) return *d;
-  if (const auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
-  return INFINITY;  // a word: the backend refuses it itself
-}
-
 StageResult solve_once(const Stage& st, problem::CollocationNlp& nlp, backends::Solver& solver,
                        const backends::SolveOptions& options, SetupTime setup) {
   StageResult r;
@@ -170,9 +161,9 @@ StageResult solve_once(const Stage& st, problem::CollocationNlp& nlp, backends::
     r.result.message = "not started: the strategy's time budget was spent";
     return r;
   }
+  // The backend holds the smaller of this and its options' own limit.
   backends::SolveOptions limited = options;
-  limited.options[backends::time_limit_option(solver.name())] =
-      std::min(own_time_limit(solver, options), left);
+  limited.time_limit_s = std::min(options.time_limit_s.value_or(left), left);
   r.result = solver.solve(nlp, limited);
   return r;
 }

@@ -120,6 +120,32 @@ TEST_P(Backend, AWarmStartOfAnotherSizeIsRefusedNeverCopied) {
   }
 }
 
+TEST_P(Backend, ATimeLimitRequestHoldsAndAnOptionCannotLiftIt) {
+  // The paper's problem at N = 200 takes far longer than a millisecond on every backend.
+  problem::ProblemConfig config;
+  config.N = 200;
+  problem::CollocationNlp nlp(config);
+  SolveOptions o;
+  o.time_limit_s = 1e-3;
+  o.options[backend_info(GetParam()).time_limit_option] = 100.0;  // larger: does not lift it
+  const SolveResult r = solver()->solve(nlp, o);
+  EXPECT_EQ(r.status, SolveStatus::kTimeLimit) << r.message;
+  EXPECT_LT(r.timings.wall_s, 5.0);
+}
+
+TEST(BackendTable, NamesEveryBackendOnceWithItsMakerAndTimeLimitOption) {
+  std::vector<std::string> names;
+  for (const BackendInfo& b : backend_table()) {
+    names.push_back(b.name);
+    EXPECT_EQ(b.make()->name(), b.name);
+    EXPECT_FALSE(b.display_name.empty());
+    EXPECT_EQ(time_limit_option(b.name), b.time_limit_option);
+  }
+  EXPECT_EQ(names, backend_names());
+  EXPECT_EQ(names, (std::vector<std::string>{"ipopt", "slsqp", "ceres"}));
+  EXPECT_THROW((void)make_solver("snopt"), std::invalid_argument);
+}
+
 TEST_P(Backend, AnOptionFileIsReadOnlyByIpopt) {
   auto nlp = testing::hs71();
   SolveOptions o;

@@ -459,8 +459,11 @@ class BurningSolver final : public backends::Solver {
   explicit BurningSolver(double burn_s) : burn_s_(burn_s) {}
   std::string name() const override { return "ipopt"; }  // its time limit: max_cpu_time
   backends::SolveResult solve(problem::Nlp& nlp, const backends::SolveOptions& o) override {
+    // What Ipopt would hold: the smaller of the request and the options' own limit.
     const auto it = o.options.find("max_cpu_time");
-    limits.push_back(it == o.options.end() ? -1 : std::get<double>(it->second));
+    const double own = it == o.options.end() ? INFINITY : std::get<double>(it->second);
+    const double limit = std::min(own, o.time_limit_s.value_or(INFINITY));
+    limits.push_back(std::isinf(limit) ? -1 : limit);
     const double t0 = backends::thread_cpu_seconds();
     while (backends::thread_cpu_seconds() - t0 < burn_s_) {
     }

@@ -377,6 +377,7 @@ std::string read_options(const SolveOptions& options, AlOptions& o) {
   for (const auto& [key, value] : options.options) merged[key] = value;
   std::vector<OptionProblem> problems = read_options(merged, o);
   for (auto& p : option_file_problem("ceres", options.option_file)) problems.push_back(p);
+  o.max_time = capped_time_limit(o.max_time, options.time_limit_s);
   return option_problems_text(problems);
 }
 

@@ -506,6 +506,11 @@ std::string set_solve_options(Ipopt::IpoptApplication& app, const SolveOptions& 
              ": allowed: " + allowed_values(key, app);
     }
   }
+  if (options.time_limit_s) {
+    Ipopt::Number limit = 0;
+    opts.GetNumericValue("max_cpu_time", limit, "");
+    opts.SetNumericValue("max_cpu_time", std::min<double>(limit, *options.time_limit_s));
+  }
   if (options.iteration_cap) {
     Ipopt::Index limit = 0;
     opts.GetIntegerValue("max_iter", limit, "");

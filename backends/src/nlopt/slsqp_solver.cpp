@@ -301,6 +301,7 @@ std::string read_options(const SolveOptions& options, SlsqpOptions& o) {
   for (const auto& [key, value] : options.options) merged[key] = value;
   std::vector<OptionProblem> problems = read_option_table("slsqp", slsqp_table(), merged, o);
   for (auto& p : option_file_problem("slsqp", options.option_file)) problems.push_back(p);
+  o.max_time = capped_time_limit(o.max_time, options.time_limit_s);
   return option_problems_text(problems);
 }
 

@@ -159,6 +159,11 @@ struct SolveOptions {
   /// a strategy of many stages gets the time one solve would (stride compare's strategy
   /// entrants); a race gives each of its threads what was left when it started.
   std::optional<double> cpu_deadline_s;
+  /// A time limit (s) on this solve, in the backend's own terms (BackendInfo::time_limit_option:
+  /// Ipopt's max_cpu_time, SLSQP's and Ceres's max_time): the smaller of it and the options'
+  /// own holds, so a caller's budget (a strategy's, a comparison's, an MPC step's) is never
+  /// lifted by an option, and an option may only tighten it.
+  std::optional<double> time_limit_s;
 
   OptionMap options;  // passed through to the backend
   /// Ipopt's option file (ipopt.opt format), read before `options`, which win over it; empty:

@@ -218,9 +218,7 @@ std::optional<RunConfig> read_input(const MpcCommandOptions& o, int& exit_code) 
 void run_closed_loop(MpcRun& run, const MpcCommandOptions& o, backends::Solver& solver,
                      const backends::SolveOptions& base) {
   backends::SolveOptions step = base;
-  if (run.rc.backend == "ipopt" && !step.options.count("tol")) {
-    step.defaults["tol"] = run.rc.mpc.tolerance;
-  }
+  step.tolerance = run.rc.mpc.tolerance;
   double next_report = 1;
   run.closed =
       mpc::run_mpc(run.tracked, run.rc.mpc, solver, step, run.plan, [&](const mpc::StepLog& s) {

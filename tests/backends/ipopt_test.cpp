@@ -8,8 +8,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <thread>
 
+#include "dense_nlp.hpp"
 #include "stride/backends/solver.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 
@@ -153,6 +155,24 @@ TEST(Ipopt, SmallPrrInstanceConvergesAndRespectsBounds) {
   EXPECT_GT(r.objective, 0.0);
   std::printf("N = 40: %d iterations, objective %.6f, %.2f s wall (%.2f s evaluations)\n",
               r.iterations, r.objective, r.timings.wall_s, r.timings.eval_wall_s());
+}
+
+TEST(Ipopt, TheToleranceRequestIsItsTolAndTheOptionsWinOverIt) {
+  // Hock-Schittkowski 71 from its standard start: a tol of 1e-1 ends it iterations earlier.
+  testing::DenseNlp nlp = testing::hs71();
+  const auto iterations = [&](std::optional<double> tolerance, OptionMap options) {
+    SolveOptions o;
+    o.tolerance = tolerance;
+    o.options = std::move(options);
+    const SolveResult r = make_ipopt_solver()->solve(nlp, o);
+    EXPECT_TRUE(r.converged()) << status_name(r.status) << ": " << r.message;
+    return r.iterations;
+  };
+  const int tight = iterations(std::nullopt, {});  // stride's own tol, 1e-8
+  const int loose = iterations(1e-1, {});
+  EXPECT_LT(loose, tight);
+  EXPECT_EQ(iterations(1e-1, {{"tol", 1e-8}}), tight);  // the user's option wins
+  EXPECT_TRUE(make_ipopt_solver()->capabilities().tolerance);
 }
 
 TEST(Ipopt, WarmStartFromItsOwnSolutionTakesAtMostThreeIterations) {

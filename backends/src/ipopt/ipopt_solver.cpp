@@ -481,6 +481,7 @@ std::string set_solve_options(Ipopt::IpoptApplication& app, const SolveOptions& 
   if (options.initial_barrier) opts.SetNumericValue("mu_init", *options.initial_barrier);
   if (options.final_barrier) opts.SetNumericValue("mu_target", *options.final_barrier);
   if (options.refinement_on_demand) opts.SetIntegerValue("min_refinement_steps", 0);
+  if (options.tolerance) opts.SetNumericValue("tol", *options.tolerance);
   for (const auto& [key, value] : options.defaults) {
     if (!set_option(opts, key, value, side)) {
       return "Ipopt rejected stride's own option " + key + " = " + option_text(value);
@@ -608,8 +609,11 @@ class IpoptSolver final : public Solver {
   std::string name() const override { return "ipopt"; }
 
   SolverCapabilities capabilities() const override {
-    return {
-        .multiplier_warm_start = true, .barrier = true, .iteration_limits = true, .deadline = true};
+    return {.multiplier_warm_start = true,
+            .barrier = true,
+            .iteration_limits = true,
+            .deadline = true,
+            .tolerance = true};
   }
 
   bool concurrent_solves(const SolveOptions& options) const override {

@@ -164,6 +164,10 @@ struct SolveOptions {
   /// own holds, so a caller's budget (a strategy's, a comparison's, an MPC step's) is never
   /// lifted by an option, and an option may only tighten it.
   std::optional<double> time_limit_s;
+  /// The convergence tolerance, where a backend has one that means it (Ipopt's tol: the scaled
+  /// NLP error it stops at; SolverCapabilities::tolerance), applied like a request: `defaults`
+  /// and the options win over it. Others ignore it.
+  std::optional<double> tolerance;
 
   OptionMap options;  // passed through to the backend
   /// Ipopt's option file (ipopt.opt format), read before `options`, which win over it; empty:
@@ -238,6 +242,7 @@ struct SolverCapabilities {
   bool barrier = false;                // adaptive_barrier and warm_start_near_solution apply
   bool iteration_limits = false;       // iteration_limit and iteration_cap apply
   bool deadline = false;               // deadline_s applies
+  bool tolerance = false;              // tolerance applies
 };
 
 class Solver {

@@ -66,9 +66,8 @@ KktSummary kkt_summary(problem::CollocationNlp& nlp, const std::vector<double>& 
   };
   s.evaluated = k.evaluated;
   s.passed = k.passed();
-  s.detail =
-      KktSummary::Detail{finite(k.stationarity), finite(k.complementarity), finite(k.residual()),
-                         finite(k.violation),    backends::kKktTolerance,   k.most_violated};
+  s.detail = KktDetail{finite(k.stationarity), finite(k.complementarity), finite(k.residual()),
+                       finite(k.violation),    backends::kKktTolerance,   k.most_violated};
   return s;
 }
 

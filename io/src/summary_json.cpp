@@ -239,7 +239,7 @@ void from_json(const json& j, RaceSummary::Entrant& s) { read_fields(j, s); }
 void to_json(json& j, const KktSummary& s) {
   j = {{"evaluated", s.evaluated}, {"passed", s.passed}};
   if (!s.detail) return;
-  const KktSummary::Detail& d = *s.detail;
+  const KktDetail& d = *s.detail;
   j["stationarity"] = or_null(d.stationarity);
   j["complementarity"] = or_null(d.complementarity);
   j["residual"] = or_null(d.residual);
@@ -254,7 +254,7 @@ void from_json(const json& j, KktSummary& s) {
   read("evaluated", s.evaluated);
   read("passed", s.passed);
   if (!j.contains("tolerance")) return;
-  KktSummary::Detail& d = s.detail.emplace();
+  KktDetail& d = s.detail.emplace();
   read("stationarity", d.stationarity);
   read("complementarity", d.complementarity);
   read("residual", d.residual);

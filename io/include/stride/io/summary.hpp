@@ -15,16 +15,20 @@
 
 namespace stride::io {
 
+/// The common first-order test's figures at a point it evaluated.
+struct KktDetail {
+  std::optional<double> stationarity, complementarity, residual, violation;  // none: not finite
+  double tolerance = 0;
+  std::string most_violated;
+};
+
 /// The common first-order test at the returned point (backends::kkt_check). Without `detail`:
-/// the point did not fit the NLP (nothing evaluated).
+/// the point did not fit the NLP (nothing evaluated). (KktDetail stands outside: an optional of
+/// a nested struct with default member initializers is not default-constructible for Clang
+/// inside the enclosing class.)
 struct KktSummary {
   bool evaluated = false, passed = false;
-  struct Detail {
-    std::optional<double> stationarity, complementarity, residual, violation;  // none: not finite
-    double tolerance = 0;
-    std::string most_violated;
-  };
-  std::optional<Detail> detail;
+  std::optional<KktDetail> detail;
 };
 
 /// Calls of one evaluation and their wall time.

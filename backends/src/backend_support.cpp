@@ -19,11 +19,40 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+namespace {
+
+/// The first neutral request out of its range, as "SolveOptions::<field> = <value>: allowed:
+/// ...", or empty. A non-positive time limit would mean "no limit" to SLSQP and Ceres (their 0)
+/// and an error to Ipopt: a caller with no time left must not start the solve (strategies
+/// don't), so the backends refuse it alike.
+std::string neutral_request_problem(const SolveOptions& o) {
+  std::ostringstream os;
+  os.precision(17);
+  const auto positive = [&](const char* field, const std::optional<double>& v) {
+    if (!v || (std::isfinite(*v) && *v > 0)) return false;
+    os << "SolveOptions::" << field << " = " << *v << ": allowed: a positive finite number";
+    return true;
+  };
+  const auto counted = [&](const char* field, const std::optional<std::int64_t>& v) {
+    if (!v || *v >= 0) return false;
+    os << "SolveOptions::" << field << " = " << *v << ": allowed: 0 or more iterations";
+    return true;
+  };
+  if (positive("time_limit_s", o.time_limit_s) || positive("tolerance", o.tolerance) ||
+      counted("iteration_limit", o.iteration_limit) || counted("iteration_cap", o.iteration_cap)) {
+    return os.str();
+  }
+  return {};
+}
+
+}  // namespace
+
 SolveStart start_solve(const problem::Nlp& nlp, const SolveOptions& options,
                        const std::string& backend) {
-  SolveStart start{{}, std::chrono::steady_clock::now(), thread_cpu_seconds()};
+  SolveStart start{{}, std::chrono::steady_clock::now(), thread_cpu_seconds(), {}};
   start.result.backend = backend;
   check_warm_start(nlp, options.warm_start, backend);
+  start.refusal = neutral_request_problem(options);
   return start;
 }
 

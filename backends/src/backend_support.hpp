@@ -14,11 +14,15 @@
 namespace stride::backends {
 
 /// What every solve() opens with: the result named after its backend, the clocks started, the
-/// warm start checked (std::invalid_argument when it does not fit the NLP).
+/// warm start checked (std::invalid_argument when it does not fit the NLP), and the neutral
+/// requests checked: `refusal` names the first one out of its range (a time limit or tolerance
+/// that is not a positive finite number, a negative iteration limit or cap), empty if none. A
+/// backend returns refuse_option(result, refusal) before it solves.
 struct SolveStart {
   SolveResult result;
   std::chrono::steady_clock::time_point wall0;
   double cpu0 = 0;
+  std::string refusal;
 };
 SolveStart start_solve(const problem::Nlp& nlp, const SolveOptions& options,
                        const std::string& backend);

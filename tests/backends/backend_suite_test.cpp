@@ -133,6 +133,35 @@ TEST_P(Backend, ATimeLimitRequestHoldsAndAnOptionCannotLiftIt) {
   EXPECT_LT(r.timings.wall_s, 5.0);
 }
 
+/// A neutral request out of its range is refused alike by every backend, before it solves: a
+/// time limit of 0 would otherwise mean "none" to SLSQP and Ceres.
+TEST_P(Backend, ANeutralRequestOutOfItsRangeIsRefusedNamingIt) {
+  auto nlp = testing::hs71();
+  const auto with = [](auto set) {
+    SolveOptions o;
+    set(o);
+    return o;
+  };
+  const std::vector<std::pair<std::string, SolveOptions>> cases = {
+      {"time_limit_s", with([](SolveOptions& o) { o.time_limit_s = 0.0; })},
+      {"time_limit_s", with([](SolveOptions& o) { o.time_limit_s = -1.0; })},
+      {"time_limit_s", with([](SolveOptions& o) { o.time_limit_s = std::nan(""); })},
+      {"tolerance", with([](SolveOptions& o) { o.tolerance = 0.0; })},
+      {"iteration_cap", with([](SolveOptions& o) { o.iteration_cap = -1; })},
+      {"iteration_limit", with([](SolveOptions& o) { o.iteration_limit = -3; })},
+  };
+  for (const auto& [field, o] : cases) {
+    const SolveResult r = solver()->solve(nlp, o);
+    EXPECT_EQ(r.status, SolveStatus::kInvalidOption) << field;
+    EXPECT_NE(r.message.find("SolveOptions::" + field), std::string::npos) << r.message;
+    EXPECT_EQ(r.iterations, 0) << field;
+  }
+  SolveOptions fine;
+  fine.time_limit_s = 60.0;
+  fine.iteration_cap = 0;
+  EXPECT_NE(solver()->solve(nlp, fine).status, SolveStatus::kInvalidOption);
+}
+
 TEST(BackendTable, NamesEveryBackendOnceWithItsMakerAndTimeLimitOption) {
   std::vector<std::string> names;
   for (const BackendInfo& b : backend_table()) {

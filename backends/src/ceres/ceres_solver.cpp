@@ -705,6 +705,7 @@ class CeresSolver final : public Solver {
     SolveResult result = std::move(start.result);
     const auto wall0 = start.wall0;
     const double cpu0 = start.cpu0;
+    if (!start.refusal.empty()) return refuse_option(std::move(result), start.refusal);
     AlOptions o;
     if (std::string e = read_options(options, o); !e.empty()) {
       return refuse_option(std::move(result), std::move(e));

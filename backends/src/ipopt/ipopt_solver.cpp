@@ -481,7 +481,9 @@ std::string set_solve_options(Ipopt::IpoptApplication& app, const SolveOptions& 
   if (options.initial_barrier) opts.SetNumericValue("mu_init", *options.initial_barrier);
   if (options.final_barrier) opts.SetNumericValue("mu_target", *options.final_barrier);
   if (options.refinement_on_demand) opts.SetIntegerValue("min_refinement_steps", 0);
-  if (options.tolerance) opts.SetNumericValue("tol", *options.tolerance);
+  if (options.tolerance && !opts.SetNumericValue("tol", *options.tolerance)) {
+    return "Ipopt rejected the tolerance tol = " + option_text(*options.tolerance);
+  }
   for (const auto& [key, value] : options.defaults) {
     if (!set_option(opts, key, value, side)) {
       return "Ipopt rejected stride's own option " + key + " = " + option_text(value);
@@ -510,7 +512,10 @@ std::string set_solve_options(Ipopt::IpoptApplication& app, const SolveOptions& 
   if (options.time_limit_s) {
     Ipopt::Number limit = 0;
     opts.GetNumericValue("max_cpu_time", limit, "");
-    opts.SetNumericValue("max_cpu_time", std::min<double>(limit, *options.time_limit_s));
+    if (!opts.SetNumericValue("max_cpu_time", std::min<double>(limit, *options.time_limit_s))) {
+      return "Ipopt rejected the time limit max_cpu_time = " +
+             option_text(std::min<double>(limit, *options.time_limit_s));
+    }
   }
   if (options.iteration_cap) {
     Ipopt::Index limit = 0;
@@ -623,6 +628,7 @@ class IpoptSolver final : public Solver {
   SolveResult solve(problem::Nlp& nlp, const SolveOptions& options) override {
     SolveStart start = start_solve(nlp, options, name());
     SolveResult result = std::move(start.result);
+    if (!start.refusal.empty()) return refuse_option(std::move(result), start.refusal);
     // Declared before the application, so released after it is gone (with MUMPS in it).
     std::unique_lock<std::mutex> mumps_lock(mumps_mutex(), std::defer_lock);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();

@@ -12,6 +12,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/plot_solution
 
 stride_library(io
   src/interrupt.cpp
+  src/mpc_files.cpp
+  src/mpc_run.cpp
   src/output_dir.cpp
   src/plot_runner.cpp
   src/solve_run.cpp

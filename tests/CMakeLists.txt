@@ -56,7 +56,7 @@ stride_add_test(stride_compare_tests compare/run_test.cpp compare/suite_test.cpp
 target_link_libraries(stride_compare_tests PRIVATE stride::compare)
 target_compile_definitions(stride_compare_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-stride_add_test(stride_io_tests io/summary_test.cpp)
+stride_add_test(stride_io_tests io/summary_test.cpp io/mpc_run_test.cpp)
 target_link_libraries(stride_io_tests PRIVATE stride::io)
 
 stride_add_test(stride_study_tests study/runner_test.cpp)

@@ -45,20 +45,33 @@ bool refused(const strategies::StrategyRun& run) {
   return s == backends::SolveStatus::kInvalidOption || s == backends::SolveStatus::kRefused;
 }
 
-SolveInto solve_into(const RunConfig& rc, const std::filesystem::path& out,
-                     const SolveIntoOptions& options) {
+SolveJob prepare_solve(RunConfig rc, const std::filesystem::path& out) {
   OutputDir::check(out);  // before any solving: a refusal comes at once
-  const std::optional<strategies::StartPoint> warm = read_warm_start(rc);
+  SolveJob job{std::move(rc), std::nullopt, out};
+  job.warm = read_warm_start(job.rc);
+  return job;
+}
+
+SolveInto solve_into(const SolveJob& job, const SolveIntoOptions& options) {
+  backends::SolveOptions so = solve_options_of(job.rc, options.stop);
+  so.on_iteration = options.on_iteration;
+  // Every grid recorded once: by the strategy, and reconfigured for writing its stages' outputs.
   problem::RecordingPool recordings;
   SolveInto done;
-  done.run = strategies::run_strategy(strategy_request(rc, solve_options_of(rc, options.stop),
-                                                       warm ? &*warm : nullptr, &recordings));
+  done.run = strategies::run_strategy(
+      strategy_request(job.rc, so, job.warm ? &*job.warm : nullptr, &recordings),
+      options.callbacks);
   if (refused(done.run)) return done;
-  OutputDir dir(out);
-  write_run(dir.file(""), rc, done.run, recordings, options.pictures);
+  OutputDir dir(job.out);
+  write_run(dir.file(""), job.rc, done.run, recordings, options.pictures);
   dir.commit();
   done.written = true;
   return done;
+}
+
+SolveInto solve_into(const RunConfig& rc, const std::filesystem::path& out,
+                     const SolveIntoOptions& options) {
+  return solve_into(prepare_solve(rc, out), options);
 }
 
 }  // namespace stride::io

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -36,9 +37,24 @@ void write_run(const std::filesystem::path& root, const config::RunConfig& rc,
 /// refused, a problem it cannot take): nothing is written for such a run.
 bool refused(const strategies::StrategyRun& run);
 
+/// What a solve runs on, read and checked before anything is solved.
+struct SolveJob {
+  config::RunConfig rc;
+  std::optional<strategies::StartPoint> warm;  // rc.warm_start read, or none
+  std::filesystem::path out;                   // checked: it may be written
+};
+
+/// `rc` and `out` checked for a solve: the output directory may be written and the warm start
+/// is read. Throws ConfigError naming what is wrong; a refusal comes before any solving.
+SolveJob prepare_solve(config::RunConfig rc, const std::filesystem::path& out);
+
 struct SolveIntoOptions {
   const std::atomic<bool>* stop = nullptr;  // polled between iterations (null: never stops)
   bool pictures = true;                     // trajectory.png, frames.png
+  /// Each iteration of each solve (may be empty), and each stage's start (a race's entrants
+  /// apart).
+  std::function<void(const backends::IterationInfo&)> on_iteration = {};
+  strategies::StrategyCallbacks callbacks = {};
 };
 
 /// What solve_into did: the run, and whether its outputs were written.
@@ -47,9 +63,12 @@ struct SolveInto {
   bool written = false;  // false: refused (the run's answer says why), nothing written
 };
 
-/// Solves `rc` by its strategy and writes its outputs into `out` as `stride solve --out out`
-/// does (an OutputDir: whole or not at all). Throws ConfigError for an unreadable warm start or
-/// an `out` that may not be written.
+/// Solves the job by its strategy and writes its outputs into job.out as `stride solve --out`
+/// does (an OutputDir: whole or not at all). Throws ConfigError when the output directory cannot
+/// be made after all.
+SolveInto solve_into(const SolveJob& job, const SolveIntoOptions& options = {});
+
+/// solve_into(prepare_solve(rc, out), options).
 SolveInto solve_into(const config::RunConfig& rc, const std::filesystem::path& out,
                      const SolveIntoOptions& options = {});
 

@@ -6,12 +6,8 @@
 namespace stride::apps {
 
 Command add_mpc_command(CLI::App& app) {
-  struct Options {
-    MpcCommandOptions mpc;
-    bool no_pictures = false;
-  };
-  auto o = std::make_shared<Options>();
-  MpcCommandOptions& mpc = o->mpc;
+  auto o = std::make_shared<MpcCommandOptions>();
+  MpcCommandOptions& mpc = *o;
   CLI::App* cmd = app.add_subcommand(
       "mpc",
       "Drive the task on a simulated plant by model predictive control (the mpc section of the "
@@ -20,13 +16,10 @@ Command add_mpc_command(CLI::App& app) {
   add_sets(cmd, mpc.sets, ", e.g. --set mpc.plant.mass_scale=1.2");
   add_out(cmd, mpc.out);
   cmd->add_flag("--quiet", mpc.quiet, "no progress line per second of simulated time");
-  cmd->add_flag("--no-pictures", o->no_pictures, "skip mpc.png");
+  add_no_pictures(cmd, mpc.pictures, "skip mpc.png");
   cmd->add_flag("--print-config", mpc.print_config,
                 "print the effective configuration, the mpc section included, and exit");
-  return {cmd, [o] {
-            o->mpc.pictures = !o->no_pictures;
-            return run_mpc_command(o->mpc);
-          }};
+  return {cmd, [o] { return run_mpc_command(*o); }};
 }
 
 }  // namespace stride::apps

@@ -7,12 +7,8 @@
 namespace stride::apps {
 
 Command add_solve_command(CLI::App& app) {
-  struct Options {
-    SolveCommandOptions solve;
-    bool no_pictures = false;
-  };
-  auto o = std::make_shared<Options>();
-  SolveCommandOptions& solve = o->solve;
+  auto o = std::make_shared<SolveCommandOptions>();
+  SolveCommandOptions& solve = *o;
   CLI::App* cmd = app.add_subcommand(
       "solve", "Solve the problem (default: the spec's reference problem) and write its results");
   add_config_file(cmd, solve.config);
@@ -24,17 +20,14 @@ Command add_solve_command(CLI::App& app) {
                   "it is (stage, iteration, restoration phase); 0: never")
       ->check(number_check(true))
       ->capture_default_str();
-  cmd->add_flag("--no-pictures", o->no_pictures,
-                "skip trajectory.png and frames.png (the CSVs and animation.html stay)");
+  add_no_pictures(cmd, solve.pictures,
+                  "skip trajectory.png and frames.png (the CSVs and animation.html stay)");
   cmd->add_flag("--print-config", solve.print_config,
                 "print the effective configuration (the file and every --set applied) as "
                 "YAML and exit; every key is in docs/config.md");
   cmd->add_option("--strategy", solve.strategy, strategies::strategy_help_text())
       ->check(CLI::IsMember(strategies::strategy_names()));
-  return {cmd, [o] {
-            o->solve.pictures = !o->no_pictures;
-            return run_solve(o->solve);
-          }};
+  return {cmd, [o] { return run_solve(*o); }};
 }
 
 Command add_check_derivatives_command(CLI::App& app) {

@@ -20,6 +20,11 @@ CLI::Option* add_out(CLI::App* cmd, std::string& out) {
   return cmd->add_option("--out", out, "output directory")->capture_default_str();
 }
 
+CLI::Option* add_no_pictures(CLI::App* cmd, bool& pictures, const std::string& help) {
+  return cmd->add_flag_callback(
+      "--no-pictures", [&pictures] { pictures = false; }, help);
+}
+
 CLI::Validator number_check(bool zero_allowed) {
   return CLI::Validator(
       [zero_allowed](std::string& text) {

@@ -30,6 +30,8 @@ CLI::Option* add_config_file(CLI::App* cmd, std::string& config);
 CLI::Option* add_sets(CLI::App* cmd, std::vector<std::string>& sets, const std::string& what);
 /// --out DIR, its default shown.
 CLI::Option* add_out(CLI::App* cmd, std::string& out);
+/// --no-pictures: `pictures` becomes false; `help` says what is skipped.
+CLI::Option* add_no_pictures(CLI::App* cmd, bool& pictures, const std::string& help);
 
 /// CLI11's PositiveNumber and NonNegativeNumber name their bound in full ("not in range
 /// 0.000000 to 17976931348623157...", 309 digits): the same checks, said in a line.

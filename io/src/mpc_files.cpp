@@ -110,22 +110,34 @@ nlohmann::json median_max(const std::vector<double>& v) {
   return {{"median", quantile(v, 0.5)}, {"max", quantile(v, 1.0)}};
 }
 
+/// The wall times (ms) and iteration counts of a loop's solves (its steps or re-plans).
+struct SolveTimes {
+  std::vector<double> wall_ms, iterations;
+};
+template <class Log>
+SolveTimes solve_times(const std::vector<Log>& logs) {
+  SolveTimes t;
+  for (const Log& l : logs) {
+    t.wall_ms.push_back(1e3 * l.wall_s);
+    t.iterations.push_back(l.iterations);
+  }
+  return t;
+}
+
 nlohmann::json steps_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {
-  std::vector<double> wall, iterations;
+  const SolveTimes t = solve_times(r.steps);
   int overruns = 0, unused = 0;
   for (const mpc::StepLog& s : r.steps) {
-    wall.push_back(1e3 * s.wall_s);
-    iterations.push_back(s.iterations);
     overruns += s.overrun;
     unused += !s.used;
   }
   const double covered = static_cast<double>(r.steps.size()) * rc.mpc.control_period;
   return {{"count", r.steps.size()},
           {"wall_ms",
-           {{"median", quantile(wall, 0.5)},
-            {"p99", quantile(wall, 0.99)},
-            {"max", quantile(wall, 1.0)}}},
-          {"iterations", median_max(iterations)},
+           {{"median", quantile(t.wall_ms, 0.5)},
+            {"p99", quantile(t.wall_ms, 0.99)},
+            {"max", quantile(t.wall_ms, 1.0)}}},
+          {"iterations", median_max(t.iterations)},
           {"overruns", overruns},
           {"plans_not_used", unused},
           {"compute_wall_s", r.compute_wall_s},
@@ -135,11 +147,9 @@ nlohmann::json steps_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {
 }
 
 nlohmann::json replans_json(const RunConfig& rc, const mpc::ClosedLoopResult& r) {
-  std::vector<double> wall, iterations;
+  const SolveTimes t = solve_times(r.replans);
   int used = 0, late = 0;
   for (const mpc::ReplanLog& p : r.replans) {
-    wall.push_back(1e3 * p.wall_s);
-    iterations.push_back(p.iterations);
     used += p.used;
     late += p.wall_s > p.taken_at - p.measured_at;  // a robot would have waited for it
   }
@@ -147,8 +157,8 @@ nlohmann::json replans_json(const RunConfig& rc, const mpc::ClosedLoopResult& r)
           {"count", r.replans.size()},
           {"used", used},
           {"longer_than_period", late},
-          {"wall_ms", median_max(wall)},
-          {"iterations", median_max(iterations)}};
+          {"wall_ms", median_max(t.wall_ms)},
+          {"iterations", median_max(t.iterations)}};
 }
 
 std::string baseline_file(const MpcBaseline& b, int controller_N) {

@@ -47,13 +47,12 @@ namespace {
 
 /// A line per finished solve: a bar, the count, the run's directory, its CPU time and status.
 void print_progress(const study::SolveDone& d) {
-  const json r = cell_result(d.cell, d.dir);
+  const study::CellResult r = cell_result(d.cell, d.dir);
   const int width = 30, filled = static_cast<int>(width * d.done / d.total);
   std::printf("[%s%s] %3zu/%zu %-24s %s %s\n", std::string(filled, '#').c_str(),
               std::string(width - filled, '.').c_str(), d.done, d.total,
               d.dir.filename().string().c_str(),
-              r.contains("cpu_s") ? (num(r["cpu_s"].get<double>(), 4) + " s cpu").c_str() : "",
-              r["status"].get<std::string>().c_str());
+              r.cpu_s ? (num(*r.cpu_s, 4) + " s cpu").c_str() : "", r.status.c_str());
   std::fflush(stdout);
 }
 
@@ -105,7 +104,7 @@ void print_start(const StudyOptions& o, const Grid& grid, const std::vector<Cell
 
 /// The report and its picture written into `output`, then committed as --out.
 int write_and_commit(OutputDir& output, const StudyOptions& o, const Grid& grid,
-                     const std::vector<json>& results) {
+                     const std::vector<study::CellResult>& results) {
   const fs::path out = output.root();
   write_report(out, results, grid.paper && o.shard.empty());
   const std::string skipped = plot_study(out);
@@ -340,7 +339,7 @@ int run_study_merge(const std::vector<std::string>& dirs, const std::string& out
     return exit_status(ExitCode::kBadInput);
   }
   // Every cell, in the order of the full grid, from the first study that has it.
-  std::vector<json> results;
+  std::vector<study::CellResult> results;
   for (const auto& c : m.grid.cells) {
     for (const auto& d : dirs) {
       if (fs::exists(fs::path(d) / "cells" / c.id / "summary.json")) {

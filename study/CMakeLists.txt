@@ -1,5 +1,6 @@
 # The computational study: grids of cells, their solves, the report.
 stride_library(study
+  src/cell_result_json.cpp
   src/ensemble_report.cpp
   src/grid.cpp
   src/report.cpp

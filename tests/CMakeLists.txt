@@ -59,7 +59,7 @@ target_compile_definitions(stride_compare_tests PRIVATE STRIDE_SOURCE_DIR="${PRO
 stride_add_test(stride_io_tests io/summary_test.cpp io/mpc_run_test.cpp)
 target_link_libraries(stride_io_tests PRIVATE stride::io)
 
-stride_add_test(stride_study_tests study/runner_test.cpp)
+stride_add_test(stride_study_tests study/runner_test.cpp study/cell_result_test.cpp)
 target_link_libraries(stride_study_tests PRIVATE stride::study)
 
 stride_add_test(stride_apps_tests apps/solve_command_test.cpp

@@ -2,56 +2,26 @@
 // once, in its `fields` function, which both directions walk: a key cannot be written under one
 // name and read under another.
 #include <fstream>
-#include <type_traits>
 
+#include "stride/io/json_fields.hpp"
 #include "stride/io/summary.hpp"
 
 namespace stride::io {
 
 using nlohmann::json;
 
-namespace {
-
-/// Writes each field under its key; an absent optional is left out.
-struct Writer {
-  json& j;
-  template <class T>
-  void operator()(const char* key, const T& v) const {
-    j[key] = v;
-  }
-  template <class T>
-  void operator()(const char* key, const std::optional<T>& v) const {
-    if (v) j[key] = *v;
-  }
-};
-
-/// Reads each field that is there and not null; the others keep their defaults.
-struct Reader {
-  const json& j;
-  template <class T>
-  void operator()(const char* key, T& v) const {
-    const auto it = j.find(key);
-    if (it != j.end() && !it->is_null()) it->get_to(v);
-  }
-  template <class T>
-  void operator()(const char* key, std::optional<T>& v) const {
-    const auto it = j.find(key);
-    if (it != j.end() && !it->is_null()) v = it->get<T>();
-  }
-};
-
-template <class S, class T>
-constexpr bool is = std::is_same_v<std::remove_const_t<S>, T>;
+// The fields of each type, in stride::io so that write_fields finds them by argument-dependent
+// lookup.
 
 template <class S, class F>
-requires is<S, EvalCount>
+requires is_type<S, EvalCount>
 void fields(S& s, F&& f) {
   f("wall_s", s.wall_s);
   f("calls", s.calls);
 }
 
 template <class S, class F>
-requires is<S, SolveSummary::Eval>
+requires is_type<S, SolveSummary::Eval>
 void fields(S& s, F&& f) {
   f("f", s.f);
   f("grad_f", s.grad_f);
@@ -61,7 +31,7 @@ void fields(S& s, F&& f) {
 }
 
 template <class S, class F>
-requires is<S, LinearSolverSummary>
+requires is_type<S, LinearSolverSummary>
 void fields(S& s, F&& f) {
   f("name", s.name);
   f("factorization_wall_s", s.factorization_wall_s);
@@ -76,7 +46,7 @@ void fields(S& s, F&& f) {
 }
 
 template <class S, class F>
-requires is<S, SolveSummary::Solver>
+requires is_type<S, SolveSummary::Solver>
 void fields(S& s, F&& f) {
   f("backend", s.backend);
   f("options", s.options);
@@ -84,7 +54,7 @@ void fields(S& s, F&& f) {
 }
 
 template <class S, class F>
-requires is<S, SolveSummary::Model>
+requires is_type<S, SolveSummary::Model>
 void fields(S& s, F&& f) {
   f("dof", s.dof);
   f("actuated", s.actuated);
@@ -93,7 +63,7 @@ void fields(S& s, F&& f) {
 }
 
 template <class S, class F>
-requires is<S, SolveSummary>
+requires is_type<S, SolveSummary>
 void fields(S& s, F&& f) {
   f("stride_version", s.stride_version);
   f("problem", s.problem);
@@ -134,7 +104,7 @@ void fields(S& s, F&& f) {
 }
 
 template <class S, class F>
-requires is<S, StageSummary>
+requires is_type<S, StageSummary>
 void fields(S& s, F&& f) {
   f("label", s.label);
   f("N", s.N);
@@ -155,7 +125,7 @@ void fields(S& s, F&& f) {
 }
 
 template <class S, class F>
-requires is<S, RaceSummary::Entrant>
+requires is_type<S, RaceSummary::Entrant>
 void fields(S& s, F&& f) {
   f("name", s.name);
   f("converged", s.converged);
@@ -170,7 +140,7 @@ void fields(S& s, F&& f) {
 }
 
 template <class S, class F>
-requires is<S, RaceSummary>
+requires is_type<S, RaceSummary>
 void fields(S& s, F&& f) {
   f("winner", s.winner);
   f("wall_s", s.wall_s);
@@ -181,7 +151,7 @@ void fields(S& s, F&& f) {
 }
 
 template <class S, class F>
-requires is<S, StrategySummary>
+requires is_type<S, StrategySummary>
 void fields(S& s, F&& f) {
   f("stride_version", s.stride_version);
   f("strategy", s.strategy);
@@ -200,25 +170,6 @@ void fields(S& s, F&& f) {
   f("final_stage", s.final_stage);
   f("answer_note", s.answer_note);
 }
-
-template <class T>
-void write_fields(json& j, const T& s) {
-  j = json::object();
-  fields(s, Writer{j});
-}
-
-template <class T>
-void read_fields(const json& j, T& s) {
-  s = {};
-  fields(s, Reader{j});
-}
-
-template <class T>
-json or_null(const std::optional<T>& v) {
-  return v ? json(*v) : json(nullptr);
-}
-
-}  // namespace
 
 // The nested types, found by nlohmann's lookup (they live in this namespace).
 void to_json(json& j, const EvalCount& s) { write_fields(j, s); }
@@ -250,7 +201,7 @@ void to_json(json& j, const KktSummary& s) {
 
 void from_json(const json& j, KktSummary& s) {
   s = {};
-  const Reader read{j};
+  const JsonReader read{j};
   read("evaluated", s.evaluated);
   read("passed", s.passed);
   if (!j.contains("tolerance")) return;

@@ -13,7 +13,6 @@ namespace stride::study {
 using config::num;
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
 
@@ -21,73 +20,70 @@ namespace {
 /// single stage's median CPU time.
 constexpr double kAutoMedianTarget = 0.2, kAutoP90Target = 0.35, kAutoWorstTarget = 1.0;
 
-bool has_ensemble(const std::vector<json>& results) {
+bool has_ensemble(const std::vector<CellResult>& results) {
   for (const auto& r : results) {
-    if (r.contains("ensemble")) return true;
+    if (r.ensemble) return true;
   }
   return false;
 }
 
-std::string figure(const json& v, int precision) {
-  return v.is_number() ? num(v.get<double>(), precision) : "-";
+std::string figure(const std::optional<double>& v, int precision) {
+  return v ? num(*v, precision) : "-";
 }
 
 /// "median / p90 / worst" of one spread.
-std::string spread_text(const json& s, int precision) {
-  return figure(s["median"], precision) + " / " + figure(s["p90"], precision) + " / " +
-         figure(s["worst"], precision);
+std::string spread_text(const Spread& s, int precision) {
+  return figure(s.median, precision) + " / " + figure(s.p90, precision) + " / " +
+         figure(s.worst, precision);
 }
 
-std::string converged_text(const json& e) {
-  return std::to_string(e["converged"].get<int>()) + "/" +
-         std::to_string(e["instances"].get<int>());
+std::string converged_text(const EnsembleResult& e) {
+  return std::to_string(e.converged) + "/" + std::to_string(e.instances);
 }
 
 /// The id of the single-stage cell a cell is measured against (itself for a single stage).
-std::string single_of(const json& r, bool paper) {
-  const std::string table = r["table"].get<std::string>();
-  if (r.value("automatic", false)) return r["against"].get<std::string>();
+std::string single_of(const CellResult& r, bool paper) {
+  const std::string& table = r.table;
+  if (r.automatic) return r.against;
   if (paper && (table == "T2" || table == "T3" || table == "T4" || table == "reference"))
     return "reference";
   return table + "_single";
 }
 
-double ratio(const json& a, const json& b) {
-  return a.is_number() && b.is_number() && b.get<double>() > 0 ? a.get<double>() / b.get<double>()
-                                                               : NAN;
+double ratio(const std::optional<double>& a, const std::optional<double>& b) {
+  return a && b && *b > 0 ? *a / *b : NAN;
 }
 
 std::string ratio_text(double x) { return std::isfinite(x) ? num(x, 3) : "-"; }
 
 /// What an auto cell misses of its targets (kAutoMedianTarget ...; "met" when nothing).
-std::string auto_verdict(const json& e, double median, double p90, double worst, const json& j,
-                         const json& single_j) {
+std::string auto_verdict(const EnsembleResult& e, double median, double p90, double worst,
+                         const std::optional<double>& j, const std::optional<double>& single_j) {
   std::string missed;
   const auto miss = [&](const std::string& what) { missed += (missed.empty() ? "" : ", ") + what; };
-  if (e["converged"] != e["instances"]) miss("converged " + converged_text(e));
+  if (e.converged != e.instances) miss("converged " + converged_text(e));
   if (!(median <= kAutoMedianTarget)) miss("median " + ratio_text(median));
   if (!(p90 <= kAutoP90Target)) miss("p90 " + ratio_text(p90));
   if (!(worst <= kAutoWorstTarget)) miss("worst " + ratio_text(worst));
-  if (!(j.is_number() && single_j.is_number() && j.get<double>() <= single_j.get<double>()))
-    miss("median J");
+  if (!(j && single_j && *j <= *single_j)) miss("median J");
   return missed.empty() ? "met" : "missed: " + missed;
 }
 
 /// The table of every cell's spread over its instances.
-void write_spread_table(std::ostream& md, const std::vector<json>& results, const char* h) {
-  const json* first = nullptr;
+void write_spread_table(std::ostream& md, const std::vector<CellResult>& results, const char* h) {
+  const EnsembleResult* first = nullptr;
   for (const auto& r : results) {
-    if (r.contains("ensemble")) {
-      first = &r;
+    if (r.ensemble) {
+      first = &*r.ensemble;
       break;
     }
   }
-  const json& e0 = (*first)["ensemble"];
-  const int instances = e0["instances"].get<int>();
+  const EnsembleResult& e0 = *first;
+  const int instances = e0.instances;
   md << "\n"
      << h << " Ensembles: " << instances << " instances per cell\n\nInstance k of a cell solves it "
-     << "with `" << e0["parameter"].get<std::string>() << "` times (1 + k "
-     << num(e0["scale"].get<double>()) << "), k = 0.." << instances - 1
+     << "with `" << e0.parameter << "` times (1 + k " << num(e0.scale) << "), k = 0.."
+     << instances - 1
      << ": physically the same problem. Instance 0 is the cell itself, the one in the tables "
         "above. A solve of this problem is one draw from a heavy tail, so these are the figures "
         "to judge a strategy by. Median, 90th percentile (nearest rank) and worst over the "
@@ -96,13 +92,12 @@ void write_spread_table(std::ostream& md, const std::vector<json>& results, cons
         "worst | iterations: median / p90 / worst | J: median / p90 / worst |\n"
         "|---|---|---|---|---|\n";
   for (const auto& r : results) {
-    if (!r.contains("ensemble")) continue;
-    const json& e = r["ensemble"];
-    md << "| " << r["id"].get<std::string>() << " | " << converged_text(e) << " | "
-       << spread_text(e["cpu_s"], 3) << " | " << spread_text(e["iterations"], 6) << " | "
-       << spread_text(e["objective"], 4) << " |\n";
-    if (e.value("missing", 0) > 0) {
-      md << "| | " << e["missing"].get<int>() << " instance(s) left no result | | | |\n";
+    if (!r.ensemble) continue;
+    const EnsembleResult& e = *r.ensemble;
+    md << "| " << r.id << " | " << converged_text(e) << " | " << spread_text(e.cpu_s, 3) << " | "
+       << spread_text(e.iterations, 6) << " | " << spread_text(e.objective, 4) << " |\n";
+    if (e.missing > 0) {
+      md << "| | " << e.missing << " instance(s) left no result | | | |\n";
     }
   }
 }
@@ -114,54 +109,45 @@ struct AgainstSingle {
   int auto_cells = 0, auto_met = 0;
 };
 
-void compare_with_single(const std::vector<json>& results, bool paper, AgainstSingle& a) {
-  std::map<std::string, const json*> by_id;
-  for (const auto& r : results) by_id[r["id"].get<std::string>()] = &r;
-  std::ostringstream& table = a.table;
-  std::ostringstream& race_table = a.race_table;
-  int& auto_cells = a.auto_cells;
-  int& auto_met = a.auto_met;
+void compare_with_single(const std::vector<CellResult>& results, bool paper, AgainstSingle& a) {
+  std::map<std::string, const CellResult*> by_id;
+  for (const auto& r : results) by_id[r.id] = &r;
   for (const auto& r : results) {
-    if (!r.contains("ensemble") || (!r["two_stage"].get<bool>() && !r.value("automatic", false)))
-      continue;
+    if (!r.ensemble || (!r.two_stage && !r.automatic)) continue;
     const auto it = by_id.find(single_of(r, paper));
-    if (it == by_id.end() || !it->second->contains("ensemble")) continue;
-    const json& e = r["ensemble"];
-    const json& s = (*it->second)["ensemble"];
-    const json& single_median = s["cpu_s"]["median"];
-    const double median = ratio(e["cpu_s"]["median"], single_median);
-    const double p90 = ratio(e["cpu_s"]["p90"], single_median);
-    const double worst = ratio(e["cpu_s"]["worst"], single_median);
-    const json& j = e["objective"]["median"];
-    const json& single_j = s["objective"]["median"];
+    if (it == by_id.end() || !it->second->ensemble) continue;
+    const EnsembleResult& e = *r.ensemble;
+    const EnsembleResult& s = *it->second->ensemble;
+    const std::optional<double>& single_median = s.cpu_s.median;
+    const double median = ratio(e.cpu_s.median, single_median);
+    const double p90 = ratio(e.cpu_s.p90, single_median);
+    const double worst = ratio(e.cpu_s.worst, single_median);
+    const std::optional<double>& j = e.objective.median;
+    const std::optional<double>& single_j = s.objective.median;
     std::string verdict = "-";
-    if (r.value("automatic", false)) {
+    if (r.automatic) {
       verdict = auto_verdict(e, median, p90, worst, j, single_j);
-      ++auto_cells;
-      auto_met += verdict == "met";
+      ++a.auto_cells;
+      a.auto_met += verdict == "met";
     }
-    if (r.value("strategy", "") ==
-            strategies::strategy_info(strategies::StrategyKind::kRace).name &&
-        e.contains("wall_s") && s.contains("wall_s")) {
+    if (r.strategy == strategies::strategy_info(strategies::StrategyKind::kRace).name) {
       // Two threads: the wall time is what a race buys, its CPU time what it costs.
-      const json& single_wall = s["wall_s"]["median"];
-      race_table << "| " << r["id"].get<std::string>() << " | "
-                 << ratio_text(ratio(e["wall_s"]["median"], single_wall)) << " / "
-                 << ratio_text(ratio(e["wall_s"]["p90"], single_wall)) << " / "
-                 << ratio_text(ratio(e["wall_s"]["worst"], single_wall)) << " | "
-                 << ratio_text(median) << " / " << ratio_text(p90) << " / " << ratio_text(worst)
-                 << " |\n";
+      const std::optional<double>& single_wall = s.wall_s.median;
+      a.race_table << "| " << r.id << " | " << ratio_text(ratio(e.wall_s.median, single_wall))
+                   << " / " << ratio_text(ratio(e.wall_s.p90, single_wall)) << " / "
+                   << ratio_text(ratio(e.wall_s.worst, single_wall)) << " | " << ratio_text(median)
+                   << " / " << ratio_text(p90) << " / " << ratio_text(worst) << " |\n";
     }
-    table << "| " << r["id"].get<std::string>() << " | " << it->first << " | " << converged_text(e)
-          << " (" << converged_text(s) << ") | " << ratio_text(median) << " | " << ratio_text(p90)
-          << " | " << ratio_text(worst) << " | " << figure(j, 4) << " (" << figure(single_j, 4)
-          << ") | " << verdict << " |\n";
+    a.table << "| " << r.id << " | " << it->first << " | " << converged_text(e) << " ("
+            << converged_text(s) << ") | " << ratio_text(median) << " | " << ratio_text(p90)
+            << " | " << ratio_text(worst) << " | " << figure(j, 4) << " (" << figure(single_j, 4)
+            << ") | " << verdict << " |\n";
   }
 }
 
 }  // namespace
 
-void write_ensemble_section(std::ostream& md, const std::vector<json>& results, bool paper,
+void write_ensemble_section(std::ostream& md, const std::vector<CellResult>& results, bool paper,
                             const char* heading) {
   const char* h = heading;
   if (!has_ensemble(results)) return;
@@ -195,23 +181,22 @@ void write_ensemble_section(std::ostream& md, const std::vector<json>& results, 
   }
 }
 
-void write_ensemble_csv(const fs::path& out, const std::vector<json>& results) {
+void write_ensemble_csv(const fs::path& out, const std::vector<CellResult>& results) {
   if (!has_ensemble(results)) return;
   std::ofstream csv((out / "ensemble.csv").string());
   csv << "id,instance,parameter,value,status,converged,cpu_s,wall_s,iterations,objective\n";
-  const auto field = [](const json& row, const char* f, int precision) {
-    return row.contains(f) && row[f].is_number() ? num(row[f].get<double>(), precision)
-                                                 : std::string();
+  const auto field = [](const std::optional<double>& v, int precision) {
+    return v ? num(*v, precision) : std::string();
   };
   for (const auto& r : results) {
-    if (!r.contains("ensemble")) continue;
-    const json& e = r["ensemble"];
-    for (const auto& row : e["runs"]) {
-      csv << r["id"].get<std::string>() << "," << row["instance"].get<int>() << ","
-          << e["parameter"].get<std::string>() << "," << num(row["value"].get<double>(), 17) << ","
-          << row["status"].get<std::string>() << "," << (row["converged"].get<bool>() ? 1 : 0)
-          << "," << field(row, "cpu_s", 6) << "," << field(row, "wall_s", 6) << ","
-          << field(row, "iterations", 10) << "," << field(row, "objective", 10) << "\n";
+    if (!r.ensemble) continue;
+    const EnsembleResult& e = *r.ensemble;
+    for (const EnsembleRun& row : e.runs) {
+      const std::string iterations =
+          row.iterations ? num(static_cast<double>(*row.iterations), 10) : std::string();
+      csv << r.id << "," << row.instance << "," << e.parameter << "," << num(row.value, 17) << ","
+          << row.status << "," << (row.converged ? 1 : 0) << "," << field(row.cpu_s, 6) << ","
+          << field(row.wall_s, 6) << "," << iterations << "," << field(row.objective, 10) << "\n";
     }
   }
 }

@@ -22,37 +22,27 @@ using nlohmann::json;
 
 namespace {
 
-std::string cell_text(const json& r) {
-  if (r.value("stage1_failed", false)) return "FAILED";
-  if (r["status"] == "missing" || r["status"] == "unreadable" || !r.contains("cpu_s"))
-    return "(" + r["status"].get<std::string>() + ")";
+std::string cell_text(const CellResult& r) {
+  if (r.stage1_failed.value_or(false)) return "FAILED";
+  if (r.status == "missing" || r.status == "unreadable" || !r.cpu_s) return "(" + r.status + ")";
   std::ostringstream os;
   os << std::fixed << std::setprecision(1);
-  if (r["two_stage"].get<bool>()) {
-    os << r["stage1"]["cpu_s"].get<double>() << " + " << r["stage2"]["cpu_s"].get<double>() << " = "
-       << r["cpu_s"].get<double>();
-    os << "<br><small>" << r["stage1"]["iterations"].get<int>() << " + "
-       << r["stage2"]["iterations"].get<int>() << " it, J " << std::setprecision(4)
-       << r["objective"].get<double>();
+  if (r.two_stage) {
+    // A two-stage row with a result has both stages (a second only when the first converged,
+    // and then stage1_failed is false only with it).
+    const io::StageSummary first = r.first_stage(), second = r.second_stage();
+    os << first.cpu_s << " + " << second.cpu_s << " = " << *r.cpu_s;
+    os << "<br><small>" << first.iterations << " + " << second.iterations << " it, J "
+       << std::setprecision(4) << r.objective.value();
   } else {
-    os << r["cpu_s"].get<double>() << "<br><small>" << r["iterations"].get<int>() << " it, J "
-       << std::setprecision(4) << r["objective"].get<double>();
+    os << *r.cpu_s << "<br><small>" << r.iterations.value() << " it, J " << std::setprecision(4)
+       << r.objective.value();
   }
-  if (!r.value("converged", false)) os << ", " << r["status"].get<std::string>();
+  if (!r.is_converged()) os << ", " << r.status;
   // Converged by the backend's own test, but not a KKT point by stride's common one.
-  if (r.value("converged", false) && !r.value("kkt_passed", true)) os << ", own test only";
+  if (r.is_converged() && !r.kkt_passed.value_or(true)) os << ", own test only";
   os << "</small>";
   return os.str();
-}
-
-/// "single", "two-stage", "auto" or "race" (rows written before the field: from the flags).
-std::string strategy_of(const json& r) {
-  if (r.contains("strategy")) return r["strategy"].get<std::string>();
-  const strategies::StrategyKind kind =
-      r.value("automatic", false)  ? strategies::StrategyKind::kAuto
-      : r["two_stage"].get<bool>() ? strategies::StrategyKind::kTwoStage
-                                   : strategies::StrategyKind::kSingle;
-  return std::string(strategies::strategy_info(kind).name);
 }
 
 /// An auto cell against the single-stage cell it names in `against`.
@@ -64,24 +54,25 @@ struct AutoComparison {
   std::string dj_text() const { return both_converged ? num(dj, 4) : "-"; }
 };
 
-AutoComparison compare_auto(const json& a, std::map<std::string, json>& by_id) {
+using ById = std::map<std::string, CellResult>;
+
+AutoComparison compare_auto(const CellResult& a, const ById& by_id) {
   AutoComparison c;
-  const auto it = by_id.find(a["against"].get<std::string>());
+  const auto it = by_id.find(a.against);
   if (it == by_id.end()) return c;
-  const json& r = it->second;
+  const CellResult& r = it->second;
   c.single = cell_text(r);
-  c.both_converged = a.contains("cpu_s") && r.contains("cpu_s") && r.value("converged", false) &&
-                     a.value("converged", false);
+  c.both_converged = a.cpu_s && r.cpu_s && r.is_converged() && a.is_converged();
   if (c.both_converged) {
-    c.ratio = a["cpu_s"].get<double>() / r["cpu_s"].get<double>();
-    c.dj = a["objective"].get<double>() - r["objective"].get<double>();
+    c.ratio = *a.cpu_s / *r.cpu_s;
+    c.dj = a.objective.value() - r.objective.value();
   }
   return c;
 }
 
 /// `--strategy auto` at the three slopes against the single stage of the same slope, beside the
 /// paper's best two-stage figure for that slope and this run's best two-stage cell.
-void write_auto_section(std::ostream& md, std::map<std::string, json>& by_id, const json* best,
+void write_auto_section(std::ostream& md, const ById& by_id, const CellResult* best,
                         double best_saving, const char* h) {
   md << "\n"
      << h
@@ -98,27 +89,27 @@ void write_auto_section(std::ostream& md, std::map<std::string, json>& by_id, co
         "|---|---|---|---|---|---|\n";
   for (const auto& [id, label, paper_text] : paper::kBestTwoStage) {
     if (!by_id.count(id)) continue;
-    const json& a = by_id[id];
+    const CellResult& a = by_id.at(id);
     const AutoComparison c = compare_auto(a, by_id);
     md << "| " << label << " | " << c.single << " | " << cell_text(a) << " | " << c.ratio_text()
        << " | " << c.dj_text() << " | " << paper_text << " |\n";
   }
   if (best) {
-    md << "\nThis run's best two-stage cell at pi/30: " << (*best)["id"].get<std::string>() << ", "
-       << num((*best)["cpu_s"].get<double>(), 3) << " s (" << num(100 * (1 - best_saving), 3)
+    md << "\nThis run's best two-stage cell at pi/30: " << best->id << ", "
+       << num(best->cpu_s.value(), 3) << " s (" << num(100 * (1 - best_saving), 3)
        << " % of the single stage).\n";
   }
 }
 
 /// A grid of one's own with `auto: true`: each slope's auto solve against its single stage, and
 /// how many slopes meet the targets (at most 25 % of the time, J no worse).
-void write_custom_auto_section(std::ostream& md, const std::vector<json>& results,
-                               std::map<std::string, json>& by_id, const char* h) {
+void write_custom_auto_section(std::ostream& md, const std::vector<CellResult>& results,
+                               const ById& by_id, const char* h) {
   std::vector<double> ratios;
   int rows = 0, fast = 0, better = 0;
   std::ostringstream table;
   for (const auto& a : results) {
-    if (!a.value("automatic", false)) continue;
+    if (!a.automatic) continue;
     ++rows;
     const AutoComparison c = compare_auto(a, by_id);
     if (c.both_converged) {
@@ -126,8 +117,8 @@ void write_custom_auto_section(std::ostream& md, const std::vector<json>& result
       fast += c.ratio <= 0.25;
       better += c.dj <= 0;
     }
-    table << "| " << num(a["slope"].get<double>(), 5)
-          << (strategy_of(a) == strategies::strategy_info(strategies::StrategyKind::kRace).name
+    table << "| " << num(a.slope, 5)
+          << (a.strategy_name() == strategies::strategy_info(strategies::StrategyKind::kRace).name
                   ? " (race)"
                   : "")
           << " | " << c.single << " | " << cell_text(a) << " | " << c.ratio_text() << " | "
@@ -154,42 +145,38 @@ void write_custom_auto_section(std::ostream& md, const std::vector<json>& result
 struct Savings {
   double sum = 0;
   int n = 0;
-  const json* best = nullptr;
+  const CellResult* best = nullptr;
   double best_saving = -INFINITY;
   std::map<std::string, double> reference_cpu;  // table -> cpu
   bool paper = false;
 
-  double reference_of(const json& r) const {
-    const std::string t = r["table"].get<std::string>();
+  double reference_of(const CellResult& r) const {
+    const std::string& t = r.table;
     const std::string key = paper && (t == "T2" || t == "T3" || t == "T4") ? "ref" : t;
     const auto it = reference_cpu.find(key);
     return it == reference_cpu.end() ? NAN : it->second;
   }
   json summary() const {
     json s = {{"mean_saving", n ? sum / n : NAN}, {"cells_with_stage1_converged", n}};
-    if (best) s["best"] = {{"id", (*best)["id"]}, {"saving", best_saving}};
+    if (best) s["best"] = {{"id", best->id}, {"saving", best_saving}};
     return s;
   }
 };
 
-Savings savings_of(const std::vector<json>& results, bool paper) {
+Savings savings_of(const std::vector<CellResult>& results, bool paper) {
   Savings sv;
   sv.paper = paper;
   for (const auto& r : results) {
-    if (!r["two_stage"].get<bool>() && !r.value("automatic", false) &&
-        r.value("converged", false)) {
-      sv.reference_cpu[paper && r["table"] == "reference" ? "ref" : r["table"].get<std::string>()] =
-          r["cpu_s"].get<double>();
+    if (!r.two_stage && !r.automatic && r.is_converged()) {
+      sv.reference_cpu[paper && r.table == "reference" ? "ref" : r.table] = r.cpu_s.value();
     }
   }
   for (const auto& r : results) {
-    if (!r["two_stage"].get<bool>() || r.value("stage1_failed", true) || r["status"] == "missing") {
-      continue;
-    }
-    if (paper && r["table"] != "T2" && r["table"] != "T3" && r["table"] != "T4") continue;
+    if (!r.two_stage || r.stage1_failed.value_or(true) || r.status == "missing") continue;
+    if (paper && r.table != "T2" && r.table != "T3" && r.table != "T4") continue;
     const double ref = sv.reference_of(r);
     if (!std::isfinite(ref)) continue;
-    const double saving = 1.0 - r["cpu_s"].get<double>() / ref;
+    const double saving = 1.0 - r.cpu_s.value() / ref;
     sv.sum += saving;
     ++sv.n;
     if (saving > sv.best_saving) {
@@ -201,11 +188,10 @@ Savings savings_of(const std::vector<json>& results, bool paper) {
 }
 
 /// The backends of the results, in their order ("" for cells of the configuration's own).
-std::vector<std::string> backends_of(const std::vector<json>& results) {
+std::vector<std::string> backends_of(const std::vector<CellResult>& results) {
   std::vector<std::string> out;
   for (const auto& r : results) {
-    const std::string b = r.value("backend", std::string());
-    if (std::find(out.begin(), out.end(), b) == out.end()) out.push_back(b);
+    if (std::find(out.begin(), out.end(), r.backend) == out.end()) out.push_back(r.backend);
   }
   return out;
 }
@@ -213,72 +199,69 @@ std::vector<std::string> backends_of(const std::vector<json>& results) {
 /// The cells of one backend, named as a study of that backend alone names them (the backend's
 /// prefix taken off the id and off the cell an auto cell is measured against), so the paper's
 /// layout finds its cells.
-std::vector<json> cells_of(const std::vector<json>& results, const std::string& backend) {
-  std::vector<json> out;
+std::vector<CellResult> cells_of(const std::vector<CellResult>& results,
+                                 const std::string& backend) {
+  std::vector<CellResult> out;
   const std::string prefix = backend_cell_prefix(backend);
-  const auto strip = [&](json& field) {
-    const std::string v = field.get<std::string>();
-    if (v.rfind(prefix, 0) == 0) field = v.substr(prefix.size());
+  const auto strip = [&](std::string& field) {
+    if (field.rfind(prefix, 0) == 0) field = field.substr(prefix.size());
   };
   for (const auto& r : results) {
-    if (r.value("backend", std::string()) != backend) continue;
-    json c = r;
-    strip(c["id"]);
-    if (c.contains("against")) strip(c["against"]);
+    if (r.backend != backend) continue;
+    CellResult c = r;
+    strip(c.id);
+    strip(c.against);
     out.push_back(std::move(c));
   }
   return out;
 }
 
-void write_csv(const fs::path& out, const std::vector<json>& results) {
+std::string optional_text(const std::optional<double>& v, int precision) {
+  return v ? num(*v, precision) : "";
+}
+
+void write_csv(const fs::path& out, const std::vector<CellResult>& results) {
   std::ofstream csv((out / "study.csv").string());
   csv << "id,table,slope,strategy,backend,two_stage,N1,kappa_factor,vhat_factor,status,converged,"
          "kkt_passed,stage1_cpu_s,"
          "stage2_cpu_s,cpu_s,wall_s,stage1_iterations,stage2_iterations,iterations,objective\n";
   for (const auto& r : results) {
-    const bool two = r["two_stage"].get<bool>() && r.contains("stage2");
-    csv << r["id"].get<std::string>() << "," << r["table"].get<std::string>() << ","
-        << num(r["slope"].get<double>(), 10) << "," << strategy_of(r) << ","
-        << r.value("backend", std::string()) << "," << (r["two_stage"].get<bool>() ? 1 : 0) << ","
-        << r["N1"].get<int>() << "," << r["kappa_factor"].get<double>() << ","
-        << r["vhat_factor"].get<double>() << "," << r["status"].get<std::string>() << ","
-        << (r.value("converged", false) ? 1 : 0) << ","
-        << (r.contains("kkt_passed") ? (r["kkt_passed"].get<bool>() ? "1" : "0") : "") << ","
-        << (two ? num(r["stage1"]["cpu_s"].get<double>()) : "") << ","
-        << (two ? num(r["stage2"]["cpu_s"].get<double>()) : "") << ","
-        << (r.contains("cpu_s") ? num(r["cpu_s"].get<double>()) : "") << ","
-        << (r.contains("wall_s") ? num(r["wall_s"].get<double>()) : "") << ","
-        << (two ? std::to_string(r["stage1"]["iterations"].get<int>()) : "") << ","
-        << (two ? std::to_string(r["stage2"]["iterations"].get<int>()) : "") << ","
-        << (r.contains("iterations") ? std::to_string(r["iterations"].get<int>()) : "") << ","
-        << (r.contains("objective") ? num(r["objective"].get<double>(), 10) : "") << "\n";
+    const bool two = r.two_stage && r.stage2;
+    const io::StageSummary first = r.first_stage(), second = r.second_stage();
+    csv << r.id << "," << r.table << "," << num(r.slope, 10) << "," << r.strategy_name() << ","
+        << r.backend << "," << (r.two_stage ? 1 : 0) << "," << r.N1 << "," << r.kappa_factor << ","
+        << r.vhat_factor << "," << r.status << "," << (r.is_converged() ? 1 : 0) << ","
+        << (r.kkt_passed ? (*r.kkt_passed ? "1" : "0") : "") << "," << (two ? num(first.cpu_s) : "")
+        << "," << (two ? num(second.cpu_s) : "") << "," << (r.cpu_s ? num(*r.cpu_s) : "") << ","
+        << (r.wall_s ? num(*r.wall_s) : "") << "," << (two ? std::to_string(first.iterations) : "")
+        << "," << (two ? std::to_string(second.iterations) : "") << ","
+        << (r.iterations ? std::to_string(*r.iterations) : "") << ","
+        << optional_text(r.objective, 10) << "\n";
   }
 }
 
-const json* ensemble_of(const std::vector<json>& results) {
+const EnsembleResult* ensemble_of(const std::vector<CellResult>& results) {
   for (const auto& r : results) {
-    if (r.contains("ensemble")) return &r["ensemble"];
+    if (r.ensemble) return &*r.ensemble;
   }
   return nullptr;
 }
 
 /// The tables of one backend's cells (all of them, for a study of one backend).
-void write_tables(std::ostream& md, std::vector<json> results, bool paper, const char* h) {
+void write_tables(std::ostream& md, const std::vector<CellResult>& results, bool paper,
+                  const char* h) {
   const Savings sv = savings_of(results, paper);
-  std::map<std::string, json> by_id;
-  for (const auto& r : results) by_id[r["id"].get<std::string>()] = r;
+  ById by_id;
+  for (const auto& r : results) by_id[r.id] = r;
   if (paper) {
-    const json& ref = by_id["reference"];
+    const CellResult& ref = by_id["reference"];
     md << h
        << " Reference (single stage, N = 200, slope pi/30, naive guess)\n\n| | stride | paper "
           "(i7-5500U, CasADi + Ipopt) |\n|---|---|---|\n| CPU s | "
-       << (ref.contains("cpu_s") ? num(ref["cpu_s"].get<double>(), 4) : "-") << " | "
-       << paper::kReference.cpu_s << " |\n| "
-       << "iterations | "
-       << (ref.contains("iterations") ? std::to_string(ref["iterations"].get<int>()) : "-") << " | "
+       << (ref.cpu_s ? num(*ref.cpu_s, 4) : "-") << " | " << paper::kReference.cpu_s << " |\n| "
+       << "iterations | " << (ref.iterations ? std::to_string(*ref.iterations) : "-") << " | "
        << paper::kReference.iterations << " |\n| objective | "
-       << (ref.contains("objective") ? num(ref["objective"].get<double>(), 6) : "-")
-       << " | - |\n\n";
+       << (ref.objective ? num(*ref.objective, 6) : "-") << " | - |\n\n";
     const char* titles[] = {"Table 2: kappa' = kappa", "Table 3: kappa' = kappa/2",
                             "Table 4: kappa' = kappa/4"};
     const char* tid[] = {"T2", "T3", "T4"};
@@ -293,7 +276,7 @@ void write_tables(std::ostream& md, std::vector<json> results, bool paper, const
         for (int j = 0; j < 3; ++j) {
           const std::string id = std::string(tid[t]) + "_N" + std::to_string(n1s[i]) + "_k" +
                                  num(kf[t]) + "_v" + num(vfs[j]);
-          md << " " << (by_id.count(id) ? cell_text(by_id[id]) : "-")
+          md << " " << (by_id.count(id) ? cell_text(by_id.at(id)) : "-")
              << "<br><small>paper: " << paper::kTwoStageTables[t][i][j] << "</small> |";
         }
         md << "\n";
@@ -305,39 +288,36 @@ void write_tables(std::ostream& md, std::vector<json> results, bool paper, const
           "stage 1 converged | "
        << (sv.n ? num(100 * sv.sum / sv.n, 3) + " % (" + std::to_string(sv.n) + " cells)" : "-")
        << " | " << paper::kMeanSaving << " |\n| best cell | "
-       << (sv.best
-               ? (*sv.best)["id"].get<std::string>() + ": " + num(100 * sv.best_saving, 3) + " %"
-               : "-")
-       << " | " << paper::kBestCell << " |\n\n";
+       << (sv.best ? sv.best->id + ": " + num(100 * sv.best_saving, 3) + " %" : "-") << " | "
+       << paper::kBestCell << " |\n\n";
     md << h
        << " Tables 5-6: other slopes (N' = N/2, kappa/2, 2 vhat)\n\n| slope | single stage | "
           "two-stage | paper single | paper two-stage |\n|---|---|---|---|---|\n";
     for (const auto& [t, label, ps, pt] : paper::kOtherSlopes) {
       const std::string a = std::string(t) + "_single", b = std::string(t) + "_two_stage";
-      md << "| " << label << " | " << (by_id.count(a) ? cell_text(by_id[a]) : "-") << " | "
-         << (by_id.count(b) ? cell_text(by_id[b]) : "-") << " | " << ps << " | " << pt << " |\n";
+      md << "| " << label << " | " << (by_id.count(a) ? cell_text(by_id.at(a)) : "-") << " | "
+         << (by_id.count(b) ? cell_text(by_id.at(b)) : "-") << " | " << ps << " | " << pt << " |\n";
     }
     write_auto_section(md, by_id, sv.best, sv.best_saving, h);
   } else {
     md << "| cell | slope | N' | kappa'/kappa | vhat'/vhat | CPU s | saving |\n"
           "|---|---|---|---|---|---|---|\n";
     for (const auto& r : results) {
-      const bool two = r["two_stage"].get<bool>();
+      const bool two = r.two_stage;
       const double ref = sv.reference_of(r);
       std::string saving = "-";
-      if (two && r.contains("cpu_s") && !r.value("stage1_failed", true) && std::isfinite(ref)) {
-        saving = num(100 * (1 - r["cpu_s"].get<double>() / ref), 3) + " %";
+      if (two && r.cpu_s && !r.stage1_failed.value_or(true) && std::isfinite(ref)) {
+        saving = num(100 * (1 - *r.cpu_s / ref), 3) + " %";
       }
-      md << "| " << r["id"].get<std::string>() << " | " << num(r["slope"].get<double>(), 5) << " | "
-         << (two ? std::to_string(r["N1"].get<int>()) : strategy_of(r)) << " | "
-         << (two ? num(r["kappa_factor"].get<double>()) : "-") << " | "
-         << (two ? num(r["vhat_factor"].get<double>()) : "-") << " | " << cell_text(r) << " | "
-         << saving << " |\n";
+      md << "| " << r.id << " | " << num(r.slope, 5) << " | "
+         << (two ? std::to_string(r.N1) : r.strategy_name()) << " | "
+         << (two ? num(r.kappa_factor) : "-") << " | " << (two ? num(r.vhat_factor) : "-") << " | "
+         << cell_text(r) << " | " << saving << " |\n";
     }
     write_custom_auto_section(md, results, by_id, h);
     if (sv.n) {
       md << "\nMean saving over cells whose stage 1 converged: " << num(100 * sv.sum / sv.n, 3)
-         << " % (" << sv.n << " cells); best: " << (*sv.best)["id"].get<std::string>() << " ("
+         << " % (" << sv.n << " cells); best: " << sv.best->id << " ("
          << num(100 * sv.best_saving, 3) << " %).\n";
     }
   }
@@ -350,7 +330,7 @@ std::string backend_cell_prefix(const std::string& backend) {
   return backend.empty() ? std::string() : backend + "-";
 }
 
-void write_report(const fs::path& out, const std::vector<json>& results, bool paper) {
+void write_report(const fs::path& out, const std::vector<CellResult>& results, bool paper) {
   fs::create_directories(out);
   json all = json::array();
   for (const auto& r : results) all.push_back(r);
@@ -360,23 +340,23 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
   if (by_backend) {
     summary["backends"] = json::object();
     for (const std::string& b : backends) {
-      const std::vector<json> mine = cells_of(results, b);
+      const std::vector<CellResult> mine = cells_of(results, b);
       summary["backends"][b] = savings_of(mine, paper).summary();
     }
   } else {
     summary.update(savings_of(results, paper).summary());
   }
-  const json* ensemble = ensemble_of(results);
+  const EnsembleResult* ensemble = ensemble_of(results);
   if (ensemble) {
-    summary["ensemble"] = {{"instances", (*ensemble)["instances"]},
-                           {"scale", (*ensemble)["scale"]},
-                           {"parameter", (*ensemble)["parameter"]}};
+    summary["ensemble"] = {{"instances", ensemble->instances},
+                           {"scale", ensemble->scale},
+                           {"parameter", ensemble->parameter}};
   }
   std::ofstream((out / "study.json").string()) << summary.dump(2) << "\n";
   write_csv(out, results);
 
   std::size_t runs = 1;
-  for (const auto& r : results) runs = std::max(runs, r.value("cpu_s_runs", json::array()).size());
+  for (const auto& r : results) runs = std::max(runs, r.cpu_s_runs ? r.cpu_s_runs->size() : 0);
   std::ofstream md((out / "study.md").string());
   md << "# stride study\n\nCPU seconds of each solve (the solving thread's clock"
      << (runs > 1 ? "; each cell solved " + std::to_string(runs) +
@@ -386,22 +366,22 @@ void write_report(const fs::path& out, const std::vector<json>& results, bool pa
         "\"stage 1 + stage 2 = total\"; iterations and the final objective J below. FAILED: "
         "stage 1 did not converge. Savings are against the single-stage reference of the same "
         "slope measured in this run."
-     << (ensemble ? " Each cell was solved on an ensemble of " +
-                        std::to_string((*ensemble)["instances"].get<int>()) +
-                        " instances: the tables show instance 0, the cell itself; the last "
-                        "section all of them."
-                  : std::string())
+     << (ensemble
+             ? " Each cell was solved on an ensemble of " + std::to_string(ensemble->instances) +
+                   " instances: the tables show instance 0, the cell itself; the last "
+                   "section all of them."
+             : std::string())
      << (by_backend ? " Every cell was solved on each backend of the grid's axis, every stage "
                       "on that backend alone: a section per backend."
                     : std::string())
      << "\n\n";
   for (const auto& r : results) {
-    if (r.value("runs_differ", false))
-      md << "**Warning**: the runs of " << r["id"].get<std::string>()
+    if (r.runs_differ.value_or(false))
+      md << "**Warning**: the runs of " << r.id
          << " differ in more than their times (status, iterations or objective).\n\n";
-    if (r.contains("runs_missing"))
-      md << "**Note**: " << r["runs_missing"].get<int>() << " of the runs of "
-         << r["id"].get<std::string>() << " left no result; the median is over the others.\n\n";
+    if (r.runs_missing)
+      md << "**Note**: " << *r.runs_missing << " of the runs of " << r.id
+         << " left no result; the median is over the others.\n\n";
   }
   if (by_backend) {
     for (const std::string& b : backends) {

@@ -130,7 +130,7 @@ TEST(StudyEnsemble, BadEnsemblesAreErrorsNamingTheKey) {
 }
 
 TEST(StudyEnsemble, SpreadIsTheMedianTheNearestRankP90AndTheWorst) {
-  const auto s = [](std::vector<double> v) { return stride::study::spread(std::move(v)); };
+  const auto s = [](std::vector<double> v) { return json(stride::study::spread(std::move(v))); };
   const json ten = s({10, 9, 8, 7, 6, 5, 4, 3, 2, 1});
   EXPECT_EQ(ten["median"], 5.5);
   EXPECT_EQ(ten["p90"], 9.0);

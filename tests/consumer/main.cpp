@@ -68,8 +68,7 @@ int main() {
   const study::StudyRun cells = study::run_study(grid, grid.cells, 1, scratch + "/cells", runner);
   study::write_report(scratch, cells.results, false);
   bool study_converged = cells.results.size() == 2;
-  for (const auto& r : cells.results)
-    study_converged = study_converged && r["status"] == "converged";
+  for (const auto& r : cells.results) study_converged = study_converged && r.status == "converged";
   const bool report = std::filesystem::exists(scratch + "/study.md");
   std::printf("study: %zu cells, %s, report %s\n", cells.results.size(),
               study_converged ? "all converged" : "NOT all converged",

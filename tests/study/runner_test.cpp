@@ -60,8 +60,8 @@ TEST(StudyRunner, RunsEveryCellInProcessAndReadsItsResult) {
   EXPECT_EQ(run.pool.done, 2u);
   ASSERT_EQ(run.results.size(), 2u);
   for (const auto& r : run.results) {
-    EXPECT_EQ(r.at("status"), "converged") << r.dump();
-    EXPECT_GT(r.at("iterations").get<int>(), 0);
+    EXPECT_EQ(r.status, "converged") << nlohmann::json(r).dump();
+    EXPECT_GT(r.iterations.value_or(0), 0);
   }
   EXPECT_EQ(seen.size(), 2u);
   // Each solve's directory is what `stride solve --out` writes.
@@ -105,7 +105,7 @@ TEST(StudyRunner, ACellThatCannotRunIsMissingWithItsReasonInItsLog) {
       parse_grid("base: {N: 10}\n", "bad.yaml", {"warm_start=" + dir.str("start.csv")});
   const StudyRun run = run_study(grid, grid.cells, 1, dir / "cells");
   ASSERT_EQ(run.results.size(), 1u);
-  EXPECT_EQ(run.results[0].at("status"), "missing");
+  EXPECT_EQ(run.results[0].status, "missing");
   std::ifstream log((dir / "cells" / (grid.cells[0].id + ".log")).string());
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("start.csv"), std::string::npos) << text;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "stride/study/cell_result.hpp"
+
 namespace stride::study {
 
 /// The prefix of a cell id on a backend of the grid's backend axis ("ceres-"; empty: none).
@@ -15,7 +17,7 @@ std::string backend_cell_prefix(const std::string& backend);
 
 /// Writes study.md, study.csv and study.json into `out`. `paper`: the paper's grid, whole. Cells
 /// of several backends (a `backend` field) get a section each, in the one-backend layout.
-void write_report(const std::filesystem::path& out, const std::vector<nlohmann::json>& results,
+void write_report(const std::filesystem::path& out, const std::vector<CellResult>& results,
                   bool paper);
 
 }  // namespace stride::study

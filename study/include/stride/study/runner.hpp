@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "stride/config/run_config.hpp"
+#include "stride/study/cell_result.hpp"
 #include "stride/study/grid.hpp"
 
 namespace stride::study {
@@ -58,7 +59,7 @@ PoolResult run_cells(const std::vector<Cell>& cells, const Grid& grid,
 /// the order of `cells`), ready for write_report.
 struct StudyRun {
   PoolResult pool;
-  std::vector<nlohmann::json> results;  // empty unless pool.outcome is kDone
+  std::vector<CellResult> results;  // empty unless pool.outcome is kDone
 };
 
 /// Runs `cells` (of `grid`: all of them, or a shard) into `cells_dir` and reads their results.

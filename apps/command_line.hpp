@@ -23,6 +23,9 @@ Command add_study_command(CLI::App& app);  // its `merge` subcommand included
 Command add_compare_command(CLI::App& app);
 Command add_config_reference_command(CLI::App& app);
 
+/// docs/config.md: the run configuration's keys, then the grid files' and the suite files'.
+std::string input_reference_markdown();
+
 /// The options the commands share, spelled once. The positional YAML configuration file:
 CLI::Option* add_config_file(CLI::App* cmd, std::string& config);
 /// --set KEY=VALUE, repeatable; `what` follows "override a key" in its help (e.g. ", e.g. --set

@@ -5,6 +5,7 @@ stride_library(config
   src/config_reference.cpp
   src/config_yaml.cpp
   src/ensemble.cpp
+  src/file_keys.cpp
   src/key_yaml.cpp
   src/run_config.cpp
   src/run_keys.cpp

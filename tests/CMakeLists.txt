@@ -65,7 +65,7 @@ target_link_libraries(stride_study_tests PRIVATE stride::study)
 stride_add_test(stride_apps_tests apps/solve_command_test.cpp
   apps/study_test.cpp apps/compare_test.cpp apps/output_dir_test.cpp apps/warm_start_test.cpp
   apps/option_file_test.cpp apps/fd_check_test.cpp apps/bad_input_test.cpp
-  apps/exit_codes_test.cpp apps/examples_test.cpp
+  apps/exit_codes_test.cpp apps/examples_test.cpp apps/input_files_test.cpp
   apps/study_report_test.cpp apps/study_ensemble_test.cpp)
 target_link_libraries(stride_apps_tests PRIVATE stride_app)
 target_compile_definitions(stride_apps_tests PRIVATE STRIDE_EXE="$<TARGET_FILE:stride>"

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "stride/config/file_keys.hpp"
 #include "stride/config/key_yaml.hpp"
 #include "stride/problem/near_miss.hpp"
 #include "stride/strategies/registry.hpp"
@@ -34,24 +35,6 @@ constexpr double kMaxGrids = 1000;
 
 std::string scalar_text(const YAML::Node& n) {
   return n.IsScalar() ? n.as<std::string>() : std::string(n.IsMap() ? "(a map)" : "(a list)");
-}
-
-/// Every key of `map` known, and none given twice (yaml-cpp keeps the first silently).
-void check_keys(const YAML::Node& map, const std::string& where,
-                const std::vector<std::string>& known) {
-  std::set<std::string> seen;
-  for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
-    if (!seen.insert(k).second) {
-      throw ConfigError(where + k, "(given twice)", "each key once");
-    }
-    if (std::find(known.begin(), known.end(), k) == known.end()) {
-      std::string list;
-      for (const auto& x : known) list += (list.empty() ? "" : ", ") + x;
-      throw ConfigError(where + k, "(present)",
-                        "a known key: " + list + problem::did_you_mean(k, known));
-    }
-  }
 }
 
 std::vector<std::string> read_strings(const YAML::Node& n, const std::string& key) {
@@ -111,7 +94,7 @@ Entrant read_entrant(const YAML::Node& n, std::size_t i) {
   }
   if (!n.IsMap())
     throw ConfigError(key, scalar_text(n), "a solver name or {name, backend, options, strategy}");
-  check_keys(n, key + ".", {"name", "backend", "options", "strategy"});
+  config::check_file_keys(n, key + ".", suite_solver_keys());
   Entrant e;
   if (!n["name"] || !n["name"].IsScalar()) {
     throw ConfigError(key + ".name", n["name"] ? scalar_text(n["name"]) : "(missing)", "a name");
@@ -178,7 +161,7 @@ SuiteModel read_model(const std::string& name, const YAML::Node& n, const std::s
   if (n.IsNull()) return m;
   if (!n.IsMap())
     throw ConfigError(key, scalar_text(n), "a map {config, set, ensemble, starts} or {}");
-  check_keys(n, key + ".", {"config", "set", "ensemble", "starts"});
+  config::check_file_keys(n, key + ".", suite_model_keys());
   if (n["starts"]) m.starts = read_starts(n["starts"], key + ".starts");
   if (const YAML::Node c = n["config"]) {
     if (!c.IsScalar()) throw ConfigError(key + ".config", scalar_text(c), "a file name");
@@ -408,6 +391,93 @@ const std::vector<std::string>& start_kinds() {
   return kinds;
 }
 
+namespace {
+
+/// "a, b, c".
+std::string words(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::vector<std::string> entrant_names(const std::vector<Entrant>& entrants) {
+  std::vector<std::string> names;
+  for (const Entrant& e : entrants) names.push_back(e.name);
+  return names;
+}
+
+}  // namespace
+
+const std::vector<config::ConfigKey>& suite_keys() {
+  static const std::vector<config::ConfigKey> keys{
+      config::file_key(
+          "models", "a map of models by name, each a map (below) or {}", "none (required)",
+          "the models: `prr: {}` is the spec's problem; a name is 1-64 letters, digits, `.`, `_`, "
+          "`+` or `-`"),
+      config::file_key("N", "a non-empty list of integers in [2, 100000], each once",
+                       "none (required)", "the grid sizes every model is solved at"),
+      config::file_key(
+          "starts", "a non-empty list of kinds of start, each once", "none",
+          "every model's that names none of its own: " + words(start_kinds()) + " (docs/usage.md)"),
+      config::file_key(
+          "ensemble",
+          "an integer in [1, " + std::to_string(config::Ensemble::kMaxInstances) +
+              "], or {instances, scale, parameter}",
+          "1",
+          "every model at every size solved on this many instances, as a study's cells are (a "
+          "model's own ensemble wins key by key)"),
+      config::file_key(
+          "solvers", "a non-empty list of solver names or solver maps (below)", "none (required)",
+          "the entrants: " + words(entrant_names(builtin_entrants())) + ", or one's own"),
+      config::file_key(
+          "time_limit", "seconds in (0, 1e6]", "120",
+          "per solve (each solve of a strategy's); --time-limit wins, an entrant's own option may "
+          "only lower it"),
+  };
+  return keys;
+}
+
+const std::vector<config::ConfigKey>& suite_model_keys() {
+  static const std::vector<config::ConfigKey> keys{
+      config::file_key("config", "a configuration file, relative to the suite file",
+                       "the spec's problem", "the model's configuration"),
+      config::file_key("set", "a non-empty list of KEY=VALUE", "none",
+                       "overrides of the model's configuration (the command's --set wins)"),
+      config::file_key("ensemble", "{instances, scale, parameter}, or an integer", "the suite's",
+                       "the model's ensemble, over the suite's key by key"),
+      config::file_key("starts", "a non-empty list of kinds of start, each once", "the suite's",
+                       "the model's own kinds of start"),
+  };
+  return keys;
+}
+
+const std::vector<config::ConfigKey>& suite_solver_keys() {
+  static const std::vector<config::ConfigKey> keys{
+      config::file_key("name", "a name (as a model's)", "none (required)",
+                       "the entrant's name in the tables"),
+      config::file_key("backend", "ipopt, slsqp or ceres", "none (required)",
+                       "the backend it runs on"),
+      config::file_key("options", "a map of the backend's options", "{}",
+                       "over the configuration's solver.<backend> options"),
+      config::file_key(
+          "strategy", "a strategy, as a configuration's `strategy` section", "none",
+          "the strategy it runs on its own backend from the naive guess (rows for the naive start "
+          "only)"),
+  };
+  return keys;
+}
+
+std::string suite_reference_markdown() {
+  return "\n## Comparison suite files (`stride compare --suite FILE`)\n\nA suite file names the "
+         "instances (models x sizes x ensemble instances), the kinds of start and the solvers "
+         "of a comparison. Every key is checked before anything is solved (an unknown key, a "
+         "key given twice, a wrong type: exit 2 naming it).\n\n" +
+         config::key_table_markdown(suite_keys()) + "\nEach of `models`:\n\n" +
+         config::key_table_markdown(suite_model_keys()) +
+         "\nEach of `solvers` that is a map (a name alone is a ready entrant):\n\n" +
+         config::key_table_markdown(suite_solver_keys());
+}
+
 std::vector<Instance> suite_instances(const Suite& s) {
   std::vector<Instance> out;
   for (const SuiteModel& m : s.models) {
@@ -423,7 +493,7 @@ Suite parse_suite(const std::string& text, const std::string& name, const std::s
   const YAML::Node root = parse_yaml_text(text, name, "--suite");
   try {
     if (!root.IsMap()) throw ConfigError("--suite", name, "a YAML map");
-    check_keys(root, "suite.", {"models", "N", "starts", "ensemble", "solvers", "time_limit"});
+    config::check_file_keys(root, "suite.", suite_keys());
     Suite s;
     s.source = name;
     const Ensemble ensemble = read_ensemble(root["ensemble"], "suite.ensemble");

@@ -151,8 +151,14 @@ std::string config_reference_markdown() {
         "--print-config` prints the effective configuration,\nand every output directory has "
         "the one its run used (`config.yaml`). Unknown keys, wrong types\nand values out of "
         "range are errors that name the key, whichever backend runs.\n\n"
-     << "| key | allowed | default | meaning |\n|---|---|---|---|\n";
-  for (const ConfigKey& k : config_keys()) {
+     << key_table_markdown(config_keys());
+  return os.str();
+}
+
+std::string key_table_markdown(const std::vector<ConfigKey>& keys) {
+  std::ostringstream os;
+  os << "| key | allowed | default | meaning |\n|---|---|---|---|\n";
+  for (const ConfigKey& k : keys) {
     os << "| `" << k.key << "` | " << cell(k.type) << " | `" << k.default_text << "` | "
        << cell(k.meaning) << " |\n";
   }

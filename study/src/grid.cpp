@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 
+#include "stride/config/file_keys.hpp"
 #include "stride/config/key_yaml.hpp"
 #include "stride/problem/near_miss.hpp"
 #include "stride/study/report.hpp"
@@ -118,22 +119,6 @@ void set_ensemble(Grid& g, Ensemble e, const EnsembleOverride& o) {
   }
 }
 
-/// Refuses a key a grid file does not have, suggesting the nearest.
-void check_grid_keys(const YAML::Node& root) {
-  static const std::vector<std::string> known{"base",         "reference",   "slopes", "N1",
-                                              "kappa_factor", "vhat_factor", "auto",   "race",
-                                              "ensemble",     "backends"};
-  for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
-    if (std::find(known.begin(), known.end(), k) == known.end()) {
-      throw ConfigError("grid." + k, "(present)",
-                        "a known key: base, reference, slopes, N1, kappa_factor, vhat_factor, "
-                        "auto, race, ensemble, backends" +
-                            problem::did_you_mean(k, known));
-    }
-  }
-}
-
 /// Each slope gives a valid problem.
 void check_slopes(const RunConfig& base, const std::vector<double>& slopes) {
   for (std::size_t s = 0; s < slopes.size(); ++s) {
@@ -231,7 +216,7 @@ Grid grid_from_yaml(YAML::Node root, const std::string& name,
   Grid g;
   g.base_sets = sets;
   if (!root.IsMap()) throw ConfigError("--grid", name, "a YAML map");
-  check_grid_keys(root);
+  config::check_file_keys(root, "grid.", grid_keys());
   if (root["base"]) {
     if (!root["base"].IsMap()) throw ConfigError("grid.base", "(not a map)", "problem overrides");
     std::vector<std::string> base_sets;
@@ -385,6 +370,55 @@ Grid make_grid(const std::string& grid, const std::vector<std::string>& sets,
   }
   const std::string text = read_yaml_file(grid, "--grid", "paper, or a readable YAML grid file");
   return parse_grid(text, grid, sets, ensemble, backends);
+}
+
+const std::vector<config::ConfigKey>& grid_keys() {
+  const std::string intervals = std::to_string(ProblemConfig::kMaxIntervals);
+  static const std::vector<config::ConfigKey> keys{
+      config::file_key(
+          "base", "a map of problem keys", "{}",
+          "the base problem's overrides: `base: {N: 100}` is `--set problem.N=100` (the "
+          "command's --set wins)"),
+      config::file_key("reference", "true or false", "true", "a single-stage cell at every slope"),
+      config::file_key("slopes", "a non-empty list of numbers, distinct to 6 digits",
+                       "[the base's problem.slope]",
+                       "the slopes; every kind of cell below is made at each"),
+      config::file_key(
+          "N1", "a non-empty list of integers in [2, " + intervals + "]", "none",
+          "two-stage cells: stage 1's intervals; with kappa_factor and vhat_factor (the three or "
+          "none), a cell for each combination"),
+      config::file_key("kappa_factor", "a non-empty list of finite numbers > 0", "none",
+                       "two-stage cells: stage 1's kappa' / kappa"),
+      config::file_key("vhat_factor", "a non-empty list of finite numbers > 0", "none",
+                       "two-stage cells: stage 1's vhat' / vhat"),
+      config::file_key(
+          "auto", "true or false", "false",
+          "a `--strategy auto` cell at every slope, measured against its single stage"),
+      config::file_key(
+          "race", "true or false", "false",
+          "a `--strategy race` cell at every slope (auto against the kappa/4 schedule on two "
+          "threads)"),
+      config::file_key(
+          "ensemble",
+          "an integer in [1, " + std::to_string(Ensemble::kMaxInstances) +
+              "], or {instances, scale, parameter}",
+          "1",
+          "each cell solved on this many instances, the parameter moved by k times the scale "
+          "(docs/usage.md, ensembles); --ensemble wins"),
+      config::file_key(
+          "backends", "a non-empty list of backend names, each once", "none",
+          "every cell on each backend (ipopt, slsqp, ceres), each of its stages on it alone; "
+          "--backends wins; none: the configuration's solver.backend"),
+  };
+  return keys;
+}
+
+std::string grid_reference_markdown() {
+  return "\n## Study grid files (`stride study --grid FILE`)\n\nA grid file makes the cells of "
+         "a study of one's own: at every slope, the kinds of cell its keys ask for. Every key "
+         "is checked before anything is solved (an unknown key, a key given twice, a wrong "
+         "type: exit 2 naming `grid.<key>`).\n\n" +
+         config::key_table_markdown(grid_keys());
 }
 
 std::vector<Cell> shard_cells(const std::vector<Cell>& all, const std::string& shard) {

@@ -144,7 +144,8 @@ TEST(ConfigReference, DocsConfigIsTheGeneratedReference) {
   ASSERT_TRUE(in) << "docs/config.md is missing: stride config-reference > docs/config.md";
   const std::string committed((std::istreambuf_iterator<char>(in)),
                               std::istreambuf_iterator<char>());
-  EXPECT_EQ(committed, config_reference_markdown())
+  // The grid and suite files' sections follow (tests/apps/input_files_test.cpp checks them).
+  EXPECT_EQ(committed.substr(0, config_reference_markdown().size()), config_reference_markdown())
       << "docs/config.md is stale: regenerate it with stride config-reference > docs/config.md";
 }
 

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "stride/config/config_reference.hpp"
 #include "stride/config/ensemble.hpp"
 #include "stride/config/run_config.hpp"
 
@@ -111,6 +112,14 @@ std::vector<Instance> suite_instances(const Suite& suite);
 /// The configuration a strategy entrant runs on `instance`: the instance's, with the entrant's
 /// backend and strategy section. ConfigError naming what is wrong.
 config::RunConfig entrant_config(const Instance& instance, const Entrant& entrant);
+
+/// The keys of a suite file, of each of its models and of each solver given as a map: checked
+/// by its reader and listed in docs/config.md.
+const std::vector<config::ConfigKey>& suite_keys();
+const std::vector<config::ConfigKey>& suite_model_keys();
+const std::vector<config::ConfigKey>& suite_solver_keys();
+/// docs/config.md's section on suite files: the three tables.
+std::string suite_reference_markdown();
 
 /// The checks every suite passes before anything is solved, a suite file's or the command
 /// line's: safe and distinct names, every instance's configuration loaded (the first and the

@@ -18,8 +18,13 @@ struct ConfigKey {
 
 const std::vector<ConfigKey>& config_keys();
 
-/// docs/config.md: a Markdown table of config_keys() with each key's default.
+/// docs/config.md's first part: a Markdown table of config_keys() with each key's default. The
+/// grid and suite files' keys follow it (study::grid_reference_markdown,
+/// compare::suite_reference_markdown), which this layer does not know.
 std::string config_reference_markdown();
+
+/// Keys as a Markdown table: key, allowed, default, meaning.
+std::string key_table_markdown(const std::vector<ConfigKey>& keys);
 
 /// The dotted leaf keys of a YAML text as config_keys() spells them: list elements as `[]`,
 /// entries of solver.<backend> as `<option>`. For the tests that hold table and reader together.

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "stride/config/config_reference.hpp"
 #include "stride/config/ensemble.hpp"
 #include "stride/config/run_config.hpp"
 #include "stride/strategies/registry.hpp"
@@ -83,5 +84,10 @@ std::vector<std::string> instance_sets(const Cell& c, const Grid& g, const confi
                                        int k);
 /// The value instance k of a cell solves with.
 double instance_value(const Cell& c, const config::Ensemble& e, int k);
+
+/// The keys of a grid file, checked by its reader and listed in docs/config.md.
+const std::vector<config::ConfigKey>& grid_keys();
+/// docs/config.md's section on grid files: grid_keys() as a table.
+std::string grid_reference_markdown();
 
 }  // namespace stride::study

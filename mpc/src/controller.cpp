@@ -273,15 +273,14 @@ void check_state(const char* who, std::size_t dof, std::span<const double> q,
 }  // namespace
 
 FinalBox final_box(const problem::ProblemConfig& task, const MpcOptions& o) {
-  constexpr double kPositionParts = 10, kRateParts = 5;  // a tenth, a fifth
   const std::size_t n = task.q_initial.size();
   FinalBox box{std::vector<double>(n, problem::ProblemConfig::kInf),
                std::vector<double>(n, problem::ProblemConfig::kInf)};
   const TaskCriterion criterion = task_criterion(task);
   for (std::size_t i = 0; i < n; ++i) {
     if (i != task.travel_joint && o.final_coordinates == FinalCoordinates::kTravel) continue;
-    box.q[i] = criterion.q[i] / kPositionParts;
-    box.qd[i] = criterion.qd[i] / kRateParts;
+    box.q[i] = criterion.q[i] / kFinalBoxPositionParts;
+    box.qd[i] = criterion.qd[i] / kFinalBoxRateParts;
   }
   if (o.final_tolerance_q) box.q = *o.final_tolerance_q;
   if (o.final_tolerance_qd) box.qd = *o.final_tolerance_qd;

@@ -1,6 +1,7 @@
 #include "stride/mpc/mpc_keys.hpp"
 
 #include "mpc_words.hpp"
+#include "stride/mpc/task_criterion.hpp"
 
 namespace stride::mpc {
 namespace {
@@ -116,8 +117,10 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .range = closed(0, problem::Range::kInf),
            .sizing = problem::Sizing::kPerCoordinate,
            .optional = true,
-           .default_note = "a tenth of the task criterion's tolerance on mpc.final_coordinates "
-                           "(0.002 on the travelling coordinate), .inf on the others"},
+           .default_note = "the task criterion's tolerance on mpc.final_coordinates / " +
+                           problem::number_text(kFinalBoxPositionParts) + " (" +
+                           problem::number_text(kTravelTolerance / kFinalBoxPositionParts) +
+                           " on the travelling coordinate), .inf on the others"},
           [](auto& o) -> auto& { return o.final_tolerance_q; }),
       key<O>(
           {.name = "final_tolerance.qd",
@@ -127,8 +130,10 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .range = closed(0, problem::Range::kInf),
            .sizing = problem::Sizing::kPerCoordinate,
            .optional = true,
-           .default_note = "a fifth of the task criterion's tolerance on mpc.final_coordinates "
-                           "(0.01 on the travelling coordinate), .inf on the others"},
+           .default_note = "the task criterion's tolerance on mpc.final_coordinates / " +
+                           problem::number_text(kFinalBoxRateParts) + " (" +
+                           problem::number_text(kTravelSpeedTolerance / kFinalBoxRateParts) +
+                           " on the travelling coordinate), .inf on the others"},
           [](auto& o) -> auto& { return o.final_tolerance_qd; }),
       problem::enum_key<O>(
           {.name = "reference",

@@ -114,6 +114,11 @@ const char* step_limit_name(StepLimit s);
 /// MPC).
 inline constexpr double kStepDeadlineShare = 0.85;
 
+/// The default final box (final_box) as parts of the task criterion's tolerance: a tenth of it
+/// on the positions, a fifth on the rates, so that a plan ending inside the box meets the task
+/// with room for the plant's drift in the last period.
+inline constexpr double kFinalBoxPositionParts = 10, kFinalBoxRateParts = 5;
+
 struct MpcOptions {
   double control_period = 0.02;  // s
   /// The horizon (s); at least the task's T: always to the end (shrinking).

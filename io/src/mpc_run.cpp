@@ -18,13 +18,11 @@ void tell(const std::function<void(const std::string&)>& f, const std::string& t
   if (f) f(text);
 }
 
-/// The closed loop from the plan, its steps under the MPC's tolerance.
+/// The closed loop from the plan (the controller applies the steps' tolerance).
 void run_closed_loop(MpcRun& run, const MpcRunOptions& o, backends::Solver& solver,
                      const backends::SolveOptions& base) {
-  backends::SolveOptions step = base;
-  step.tolerance = run.rc.mpc.tolerance;
   run.closed =
-      mpc::run_mpc(run.tracked, run.rc.mpc, solver, step, run.plan, [&](const mpc::StepLog& s) {
+      mpc::run_mpc(run.tracked, run.rc.mpc, solver, base, run.plan, [&](const mpc::StepLog& s) {
         if (o.observer.on_step) o.observer.on_step(s);
       });
 }

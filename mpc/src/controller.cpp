@@ -224,8 +224,8 @@ class HorizonGrids {
 };
 
 /// The solve options of a step from `start` on a grid with `cache`: a warm start near its
-/// solution, the step's barrier, refinement and iteration cap (prepare's one-iteration solves
-/// use them too, so that what they leave in the cache is what the steps ask for).
+/// solution, the step's barrier, refinement, iteration cap and tolerance (prepare's one-iteration
+/// solves use them too, so that what they leave in the cache is what the steps ask for).
 backends::SolveOptions step_options(const backends::SolveOptions& base, const MpcOptions& o,
                                     const backends::WarmStart& start,
                                     std::shared_ptr<backends::AnalysisCache> cache) {
@@ -236,6 +236,7 @@ backends::SolveOptions step_options(const backends::SolveOptions& base, const Mp
   if (o.final_barrier > 0) so.final_barrier = o.final_barrier;
   so.refinement_on_demand = o.refinement_on_demand;
   so.iteration_cap = o.max_iterations;
+  so.tolerance = o.tolerance;
   so.analysis_cache = std::move(cache);
   return so;
 }
@@ -597,7 +598,10 @@ void Controller::prepare(const backends::SolveResult& plan) {
   s.replanner.reset();
   s.replans.clear();
   if (s.o.replan_period > 0) {
-    s.replanner = std::make_unique<ReferenceReplanner>(s.task, s.o, s.solver.name(), s.base);
+    // The re-plans under the steps' tolerance too (a re-plan starts near its solution as well).
+    backends::SolveOptions replans = s.base;
+    replans.tolerance = s.o.tolerance;
+    s.replanner = std::make_unique<ReferenceReplanner>(s.task, s.o, s.solver.name(), replans);
   }
   s.current = s.reference;
   s.pending.reset();

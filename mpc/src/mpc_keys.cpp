@@ -118,7 +118,7 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .sizing = problem::Sizing::kPerCoordinate,
            .optional = true,
            .default_note = "the task criterion's tolerance on mpc.final_coordinates / " +
-                           problem::number_text(kFinalBoxPositionParts) + " (" +
+                           std::to_string(static_cast<int>(kFinalBoxPositionParts)) + " (" +
                            problem::number_text(kTravelTolerance / kFinalBoxPositionParts) +
                            " on the travelling coordinate), .inf on the others"},
           [](auto& o) -> auto& { return o.final_tolerance_q; }),
@@ -131,7 +131,7 @@ std::vector<Key<MpcOptions>> make_mpc_keys() {
            .sizing = problem::Sizing::kPerCoordinate,
            .optional = true,
            .default_note = "the task criterion's tolerance on mpc.final_coordinates / " +
-                           problem::number_text(kFinalBoxRateParts) + " (" +
+                           std::to_string(static_cast<int>(kFinalBoxRateParts)) + " (" +
                            problem::number_text(kTravelSpeedTolerance / kFinalBoxRateParts) +
                            " on the travelling coordinate), .inf on the others"},
           [](auto& o) -> auto& { return o.final_tolerance_qd; }),

@@ -202,6 +202,8 @@ struct MpcOptions {
   bool refinement_on_demand = true;
   /// Each step's optimality tolerance (Ipopt's tol, unless the backend's options give one): a
   /// step starts near its solution (the steps were measured with 1e-6: docs/experiments.md, MPC).
+  /// The controller applies it to its steps, their preparation and the re-plans, whatever the
+  /// caller's SolveOptions say; not to the offline plan.
   double tolerance = 1e-6;
   /// Each step's time budget; 0: kStepTimeShare (time limit) or kStepDeadlineShare (deadline)
   /// of the control period.

@@ -136,14 +136,7 @@ Entrant read_entrant(const YAML::Node& n, std::size_t i) {
 
 /// An ensemble made usable: checked ranges.
 void check_ensemble(const Ensemble& e, const std::string& key) {
-  if (e.instances < 1 || e.instances > Ensemble::kMaxInstances) {
-    throw ConfigError(key + ".instances", std::to_string(e.instances),
-                      "an integer in [1, " + std::to_string(Ensemble::kMaxInstances) + "]");
-  }
-  if (!(e.scale > 0 && e.scale <= 0.1)) {
-    throw ConfigError(key + ".scale", num(e.scale),
-                      "a relative perturbation in (0, 0.1], e.g. 1e-12");
-  }
+  config::check_ensemble(e, key + ".instances", key + ".scale");
 }
 
 std::string resolve(const std::string& path, const std::string& dir) {
@@ -420,10 +413,7 @@ const std::vector<config::ConfigKey>& suite_keys() {
           "starts", "a non-empty list of kinds of start, each once", "none",
           "every model's that names none of its own: " + words(start_kinds()) + " (docs/usage.md)"),
       config::file_key(
-          "ensemble",
-          "an integer in [1, " + std::to_string(config::Ensemble::kMaxInstances) +
-              "], or {instances, scale, parameter}",
-          "1",
+          "ensemble", config::ensemble_allowed(), "1",
           "every model at every size solved on this many instances, as a study's cells are (a "
           "model's own ensemble wins key by key)"),
       config::file_key(

@@ -14,6 +14,24 @@ namespace stride::config {
 
 using problem::ConfigError;
 
+void check_ensemble(const Ensemble& e, const std::string& instances_key,
+                    const std::string& scale_key) {
+  if (e.instances < 1 || e.instances > Ensemble::kMaxInstances) {
+    throw ConfigError(instances_key, std::to_string(e.instances),
+                      "an integer in [1, " + std::to_string(Ensemble::kMaxInstances) + "]");
+  }
+  if (!(e.scale > 0 && e.scale <= Ensemble::kMaxScale)) {
+    throw ConfigError(
+        scale_key, num(e.scale),
+        "a relative perturbation in (0, " + num(Ensemble::kMaxScale) + "], e.g. 1e-12");
+  }
+}
+
+std::string ensemble_allowed() {
+  return "an integer in [1, " + std::to_string(Ensemble::kMaxInstances) +
+         "], or {instances, scale, parameter}";
+}
+
 Ensemble read_ensemble(const YAML::Node& n, const std::string& key, Ensemble e) {
   if (!n) return e;
   const auto scalar_text = [](const YAML::Node& x) {

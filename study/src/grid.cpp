@@ -88,14 +88,7 @@ void set_ensemble(Grid& g, Ensemble e, const EnsembleOverride& o) {
   if (o.instances != 0) e.instances = o.instances;
   if (o.scale != 0) e.scale = o.scale;
   if (!o.parameter.empty()) e.parameter = o.parameter;
-  if (e.instances < 1 || e.instances > Ensemble::kMaxInstances) {
-    throw ConfigError("ensemble (instances)", std::to_string(e.instances),
-                      "an integer in [1, " + std::to_string(Ensemble::kMaxInstances) + "]");
-  }
-  if (!(e.scale > 0 && e.scale <= 0.1)) {
-    throw ConfigError("ensemble scale", num(e.scale),
-                      "a relative perturbation in (0, 0.1], e.g. 1e-12");
-  }
+  config::check_ensemble(e, "ensemble (instances)", "ensemble scale");
   if (static_cast<double>(g.cells.size()) * e.instances > 10.0 * kMaxCells) {
     throw ConfigError("ensemble (instances)", std::to_string(e.instances),
                       "at most " + std::to_string(10 * kMaxCells) + " solves (cells x instances)");
@@ -399,10 +392,7 @@ const std::vector<config::ConfigKey>& grid_keys() {
           "a `--strategy race` cell at every slope (auto against the kappa/4 schedule on two "
           "threads)"),
       config::file_key(
-          "ensemble",
-          "an integer in [1, " + std::to_string(Ensemble::kMaxInstances) +
-              "], or {instances, scale, parameter}",
-          "1",
+          "ensemble", config::ensemble_allowed(), "1",
           "each cell solved on this many instances, the parameter moved by k times the scale "
           "(docs/usage.md, ensembles); --ensemble wins"),
       config::file_key(

@@ -22,6 +22,7 @@ struct Ensemble {
   double scale = 1e-12;
   std::string parameter = "problem.slope";
   static constexpr int kMaxInstances = 1000;
+  static constexpr double kMaxScale = 0.1;  // a relative step: more is no longer "the same"
 };
 
 /// The command line's say on the ensemble; 0 or empty: the grid file's (or the default).
@@ -35,6 +36,14 @@ struct EnsembleOverride {
 /// key by key; an absent node gives `defaults`. `key` names the node in messages (e.g.
 /// "grid.ensemble"). The values are checked where the ensemble is used.
 Ensemble read_ensemble(const YAML::Node& node, const std::string& key, Ensemble defaults = {});
+
+/// An ensemble's ranges checked: instances in [1, kMaxInstances], scale in (0, kMaxScale];
+/// ConfigError naming `instances_key` or `scale_key` otherwise.
+void check_ensemble(const Ensemble& e, const std::string& instances_key,
+                    const std::string& scale_key);
+
+/// What an ensemble key of a grid or suite file allows, for their references.
+std::string ensemble_allowed();
 
 /// The single real number at dotted `key` of a configuration, if there is one.
 std::optional<double> number_at(const RunConfig& config, const std::string& key);

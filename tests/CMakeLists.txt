@@ -33,6 +33,7 @@ stride_add_test(stride_problem_tests
   problem/enum_words_test.cpp
   problem/contact_test.cpp
   problem/multibody_test.cpp
+  problem/tree_dynamics_test.cpp
   problem/transcription_test.cpp
   problem/least_squares_test.cpp
   problem/final_cost_test.cpp

@@ -245,6 +245,22 @@ std::vector<Key<Joint>> make_joint_keys() {
       key<J>(
           {.name = "actuated", .kind = K::kFlag, .meaning = "whether a control drives it"},
           [](auto& j) -> auto& { return j.actuated; }),
+      key<J>(
+          {.name = "parent",
+           .kind = K::kText,
+           .meaning = "the link this joint's link hangs from, by name, or base (the base frame); "
+                      "it must come before this joint's link: a tree (joint i moves link i)",
+           .optional = true,
+           .hide_absent = true,
+           .default_note = "the previous link (the base frame for joint 0)"},
+          [](const J& j) -> KeyValue {
+            if (j.parent.empty()) return std::monostate{};
+            return j.parent;
+          },
+          [](J& j, const KeyValue& v) {
+            const auto* name = std::get_if<std::string>(&v);
+            j.parent = name ? *name : std::string();
+          }),
   };
 }
 

@@ -17,6 +17,34 @@ namespace {
   throw ConfigError("problem.model." + field, v.str(), allowed);
 }
 
+/// Each joint's parent names "base" or a link listed before its own; no link is named "base"
+/// (the word names the base frame).
+void check_parents(const PlanarChain& chain) {
+  for (std::size_t i = 0; i < chain.links.size(); ++i) {
+    if (chain.links[i].name == "base") {
+      throw ConfigError("problem.model.links[" + std::to_string(i) + "].name", "base",
+                        "a name other than base (a joint's parent: base is the base frame)");
+    }
+  }
+  for (std::size_t i = 0; i < chain.joints.size(); ++i) {
+    const std::string& name = chain.joints[i].parent;
+    if (name.empty() || name == "base") continue;
+    std::size_t matches = 0;
+    for (std::size_t l = 0; l < i; ++l) matches += chain.links[l].name == name;
+    if (matches > 1) {
+      throw ConfigError("problem.model.joints[" + std::to_string(i) + "].parent", name,
+                        "the name of one link: " + std::to_string(matches) +
+                            " links before this joint's are named so");
+    }
+    if (matches == 1) continue;
+    std::string names = "base";
+    for (std::size_t l = 0; l < i; ++l) names += ", " + chain.links[l].name;
+    throw ConfigError("problem.model.joints[" + std::to_string(i) + "].parent", name,
+                      "base or the name of a link before this joint's (" + names +
+                          "): parents come before their children");
+  }
+}
+
 }  // namespace
 
 std::size_t PlanarChain::num_actuated() const { return actuated_joints().size(); }
@@ -71,12 +99,26 @@ void PlanarChain::validate() const {
       }
     }
   }
+  check_parents(*this);
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     if (contacts[c].link >= links.size()) {
       bad("contacts[" + std::to_string(c) + "].link", static_cast<double>(contacts[c].link),
           "must name one of the " + std::to_string(links.size()) + " links (0-based)");
     }
   }
+}
+
+std::vector<int> PlanarChain::parent_links() const {
+  std::vector<int> parent(joints.size());
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const std::string& name = joints[i].parent;
+    parent[i] = static_cast<int>(i) - 1;  // empty: the previous link (the base for link 0)
+    if (name == "base") parent[i] = kBase;
+    for (std::size_t l = 0; l < i && !name.empty() && name != "base"; ++l) {
+      if (links[l].name == name) parent[i] = static_cast<int>(l);
+    }
+  }
+  return parent;
 }
 
 PlanarChain prr_chain(double track_height, double carriage_mass, double link_mass,

@@ -21,6 +21,27 @@ using problem::ConfigError;
 
 namespace {
 
+// A tree: two legs from one body (the second names its parent).
+const char* kTree = R"(
+problem:
+  model:
+    joints:
+      - {coordinate: x, type: prismatic, axis: [1, 0], offset: [0, 0.8], actuated: false}
+      - {coordinate: left, type: revolute, angle_offset: -1.5707963267948966}
+      - {coordinate: right, type: revolute, angle_offset: -1.5707963267948966, parent: body}
+    links:
+      - {name: body, mass: 5, length: 0.2}
+      - {name: left_leg, mass: 1, length: 0.7, com: [0.35, 0], inertia: 0.04}
+      - {name: right_leg, mass: 1, length: 0.7, com: [0.35, 0], inertia: 0.04}
+    contacts:
+      - {name: left_foot, link: 1, point: [0.7, 0]}
+      - {name: right_foot, link: 2, point: [0.7, 0]}
+  q_initial: [0, 0.3, -0.3]
+  q_lower: [-.inf, -1, -1]
+  q_upper: [.inf, 1, 1]
+  u_max: [30, 30]
+)";
+
 const char* kChain = R"(
 problem:
   model:
@@ -59,6 +80,7 @@ std::vector<RunConfig> samples() {
       "strategy: {type: continuation, stages: [{N: 20, contact: {kappa: 1000}}, {N: 40}]}",
       "continuation", {"problem.model=cart_double_pendulum", "problem.distance=1"}));
   out.push_back(parse_run_config_text(kChain, "chain", {}));
+  out.push_back(parse_run_config_text(kTree, "tree", {}));
   // Every option a backend defines, at its default (which the reader must accept).
   std::vector<std::string> options;
   for (const std::string& b : backends::backend_names()) {

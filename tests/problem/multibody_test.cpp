@@ -210,8 +210,11 @@ TEST_P(Chains, ContactPointJacobianMatchesFiniteDifferences) {
       qm[j] -= 1e-6;
       const auto pp = point_position(chain_pose<double>(c, qp), cp.link, cp.x, cp.y);
       const auto pm = point_position(chain_pose<double>(c, qm), cp.link, cp.x, cp.y);
+      const auto at = std::find(offsets.joints.begin(), offsets.joints.end(), j);
       const Vec2<double> col =
-          j <= cp.link ? point_jacobian_column(c, pose, offsets[j], j) : Vec2<double>{0.0, 0.0};
+          at == offsets.joints.end()
+              ? Vec2<double>{0.0, 0.0}
+              : point_jacobian_column(c, pose, offsets.r[at - offsets.joints.begin()], j);
       EXPECT_NEAR(col.x, (pp.x - pm.x) / 2e-6, 1e-8);
       EXPECT_NEAR(col.y, (pp.y - pm.y) / 2e-6, 1e-8);
     }

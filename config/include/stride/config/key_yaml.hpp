@@ -82,7 +82,7 @@ void write_keys(YAML::Emitter& e, const std::vector<Key<Owner>>& keys, const Own
   for (const Key<Owner>& k : keys) {
     if (k.name.compare(0, group.size(), group) != 0) continue;
     const KeyValue v = k.get(o);
-    if (std::holds_alternative<std::monostate>(v) && !k.optional) continue;
+    if (std::holds_alternative<std::monostate>(v) && (!k.optional || k.hide_absent)) continue;
     const std::string name = k.name.substr(group.size());
     const auto dot = name.find('.');
     const std::string sub = dot == std::string::npos ? "" : name.substr(0, dot);

@@ -69,7 +69,10 @@ struct KeySpec {
   std::vector<std::string> words = {};  // kWord: the allowed words, in the order the docs list them
   Sizing sizing = Sizing::kAny;         // kNumbers
   bool optional = false;                // may be absent; the reader takes YAML null (`~`) for that
-  std::string default_note = {};        // the reference's default when it is not a plain value
+  /// An optional key absent is left out of a written configuration instead of written `~`: for
+  /// a key most configurations never give (a joint's parent).
+  bool hide_absent = false;
+  std::string default_note = {};  // the reference's default when it is not a plain value
 
   /// What a value may be, for messages and the reference: "an integer in [2, 1000000]",
   /// "primal, primal-dual or ipopt", "[x, y]", "a list of numbers, one per coordinate".

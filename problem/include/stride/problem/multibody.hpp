@@ -1,18 +1,24 @@
 #pragma once
-// A planar serial chain described by data, and its kinematics and dynamics as templates on the
+// A planar kinematic tree described by data, and its kinematics and dynamics as templates on the
 // scalar (the same code runs with double and with ad::Var).
 //
 // Frames. Each link has a frame: an origin (world, metres) and an angle (radians, from the world
-// x axis, counter-clockwise). Link i is moved by joint i relative to its parent, link i-1 (the
-// base frame for link 0). A joint sits at `offset` in the parent frame; a revolute joint turns
+// x axis, counter-clockwise). Link i is moved by joint i relative to its parent: the link its
+// joint names (`parent`), by default link i-1 (the base frame for link 0), so a serial chain
+// needs no names and a tree (a torso with two legs) names the branch points. Parents come before
+// their children in the list. A body free in the plane hangs from the base by two prismatic
+// joints (x, y) and a revolute one (its pitch): the floating planar base. A joint sits at
+// `offset` in the parent frame; a revolute joint turns
 // the link by `angle_offset + q_i`; a prismatic joint slides it by `q_i` along `axis` (a unit
 // vector in the parent frame), the link keeping the parent angle plus `angle_offset`. A link's
 // centre of mass and contact points are given in its own frame.
 //
-// Dynamics: B(q) qdd + C(q, qd) qd + G(q) = Q by the recursive Newton-Euler algorithm, exact.
+// Dynamics: B(q) qdd + C(q, qd) qd + G(q) = Q by the recursive Newton-Euler algorithm on the
+// tree, exact.
 // The world frame of stride's problems is aligned with the slope (x along the track, y normal
 // to the ground), so gravity is the vector (-g sin(slope), -g cos(slope)).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <span>
@@ -30,6 +36,9 @@ struct Joint {
   double angle_offset = 0;            // added to the link angle (rad)
   double axis_x = 1, axis_y = 0;      // prismatic: unit axis in the parent frame
   bool actuated = true;
+  /// The link this joint's link hangs from, by name, or "base" (the base frame); empty: the
+  /// previous link (the base frame for joint 0). It must come before this joint's link.
+  std::string parent = {};
   bool operator==(const Joint&) const = default;
 };
 
@@ -55,7 +64,13 @@ struct PlanarChain {
   std::vector<Link> links;
   std::vector<ContactPoint> contacts;
 
+  /// The parent of a link that hangs from the base frame (parent_links).
+  static constexpr int kBase = -1;
+
   std::size_t dof() const { return joints.size(); }
+  /// Each link's parent link, kBase for the base frame, from the joints' `parent` names (for a
+  /// chain without names: i - 1). Assumes a valid chain (validate).
+  std::vector<int> parent_links() const;
   std::size_t num_actuated() const;
   std::vector<std::size_t> actuated_joints() const;
   /// Throws std::invalid_argument naming the field for inconsistent data.
@@ -93,8 +108,9 @@ template <class T>
 struct ChainPose {
   std::vector<T> angle, cos_a, sin_a;  // per link
   std::vector<Vec2<T>> origin;         // per link
-  std::vector<Vec2<T>> step;           // origin[i] - origin[i-1] (base for i = 0), formed directly
+  std::vector<Vec2<T>> step;           // origin[i] - its parent's origin, formed directly
   std::vector<Vec2<T>> axis;           // prismatic joints: world axis (unused for revolute)
+  std::vector<int> parent;             // PlanarChain::parent_links()
 };
 
 template <class T>
@@ -109,13 +125,21 @@ ChainPose<T> chain_pose(const PlanarChain& chain, std::span<const T> q) {
   pose.origin.resize(n);
   pose.step.resize(n);
   pose.axis.resize(n);
-  T pa = T(chain.base_angle);
-  T pc = T(std::cos(chain.base_angle)), ps = T(std::sin(chain.base_angle));
-  Vec2<T> po{T(chain.base_x), T(chain.base_y)};
-  bool parent_angle_constant = true;  // keeps cos/sin of constant angles out of the tape
-  double pa_const = chain.base_angle;
+  pose.parent = chain.parent_links();
+  // A link whose angle no revolute joint moves has a constant angle: its cos/sin stay out of
+  // the tape.
+  std::vector<char> angle_constant(n);
+  std::vector<double> constant_angle(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Joint& j = chain.joints[i];
+    const int p = pose.parent[i];
+    const bool from_base = p == PlanarChain::kBase;
+    const T pa = from_base ? T(chain.base_angle) : pose.angle[p];
+    const T pc = from_base ? T(std::cos(chain.base_angle)) : pose.cos_a[p];
+    const T ps = from_base ? T(std::sin(chain.base_angle)) : pose.sin_a[p];
+    const Vec2<T> po = from_base ? Vec2<T>{T(chain.base_x), T(chain.base_y)} : pose.origin[p];
+    const bool parent_angle_constant = from_base || angle_constant[p];
+    const double pa_const = from_base ? chain.base_angle : constant_angle[p];
     // Relative steps are kept apart from absolute origins: differences of origins would make
     // every Jacobian depend structurally on the base translation (q1 - q1).
     Vec2<T> off = rotate(pc, ps, j.offset_x, j.offset_y);
@@ -123,29 +147,24 @@ ChainPose<T> chain_pose(const PlanarChain& chain, std::span<const T> q) {
       pose.angle[i] = pa + (j.angle_offset + q[i]);
       pose.cos_a[i] = cos(pose.angle[i]);
       pose.sin_a[i] = sin(pose.angle[i]);
-      parent_angle_constant = false;
     } else {
       pose.axis[i] = rotate(pc, ps, j.axis_x, j.axis_y);
       off.x = off.x + q[i] * pose.axis[i].x;
       off.y = off.y + q[i] * pose.axis[i].y;
       if (parent_angle_constant) {
-        pa_const += j.angle_offset;
-        pose.angle[i] = T(pa_const);
-        pose.cos_a[i] = T(std::cos(pa_const));
-        pose.sin_a[i] = T(std::sin(pa_const));
+        angle_constant[i] = true;
+        constant_angle[i] = pa_const + j.angle_offset;
+        pose.angle[i] = T(constant_angle[i]);
+        pose.cos_a[i] = T(std::cos(constant_angle[i]));
+        pose.sin_a[i] = T(std::sin(constant_angle[i]));
       } else {
         pose.angle[i] = pa + j.angle_offset;
         pose.cos_a[i] = cos(pose.angle[i]);
         pose.sin_a[i] = sin(pose.angle[i]);
       }
     }
-    const Vec2<T> o{po.x + off.x, po.y + off.y};
     pose.step[i] = off;
-    pose.origin[i] = o;
-    pa = pose.angle[i];
-    pc = pose.cos_a[i];
-    ps = pose.sin_a[i];
-    po = o;
+    pose.origin[i] = {po.x + off.x, po.y + off.y};
   }
   return pose;
 }
@@ -157,16 +176,30 @@ Vec2<T> point_position(const ChainPose<T>& pose, std::size_t link, double x, dou
   return {pose.origin[link].x + r.x, pose.origin[link].y + r.y};
 }
 
-/// p - origin[j] for j = 0..link, p the point (x, y) of `link`'s frame, summed from the
-/// relative steps (no cancellation of the base translation).
+/// A point's offsets from the joints that move it: its link's joint and its ancestors', in
+/// ascending order, each with r = p - origin[joint], summed from the relative steps (no
+/// cancellation of the base translation).
 template <class T>
-std::vector<Vec2<T>> point_offsets(const ChainPose<T>& pose, std::size_t link, double x, double y) {
-  std::vector<Vec2<T>> r(link + 1);
-  r[link] = rotate(pose.cos_a[link], pose.sin_a[link], x, y);
-  for (std::size_t j = link; j-- > 0;) {
-    r[j] = {r[j + 1].x + pose.step[j + 1].x, r[j + 1].y + pose.step[j + 1].y};
+struct PointOffsets {
+  std::vector<std::size_t> joints;
+  std::vector<Vec2<T>> r;
+};
+
+/// The offsets of the point (x, y) of `link`'s frame.
+template <class T>
+PointOffsets<T> point_offsets(const ChainPose<T>& pose, std::size_t link, double x, double y) {
+  PointOffsets<T> o;
+  o.joints.push_back(link);
+  o.r.push_back(rotate(pose.cos_a[link], pose.sin_a[link], x, y));
+  for (int child = static_cast<int>(link), p = pose.parent[link]; p != PlanarChain::kBase;
+       child = p, p = pose.parent[p]) {
+    const Vec2<T>& r = o.r.back();
+    o.r.push_back({r.x + pose.step[child].x, r.y + pose.step[child].y});
+    o.joints.push_back(static_cast<std::size_t>(p));
   }
-  return r;
+  std::reverse(o.joints.begin(), o.joints.end());
+  std::reverse(o.r.begin(), o.r.end());
+  return o;
 }
 
 /// Column j of the linear-velocity Jacobian of a point, from its offset r_j = p - origin[j].
@@ -177,12 +210,13 @@ Vec2<T> point_jacobian_column(const PlanarChain& chain, const ChainPose<T>& pose
   return {-offset.y, offset.x};  // z x (p - o_j)
 }
 
-/// Adds J^T f to Q: the generalised force of a world force f at a point with offsets r_j.
+/// Adds J^T f to Q: the generalised force of a world force f at a point with `offsets`.
 template <class T>
 void add_point_force(const PlanarChain& chain, const ChainPose<T>& pose,
-                     const std::vector<Vec2<T>>& offsets, const Vec2<T>& f, std::span<T> Q) {
-  for (std::size_t j = 0; j < offsets.size(); ++j) {
-    const Vec2<T> col = point_jacobian_column(chain, pose, offsets[j], j);
+                     const PointOffsets<T>& offsets, const Vec2<T>& f, std::span<T> Q) {
+  for (std::size_t k = 0; k < offsets.joints.size(); ++k) {
+    const std::size_t j = offsets.joints[k];
+    const Vec2<T> col = point_jacobian_column(chain, pose, offsets.r[k], j);
     Q[j] = Q[j] + (col.x * f.x + col.y * f.y);
   }
 }
@@ -198,10 +232,12 @@ std::vector<T> inverse_dynamics(const PlanarChain& chain, std::span<const T> q,
   // Forward: angular velocity / acceleration, origin acceleration, centre-of-mass acceleration.
   std::vector<T> omega(n), alpha(n);
   std::vector<Vec2<T>> acc(n), com(n), fnet(n);
-  T w_p = T(0.0), a_p = T(0.0);
-  Vec2<T> acc_p{T(0.0), T(0.0)};
   for (std::size_t i = 0; i < n; ++i) {
     const Joint& j = chain.joints[i];
+    const int p = pose.parent[i];
+    const T w_p = p == PlanarChain::kBase ? T(0.0) : omega[p];
+    const T a_p = p == PlanarChain::kBase ? T(0.0) : alpha[p];
+    const Vec2<T> acc_p = p == PlanarChain::kBase ? Vec2<T>{T(0.0), T(0.0)} : acc[p];
     const Vec2<T>& d = pose.step[i];
     // a_i = a_p + alpha_p x d + omega_p x (omega_p x d) (+ prismatic terms)
     Vec2<T> a{acc_p.x - a_p * d.y - w_p * w_p * d.x, acc_p.y + a_p * d.x - w_p * w_p * d.y};
@@ -223,26 +259,35 @@ std::vector<T> inverse_dynamics(const PlanarChain& chain, std::span<const T> q,
     const Vec2<T>& r = com[i];
     const Vec2<T> ac{a.x - al * r.y - w * w * r.x, a.y + al * r.x - w * w * r.y};
     fnet[i] = {L.mass * (ac.x - gravity.x), L.mass * (ac.y - gravity.y)};
-    w_p = w;
-    a_p = al;
-    acc_p = a;
   }
-  // Backward: force F_i and moment M_i (about origin i) that the parent exerts on link i.
-  std::vector<T> tau(n);
-  Vec2<T> F_c{T(0.0), T(0.0)};
-  T M_c = T(0.0);
+  // Backward: force F_k and moment M_k (about origin k) that the parent exerts on link k, its
+  // children's added in turn (a chain's one child in the order a chain's recursion adds it).
+  std::vector<std::vector<std::size_t>> children(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (pose.parent[i] != PlanarChain::kBase) children[pose.parent[i]].push_back(i);
+  }
+  std::vector<T> tau(n), M(n);
+  std::vector<Vec2<T>> F(n);
   for (std::size_t k = n; k-- > 0;) {
     const Link& L = chain.links[k];
-    Vec2<T> F{fnet[k].x + F_c.x, fnet[k].y + F_c.y};
-    T M = L.inertia * alpha[k] + cross(com[k], fnet[k]) + M_c;
-    if (k + 1 < n) M = M + cross(pose.step[k + 1], F_c);
-    if (chain.joints[k].type == JointType::kRevolute) {
-      tau[k] = M;
-    } else {
-      tau[k] = F.x * pose.axis[k].x + F.y * pose.axis[k].y;
+    const std::vector<std::size_t>& kids = children[k];
+    const Vec2<T> F_c = kids.empty() ? Vec2<T>{T(0.0), T(0.0)} : F[kids[0]];
+    const T M_c = kids.empty() ? T(0.0) : M[kids[0]];
+    Vec2<T> Fk{fnet[k].x + F_c.x, fnet[k].y + F_c.y};
+    T Mk = L.inertia * alpha[k] + cross(com[k], fnet[k]) + M_c;
+    if (!kids.empty()) Mk = Mk + cross(pose.step[kids[0]], F_c);
+    for (std::size_t c = 1; c < kids.size(); ++c) {
+      Fk = {Fk.x + F[kids[c]].x, Fk.y + F[kids[c]].y};
+      Mk = Mk + M[kids[c]];
+      Mk = Mk + cross(pose.step[kids[c]], F[kids[c]]);
     }
-    F_c = F;
-    M_c = M;
+    if (chain.joints[k].type == JointType::kRevolute) {
+      tau[k] = Mk;
+    } else {
+      tau[k] = Fk.x * pose.axis[k].x + Fk.y * pose.axis[k].y;
+    }
+    F[k] = Fk;
+    M[k] = Mk;
   }
   return tau;
 }

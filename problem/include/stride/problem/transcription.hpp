@@ -140,7 +140,7 @@ std::vector<double> parameter_vector(const ProblemConfig& config);
 template <class T>
 struct ContactState {
   T gap, slip_velocity;
-  std::vector<Vec2<T>> offsets;
+  PointOffsets<T> offsets;
 };
 
 template <class T>
@@ -148,9 +148,10 @@ ContactState<T> contact_state(const PlanarChain& chain, const ChainPose<T>& pose
                               const ContactPoint& cp, const std::vector<T>& qd) {
   ContactState<T> s{point_position(pose, cp.link, cp.x, cp.y).y, T(0.0),
                     point_offsets(pose, cp.link, cp.x, cp.y)};
-  for (std::size_t j = 0; j <= cp.link; ++j) {
+  for (std::size_t k = 0; k < s.offsets.joints.size(); ++k) {
+    const std::size_t j = s.offsets.joints[k];
     s.slip_velocity =
-        s.slip_velocity + point_jacobian_column(chain, pose, s.offsets[j], j).x * qd[j];
+        s.slip_velocity + point_jacobian_column(chain, pose, s.offsets.r[k], j).x * qd[j];
   }
   return s;
 }

@@ -67,6 +67,7 @@ void ProblemConfig::validate() const {
     require(std::fabs(u_fixed[e]) <= u_max[j], "problem.u_fixed[" + std::to_string(e) + "]",
             u_fixed[e], "|value| <= problem.u_max[" + std::to_string(j) + "] = " + str(u_max[j]));
   }
+  model.check_inertia(q_initial);  // sized above
   const std::vector<double> qf = final_configuration();
   for (std::size_t i = 0; i < n; ++i) {
     const std::string idx = "[" + std::to_string(i) + "]";

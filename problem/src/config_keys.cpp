@@ -275,7 +275,10 @@ std::vector<Key<Link>> make_link_keys() {
            .default_note = "link1, link2, ..."},
           [](auto& l) -> auto& { return l.name; }),
       key<L>(
-          {.name = "mass", .meaning = "mass", .range = left_open(0, 1e9, "kg")},
+          {.name = "mass",
+           .meaning = "mass; 0: a virtual link (a floating base's slides), so long as every "
+                      "joint still moves some mass",
+           .range = closed(0, 1e9, "kg")},
           [](auto& l) -> auto& { return l.mass; }),
       key<L>(
           {.name = "length", .meaning = "length (drawing only)", .range = closed(0, 1e6, "m")},

@@ -121,6 +121,32 @@ std::vector<int> PlanarChain::parent_links() const {
   return parent;
 }
 
+void PlanarChain::check_inertia(std::span<const double> q) const {
+  // Cholesky of B(q): a pivot that vanishes against B's scale is a coordinate that moves no
+  // mass beyond what the coordinates before it already move.
+  const std::size_t n = dof();
+  std::vector<double> B = mass_matrix<double>(*this, q);
+  double scale = 0;
+  for (std::size_t i = 0; i < n; ++i) scale = std::max(scale, std::fabs(B[i * n + i]));
+  for (std::size_t k = 0; k < n; ++k) {
+    double pivot = B[k * n + k];
+    for (std::size_t j = 0; j < k; ++j) pivot -= B[k * n + j] * B[k * n + j];
+    if (!(pivot > 1e-12 * scale)) {
+      throw ConfigError("problem.model.joints[" + std::to_string(k) + "]",
+                        joints[k].coordinate + " moves no mass",
+                        "every joint moving some mass or inertia at q_initial (a massless link "
+                        "needs a massed one beyond it)");
+    }
+    const double d = std::sqrt(pivot);
+    B[k * n + k] = d;
+    for (std::size_t i = k + 1; i < n; ++i) {
+      double v = B[i * n + k];
+      for (std::size_t j = 0; j < k; ++j) v -= B[i * n + j] * B[k * n + j];
+      B[i * n + k] = v / d;
+    }
+  }
+}
+
 PlanarChain prr_chain(double track_height, double carriage_mass, double link_mass,
                       double link_length) {
   PlanarChain c;

@@ -179,7 +179,7 @@ TEST(ConfigReference, EveryKeyHasADefaultOrSaysWhy) {
   }
   EXPECT_NE(md.find("| `problem.N` | an integer in [2, 1000000] | `200` |"), std::string::npos)
       << md;
-  EXPECT_NE(md.find("| `problem.model.links[].mass` | a number in (0, 1e9] (kg) | `1.0` |"),
+  EXPECT_NE(md.find("| `problem.model.links[].mass` | a number in [0, 1e9] (kg) | `1.0` |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| `solver.slsqp.max_eval` | an integer in [1, 2147483647] | `5000` |"),

@@ -55,7 +55,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"problem.u_max[1]", [](ProblemConfig& c) { c.u_max[1] = 0; }},
         BadCase{"problem.q_initial", [](ProblemConfig& c) { c.q_initial.pop_back(); }},
         BadCase{"problem.travel_joint", [](ProblemConfig& c) { c.travel_joint = 7; }},
-        BadCase{"problem.model.links[1].mass", [](ProblemConfig& c) { c.model.links[1].mass = 0; }},
+        BadCase{"problem.model.links[1].mass",
+                [](ProblemConfig& c) { c.model.links[1].mass = -1; }},
+        // Every link of the shank's and thigh's massless: the hip and knee move nothing.
+        BadCase{"problem.model.joints[1]",
+                [](ProblemConfig& c) {
+                  for (std::size_t i : {1u, 2u}) c.model.links[i] = {"l", 0, 0.5, 0, 0, 0};
+                }},
         BadCase{"problem.model.contacts[0].link",
                 [](ProblemConfig& c) { c.model.contacts[0].link = 9; }}),
     [](const auto& info) { return "case" + std::to_string(info.index); });

@@ -244,6 +244,31 @@ TEST(Tree, AParentThatIsNotBeforeItsChildIsRefusedNamingIt) {
   EXPECT_THROW(c.validate(), ConfigError);
 }
 
+TEST(Tree, AFloatingBaseOnMasslessSlidesIsFreeAndABodyOfNoMassIsRefused) {
+  // Two virtual links (mass 0) carry the slides: the free body's x and y forces are then its
+  // whole weight and inertia, its B(q) positive definite.
+  PlanarChain c = two_pendulums_on_a_free_body();
+  c.links[0] = {"slide_x", 0, 0, 0, 0, 0};
+  c.links[1] = {"slide_y", 0, 0, 0, 0, 0};
+  c.validate();
+  const V q{0.1, 0.2, 0.3, 0.4, -0.5, 0.6};
+  EXPECT_NO_THROW(c.check_inertia(q));
+  V zero(6, 0.0);
+  const V tau = inverse_dynamics<double>(c, q, zero, zero, kGravity);
+  double mass = 0;
+  for (const Link& l : c.links) mass += l.mass;
+  EXPECT_NEAR(tau[0], -mass * kGravity.x, 1e-12);
+  EXPECT_NEAR(tau[1], -mass * kGravity.y, 1e-12);
+  // With the pendulum B's thigh massless and nothing beyond it, b1 moves nothing.
+  c.links[4] = {"thigh_b", 0, 0.6, 0.3, 0, 0};
+  try {
+    c.check_inertia(q);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "problem.model.joints[4]");
+  }
+}
+
 TEST(Tree, TheTapedNlpOfATreeHasExactDerivatives) {
   ProblemConfig config = testing::short_cart(6);
   config.model = two_pendulums_on_a_free_body();

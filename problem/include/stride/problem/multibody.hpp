@@ -75,6 +75,9 @@ struct PlanarChain {
   std::vector<std::size_t> actuated_joints() const;
   /// Throws std::invalid_argument naming the field for inconsistent data.
   void validate() const;
+  /// Throws ConfigError naming the first joint that moves no mass at q (B(q) singular there):
+  /// a chain of massless links needs a massed one beyond them.
+  void check_inertia(std::span<const double> q) const;
   bool operator==(const PlanarChain&) const = default;
 };
 

@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libtbb-dev libsuitesparse-dev  # SuiteSparse: AMD orders linalg's factorization
   coinor-libipopt-dev libnlopt-cxx-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libtinyxml2-dev  # tinyxml2: MJCF models
   python3 python3-matplotlib  # the pictures of `stride solve`
   libopenblas0-serial  # BLAS for MUMPS: serial (deterministic), faster than the ATLAS Ceres pulls in
   libadolc-dev libboost-system-dev  # ADOL-C: the AD competitor in bench/ (its .pc needs boost)

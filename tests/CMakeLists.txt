@@ -48,7 +48,8 @@ target_link_libraries(stride_backends_tests PRIVATE stride::backends stride::lin
 # The analysis cache's test reaches its private header.
 target_include_directories(stride_backends_tests PRIVATE ${PROJECT_SOURCE_DIR}/backends/src)
 
-stride_add_test(stride_config_tests config/run_config_test.cpp config/config_reference_test.cpp)
+stride_add_test(stride_config_tests config/run_config_test.cpp config/config_reference_test.cpp
+  config/mjcf_test.cpp)
 target_link_libraries(stride_config_tests PRIVATE stride::config)
 target_compile_definitions(stride_config_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

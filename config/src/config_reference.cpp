@@ -54,9 +54,14 @@ void add_backend_rows(std::vector<ConfigKey>& rows, const std::string& backend) 
 
 std::vector<ConfigKey> make_keys() {
   std::vector<ConfigKey> rows{
-      {"problem.model", "prr, cart_double_pendulum, or a chain map (below)",
-       "the robot: the spec's PRR, a cart with a double pendulum, or a planar chain as data",
-       "prr"}};
+      {"problem.model", "prr, cart_double_pendulum, {mjcf: FILE}, or a tree map (below)",
+       "the robot: the spec's PRR, a cart with a double pendulum, a MuJoCo model, or a planar "
+       "tree as data",
+       "prr"},
+      {"problem.model.mjcf", "an MJCF file, the planar subset (docs/models.md)",
+       "the model read from MuJoCo's format: its bodies, joints, geoms' masses and contacts; its "
+       "joint ranges become q_lower and q_upper, its motors u_max (unless those keys are given)",
+       "(none)"}};
   const problem::PlanarChain chain{};
   add_rows(rows, "problem.model.", problem::chain_keys(), chain);
   add_rows(rows, "problem.model.joints[].", problem::joint_keys(), problem::Joint{});

@@ -9,11 +9,13 @@
 #include <iomanip>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "run_keys.hpp"
 #include "stride/config/key_yaml.hpp"
+#include "stride/config/mjcf.hpp"
 #include "stride/mpc/mpc_keys.hpp"
 #include "stride/problem/config_keys.hpp"
 #include "stride/strategies/registry.hpp"
@@ -80,7 +82,16 @@ void read_problem(const YAML::Node& n, ProblemConfig& c) {
   check_known(n, "problem",
               with(std::vector<std::string>{"model"}, key_names(problem::problem_keys())));
   if (n["model"]) {
-    c.model = read_model(n["model"]);
+    const YAML::Node model = n["model"];
+    std::optional<MjcfModel> mjcf;
+    if (model.IsMap() && model["mjcf"]) {
+      check_known(model, "problem.model", {"mjcf"});
+      if (!model["mjcf"].IsScalar()) bad("problem.model.mjcf", model["mjcf"], "a file name");
+      mjcf = read_mjcf(model["mjcf"].Scalar());
+      c.model = mjcf->chain;
+    } else {
+      c.model = read_model(model);
+    }
     // A new model: sizes of the per-coordinate defaults follow it unless given.
     const std::size_t dof = c.model.dof(), m = c.model.num_actuated();
     if (c.q_initial.size() != dof) c.q_initial.assign(dof, 0.0);
@@ -90,6 +101,11 @@ void read_problem(const YAML::Node& n, ProblemConfig& c) {
     if (c.q_upper.size() != dof) c.q_upper.assign(dof, ProblemConfig::kInf);
     if (c.qd_max.size() != dof) c.qd_max.assign(dof, 20.0);
     if (c.u_max.size() != m) c.u_max.assign(m, 50.0);
+    if (mjcf) {  // the file's ranges and motors, unless the keys below say otherwise
+      c.q_lower = mjcf->q_lower;
+      c.q_upper = mjcf->q_upper;
+      c.u_max = mjcf->u_max;
+    }
   }
   read_keys(n, "problem.", problem::problem_keys(), c);
 }
@@ -274,6 +290,10 @@ void resolve_file_paths(YAML::Node& root, const std::string& config_path) {
     if (p.is_relative()) node = (dir / p).lexically_normal().string();
   };
   resolve(root["warm_start"]);
+  const YAML::Node problem = root["problem"];
+  if (problem && problem.IsMap() && problem["model"] && problem["model"].IsMap()) {
+    resolve(problem["model"]["mjcf"]);
+  }
   if (root["solver"] && root["solver"].IsMap()) resolve(root["solver"]["option_file"]);
 }
 

@@ -314,6 +314,22 @@ std::vector<Key<ContactPoint>> make_contact_point_keys() {
           pair_spec("point", "position in the link frame", "m"),
           [](const P& p) { return pair(p.x, p.y); },
           [](P& p, const KeyValue& v) { unpair(v, p.x, p.y); }),
+      key<P>(
+          {.name = "radius",
+           .meaning = "the point is a sphere's centre: its gap to the ground is its height less "
+                      "this (a capsule's end, a round foot)",
+           .range = closed(0, 1e6, "m"),
+           .optional = true,
+           .hide_absent = true,
+           .default_note = "0 (a point)"},
+          [](const P& p) -> KeyValue {
+            if (p.radius == 0) return std::monostate{};
+            return p.radius;
+          },
+          [](P& p, const KeyValue& v) {
+            const auto* r = std::get_if<double>(&v);
+            p.radius = r ? *r : 0.0;
+          }),
   };
 }
 

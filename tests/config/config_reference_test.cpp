@@ -35,7 +35,7 @@ problem:
       - {name: right_leg, mass: 1, length: 0.7, com: [0.35, 0], inertia: 0.04}
     contacts:
       - {name: left_foot, link: 1, point: [0.7, 0]}
-      - {name: right_foot, link: 2, point: [0.7, 0]}
+      - {name: right_foot, link: 2, point: [0.7, 0], radius: 0.05}
   q_initial: [0, 0.3, -0.3]
   q_lower: [-.inf, -1, -1]
   q_upper: [.inf, 1, 1]
@@ -157,6 +157,7 @@ TEST(ConfigReference, TableNamesExactlyTheKeysTheReaderTakes) {
   // problem.model is a name in most samples and a map in one: both spellings are the key.
   written.erase("problem.model");
   table.erase("problem.model");
+  table.erase("problem.model.mjcf");  // read, never written: the model is written as a tree
   for (const auto& k : written) EXPECT_TRUE(table.count(k)) << "not in the table: " << k;
   for (const auto& k : table) EXPECT_TRUE(written.count(k)) << "the reader never writes: " << k;
 }

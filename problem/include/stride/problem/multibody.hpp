@@ -55,6 +55,9 @@ struct ContactPoint {
   std::string name;
   std::size_t link = 0;
   double x = 0, y = 0;  // in the link frame (m)
+  /// The point is a sphere's centre (a foot's, a capsule's end): its gap is its height less
+  /// this (m).
+  double radius = 0;
   bool operator==(const ContactPoint&) const = default;
 };
 

@@ -148,6 +148,7 @@ ContactState<T> contact_state(const PlanarChain& chain, const ChainPose<T>& pose
                               const ContactPoint& cp, const std::vector<T>& qd) {
   ContactState<T> s{point_position(pose, cp.link, cp.x, cp.y).y, T(0.0),
                     point_offsets(pose, cp.link, cp.x, cp.y)};
+  if (cp.radius != 0) s.gap = s.gap - cp.radius;  // a point contact records no subtraction
   for (std::size_t k = 0; k < s.offsets.joints.size(); ++k) {
     const std::size_t j = s.offsets.joints[k];
     s.slip_velocity =

@@ -136,7 +136,8 @@ TEST(Mjcf, WhatIsOutsideTheSubsetIsRefusedNamingTheElementAndLine) {
     EXPECT_NE(message.find(part), std::string::npos) << message;
   };
   // A 3-D joint axis (MuJoCo's default axis is z).
-  expect(refusal(wrap("<body>\n<joint/>\n<geom size=\"0.1\"/></body>\n")), "t.xml:4: <joint type=\"hinge\" axis=\"0 0 1\">");
+  expect(refusal(wrap("<body>\n<joint/>\n<geom size=\"0.1\"/></body>\n")),
+         "t.xml:4: <joint type=\"hinge\" axis=\"0 0 1\">");
   expect(refusal(wrap("<body>\n<joint type=\"ball\"/>\n<geom size=\"0.1\"/></body>\n")),
          "t.xml:4: <joint type=\"ball\">");
   expect(refusal(wrap("<body>\n<joint axis=\"0 1 0\" damping=\"1\"/>\n</body>\n")),

@@ -103,6 +103,26 @@ TEST(Examples, TheHeelToeWalkerDefinedInYamlSolvesWithBothContacts) {
   EXPECT_EQ(used.problem, asked.problem);
 }
 
+TEST(Examples, TheHopperReadFromMjcfSolvesFromTheNaiveGuessByAuto) {
+  // A floating base and one leg, its model read from examples/hopper.xml beside the
+  // configuration; N = 40, the example's own.
+  const fs::path out = stride::testing::process_dir() / "stride_test_hopper";
+  fs::remove_all(out);
+  std::string output;
+  const int code =
+      run_stride("solve " + quote((kExamples / "hopper.yaml").string()) +
+                     " --strategy auto --quiet --no-pictures --out " + quote(out.string()),
+                 &output);
+  ASSERT_EQ(code, 0) << output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  EXPECT_TRUE(s["converged"].get<bool>());
+  // The saved configuration is the tree itself, and reads without the MJCF file.
+  const RunConfig saved = load_run_config((out / "config.yaml").string(), {});
+  EXPECT_EQ(saved.problem.model.dof(), 6u);
+  EXPECT_EQ(saved.problem.model.joints[4].coordinate, "leg_joint");
+}
+
 TEST(Examples, PrintConfigShowsTheEffectiveConfigurationAndSolvesNothing) {
   std::string output;
   const int code =

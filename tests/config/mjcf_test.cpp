@@ -82,6 +82,20 @@ TEST(Mjcf, TheHopperIsAFloatingBaseWithOneLegAndItsPublishedNumbers) {
   c.check_inertia(q);
 }
 
+TEST(Mjcf, TheWalkerIsATreeOfTwoLegsFromItsTorso) {
+  const MjcfModel m = read_mjcf(std::string(STRIDE_SOURCE_DIR) + "/examples/walker2d.xml");
+  const problem::PlanarChain& c = m.chain;
+  ASSERT_EQ(c.dof(), 9u);
+  EXPECT_EQ(c.parent_links(),
+            (std::vector<int>{problem::PlanarChain::kBase, 0, 1, 2, 3, 4, 2, 6, 7}));
+  EXPECT_EQ(c.joints[6].coordinate, "thigh_left_joint");
+  EXPECT_EQ(m.u_max, std::vector<double>(6, 100.0));
+  ASSERT_EQ(c.contacts.size(), 4u);  // each foot's two end spheres
+  EXPECT_EQ(c.contacts[2].link, 8u);
+  c.validate();
+  c.check_inertia(std::vector<double>(9, 0.0));
+}
+
 TEST(Mjcf, AHingeAboutPlusYTurnsTheOtherWayAndItsRangeIsMirrored) {
   const std::string text = wrap(
       "<body pos=\"0 0 1\"><joint name=\"a\" axis=\"0 1 0\" range=\"-30 60\"/>"

@@ -12,7 +12,7 @@ seconds=${FUZZ_SECONDS:-60}
 cmake -S . -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSTRIDE_SANITIZE=ON -DSTRIDE_BUILD_FUZZERS=ON -DSTRIDE_BUILD_TESTS=OFF \
   -DSTRIDE_BUILD_BENCH=OFF > /dev/null
-fuzzers=(run_config trajectory study_grid compare_suite)
+fuzzers=(run_config trajectory study_grid compare_suite mjcf)
 cmake --build "$build_dir" -j "$(nproc)" --target "${fuzzers[@]/%/_fuzzer}"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/.ci/lsan.supp:print_suppressions=0

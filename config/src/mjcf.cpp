@@ -117,9 +117,9 @@ class Reader {
     std::istringstream in(text);
     std::vector<double> v;
     for (double x = 0; in >> x;) v.push_back(x);
-    if (!in.eof() || (count && v.size() != count)) {
+    if (!in.eof() || (count && v.size() != count) || v.empty()) {
       refuse(e, "<" + std::string(e->Name()) + " " + name + "=\"" + text + "\">",
-             std::to_string(count) + " numbers");
+             count ? std::to_string(count) + " numbers" : std::string("numbers"));
     }
     for (double x : v) {
       if (!std::isfinite(x)) {

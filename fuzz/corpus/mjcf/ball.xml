@@ -1,0 +1,1 @@
+<mujoco><worldbody><body><joint type="ball"/></body></worldbody></mujoco>

@@ -4,8 +4,10 @@
 # 2.22 kg m^2 (inertias about the centres of mass), centres of mass 0.128, 0.163 and 0.2 m from
 # the joint nearer the hip. Here a tree on a floating base at the hip (docs/models.md): two
 # massless slides and the torso's pitch, each leg's femur hanging from the torso (its hip motor
-# acts between the two), a point foot at each tibia's end. It travels 1 m in 2 s on level
-# ground and stops, its hip's height and the torso's pitch within a box at the end.
+# acts between the two), a point foot at each tibia's end. It walks: one gait cycle of 1 m in
+# 1.6 s on level ground (problem.periodic: the state at the end is the state at the start, 1 m
+# further on), its torso upright (|pitch| <= 0.3 rad) and its hip at most 0.1 m below the
+# start's.
 #   stride solve examples/five-link-biped.yaml --strategy auto --out out/biped
 problem:
   model:
@@ -29,13 +31,12 @@ problem:
       - {name: foot_a, link: 4, point: [0.4, 0]}
       - {name: foot_b, link: 6, point: [0.4, 0]}
   N: 40
-  T: 2.0
+  T: 1.6
   distance: 1.0
   slope: 0.0
   travel_joint: 0
   q_initial: [0, -0.027, 0, 0.25, 0, -0.25, 0]
-  q_lower: [-.inf, -.inf, -1, -1.5, -2.5, -1.5, -2.5]
-  q_upper: [.inf, .inf, 1, 1.5, 0, 1.5, 0]
-  q_final_tolerance: [0, 0.05, 0.1, .inf, .inf, .inf, .inf]
-  qd_final_tolerance: [0.05, .inf, .inf, .inf, .inf, .inf, .inf]
+  q_lower: [-.inf, -0.1, -0.3, -1.5, -2.5, -1.5, -2.5]
+  q_upper: [.inf, .inf, 0.3, 1.5, 0, 1.5, 0]
   u_max: [200, 200, 200, 200]
+  periodic: true

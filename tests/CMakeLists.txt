@@ -34,6 +34,7 @@ stride_add_test(stride_problem_tests
   problem/contact_test.cpp
   problem/multibody_test.cpp
   problem/tree_dynamics_test.cpp
+  problem/periodic_test.cpp
   problem/transcription_test.cpp
   problem/least_squares_test.cpp
   problem/final_cost_test.cpp
@@ -58,8 +59,9 @@ stride_add_test(stride_compare_tests compare/run_test.cpp compare/suite_test.cpp
 target_link_libraries(stride_compare_tests PRIVATE stride::compare)
 target_compile_definitions(stride_compare_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-stride_add_test(stride_io_tests io/summary_test.cpp io/mpc_run_test.cpp)
+stride_add_test(stride_io_tests io/summary_test.cpp io/mpc_run_test.cpp io/stick_figure_test.cpp)
 target_link_libraries(stride_io_tests PRIVATE stride::io)
+target_compile_definitions(stride_io_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 stride_add_test(stride_study_tests study/runner_test.cpp study/cell_result_test.cpp)
 target_link_libraries(stride_study_tests PRIVATE stride::study)

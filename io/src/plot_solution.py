@@ -12,6 +12,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402 (matplotlib's own dependency)
 
 
 def read_csv(path):
@@ -34,7 +35,12 @@ def main(out):
     u_names = [c for c in rest if c.startswith("u")]
     f_names = [c for c in rest if not c.startswith("u")]
 
-    fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
+    fig = plt.figure(figsize=(11, 8.2))
+    grid = fig.add_gridspec(3, 2, height_ratios=[3, 3, 1.1])
+    ax = [[fig.add_subplot(grid[r, c]) for c in range(2)] for r in range(2)]
+    for a in [ax[0][1], ax[1][0], ax[1][1]]:
+        a.sharex(ax[0][0])
+    ax = np.array(ax)
     for name in q_names:
         ax[0, 0].plot(t, col[name], label=name)
     ax[0, 0].set_title("configuration q (m, rad)")
@@ -50,8 +56,27 @@ def main(out):
     for a in ax.flat:
         a.grid(alpha=0.3)
         a.legend(loc="best", fontsize=8)
-    for a in ax[1]:
-        a.set_xlabel("t (s)")
+    # The gait: when each contact carries load (fn above 1 % of the largest normal force).
+    phases = fig.add_subplot(grid[2, :], sharex=ax[0, 0])
+    normal = [c for c in f_names if c.startswith("fn")]
+    peak = max([max(col[c]) for c in normal] + [0.0])
+    for row, name in enumerate(normal):
+        loaded = [v > 0.01 * peak for v in col[name]]
+        spans, start = [], None
+        for k, on in enumerate(loaded + [False]):
+            if on and start is None:
+                start = k
+            elif not on and start is not None:
+                end = t[k] if k < len(t) else t[-1]
+                spans.append((t[start], end - t[start]))
+                start = None
+        phases.broken_barh(spans, (row - 0.35, 0.7), color="tab:brown")
+    phases.set_yticks(range(len(normal)))
+    phases.set_yticklabels([c[2:].lstrip("_") or c for c in normal], fontsize=8)
+    phases.set_ylim(-0.6, len(normal) - 0.4)
+    phases.set_title("stance: fn above 1 % of its peak", fontsize=9)
+    phases.set_xlabel("t (s)")
+    phases.grid(alpha=0.3, axis="x")
     status = summary["status"]
     fig.suptitle(
         f"stride: {summary['problem']}  N = {summary['parameters']['N']}, "
@@ -63,6 +88,8 @@ def main(out):
 
     sk_header, sk = read_csv(os.path.join(out, "skeleton.csv"))
     chain = summary["model"]["chain_points"]
+    # The pairs of points the figure joins; a summary written before trees has the polyline.
+    segments = summary["model"].get("segments") or [[i, i + 1] for i in range(chain - 1)]
     c, s = math.cos(slope), math.sin(slope)
 
     def world(x, y):
@@ -78,7 +105,8 @@ def main(out):
         if not (first or last or k % every == 0):
             continue
         color, width, z = ("tab:blue", 2.5, 3) if first else (("tab:red", 2.5, 3) if last else ("0.6", 1, 1))
-        ax.plot([p[0] for p in pts[:chain]], [p[1] for p in pts[:chain]], color=color, lw=width, zorder=z)
+        for a, b in segments:
+            ax.plot([pts[a][0], pts[b][0]], [pts[a][1], pts[b][1]], color=color, lw=width, zorder=z)
         for p in pts[chain:]:
             ax.plot(p[0], p[1], "o", color=color, ms=3 if not (first or last) else 5, zorder=z)
     lo, hi = min(xs_all) - 0.3, max(xs_all) + 0.3

@@ -46,7 +46,9 @@ nlohmann::json parameters_json(const problem::ProblemConfig& c) {
       at = &(*at)[name.substr(0, dot)];
       name.erase(0, dot + 1);
     }
-    (*at)[name] = json_value(k.get(c));
+    const problem::KeyValue v = k.get(c);
+    const bool absent_flag = k.kind == problem::ValueKind::kFlag && v.index() == 0;
+    (*at)[name] = absent_flag ? nlohmann::json(false) : json_value(v);
   }
   j["q_final"] = c.final_configuration();
   j["h"] = c.step();
@@ -126,7 +128,9 @@ SolveSummary solve_summary(problem::CollocationNlp& nlp, const RunConfig& rc,
   s.parameters = parameters_json(pc);
   s.solver = {rc.backend, option_json(rc.backend_options()), rc.option_file};
   s.warm_start = warm_start;
-  s.model = {pc.model.dof(), pc.model.num_actuated(), pc.model.contacts.size(), pc.model.dof() + 1};
+  const StickFigure figure = stick_figure(pc.model);
+  s.model = {pc.model.dof(), pc.model.num_actuated(), pc.model.contacts.size(), figure.body_points,
+             figure.segments};
   s.outputs = {"summary.json",   "trajectory.csv", "skeleton.csv",
                "animation.html", "trajectory.png", "frames.png"};
   return s;

@@ -60,6 +60,7 @@ void fields(S& s, F&& f) {
   f("actuated", s.actuated);
   f("contacts", s.contacts);
   f("chain_points", s.chain_points);
+  f("segments", s.segments);
 }
 
 template <class S, class F>

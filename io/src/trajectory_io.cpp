@@ -19,14 +19,32 @@ using problem::ConfigError;
 using problem::control_name;
 using problem::rate_name;
 
-/// Stick-figure points of one configuration: link origins, the last link's tip, contacts.
+/// Whether the model names a parent anywhere (a tree); a chain is drawn as it always was.
+bool is_tree(const problem::PlanarChain& chain) {
+  return std::any_of(chain.joints.begin(), chain.joints.end(),
+                     [](const problem::Joint& j) { return !j.parent.empty(); });
+}
+
+/// The links whose tips the figure has (see stick_figure): a chain's last, a tree's every link
+/// of some length.
+std::vector<std::size_t> tip_links(const problem::PlanarChain& chain) {
+  if (!is_tree(chain)) return {chain.dof() - 1};
+  std::vector<std::size_t> links;
+  for (std::size_t i = 0; i < chain.dof(); ++i) {
+    if (chain.links[i].length > 0) links.push_back(i);
+  }
+  return links;
+}
+
+/// Stick-figure points of one configuration: link origins, tips (tip_links), contacts.
 std::vector<problem::Vec2<double>> skeleton(const problem::PlanarChain& chain,
                                             std::span<const double> q) {
   const auto pose = problem::chain_pose<double>(chain, q);
   std::vector<problem::Vec2<double>> pts;
   for (std::size_t i = 0; i < chain.dof(); ++i) pts.push_back(pose.origin[i]);
-  const std::size_t last = chain.dof() - 1;
-  pts.push_back(problem::point_position(pose, last, chain.links[last].length, 0.0));
+  for (const std::size_t i : tip_links(chain)) {
+    pts.push_back(problem::point_position(pose, i, chain.links[i].length, 0.0));
+  }
   for (const auto& c : chain.contacts)
     pts.push_back(problem::point_position(pose, c.link, c.x, c.y));
   return pts;
@@ -221,6 +239,36 @@ strategies::StartPoint parse_trajectory(std::istream& in, const std::string& nam
   return {from, std::move(xf)};
 }
 
+StickFigure stick_figure(const problem::PlanarChain& chain) {
+  const std::size_t n = chain.dof();
+  const std::vector<std::size_t> tips = tip_links(chain);
+  StickFigure f;
+  f.body_points = n + tips.size();
+  if (!is_tree(chain)) {  // the polyline through the origins to the last tip
+    for (std::size_t i = 0; i < n; ++i) f.segments.push_back({i, i + 1});
+    return f;
+  }
+  // A tree: each link from its parent's origin (a massless parent, a floating base's slide, is
+  // a point, not a bone), along its length to its tip, and a link of no length to its contacts
+  // (an MJCF foot, its geoms' ends).
+  const std::vector<int> parent = chain.parent_links();
+  const auto bone = [&](std::size_t i) {
+    return chain.links[i].mass > 0 || chain.links[i].length > 0;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const int p = parent[i];
+    if (p != problem::PlanarChain::kBase && bone(static_cast<std::size_t>(p)) && bone(i)) {
+      f.segments.push_back({static_cast<std::size_t>(p), i});
+    }
+  }
+  for (std::size_t t = 0; t < tips.size(); ++t) f.segments.push_back({tips[t], n + t});
+  for (std::size_t c = 0; c < chain.contacts.size(); ++c) {
+    const std::size_t link = chain.contacts[c].link;
+    if (chain.links[link].length == 0) f.segments.push_back({link, f.body_points + c});
+  }
+  return f;
+}
+
 void write_skeleton(const std::string& path, const problem::CollocationNlp& nlp,
                     std::span<const double> x) {
   const auto& L = nlp.layout();
@@ -264,7 +312,13 @@ void write_animation(const std::string& path, const problem::PlanarChain& chain,
     frames << "]";
   }
   frames << "]";
-  const std::size_t chain_points = chain.dof() + 1;  // link origins, the last tip
+  const StickFigure figure = stick_figure(chain);
+  std::ostringstream segments;
+  segments << "[";
+  for (std::size_t e = 0; e < figure.segments.size(); ++e) {
+    segments << (e ? "," : "") << figure.segments[e][0] << "," << figure.segments[e][1];
+  }
+  segments << "]";
   std::ofstream out(path);
   out << R"(<!doctype html><html><head><meta charset="utf-8"><title>stride: gait</title>
 <style>body{font-family:sans-serif;margin:1em}canvas{border:1px solid #ccc}</style></head><body>
@@ -272,8 +326,8 @@ void write_animation(const std::string& path, const problem::PlanarChain& chain,
       << title << R"( (animation)</h3><canvas id="c" width="900" height="380"></canvas>
 <div><button id="p">pause</button> <span id="t"></span></div><script>
 const F=)"
-      << frames.str() << ";\nconst SLOPE=" << slope << ", DT=" << dt << ", CHAIN=" << chain_points
-      << ";\n"
+      << frames.str() << ";\nconst SLOPE=" << slope << ", DT=" << dt << ", SEG=" << segments.str()
+      << ", BODY=" << figure.body_points << ";\n"
       << R"(const cv=document.getElementById('c'),g=cv.getContext('2d');
 let xs=[],ys=[];F.forEach(f=>{for(let i=0;i<f.length;i+=2){xs.push(f[i]);ys.push(f[i+1]);}});
 const rot=(x,y)=>[x*Math.cos(SLOPE)-y*Math.sin(SLOPE),x*Math.sin(SLOPE)+y*Math.cos(SLOPE)];
@@ -285,8 +339,9 @@ let k=0,run=true;document.getElementById('p').onclick=()=>{run=!run;};
 function draw(){g.clearRect(0,0,cv.width,cv.height);g.strokeStyle='#8a6';g.lineWidth=3;g.beginPath();
 let a=P(x0/Math.cos(SLOPE)-1,0),b=P(x1/Math.cos(SLOPE)+1,0);g.moveTo(...a);g.lineTo(...b);g.stroke();
 const f=F[k];g.strokeStyle='#234';g.lineWidth=4;g.beginPath();
-for(let i=0;i<CHAIN;i++){const p=P(f[2*i],f[2*i+1]);i?g.lineTo(...p):g.moveTo(...p);}g.stroke();
-g.fillStyle='#c33';for(let i=CHAIN;i<f.length/2;i++){const p=P(f[2*i],f[2*i+1]);g.beginPath();
+for(let e=0;e<SEG.length;e+=2){g.moveTo(...P(f[2*SEG[e]],f[2*SEG[e]+1]));
+g.lineTo(...P(f[2*SEG[e+1]],f[2*SEG[e+1]+1]));}g.stroke();
+g.fillStyle='#c33';for(let i=BODY;i<f.length/2;i++){const p=P(f[2*i],f[2*i+1]);g.beginPath();
 g.arc(p[0],p[1],5,0,7);g.fill();}document.getElementById('t').textContent='t = '+(k*DT).toFixed(2)+' s';
 if(run)k=(k+1)%F.length;}setInterval(draw,DT*1000);</script></body></html>
 )";

@@ -499,6 +499,11 @@ std::vector<std::string> option_warnings(const problem::ProblemConfig& task, con
 }  // namespace
 
 std::vector<std::string> check_options(const problem::ProblemConfig& task, const MpcOptions& o) {
+  if (task.periodic) {
+    // A receding horizon ends inside the task, where a cycle's end means nothing.
+    throw problem::ConfigError("problem.periodic", "true",
+                               "false for stride mpc (a controller drives travel-and-stop tasks)");
+  }
   check_timing(task, o);
   check_gains(o);
   check_lists(task, o);

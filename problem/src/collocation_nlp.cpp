@@ -57,6 +57,28 @@ ad::StageBlock final_cost_block(const Layout& layout, std::size_t first_paramete
   return block;
 }
 
+ad::StageBlock periodic_block(const Layout& layout) {
+  const std::size_t n = layout.dof();
+  // Inputs: the first node's (q, qd), then the last's; outputs: last minus first, entry by
+  // entry (linear: nothing in the Hessian).
+  auto tape = std::make_shared<ad::Tape>(
+      ad::record(4 * n, 0, [&](const std::vector<Var>& z, const std::vector<Var>&) {
+        std::vector<Var> rows;
+        for (std::size_t i = 0; i < 2 * n; ++i) rows.push_back(z[2 * n + i] - z[i]);
+        return rows;
+      }));
+  ad::StageBlock block{tape, 1, {}, {}, {}};
+  for (const std::size_t k : {std::size_t{0}, layout.intervals()}) {
+    for (std::size_t i = 0; i < 2 * n; ++i) {
+      block.input_map.push_back(static_cast<std::uint32_t>(layout.q(k, i)));
+    }
+  }
+  for (std::size_t r = 0; r < 2 * n; ++r) {
+    block.output_map.push_back(static_cast<std::int64_t>(1 + layout.periodic_q_row(r)));
+  }
+  return block;
+}
+
 CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_options)
     : config_(std::move(config)), layout_((config_.validate(), Layout(config_))) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -103,6 +125,7 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
     blocks.push_back(final_cost_block(layout_, np, false));
     blocks.back().output_map.push_back(0);
   }
+  if (layout_.periodic()) blocks.push_back(periodic_block(layout_));
   batch_ =
       std::make_unique<ad::BatchFunction>(layout_.num_variables(), 1 + layout_.num_constraints(),
                                           params_.size(), std::move(blocks), batch_options);
@@ -134,6 +157,10 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
       const std::string& q = chain.joints[i].coordinate;
       var_names_[layout_.q(k, i)] = q + at;
       var_names_[layout_.qd(k, i)] = rate_name(q) + at;
+      if (k == N && layout_.periodic()) {
+        con_names_[layout_.periodic_q_row(i)] = "periodic_" + q;
+        con_names_[layout_.periodic_qd_row(i)] = "periodic_" + rate_name(q);
+      }
       if (k < N) {
         con_names_[layout_.kinematic_row(k, i)] = "kin_" + q + at;
         con_names_[layout_.dynamic_row(k, i)] = "dyn_" + q + at;
@@ -153,7 +180,8 @@ CollocationNlp::CollocationNlp(ProblemConfig config, ad::BatchOptions batch_opti
 }
 
 bool CollocationNlp::same_recording(const ProblemConfig& a, const ProblemConfig& b) {
-  return a.model == b.model && a.N == b.N && a.has_final_cost() == b.has_final_cost();
+  return a.model == b.model && a.N == b.N && a.has_final_cost() == b.has_final_cost() &&
+         a.periodic == b.periodic;
 }
 
 void CollocationNlp::reconfigure(ProblemConfig config) {
@@ -185,7 +213,8 @@ void CollocationNlp::apply_configuration() {
   const std::size_t n = layout_.dof(), m = layout_.actuated(), c = layout_.contacts();
   const std::size_t N = layout_.intervals();
   // Bounds: joint, speed, torque limits; fixed initial and final states (or a box around the
-  // final one) and fixed first controls; fn >= fn_min.
+  // final one; a periodic problem: only the travelling coordinate's first value, its boundary
+  // rows tie the rest) and fixed first controls; fn >= fn_min.
   const double inf = ProblemConfig::kInf;
   x_lower_.assign(layout_.num_variables(), -inf);
   x_upper_.assign(layout_.num_variables(), inf);
@@ -197,8 +226,10 @@ void CollocationNlp::apply_configuration() {
     for (std::size_t i = 0; i < n; ++i) {
       double ql = config_.q_lower[i], qu = config_.q_upper[i];
       double vl = -config_.qd_max[i], vu = config_.qd_max[i];
-      if (k == 0) ql = qu = config_.q_initial[i], vl = vu = config_.qd_initial[i];
-      if (k == N) {
+      const bool periodic = layout_.periodic();
+      if (k == 0 && (!periodic || i == config_.travel_joint)) ql = qu = config_.q_initial[i];
+      if (k == 0 && !periodic) vl = vu = config_.qd_initial[i];
+      if (k == N && !periodic) {
         ql = std::max(ql, qf[i] - q_tol[i]), qu = std::min(qu, qf[i] + q_tol[i]);
         vl = std::max(vl, config_.qd_final[i] - qd_tol[i]);
         vu = std::min(vu, config_.qd_final[i] + qd_tol[i]);
@@ -217,6 +248,7 @@ void CollocationNlp::apply_configuration() {
     for (std::size_t a = 0; a < c; ++a) x_lower_[layout_.fn(k, a)] = config_.fn_min;
   }
   g_bound_.assign(layout_.num_constraints(), 0.0);
+  if (layout_.periodic()) g_bound_[layout_.periodic_q_row(config_.travel_joint)] = config_.distance;
   x0_ = naive_guess(config_);
 }
 

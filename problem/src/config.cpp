@@ -26,6 +26,26 @@ void require_size(const std::string& key, std::size_t got, std::size_t want, con
   }
 }
 
+/// A periodic problem's end is its beginning: the keys that set an end of their own are
+/// refused rather than dropped.
+void check_periodic(const ProblemConfig& c) {
+  const char* why = "absent (problem.periodic ties the final state to the initial one)";
+  const auto refuse_given = [&](const auto& value, const char* key) {
+    if (value) throw ConfigError(std::string("problem.") + key, "given", why);
+  };
+  refuse_given(c.q_final, "q_final");
+  refuse_given(c.q_final_tolerance, "q_final_tolerance");
+  refuse_given(c.qd_final_tolerance, "qd_final_tolerance");
+  refuse_given(c.q_final_weight, "q_final_weight");
+  refuse_given(c.qd_final_weight, "qd_final_weight");
+  for (std::size_t i = 0; i < c.qd_final.size(); ++i) {
+    require(c.qd_final[i] == 0.0, "problem.qd_final[" + std::to_string(i) + "]", c.qd_final[i],
+            "0 (problem.periodic: qd(T) = qd(0), both free)");
+    require(c.qd_initial[i] == 0.0, "problem.qd_initial[" + std::to_string(i) + "]",
+            c.qd_initial[i], "0 (problem.periodic: qd(0) is free, the guess starts at rest)");
+  }
+}
+
 }  // namespace
 
 ConfigError::ConfigError(std::string key, std::string value, std::string allowed)
@@ -67,6 +87,7 @@ void ProblemConfig::validate() const {
     require(std::fabs(u_fixed[e]) <= u_max[j], "problem.u_fixed[" + std::to_string(e) + "]",
             u_fixed[e], "|value| <= problem.u_max[" + std::to_string(j) + "] = " + str(u_max[j]));
   }
+  if (periodic) check_periodic(*this);
   model.check_inertia(q_initial);  // sized above
   const std::vector<double> qf = final_configuration();
   for (std::size_t i = 0; i < n; ++i) {

@@ -171,6 +171,19 @@ std::vector<Key<ProblemConfig>> make_problem_keys() {
            .range = at_least(0, "N")},
           [](auto& c) -> auto& { return c.fn_min; }),
       key<C>(
+          {.name = "periodic",
+           .kind = K::kFlag,
+           .meaning = "a gait cycle in place of travel-and-stop: q(T) = q(0) but travel_joint "
+                      "moved by distance, qd(T) = qd(0); the initial state free but "
+                      "travel_joint",
+           .optional = true,
+           .hide_absent = true,
+           .default_note = "false"},
+          [](const C& c) -> KeyValue { return c.periodic ? KeyValue{true} : KeyValue{}; },
+          [](C& c, const KeyValue& v) {
+            c.periodic = std::holds_alternative<bool>(v) && std::get<bool>(v);
+          }),
+      key<C>(
           {.name = "u_fixed",
            .kind = K::kNumbers,
            .meaning = "the controls of the first intervals, fixed: interval 0's u, then "

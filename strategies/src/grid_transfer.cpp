@@ -63,6 +63,11 @@ std::vector<double> interpolate_constraints(const Layout& from, std::span<const 
     const std::size_t j = std::min(static_cast<std::size_t>(mid), from.intervals() - 1);
     for (std::size_t r = 0; r < cps; ++r) out[k * cps + r] = lambda[j * cps + r];
   }
+  // A periodic problem's boundary rows do not depend on the grid: taken as they are.
+  if (from.periodic() && to.periodic()) {
+    std::copy(lambda.begin() + static_cast<std::ptrdiff_t>(from.stage_constraints()), lambda.end(),
+              out.begin() + static_cast<std::ptrdiff_t>(to.stage_constraints()));
+  }
   return out;
 }
 
@@ -73,7 +78,7 @@ void rescale_multipliers(const Layout& layout, double ratio, std::span<double> l
         " multipliers for " + std::to_string(layout.num_constraints()) + " constraints");
   }
   const std::size_t per_stage = layout.constraints_per_stage(), defects = 2 * layout.dof();
-  for (std::size_t r = 0; r < lambda.size(); ++r) {
+  for (std::size_t r = 0; r < layout.stage_constraints(); ++r) {
     if (r % per_stage >= defects) lambda[r] *= ratio;
   }
 }

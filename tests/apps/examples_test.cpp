@@ -3,11 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "run_command.hpp"
 #include "stride/config/run_config.hpp"
@@ -103,9 +106,9 @@ TEST(Examples, TheHeelToeWalkerDefinedInYamlSolvesWithBothContacts) {
   EXPECT_EQ(used.problem, asked.problem);
 }
 
-TEST(Examples, TheHopperReadFromMjcfSolvesFromTheNaiveGuessByAuto) {
+TEST(Examples, TheHopperReadFromMjcfHopsACycleSolvedFromTheNaiveGuessByAuto) {
   // A floating base and one leg, its model read from examples/hopper.xml beside the
-  // configuration; N = 40, the example's own.
+  // configuration; N = 40, the example's own; a periodic cycle.
   const fs::path out = stride::testing::process_dir() / "stride_test_hopper";
   fs::remove_all(out);
   std::string output;
@@ -121,6 +124,47 @@ TEST(Examples, TheHopperReadFromMjcfSolvesFromTheNaiveGuessByAuto) {
   const RunConfig saved = load_run_config((out / "config.yaml").string(), {});
   EXPECT_EQ(saved.problem.model.dof(), 6u);
   EXPECT_EQ(saved.problem.model.joints[4].coordinate, "leg_joint");
+  EXPECT_TRUE(saved.problem.periodic);
+
+  // It hops: on some nodes no contact carries load (every fn below 1 % of the peak), on others
+  // the foot pushes; and the cycle closes: the last node is the first, 1 m further on.
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  std::vector<std::size_t> fn;
+  {
+    std::stringstream ss(header);
+    std::size_t i = 0;
+    for (std::string name; std::getline(ss, name, ','); ++i) {
+      if (name.rfind("fn", 0) == 0) fn.push_back(i);
+    }
+  }
+  ASSERT_EQ(fn.size(), 2u);  // the foot capsule's two ends
+  std::vector<std::vector<double>> rows;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string field; std::getline(ss, field, ',');) v.push_back(std::stod(field));
+    rows.push_back(v);
+  }
+  ASSERT_EQ(rows.size(), 41u);
+  double peak = 0;
+  for (const auto& r : rows) {
+    for (const std::size_t i : fn) peak = std::max(peak, r[i]);
+  }
+  int flight = 0, stance = 0;
+  for (std::size_t k = 0; k + 1 < rows.size(); ++k) {  // the last row repeats interval N-1's
+    double most = 0;
+    for (const std::size_t i : fn) most = std::max(most, rows[k][i]);
+    flight += most < 0.01 * peak;
+    stance += most > 20.0;  // beyond f0, the force at zero gap
+  }
+  EXPECT_GT(flight, 0);
+  EXPECT_GT(stance, 0);
+  for (std::size_t i = 1; i <= 12; ++i) {
+    const double moved = i == 1 ? 1.0 : 0.0;  // rootx travels 1 m
+    EXPECT_NEAR(rows.back()[i] - rows.front()[i], moved, 1e-6) << header;
+  }
 }
 
 TEST(Examples, PrintConfigShowsTheEffectiveConfigurationAndSolvesNothing) {

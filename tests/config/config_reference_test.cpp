@@ -21,7 +21,7 @@ using problem::ConfigError;
 
 namespace {
 
-// A tree: two legs from one body (the second names its parent).
+// A tree: two legs from one body (the second names its parent), walking a gait cycle.
 const char* kTree = R"(
 problem:
   model:
@@ -40,6 +40,7 @@ problem:
   q_lower: [-.inf, -1, -1]
   q_upper: [.inf, 1, 1]
   u_max: [30, 30]
+  periodic: true
 )";
 
 const char* kChain = R"(

@@ -369,6 +369,17 @@ TEST(Controller, ALoopOfAUsersOwnDrivesItAsTheClosedLoopDoes) {
                std::invalid_argument);
 }
 
+TEST(Controller, RefusesAGaitCycleAsItsTaskNamingTheKey) {
+  problem::ProblemConfig task = short_task();
+  task.periodic = true;
+  try {
+    check_options(task, short_options());
+    FAIL() << "accepted";
+  } catch (const problem::ConfigError& e) {
+    EXPECT_EQ(e.key(), "problem.periodic");
+  }
+}
+
 TEST(Controller, RefusesSettingsItCannotCarryOutNamingTheKeyAndWarnsOfDoubtfulOnes) {
   const problem::ProblemConfig task = short_task();
   const auto refused_key = [&](const MpcOptions& o) { return testing::refused_key(task, o); };

@@ -104,5 +104,25 @@ TEST(GridTransfer, RescaledMultipliersKeepTheDefectRowsAndScaleTheContactRows) {
   EXPECT_THROW(rescale_multipliers(L, 0.5, short_lambda), std::invalid_argument);
 }
 
+TEST(GridTransfer, APeriodicProblemsBoundaryMultipliersMoveAsTheyAreAndAreNotRescaled) {
+  const Layout coarse(3, 2, 1, 7, true), fine(3, 2, 1, 20, true);
+  std::vector<double> lambda(coarse.num_constraints());
+  for (std::size_t r = 0; r < lambda.size(); ++r) lambda[r] = 1.0 + static_cast<double>(r);
+  const std::vector<double> moved = interpolate_constraints(coarse, lambda, fine);
+  ASSERT_EQ(moved.size(), fine.num_constraints());
+  for (std::size_t r = 0; r < coarse.boundary_rows(); ++r) {
+    EXPECT_EQ(moved[fine.stage_constraints() + r], lambda[coarse.stage_constraints() + r]) << r;
+  }
+  std::vector<double> scaled = lambda;
+  rescale_multipliers(coarse, 0.5, scaled);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(scaled[coarse.periodic_q_row(i)], lambda[coarse.periodic_q_row(i)]);
+    EXPECT_EQ(scaled[coarse.periodic_qd_row(i)], lambda[coarse.periodic_qd_row(i)]);
+  }
+  // Onto a travel-and-stop grid the boundary rows have nowhere to go.
+  EXPECT_EQ(interpolate_constraints(coarse, lambda, Layout(3, 2, 1, 20)).size(),
+            Layout(3, 2, 1, 20).num_constraints());
+}
+
 }  // namespace
 }  // namespace stride::strategies

@@ -5,6 +5,7 @@
 // key a summary of an earlier stride lacks keeps its default, so old outputs stay readable; a
 // summary without a status is not one (nlohmann::json::exception).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -73,7 +74,11 @@ struct SolveSummary {
   } solver;
   std::string warm_start;
   struct Model {
+    /// chain_points: the skeleton's points before the contacts (io::StickFigure::body_points);
+    /// segments: the pairs of skeleton points the figure joins (absent: written before trees,
+    /// the polyline through the chain_points).
     std::size_t dof = 0, actuated = 0, contacts = 0, chain_points = 0;
+    std::optional<std::vector<std::array<std::size_t, 2>>> segments = {};
   } model;
   std::vector<std::string> outputs;
   /// The pictures not drawn and why (absent: all drawn).

@@ -6,6 +6,7 @@
 // writes CSV: CRLF line ends (RFC 4180, Python's csv module) and a UTF-8 byte order mark are
 // accepted.
 
+#include <array>
 #include <istream>
 #include <string>
 #include <vector>
@@ -33,8 +34,17 @@ strategies::StartPoint read_trajectory(const std::string& path, const problem::P
 strategies::StartPoint parse_trajectory(std::istream& in, const std::string& name,
                                         const problem::PlanarChain& model, double horizon = 0);
 
-/// skeleton.csv: world points of the stick figure per node (link origins, the last link's tip,
-/// the contact points), for the pictures.
+/// How a model is drawn: skeleton.csv's points are the link origins, then the tips of the
+/// links the figure draws to their length (a chain's last link; a tree's every link of some
+/// length), then the contact points; `body_points` counts all but the contacts. `segments`
+/// join pairs of them (a chain: the polyline through its origins to the last tip).
+struct StickFigure {
+  std::size_t body_points = 0;
+  std::vector<std::array<std::size_t, 2>> segments;
+};
+StickFigure stick_figure(const problem::PlanarChain& chain);
+
+/// skeleton.csv: world points of the stick figure per node (stick_figure), for the pictures.
 void write_skeleton(const std::string& path, const problem::CollocationNlp& nlp,
                     std::span<const double> x);
 /// A self-contained HTML page animating the skeleton.

@@ -90,6 +90,10 @@ class CollocationNlp final : public Nlp {
 /// final_cost_function or with `residuals` the 2n final_cost_residuals, is for the caller to map.
 ad::StageBlock final_cost_block(const Layout& layout, std::size_t first_parameter, bool residuals);
 
+/// A periodic problem's boundary rows (Layout::periodic_q_row, periodic_qd_row) as a block of
+/// one stage: the last node's (q, qd) less the first's, mapped to its rows.
+ad::StageBlock periodic_block(const Layout& layout);
+
 /// The recordings of a run, one per model and grid: each stage of a strategy, and the app that
 /// writes the stages' outputs, reconfigures the recording of its grid
 /// (CollocationNlp::same_recording) instead of recording it again. A reference from get() is

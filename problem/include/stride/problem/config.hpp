@@ -72,6 +72,12 @@ struct ProblemConfig {
   /// multiple of the actuated joints, at most N intervals). Why: a controller's plan takes over
   /// after its solve, and until then the plant gets the controls already sent (mpc/).
   std::vector<double> u_fixed{};
+  /// A gait cycle instead of travel-and-stop: the final state equals the initial one but for
+  /// travel_joint, moved by distance (q(T) - q(0) = distance on it, qd(T) = qd(0)); the initial
+  /// state is free within the bounds but for travel_joint, held at q_initial's (q_initial is
+  /// then the guess's pose). Why: a walk is a cycle repeated; travel-and-stop lets a walker
+  /// shuffle to a stop, a cycle must carry every foot forward and come back to where it began.
+  bool periodic = false;
 
   std::vector<double> final_configuration() const;
   /// Whether J has the final-state cost (q_final_weight or qd_final_weight given).

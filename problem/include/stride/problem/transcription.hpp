@@ -5,7 +5,8 @@
 // Decision vector, stage by stage (k = 0..N-1), then the final node:
 //   (q[k] (n), qd[k] (n), u[k] (m), fC[k] = (ft, fn) per contact (2c)), ..., q[N], qd[N]
 // so nu = 2n(N+1) + (m+2c)N. Constraints, stage by stage: n kinematic defects (5), n dynamic
-// defects (6), then for each contact the normal and the tangential contact law.
+// defects (6), then for each contact the normal and the tangential contact law; a periodic
+// problem adds its 2n boundary rows after the stages' (q(T) - q(0), then qd(T) - qd(0)).
 //
 // Speed by structure: the stage function (defects, contact laws, and the stage's objective terms)
 // is recorded once and replayed over the N stages; the variation terms that couple neighbouring
@@ -26,11 +27,12 @@ namespace stride::problem {
 /// Where every variable and constraint sits.
 class Layout {
  public:
-  Layout(std::size_t dof, std::size_t actuated, std::size_t contacts, std::size_t intervals)
-      : n_(dof), m_(actuated), c_(contacts), N_(intervals) {}
+  Layout(std::size_t dof, std::size_t actuated, std::size_t contacts, std::size_t intervals,
+         bool periodic = false)
+      : n_(dof), m_(actuated), c_(contacts), N_(intervals), periodic_(periodic) {}
   explicit Layout(const ProblemConfig& c)
       : Layout(c.model.dof(), c.model.num_actuated(), c.model.contacts.size(),
-               static_cast<std::size_t>(c.N)) {}
+               static_cast<std::size_t>(c.N), c.periodic) {}
 
   std::size_t dof() const { return n_; }
   std::size_t actuated() const { return m_; }
@@ -44,7 +46,11 @@ class Layout {
   std::size_t stage_input(std::size_t k, std::size_t i) const { return q(k, 0) + i; }
   std::size_t num_variables() const { return stage_stride() * N_ + 2 * n_; }
   std::size_t constraints_per_stage() const { return 2 * n_ + 2 * c_; }
-  std::size_t num_constraints() const { return constraints_per_stage() * N_; }
+  /// The rows of the stages (the boundary rows follow them).
+  std::size_t stage_constraints() const { return constraints_per_stage() * N_; }
+  bool periodic() const { return periodic_; }
+  std::size_t boundary_rows() const { return periodic_ ? 2 * n_ : 0; }
+  std::size_t num_constraints() const { return stage_constraints() + boundary_rows(); }
 
   std::size_t q(std::size_t k, std::size_t i) const { return k * stage_stride() + i; }
   std::size_t qd(std::size_t k, std::size_t i) const { return k * stage_stride() + n_ + i; }
@@ -66,9 +72,13 @@ class Layout {
   std::size_t tangential_contact_row(std::size_t k, std::size_t c) const {
     return normal_contact_row(k, c) + 1;
   }
+  /// A periodic problem's rows: q_i(T) - q_i(0) and qd_i(T) - qd_i(0).
+  std::size_t periodic_q_row(std::size_t i) const { return stage_constraints() + i; }
+  std::size_t periodic_qd_row(std::size_t i) const { return stage_constraints() + n_ + i; }
 
  private:
   std::size_t n_, m_, c_, N_;
+  bool periodic_ = false;
 };
 
 /// The inputs of a coupling function: the controls and contact forces of interval k (side 0),

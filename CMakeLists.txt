@@ -52,9 +52,6 @@ if(STRIDE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "STRIDE_BUILD_FUZZERS needs Clang (-DCMAKE_CXX_COMPILER=clang++)")
   endif()
-  # Coverage for libFuzzer in every library the fuzzers reach; the fuzzer targets link the
-  # driver itself.
-  target_compile_options(stride_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # One library target per top-level folder: stride_<name>, alias stride::<name>, public headers
@@ -85,6 +82,16 @@ add_subdirectory(io)
 add_subdirectory(study)
 add_subdirectory(compare)
 add_subdirectory(apps)
+
+if(STRIDE_BUILD_FUZZERS)
+  # Coverage for libFuzzer in the libraries that read what the fuzzers feed (configurations,
+  # key tables, CSV, grids, suites, MJCF); not in the numerical ones (ad, linalg, backends,
+  # strategies, mpc), where it would slow the sanitized tests built in the same tree 2-3x and
+  # tell the fuzzers nothing about parsing. The fuzzer targets link the driver themselves.
+  foreach(lib stride_problem stride_config stride_io stride_study stride_compare stride_app)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()
 
 if(STRIDE_BUILD_TESTS)
   enable_testing()

@@ -12,6 +12,11 @@ endif()
 add_executable(stride_bench_problem problem_bench.cpp)
 target_link_libraries(stride_bench_problem PRIVATE stride::problem benchmark::benchmark)
 
+add_executable(stride_bench_trees tree_bench.cpp)
+target_link_libraries(stride_bench_trees PRIVATE stride::config stride::backends
+                      benchmark::benchmark)
+target_compile_definitions(stride_bench_trees PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(stride_bench_solve solve_bench.cpp)
 target_link_libraries(stride_bench_solve PRIVATE stride::backends benchmark::benchmark)
 

@@ -5,6 +5,7 @@ when its largest normal force is above 1 % of the run's peak; a flight is a node
 does; the feet alternate when each foot is off the ground on some node and on it on another).
 
 Usage: python3 bench/gaits.py [--stride build/apps/stride] [--out out/gaits] [--jobs 1]
+                             [--slopes 0 0.01 -0.01 0.02]
 Writes OUT/gaits.md (the table) and OUT/gaits.json (every run); the first instance of each
 example is solved with its pictures (frames.png, trajectory.png with the stance strip,
 animation.html), the others without.
@@ -20,9 +21,10 @@ import subprocess
 import sys
 
 EXAMPLES = ["hopper", "walker2d", "five-link-biped"]
-# Not the examples' tuning: the examples were written on level ground, these are other slopes
-# (rad, uphill positive), each far from the others (not a 1e-12 ensemble).
+# The instances the examples were written against (rad, uphill positive), each far from the
+# others (not a 1e-12 ensemble); HELD_OUT were never tried while writing them.
 SLOPES = [0.0, 0.01, -0.01, 0.02]
+HELD_OUT = [0.005, -0.02, 0.03, 0.015]
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
@@ -80,19 +82,19 @@ def spread(values):
     return statistics.median(values), max(values)
 
 
-def table(rows):
+def table(rows, instances):
     lines = ["| example | converged | iterations median / worst | CPU s median / worst | "
              "J median / worst | flight nodes (each instance) | feet alternate |",
              "|---|---|---|---|---|---|---|"]
     for example in EXAMPLES:
         rs = [r for r in rows if r["example"] == example and "iterations" in r]
         if not rs:
-            lines.append(f"| {example} | 0 / {len(SLOPES)} | | | | | |")
+            lines.append(f"| {example} | 0 / {instances} | | | | | |")
             continue
         conv = sum(r["converged"] for r in rs)
         it, cpu, j = (spread([r[k] for r in rs]) for k in ("iterations", "cpu_s", "objective"))
         lines.append(
-            f"| {example} | {conv} / {len(SLOPES)} | {it[0]:.0f} / {it[1]} | "
+            f"| {example} | {conv} / {instances} | {it[0]:.0f} / {it[1]} | "
             f"{cpu[0]:.1f} / {cpu[1]:.1f} | {j[0]:.3f} / {j[1]:.3f} | "
             f"{', '.join(str(r['flight_nodes']) for r in rs)} | "
             f"{sum(r['feet_alternate'] for r in rs)} / {len(rs)} |")
@@ -105,17 +107,20 @@ def main():
     p.add_argument("--out", default="out/gaits")
     p.add_argument("--jobs", type=int, default=1,
                    help="solves at a time (1: the CPU times are the point)")
+    p.add_argument("--slopes", type=float, nargs="+", default=SLOPES,
+                   help=f"the instances (default {SLOPES}; the held-out set: {HELD_OUT})")
     args = p.parse_args()
+    slopes = args.slopes
     if os.path.exists(args.out) and os.listdir(args.out):
         sys.exit(f"gaits.py: {args.out} is not empty; give a new --out")
     os.makedirs(args.out, exist_ok=True)
-    jobs = [(e, i, s) for e in EXAMPLES for i, s in enumerate(SLOPES)]
+    jobs = [(e, i, s) for e in EXAMPLES for i, s in enumerate(slopes)]
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         rows = list(pool.map(lambda j: run_one(args, *j), jobs))
     with open(os.path.join(args.out, "gaits.json"), "w") as f:
         json.dump(rows, f, indent=1)
-    text = (f"slopes {SLOPES} rad, N = 40, `--strategy auto` from the naive guess\n\n" +
-            table(rows) + "\n")
+    text = (f"slopes {slopes} rad, N = 40, `--strategy auto` from the naive guess\n\n" +
+            table(rows, len(slopes)) + "\n")
     with open(os.path.join(args.out, "gaits.md"), "w") as f:
         f.write(text)
     print(text)

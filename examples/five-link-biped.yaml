@@ -7,7 +7,10 @@
 # acts between the two), a point foot at each tibia's end. It walks: one gait cycle of 1 m in
 # 1.6 s on level ground (problem.periodic: the state at the end is the state at the start, 1 m
 # further on), its torso upright (|pitch| <= 0.3 rad) and its hip at most 0.1 m below the
-# start's.
+# start's. The ground is four times the spec's stiffness (contact.kappa 4e4 N/m: a 40 kg robot
+# on one foot sinks 1 cm, not 4): auto's relaxed first stages soften it eightfold, and at the
+# spec's value they sank the biped 32 cm, deeper than its hip's bound allows, so the chain failed
+# and its rescue took 13 000 iterations (docs/models.md has both measurements).
 #   stride solve examples/five-link-biped.yaml --strategy auto --out out/biped
 problem:
   model:
@@ -40,3 +43,4 @@ problem:
   q_upper: [.inf, .inf, 0.3, 1.5, 0, 1.5, 0]
   u_max: [200, 200, 200, 200]
   periodic: true
+  contact: {kappa: 40000}

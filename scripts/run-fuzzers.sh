@@ -7,11 +7,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
+source scripts/sanitized-cmake-args.sh
+# FUZZ_BUILD_DIR=build-asan reuses the sanitized test tree (the same arguments): CI builds once.
 build_dir=${FUZZ_BUILD_DIR:-build-fuzz}
 seconds=${FUZZ_SECONDS:-60}
-cmake -S . -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DSTRIDE_SANITIZE=ON -DSTRIDE_BUILD_FUZZERS=ON -DSTRIDE_BUILD_TESTS=OFF \
-  -DSTRIDE_BUILD_BENCH=OFF > /dev/null
+cmake -S . -B "$build_dir" "${sanitized_cmake_args[@]}" > /dev/null
 fuzzers=(run_config trajectory study_grid compare_suite mjcf)
 cmake --build "$build_dir" -j "$(nproc)" --target "${fuzzers[@]/%/_fuzzer}"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1

@@ -167,6 +167,27 @@ TEST(Examples, TheHopperReadFromMjcfHopsACycleSolvedFromTheNaiveGuessByAuto) {
   }
 }
 
+TEST(Examples, StrideMpcDrivesTheHopperOnItsPlantToTheTasksEnd) {
+  // The travel-and-stop hopper of examples/hopper-mpc.yaml, its model read from MJCF, driven at
+  // 50 Hz: the loop runs to T on a plant that does not fail, each step within its iteration cap.
+  // (Whether the task is met is measured in docs/models.md, not asserted: it is not yet.)
+  const fs::path out = stride::testing::process_dir() / "stride_test_hopper_mpc";
+  fs::remove_all(out);
+  std::string output;
+  const int code = run_stride("mpc " + quote((kExamples / "hopper-mpc.yaml").string()) +
+                                  " --quiet --no-pictures --out " + quote(out.string()),
+                              &output);
+  ASSERT_EQ(code, 0) << output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  const auto& loop = s["closed_loop"];
+  EXPECT_TRUE(loop["ran"].get<bool>());
+  EXPECT_TRUE(loop["plant_ok"].get<bool>());
+  EXPECT_DOUBLE_EQ(loop["time_reached"].get<double>(), 2.0);
+  EXPECT_GT(s["steps"]["count"].get<int>(), 90);  // 2 s at 50 Hz, less the last plan's
+  EXPECT_LE(s["steps"]["iterations"]["max"].get<double>(), 3.0);
+}
+
 TEST(Examples, PrintConfigShowsTheEffectiveConfigurationAndSolvesNothing) {
   std::string output;
   const int code =

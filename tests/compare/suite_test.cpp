@@ -118,15 +118,20 @@ TEST(CompareSuite, EveryBadInputNamesItsKey) {
 
 TEST(CompareSuite, TheShippedSuiteLoads) {
   const Suite s = load_suite(STRIDE_SOURCE_DIR "/bench/suites/solvers.yaml", {});
-  EXPECT_EQ(s.models.size(), 3u);
+  EXPECT_EQ(s.models.size(), 5u);
   EXPECT_EQ(s.sizes, (std::vector<int>{10, 20, 40}));
   EXPECT_EQ(s.starts, start_kinds());  // the cart's near_gravity after the suite's six
   EXPECT_EQ(s.models[2].name, "cart");
   EXPECT_EQ(std::count(s.models[2].starts.begin(), s.models[2].starts.end(), "near_kappa"), 0);
-  EXPECT_EQ(suite_instances(s).size(), 3u * 3u * 4u);
+  // Q's gait cycles, their instances moved in travel (level ground has no slope to move).
+  EXPECT_EQ(s.models[3].name, "hopper");
+  EXPECT_EQ(s.models[4].name, "biped");
+  EXPECT_EQ(s.models[4].ensemble.parameter, "problem.distance");
+  EXPECT_EQ(suite_instances(s).size(), 5u * 3u * 4u);
   for (const char* other :
        {"solvers_heldout.yaml", "solvers_plain.yaml", "strategies.yaml", "strategies_heldout.yaml",
-        "paper_strategies.yaml", "strategies_slsqp.yaml", "strategies_heldout2.yaml"}) {
+        "paper_strategies.yaml", "strategies_slsqp.yaml", "strategies_heldout2.yaml", "gaits.yaml",
+        "ceres_line_search.yaml"}) {
     EXPECT_NO_THROW((void)load_suite(std::string(STRIDE_SOURCE_DIR "/bench/suites/") + other, {}))
         << other;
   }

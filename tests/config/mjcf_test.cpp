@@ -201,5 +201,20 @@ TEST(Mjcf, TheHoppersNlpHasExactDerivatives) {
   testing::expect_exact_derivatives(nlp, testing::random_point(nlp, 41), 43);
 }
 
+TEST(Mjcf, EveryGaitExamplesNlpHasExactDerivatives) {
+  // The examples as they ship (gait cycles: their boundary rows included), on a short grid, on
+  // the spec's ground (the biped's own, four times stiffer, puts the central differences' error
+  // above the check's tolerance at a random point: the exact values do not change with it).
+  for (const char* name : {"hopper", "walker2d", "five-link-biped"}) {
+    SCOPED_TRACE(name);
+    const RunConfig rc =
+        load_run_config(std::string(STRIDE_SOURCE_DIR) + "/examples/" + name + ".yaml",
+                        {"problem.N=4", "problem.contact.kappa=10000"});
+    ASSERT_TRUE(rc.problem.periodic);
+    problem::CollocationNlp nlp(rc.problem);
+    testing::expect_exact_derivatives(nlp, testing::random_point(nlp, 47), 53);
+  }
+}
+
 }  // namespace
 }  // namespace stride::config

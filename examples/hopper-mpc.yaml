@@ -22,3 +22,6 @@ mpc:
   horizon: 1.0
   intervals: 50
   max_iterations: 3
+  # The joint feedback at 5 rad/s, not the default 20: at 20 the thigh's gain (2663 Nm/rad
+  # against 200 Nm) pins it at its limit for most of the task (docs/models.md).
+  feedback: {frequency: 5}

@@ -15,3 +15,8 @@ cmake --install "$build_dir" --prefix "$prefix" > /dev/null
 cmake -S tests/consumer -B "$build_dir/consumer" -DCMAKE_PREFIX_PATH="$PWD/$prefix" > /dev/null
 cmake --build "$build_dir/consumer" > /dev/null
 "$build_dir/consumer/stride_consumer"
+if [ -d "$prefix/lib/python3"*/dist-packages/stride ]; then
+  # The installed Python package imports from where the install put it.
+  PYTHONPATH="$(echo "$prefix"/lib/python3*/dist-packages)" /usr/bin/python3 -c \
+    'import stride; print("installed stride", stride.__version__, "imports")'
+fi

@@ -75,6 +75,8 @@ KktSummary kkt_summary(problem::CollocationNlp& nlp, const std::vector<double>& 
 
 EvalCount eval_count(const backends::EvalTiming& t) { return {t.wall_s, t.calls}; }
 
+}  // namespace
+
 /// The summary of one solve, before its pictures are drawn.
 SolveSummary solve_summary(problem::CollocationNlp& nlp, const RunConfig& rc,
                            const strategies::StageResult& stage, const std::string& warm_start) {
@@ -136,8 +138,6 @@ SolveSummary solve_summary(problem::CollocationNlp& nlp, const RunConfig& rc,
   return s;
 }
 
-}  // namespace
-
 SolveSummary write_solve(const fs::path& dir, problem::CollocationNlp& nlp, const RunConfig& rc,
                          const strategies::StageResult& stage, const std::string& warm_start,
                          bool pictures) {
@@ -184,6 +184,8 @@ RaceSummary race_summary(const strategies::RaceResult& race) {
   return s;
 }
 
+}  // namespace
+
 StageSummary stage_summary(const strategies::StageResult& st) {
   return {st.label,
           st.config.N,
@@ -202,8 +204,6 @@ StageSummary stage_summary(const strategies::StageResult& st) {
           st.predicted,
           st.label};
 }
-
-}  // namespace
 
 void write_strategy(const fs::path& root, const RunConfig& rc, const strategies::StrategyResult& sr,
                     const strategies::RaceResult* race, problem::RecordingPool& recordings,

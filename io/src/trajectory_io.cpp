@@ -9,6 +9,8 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "stride/problem/names.hpp"
 
@@ -102,20 +104,35 @@ std::vector<std::string> trajectory_columns(const problem::PlanarChain& chain) {
   return cols;
 }
 
-void write_trajectory(const std::string& path, const problem::CollocationNlp& nlp,
-                      std::span<const double> x) {
+std::vector<double> trajectory_table(const problem::CollocationNlp& nlp,
+                                     std::span<const double> x) {
   const auto& L = nlp.layout();
-  std::ofstream out(path);
-  const auto cols = trajectory_columns(nlp.config().model);
-  for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
-  out << "\n" << std::setprecision(17);
+  if (x.size() != L.num_variables()) {
+    throw std::invalid_argument("trajectory_table: " + std::to_string(x.size()) +
+                                " values for an NLP of " + std::to_string(L.num_variables()));
+  }
   const double h = nlp.config().step();
   const std::size_t w = L.actuated() + 2 * L.contacts();
+  std::vector<double> table;
+  table.reserve((L.intervals() + 1) * (1 + 2 * L.dof() + w));
   for (std::size_t k = 0; k <= L.intervals(); ++k) {
-    out << static_cast<double>(k) * h;
-    for (std::size_t i = 0; i < 2 * L.dof(); ++i) out << "," << x[L.q(k, i)];
+    table.push_back(static_cast<double>(k) * h);
+    for (std::size_t i = 0; i < 2 * L.dof(); ++i) table.push_back(x[L.q(k, i)]);
     const std::size_t kc = std::min(k, L.intervals() - 1);
-    for (std::size_t j = 0; j < w; ++j) out << "," << x[L.u(kc, j)];
+    for (std::size_t j = 0; j < w; ++j) table.push_back(x[L.u(kc, j)]);
+  }
+  return table;
+}
+
+void write_trajectory(const std::string& path, const problem::CollocationNlp& nlp,
+                      std::span<const double> x) {
+  const auto cols = trajectory_columns(nlp.config().model);
+  const std::vector<double> table = trajectory_table(nlp, x);
+  std::ofstream out(path);
+  for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
+  out << "\n" << std::setprecision(17);
+  for (std::size_t at = 0; at < table.size(); at += cols.size()) {
+    for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << table[at + i];
     out << "\n";
   }
 }

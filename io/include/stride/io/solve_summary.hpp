@@ -14,6 +14,15 @@
 
 namespace stride::io {
 
+/// One solve's summary.json as write_solve writes it, before its pictures are drawn (`outputs`
+/// names every file a written solve holds): the NLP it ran on gives the sizes and the common
+/// first-order test. Nothing is written.
+SolveSummary solve_summary(problem::CollocationNlp& nlp, const config::RunConfig& rc,
+                           const strategies::StageResult& stage, const std::string& warm_start);
+
+/// A stage as a strategy's top summary.json lists it.
+StageSummary stage_summary(const strategies::StageResult& stage);
+
 /// One solve's files in `dir` (created), the NLP it ran on giving the sizes and judging the
 /// point by the common first-order test (backends::kkt_check: summary.json's `kkt`); its
 /// summary.json as written. `pictures` off: no plotting (--no-pictures).

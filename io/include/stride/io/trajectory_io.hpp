@@ -17,6 +17,9 @@
 namespace stride::io {
 
 std::vector<std::string> trajectory_columns(const problem::PlanarChain& model);
+/// trajectory.csv's rows in memory, row-major: one row of trajectory_columns() per node.
+/// std::invalid_argument when x does not fit the NLP.
+std::vector<double> trajectory_table(const problem::CollocationNlp& nlp, std::span<const double> x);
 void write_trajectory(const std::string& path, const problem::CollocationNlp& nlp,
                       std::span<const double> x);
 

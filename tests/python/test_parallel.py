@@ -1,0 +1,71 @@
+"""Parallel by design: the GIL is released while stride solves, so two threads solve two
+problems at once, and configurations and results cross process boundaries by pickle."""
+
+import multiprocessing
+import threading
+
+import stride
+from conftest import small_prr
+
+
+def instance(k, N=20):
+    return small_prr(N, **{"problem.slope": 0.01 * k})
+
+
+def solve_one(k):
+    r = stride.solve(instance(k))
+    return r.status, r.iterations, r.objective, r.trajectory.table
+
+
+def test_two_threads_give_what_one_after_the_other_gives():
+    serial = [solve_one(k) for k in (1, 2)]
+    results = [None, None]
+
+    def run(i, k):
+        results[i] = solve_one(k)
+
+    threads = [threading.Thread(target=run, args=(i, k)) for i, k in enumerate((1, 2))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(serial, results):
+        assert a[:3] == b[:3]
+        assert (a[3] == b[3]).all()
+
+
+def test_the_nlp_evaluates_without_the_gil_from_threads():
+    nlps = [stride.Nlp(instance(k, 10)) for k in (1, 2)]
+    expected = [n.hessian_values(n.x0, 1.0, n.x0[:n.m] * 0 + 1) for n in nlps]
+    out = [None, None]
+
+    def run(i):
+        n = nlps[i]
+        for _ in range(20):
+            out[i] = n.hessian_values(n.x0, 1.0, n.x0[:n.m] * 0 + 1)
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(expected, out):
+        assert (a == b).all()
+
+
+def test_a_process_pool_gives_what_a_serial_run_gives():
+    ks = list(range(16))
+    serial = [solve_one(k) for k in ks]
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        pooled = pool.map(solve_one, ks)
+    for a, b in zip(serial, pooled):
+        assert a[:3] == b[:3]
+        assert (a[3] == b[3]).all()
+
+
+def test_configs_and_results_go_to_worker_processes():
+    configs = [instance(k) for k in (0, 3)]
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        results = pool.map(stride.solve, configs)
+    for c, r in zip(configs, results):
+        assert r.config == c and r.converged

@@ -15,6 +15,8 @@ find_package(nlohmann_json 3.2 REQUIRED CONFIG)
 
 pybind11_add_module(stride_python MODULE
   src/config_binding.cpp
+  src/engines_binding.cpp
+  src/interruptible.cpp
   src/module.cpp
   src/nlp_binding.cpp
   src/python_values.cpp
@@ -23,10 +25,11 @@ pybind11_add_module(stride_python MODULE
 set_target_properties(stride_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/stride)
 target_compile_definitions(stride_python PRIVATE STRIDE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(stride_python PRIVATE stride::io stride::strategies yaml-cpp
+target_link_libraries(stride_python PRIVATE stride::io stride::strategies stride::study
+                      stride::compare yaml-cpp
                       nlohmann_json::nlohmann_json stride_warnings)
 
-set(STRIDE_PYTHON_FILES __init__.py _errors.py _result.py _nlp.py)
+set(STRIDE_PYTHON_FILES __init__.py _errors.py _result.py _nlp.py mpc.py)
 foreach(f ${STRIDE_PYTHON_FILES})
   configure_file(stride/${f} ${CMAKE_BINARY_DIR}/python/stride/${f} COPYONLY)
 endforeach()

@@ -21,5 +21,6 @@ void bind_errors(pybind11::module_& m);
 void bind_config(pybind11::module_& m);
 void bind_solve(pybind11::module_& m);
 void bind_nlp(pybind11::module_& m);
+void bind_engines(pybind11::module_& m);  // study, compare, mpc
 
 }  // namespace stride::python

@@ -35,6 +35,9 @@ std::vector<std::string> assignments(const py::dict& overrides) {
 }  // namespace
 
 void bind_config(py::module_& m) {
+  m.def(
+      "_yaml_flow", [](py::handle v, const std::string& key) { return yaml_flow(v, key); },
+      py::arg("value"), py::arg("key") = "", "A Python value as the YAML --set takes.");
   py::class_<Config>(m, "Config", R"doc(
 A run configuration: the problem, the solver and its options, the strategy, the mpc section.
 

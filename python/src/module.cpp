@@ -31,4 +31,5 @@ PYBIND11_MODULE(_core, m) {
   stride::python::bind_config(m);
   stride::python::bind_solve(m);
   stride::python::bind_nlp(m);
+  stride::python::bind_engines(m);
 }

@@ -1,9 +1,8 @@
 // stride._core.solve: a configuration solved by its strategy on its backend, from the naive
 // guess, a trajectory file, or an earlier result (its multipliers included), with the GIL
-// released throughout. Progress and Ctrl-C reach Python between iterations: the callback is
-// called with the GIL taken, and on the main thread Python's signal handlers run there, so
-// SIGINT raises KeyboardInterrupt after the solver stops at its next iteration, with the last
-// iterate kept.
+// released throughout. The callback is called after every iteration with the GIL taken; Ctrl-C
+// stops the solver at its next iteration (interruptible.hpp), and KeyboardInterrupt is raised
+// with the last iterate kept.
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -14,6 +13,7 @@
 #include <thread>
 
 #include "bindings.hpp"
+#include "interruptible.hpp"
 #include "stride/io/output_dir.hpp"
 #include "stride/io/solve_run.hpp"
 #include "stride/io/solve_summary.hpp"
@@ -100,22 +100,18 @@ py::dict iteration_dict(const backends::IterationInfo& i) {
 }
 
 /// What Python learns while the solve runs without the GIL: the callback's answer and any
-/// exception from it or from a signal handler (KeyboardInterrupt), which stops the solve.
+/// exception from it, which stops the solve.
 struct Progress {
   py::object callback;
-  bool on_main_thread = false;
-  std::thread::id solver_thread;
   std::atomic<bool> stop{false};
   std::optional<py::error_already_set> error;
 
   void operator()(const backends::IterationInfo& info) {
-    const bool signals = on_main_thread && std::this_thread::get_id() == solver_thread;
-    if (callback.is_none() && !signals) return;
+    if (callback.is_none()) return;
     py::gil_scoped_acquire gil;
     if (error) return;
     try {
-      if (signals && PyErr_CheckSignals() != 0) throw py::error_already_set();
-      if (!callback.is_none()) {
+      {
         const py::object answer = callback(iteration_dict(info));
         if (!answer.is_none() && !answer.cast<bool>()) stop = true;  // False: stop here
       }
@@ -166,41 +162,40 @@ py::dict solve(const Config& c, std::optional<py::dict> warm, std::optional<std:
 
   Progress progress;
   progress.callback = std::move(callback);
-  progress.on_main_thread = py::module_::import("threading")
-                                .attr("current_thread")()
-                                .is(py::module_::import("threading").attr("main_thread")());
-  progress.solver_thread = std::this_thread::get_id();
 
   problem::RecordingPool recordings;
   strategies::StrategyRun run;
   std::optional<io::SolveJob> job;
   bool written = false;
-  {
-    py::gil_scoped_release nogil;
-    job = out ? io::prepare_solve(c.rc, *out)
-              : io::SolveJob{c.rc, io::read_warm_start(c.rc), std::filesystem::path()};
-    const config::RunConfig& rc = job->rc;
-    backends::SolveOptions so = io::solve_options_of(rc, &progress.stop);
-    so.on_iteration = [&progress](const backends::IterationInfo& i) { progress(i); };
-    if (from && listed(rc.strategy.type)) {
-      const strategies::StrategyRequest request =
-          config::strategy_request(rc, so, nullptr, &recordings);
-      const auto solver = backends::make_solver(rc.backend);
-      run.result = strategies::continue_from(&*from, strategies::listed_stages(request), *solver,
-                                             rc.strategy.warm_start_mode, {}, &recordings);
-    } else {
-      std::optional<strategies::StartPoint> start = job->warm;
-      if (from) start = strategies::StartPoint{problem::Layout(from->config), from->result.x};
-      run = strategies::run_strategy(
-          config::strategy_request(rc, so, start ? &*start : nullptr, &recordings));
-    }
-    if (out && !io::refused(run)) {
-      io::OutputDir dir(job->out);
-      io::write_run(dir.file(""), rc, run, recordings, pictures);
-      dir.commit();
-      written = true;
-    }
-  }
+  std::optional<py::error_already_set> signalled = run_interruptibly(
+      [&] {
+        job = out ? io::prepare_solve(c.rc, *out)
+                  : io::SolveJob{c.rc, io::read_warm_start(c.rc), std::filesystem::path()};
+        const config::RunConfig& rc = job->rc;
+        backends::SolveOptions so = io::solve_options_of(rc, &progress.stop);
+        so.on_iteration = [&progress](const backends::IterationInfo& i) { progress(i); };
+        if (from && listed(rc.strategy.type)) {
+          const strategies::StrategyRequest request =
+              config::strategy_request(rc, so, nullptr, &recordings);
+          const auto solver = backends::make_solver(rc.backend);
+          run.result =
+              strategies::continue_from(&*from, strategies::listed_stages(request), *solver,
+                                        rc.strategy.warm_start_mode, {}, &recordings);
+        } else {
+          std::optional<strategies::StartPoint> start = job->warm;
+          if (from) start = strategies::StartPoint{problem::Layout(from->config), from->result.x};
+          run = strategies::run_strategy(
+              config::strategy_request(rc, so, start ? &*start : nullptr, &recordings));
+        }
+        if (out && !io::refused(run)) {
+          io::OutputDir dir(job->out);
+          io::write_run(dir.file(""), rc, run, recordings, pictures);
+          dir.commit();
+          written = true;
+        }
+      },
+      progress.stop);
+  if (signalled) progress.error = std::move(signalled);
   const config::RunConfig& rc = job->rc;
   const strategies::StrategyResult& sr = run.result;
   py::dict d;
@@ -223,8 +218,6 @@ py::dict solve(const Config& c, std::optional<py::dict> warm, std::optional<std:
   d["out"] = written ? py::object(py::str(job->out.string())) : py::object(py::none());
   if (progress.error) {
     d["error"] = progress.error->value();
-    d["error_type"] = progress.error->type();
-    d["error_trace"] = progress.error->trace();
   } else {
     d["error"] = py::none();
   }

@@ -11,17 +11,20 @@ sparse derivatives, for solvers of your own). The GIL is released while stride c
 threads solve in parallel. docs/python.md has the whole interface.
 """
 
+import json
 import os
 
 from . import _core
 from ._errors import ConfigError, EvaluationError, SolveInterrupted
 from ._nlp import Nlp
 from ._result import Result, Trajectory
+from . import mpc
 
 Config = _core.Config
 __version__ = _core.__version__
 
 __all__ = ["Config", "ConfigError", "EvaluationError", "Nlp", "Result", "SolveInterrupted",
+           "compare", "mpc", "study",
            "Trajectory", "solve"]
 
 
@@ -96,3 +99,34 @@ def solve(config, strategy=None, backend=None, warm_start=None, out=None, callba
         error.result = result
         raise error
     return result
+
+
+def study(grid, out, jobs=1, sets=None, repeat=1):
+    """Runs a study grid (a grid file, as `stride study --grid`) into `out`; its cells' rows
+    (study.json's), a list of dicts. `jobs` solves at a time, in this process (the results are
+    the same whatever `jobs` is); `sets`: --set overrides of every cell's problem ({key: value}
+    or ["key=value"]). Ctrl-C stops the running solves; nothing is written then and
+    KeyboardInterrupt is raised."""
+    rows, interrupted = _core._study(os.fspath(grid), os.fspath(out), jobs, _sets(sets), repeat)
+    if interrupted:
+        raise KeyboardInterrupt("stride.study interrupted; %s not written" % os.fspath(out))
+    return [json.loads(r) for r in rows]
+
+
+def compare(suite, out=None, sets=None):
+    """Runs a comparison suite (a suite file, as `stride compare --suite`); its rows
+    (compare.json's: model, N, instance, start, solver, status, verdict, iterations, cpu_s,
+    objective, ...), a list of dicts that pandas.DataFrame takes. With `out`, the report
+    (compare.md, .csv, .json, profile.csv) is written there."""
+    rows = _core._compare(os.fspath(suite), None if out is None else os.fspath(out),
+                          _sets(sets))
+    return [json.loads(r) for r in rows]
+
+
+def _sets(sets):
+    if sets is None:
+        return []
+    if isinstance(sets, dict):
+        from ._core import _yaml_flow
+        return ["%s=%s" % (k, _yaml_flow(v, k)) for k, v in sets.items()]
+    return [str(s) for s in sets]

@@ -1,0 +1,260 @@
+// stride.study, stride.compare and stride.mpc from Python: the engines the commands run, their
+// rows as JSON text (the Python half makes them dicts), the GIL released and Ctrl-C answered
+// (interruptible.hpp) between solves, or between a controller's steps.
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "bindings.hpp"
+#include "interruptible.hpp"
+#include "stride/compare/report.hpp"
+#include "stride/compare/run.hpp"
+#include "stride/compare/suite.hpp"
+#include "stride/io/output_dir.hpp"
+#include "stride/io/solve_run.hpp"
+#include "stride/mpc/controller.hpp"
+#include "stride/mpc/plant.hpp"
+#include "stride/study/report.hpp"
+#include "stride/study/runner.hpp"
+
+namespace py = pybind11;
+
+namespace stride::python {
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+py::array_t<double> array(std::span<const double> v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+std::span<const double> checked(const Array& a, std::size_t n, const char* what) {
+  if (a.ndim() != 1 || static_cast<std::size_t>(a.size()) != n) {
+    throw py::value_error(std::string(what) + ": " + std::to_string(a.size()) +
+                          " values; the model has " + std::to_string(n));
+  }
+  return {a.data(), n};
+}
+
+/// The study's cells as JSON rows; the report, with the solves' directories, in `out`.
+py::tuple study(const std::string& grid_file, const std::string& out, int jobs,
+                const std::vector<std::string>& sets, int repeat) {
+  if (jobs < 1) throw problem::ConfigError("jobs", std::to_string(jobs), "1 or more");
+  if (repeat < 1) throw problem::ConfigError("repeat", std::to_string(repeat), "1 or more");
+  std::atomic<bool> stop{false};
+  std::vector<study::CellResult> results;
+  bool interrupted = false;
+  auto signalled = run_interruptibly(
+      [&] {
+        const study::Grid grid = study::make_grid(grid_file, sets);
+        (void)config::load_run_config("", grid.base_sets);  // a bad base before any solve
+        io::OutputDir::check(out);
+        io::OutputDir output(out);
+        std::filesystem::create_directories(output.root() / "cells");
+        study::RunnerOptions runner;
+        runner.jobs = jobs;
+        runner.stop = &stop;
+        const study::StudyRun run =
+            study::run_study(grid, grid.cells, repeat, output.root() / "cells", runner);
+        if (stop || run.pool.outcome != study::PoolResult::kDone) {
+          interrupted = true;  // nothing committed: no study that could pass for a whole one
+          return;
+        }
+        study::write_report(output.root(), run.results, grid.paper);
+        output.commit();
+        results = run.results;
+      },
+      stop);
+  if (signalled) throw std::move(*signalled);
+  py::list rows;
+  for (const auto& r : results) rows.append(nlohmann::json(r).dump());
+  return py::make_tuple(rows, interrupted);
+}
+
+/// The suite's rows as JSON (compare.json's); its report in `out` when given.
+py::list compare(const std::string& suite_file, std::optional<std::string> out,
+                 const std::vector<std::string>& sets) {
+  std::atomic<bool> stop{false};
+  std::vector<compare::CompareRow> rows;
+  double time_limit = 0;
+  std::optional<std::string> invalid;
+  auto signalled = run_interruptibly(
+      [&] {
+        const compare::Suite suite = compare::load_suite(suite_file, sets);
+        const std::vector<compare::Instance> instances = compare::suite_instances(suite);
+        time_limit = suite.time_limit;
+        if (out) io::OutputDir::check(*out);
+        compare::SuiteObserver observer;
+        observer.stop = &stop;
+        compare::SuiteRun run = compare::run_suite(suite, instances, observer);
+        invalid = run.invalid_option;
+        if (invalid || stop) return;
+        rows = std::move(run.rows);
+        compare::set_objective_ratios(rows);
+        if (out) {
+          io::OutputDir dir(*out);
+          compare::write_compare_report(dir.root(), suite, rows);
+          dir.commit();
+        }
+      },
+      stop);
+  if (signalled) throw std::move(*signalled);
+  if (invalid) throw problem::ConfigError("solvers", *invalid, "options the backend takes");
+  py::list list;
+  for (const auto& r : rows) list.append(compare::row_json(r, time_limit).dump());
+  return list;
+}
+
+/// A controller for a robot's loop (mpc/controller.hpp), its solver owned beside it.
+struct Controller {
+  Config config;
+  std::unique_ptr<backends::Solver> solver;
+  std::unique_ptr<mpc::Controller> controller;
+};
+
+std::unique_ptr<Controller> make_controller(const Config& c) {
+  config::check_mpc(c.rc);
+  auto k = std::make_unique<Controller>();
+  k->config = c;
+  k->solver = backends::make_solver(c.rc.backend);
+  k->controller = std::make_unique<mpc::Controller>(c.rc.problem, c.rc.mpc, *k->solver,
+                                                    io::solve_options_of(c.rc));
+  return k;
+}
+
+py::dict step_dict(const mpc::StepLog& s) {
+  py::dict d;
+  d["time"] = s.time;
+  d["horizon"] = s.horizon;
+  d["intervals"] = s.intervals;
+  d["iterations"] = s.iterations;
+  d["status"] = std::string(backends::status_name(s.status));
+  d["used"] = s.used;
+  d["wall_s"] = s.wall_s;
+  d["solve_s"] = s.solve_s;
+  d["applied_at"] = s.applied_at;
+  d["overrun"] = s.overrun;
+  d["objective"] = s.objective;
+  d["violation"] = s.violation;
+  d["disturbance"] = s.disturbance;
+  return d;
+}
+
+py::tuple command_tuple(const mpc::Command& c) { return py::make_tuple(array(c.u), c.until); }
+
+/// A simulated robot (mpc/plant.hpp) with its state inside.
+struct Plant {
+  std::unique_ptr<mpc::Plant> plant;
+  mpc::PlantState state;
+};
+
+}  // namespace
+
+void bind_engines(py::module_& m) {
+  m.def("_study", &study, py::arg("grid"), py::arg("out"), py::arg("jobs") = 1,
+        py::arg("sets") = std::vector<std::string>{}, py::arg("repeat") = 1);
+  m.def("_compare", &compare, py::arg("suite"), py::arg("out") = py::none(),
+        py::arg("sets") = std::vector<std::string>{});
+
+  py::class_<Controller>(m, "Controller", R"doc(
+MPC of a configuration's task (its problem and mpc section), for a loop of your own: prepare()
+solves the offline plan and records every horizon; then, at each measurement, step(t, q, qd)
+re-plans and command(t[, q, qd]) says what to apply (its feedback included, given the state).)doc")
+      .def(py::init(&make_controller), py::arg("config"))
+      .def(
+          "prepare",
+          [](Controller& k) {
+            backends::SolveResult plan;
+            {
+              py::gil_scoped_release nogil;
+              plan = k.controller->prepare();
+            }
+            py::dict d;
+            d["status"] = std::string(backends::status_name(plan.status));
+            d["converged"] = plan.converged();
+            d["iterations"] = plan.iterations;
+            d["objective"] = plan.objective;
+            return d;
+          },
+          "Solves the offline plan (the reference) and records every horizon's grid.")
+      .def_property_readonly("prepared",
+                             [](const Controller& k) { return k.controller->prepared(); })
+      .def("replans_at", [](const Controller& k, double t) { return k.controller->replans_at(t); })
+      .def(
+          "step",
+          [](Controller& k, double t, const Array& q, const Array& qd) {
+            if (!k.controller->prepared()) throw py::value_error("step: prepare() first");
+            const std::size_t n = k.controller->task().model.dof();
+            const auto qs = checked(q, n, "q");
+            const auto qds = checked(qd, n, "qd");
+            mpc::StepLog log;
+            {
+              py::gil_scoped_release nogil;
+              log = k.controller->step(t, qs, qds);
+            }
+            return step_dict(log);
+          },
+          py::arg("t"), py::arg("q"), py::arg("qd"),
+          "Re-plans from the state measured at t; the new plan takes over at the log's "
+          "applied_at when the log says used.")
+      .def(
+          "command",
+          [](Controller& k, double t, std::optional<Array> q, std::optional<Array> qd) {
+            if (!k.controller->prepared()) throw py::value_error("command: prepare() first");
+            if (q.has_value() != qd.has_value()) {
+              throw py::value_error("command: q and qd together, or neither");
+            }
+            if (!q) return command_tuple(k.controller->command(t));
+            const std::size_t n = k.controller->task().model.dof();
+            return command_tuple(
+                k.controller->command(t, checked(*q, n, "q"), checked(*qd, n, "qd")));
+          },
+          py::arg("t"), py::arg("q") = py::none(), py::arg("qd") = py::none(),
+          "(u, until): the control to hold until `until` (with q and qd: the feedback around "
+          "the plan included, to hold until the next state).");
+
+  py::class_<Plant>(m, "Plant", R"doc(
+The simulated robot stride mpc drives: the configuration's model with the mpc section's
+mismatch (mpc.plant.*), integrated by the implicit midpoint rule at mpc.plant.step.)doc")
+      .def(py::init([](const Config& c) {
+             auto p = std::make_unique<Plant>();
+             p->plant = std::make_unique<mpc::Plant>(
+                 mpc::plant_config(c.rc.problem, c.rc.mpc.mismatch), c.rc.mpc.plant_step);
+             p->state = p->plant->at_rest(c.rc.problem.q_initial);
+             return p;
+           }),
+           py::arg("config"), "At rest at the problem's q_initial.")
+      .def_property_readonly("q", [](const Plant& p) { return array(p.state.q); })
+      .def_property_readonly("qd", [](const Plant& p) { return array(p.state.qd); })
+      .def_property_readonly("forces", [](const Plant& p) { return array(p.state.forces); })
+      .def(
+          "reset",
+          [](Plant& p, const Array& q) {
+            p.state = p.plant->at_rest(checked(q, p.plant->config().model.dof(), "q"));
+          },
+          py::arg("q"), "At rest at q.")
+      .def(
+          "advance",
+          [](Plant& p, const Array& u, double duration) {
+            const auto us = checked(u, p.plant->config().model.num_actuated(), "u");
+            mpc::AdvanceReport r;
+            {
+              py::gil_scoped_release nogil;
+              r = p.plant->advance(p.state, us, duration);
+            }
+            if (!r.ok) throw std::runtime_error("stride.mpc.Plant: " + r.failure);
+            return r.steps;
+          },
+          py::arg("u"), py::arg("duration"),
+          "Integrates `duration` seconds with the controls held; raises RuntimeError where the "
+          "integration failed (the state left at its last good step).");
+}
+
+}  // namespace stride::python

@@ -44,7 +44,8 @@ std::span<const double> checked(const Array& a, std::size_t n, const char* what)
 }
 
 /// The study's cells as JSON rows; the report, with the solves' directories, in `out`.
-py::tuple study(const std::string& grid_file, const std::string& out, int jobs,
+/// `grid`: a grid file's path, or (`text`) its YAML.
+py::tuple study(const std::string& grid, bool text, const std::string& out, int jobs,
                 const std::vector<std::string>& sets, int repeat) {
   if (jobs < 1) throw problem::ConfigError("jobs", std::to_string(jobs), "1 or more");
   if (repeat < 1) throw problem::ConfigError("repeat", std::to_string(repeat), "1 or more");
@@ -53,8 +54,9 @@ py::tuple study(const std::string& grid_file, const std::string& out, int jobs,
   bool interrupted = false;
   auto signalled = run_interruptibly(
       [&] {
-        const study::Grid grid = study::make_grid(grid_file, sets);
-        (void)config::load_run_config("", grid.base_sets);  // a bad base before any solve
+        const study::Grid g =
+            text ? study::parse_grid(grid, "grid (a dict)", sets) : study::make_grid(grid, sets);
+        (void)config::load_run_config("", g.base_sets);  // a bad base before any solve
         io::OutputDir::check(out);
         io::OutputDir output(out);
         std::filesystem::create_directories(output.root() / "cells");
@@ -62,12 +64,12 @@ py::tuple study(const std::string& grid_file, const std::string& out, int jobs,
         runner.jobs = jobs;
         runner.stop = &stop;
         const study::StudyRun run =
-            study::run_study(grid, grid.cells, repeat, output.root() / "cells", runner);
+            study::run_study(g, g.cells, repeat, output.root() / "cells", runner);
         if (stop || run.pool.outcome != study::PoolResult::kDone) {
           interrupted = true;  // nothing committed: no study that could pass for a whole one
           return;
         }
-        study::write_report(output.root(), run.results, grid.paper);
+        study::write_report(output.root(), run.results, g.paper);
         output.commit();
         results = run.results;
       },
@@ -78,8 +80,9 @@ py::tuple study(const std::string& grid_file, const std::string& out, int jobs,
   return py::make_tuple(rows, interrupted);
 }
 
-/// The suite's rows as JSON (compare.json's); its report in `out` when given.
-py::list compare(const std::string& suite_file, std::optional<std::string> out,
+/// The suite's rows as JSON (compare.json's); its report in `out` when given. `suite`: a suite
+/// file's path, or (`text`) its YAML, whose model files are found from the current directory.
+py::list compare(const std::string& suite_file, bool text, std::optional<std::string> out,
                  const std::vector<std::string>& sets) {
   std::atomic<bool> stop{false};
   std::vector<compare::CompareRow> rows;
@@ -87,7 +90,10 @@ py::list compare(const std::string& suite_file, std::optional<std::string> out,
   std::optional<std::string> invalid;
   auto signalled = run_interruptibly(
       [&] {
-        const compare::Suite suite = compare::load_suite(suite_file, sets);
+        const compare::Suite suite =
+            text ? compare::parse_suite(suite_file, "suite (a dict)",
+                                        std::filesystem::current_path().string(), sets)
+                 : compare::load_suite(suite_file, sets);
         const std::vector<compare::Instance> instances = compare::suite_instances(suite);
         time_limit = suite.time_limit;
         if (out) io::OutputDir::check(*out);
@@ -158,9 +164,9 @@ struct Plant {
 }  // namespace
 
 void bind_engines(py::module_& m) {
-  m.def("_study", &study, py::arg("grid"), py::arg("out"), py::arg("jobs") = 1,
+  m.def("_study", &study, py::arg("grid"), py::arg("text"), py::arg("out"), py::arg("jobs") = 1,
         py::arg("sets") = std::vector<std::string>{}, py::arg("repeat") = 1);
-  m.def("_compare", &compare, py::arg("suite"), py::arg("out") = py::none(),
+  m.def("_compare", &compare, py::arg("suite"), py::arg("text"), py::arg("out") = py::none(),
         py::arg("sets") = std::vector<std::string>{});
 
   py::class_<Controller>(m, "Controller", R"doc(

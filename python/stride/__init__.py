@@ -13,6 +13,7 @@ threads solve in parallel. docs/python.md has the whole interface.
 
 import json
 import os
+import tempfile
 
 from . import _core
 from ._errors import ConfigError, EvaluationError, SolveInterrupted
@@ -101,25 +102,33 @@ def solve(config, strategy=None, backend=None, warm_start=None, out=None, callba
     return result
 
 
-def study(grid, out, jobs=1, sets=None, repeat=1):
-    """Runs a study grid (a grid file, as `stride study --grid`) into `out`; its cells' rows
-    (study.json's), a list of dicts. `jobs` solves at a time, in this process (the results are
-    the same whatever `jobs` is); `sets`: --set overrides of every cell's problem ({key: value}
-    or ["key=value"]). Ctrl-C stops the running solves; nothing is written then and
-    KeyboardInterrupt is raised."""
-    rows, interrupted = _core._study(os.fspath(grid), os.fspath(out), jobs, _sets(sets), repeat)
+def study(grid, out=None, jobs=1, sets=None, repeat=1):
+    """Runs a study grid (a grid file's path, as `stride study --grid`, or the same as a dict)
+    and returns its cells' rows (study.json's), a list of dicts. `out`: where its report and
+    every solve's directory are written (None: a temporary directory, removed afterwards).
+    `jobs` solves at a time, in this process (the results are the same whatever `jobs` is);
+    `sets`: overrides of every cell's problem ({key: value} or ["key=value"]). Ctrl-C stops the
+    running solves; nothing is written then and KeyboardInterrupt is raised."""
+    text = isinstance(grid, dict)
+    source = _core._yaml_flow(grid, "") if text else os.fspath(grid)
+    if out is None:
+        with tempfile.TemporaryDirectory(prefix="stride-study-") as scratch:
+            return study(grid, os.path.join(scratch, "study"), jobs, sets, repeat)
+    rows, interrupted = _core._study(source, text, os.fspath(out), jobs, _sets(sets), repeat)
     if interrupted:
         raise KeyboardInterrupt("stride.study interrupted; %s not written" % os.fspath(out))
     return [json.loads(r) for r in rows]
 
 
 def compare(suite, out=None, sets=None):
-    """Runs a comparison suite (a suite file, as `stride compare --suite`); its rows
+    """Runs a comparison suite (a suite file's path, as `stride compare --suite`, or the same as
+    a dict, its model files relative to the current directory) and returns its rows
     (compare.json's: model, N, instance, start, solver, status, verdict, iterations, cpu_s,
     objective, ...), a list of dicts that pandas.DataFrame takes. With `out`, the report
     (compare.md, .csv, .json, profile.csv) is written there."""
-    rows = _core._compare(os.fspath(suite), None if out is None else os.fspath(out),
-                          _sets(sets))
+    text = isinstance(suite, dict)
+    source = _core._yaml_flow(suite, "") if text else os.fspath(suite)
+    rows = _core._compare(source, text, None if out is None else os.fspath(out), _sets(sets))
     return [json.loads(r) for r in rows]
 
 
@@ -127,6 +136,5 @@ def _sets(sets):
     if sets is None:
         return []
     if isinstance(sets, dict):
-        from ._core import _yaml_flow
-        return ["%s=%s" % (k, _yaml_flow(v, k)) for k, v in sets.items()]
+        return ["%s=%s" % (k, _core._yaml_flow(v, k)) for k, v in sets.items()]
     return [str(s) for s in sets]

@@ -20,7 +20,7 @@ def test_a_study_returns_its_cells_and_writes_its_report(tmp_path):
     written = json.loads((out / "study.json").read_text())
     assert [c["id"] for c in written["cells"]] == [r["id"] for r in rows]
     # The same rows whatever the number of jobs.
-    again = stride.study(grid, tmp_path / "again", jobs=1)
+    again = stride.study({"base": {"N": 20}, "slopes": [0.02, 0.05]}, jobs=1)  # no out: a scratch
     assert [(r["id"], r["objective"]) for r in again] == [(r["id"], r["objective"]) for r in rows]
 
 
@@ -43,7 +43,9 @@ def test_compare_returns_rows_for_pandas(tmp_path):
     assert ipopt["model"] == "prr" and ipopt["N"] == 10
     assert {"status", "verdict", "iterations", "cpu_s", "objective"} <= set(ipopt)
     assert (out / "compare.json").is_file()
-    assert stride.compare(suite)[0]["objective"] == ipopt["objective"]
+    as_dict = {"models": {"prr": {}}, "N": [10], "starts": ["naive"],
+               "ensemble": {"instances": 1}, "solvers": ["ipopt"], "time_limit": 30}
+    assert stride.compare(as_dict)[0]["objective"] == ipopt["objective"]
 
 
 def test_the_controller_is_driven_by_a_python_loop():

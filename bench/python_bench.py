@@ -6,7 +6,8 @@
 1. A solve's overhead: the wall time of stride.solve() around the C++ run's own wall time
    (set-up and solve, Result.wall_s), and against `stride solve --no-pictures` as a process,
    on the paper's problem at N = 200, over instances (the slope moved by k 1e-12).
-2. Two threads: two instances solved on two threads against one after the other (wall).
+2. Two threads: two solves on two threads against one after the other (wall): one instance
+   twice (equal work), and two instances 1e-12 apart (whose work can differ severalfold).
 3. A process pool: 16 problems by multiprocessing.Pool(2) against serially: the same results.
 4. One evaluation from Python against the C++ call (stride_bench_problem's BM_PrrHessian and
    friends at N = 200): the Hessian of the Lagrangian, the Jacobian, the constraints.
@@ -68,10 +69,13 @@ def solve_overhead(instances, stride_exe):
     return out
 
 
-def two_threads(instances):
-    ratios, serial_walls, thread_walls = [], [], []
+def two_threads(instances, same):
+    """Two solves on two threads against one after the other. `same`: each pair is one
+    instance twice (equal work: what the threads buy); otherwise two instances 1e-12 apart,
+    whose solves can differ severalfold (the ideal ratio is then the longer over the sum)."""
+    ratios, serial_walls, thread_walls, ideal = [], [], [], []
     for k in range(0, 2 * instances, 2):
-        configs = [instance(k), instance(k + 1)]
+        configs = [instance(k), instance(k if same else k + 1)]
         start = time.perf_counter()
         serial = [stride.solve(c) for c in configs]
         serial_wall = time.perf_counter() - start
@@ -92,8 +96,10 @@ def two_threads(instances):
         serial_walls.append(serial_wall)
         thread_walls.append(thread_wall)
         ratios.append(thread_wall / serial_wall)
+        walls = [r.wall_s for r in serial]
+        ideal.append(max(walls) / sum(walls))
     return {"serial_wall_s": spread(serial_walls), "two_threads_wall_s": spread(thread_walls),
-            "threads_over_serial": spread(ratios)}
+            "threads_over_serial": spread(ratios), "ideal_ratio": spread(ideal)}
 
 
 def pool_solve(k):
@@ -140,13 +146,29 @@ def cxx_evaluations(bench_exe):
     return times
 
 
+def alternating(evaluate, points):
+    """Evaluations are cached on x inside the NLP (as in C++): alternate between two points, as
+    stride_bench_problem does, so that every call works."""
+    state = {"flip": False}
+
+    def call():
+        state["flip"] = not state["flip"]
+        evaluate(points[state["flip"]])
+
+    return call
+
+
 def evaluations(bench_exe):
     nlp = stride.Nlp(stride.Config().set("problem.N", 200))
-    x = np.array(nlp.x0)
-    lam = np.ones(nlp.m)
-    python = {"hessian": timed(lambda: nlp.hessian_values(x, 1.0, lam)),
-              "jacobian": timed(lambda: nlp.jacobian_values(x)),
-              "constraints": timed(lambda: nlp.constraints(x))}
+    rng = np.random.default_rng(1)
+    x = np.array(nlp.x0) + 0.1 * rng.uniform(-1, 1, nlp.n)
+    x2 = x.copy()
+    x2[1] += 1e-3
+    lam = rng.uniform(-1, 1, nlp.m)
+    points = (x, x2)
+    python = {"hessian": timed(alternating(lambda p: nlp.hessian_values(p, 1.0, lam), points)),
+              "jacobian": timed(alternating(nlp.jacobian_values, points)),
+              "constraints": timed(alternating(nlp.constraints, points))}
     cxx = cxx_evaluations(bench_exe)
     return {name: {"python_s": python[name], "cxx_s": cxx.get(name),
                    "python_over_cxx": python[name] / cxx[name] if name in cxx else None}
@@ -166,7 +188,8 @@ def main():
         "machine_cores": os.cpu_count(),
         "solve_overhead_N200": solve_overhead(args.instances,
                                               stride_exe if os.path.exists(stride_exe) else None),
-        "two_threads_N200": two_threads(args.instances),
+        "two_threads_N200_same_instance": two_threads(args.instances, same=True),
+        "two_threads_N200_two_instances": two_threads(args.instances, same=False),
         "process_pool": process_pool(),
         "evaluations_N200": evaluations(bench_exe),
     }

@@ -103,8 +103,12 @@ lists every key). Configurations compare by their YAML and pickle as it.)doc")
           "The file it was read from ('' when built from data).")
       .def_property_readonly("backend", [](const Config& c) { return c.rc.backend; })
       .def_property_readonly("strategy", [](const Config& c) { return c.rc.strategy.type; })
-      .def("__eq__", [](const Config& a,
-                        const Config& b) { return config::to_yaml(a.rc) == config::to_yaml(b.rc); })
+      .def(
+          "__eq__",
+          [](const Config& a, const Config& b) {
+            return config::to_yaml(a.rc) == config::to_yaml(b.rc);
+          },
+          py::is_operator())  // another type: NotImplemented, so == says False
       .def("__copy__", [](const Config& c) { return c; })
       .def("__deepcopy__", [](const Config& c, py::dict) { return c; })
       .def("__repr__",

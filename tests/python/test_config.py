@@ -116,6 +116,10 @@ def test_a_value_of_no_yaml_kind_is_a_type_error_naming_the_key():
         stride.Config().set("problem.N", object())
 
 
+def test_a_config_is_not_equal_to_other_things():
+    assert stride.Config() != 3 and stride.Config() != "problem: {}"
+
+
 def test_configs_pickle_and_copy(examples):
     c = stride.Config.from_yaml(str(examples / "hopper.yaml"))
     for again in (pickle.loads(pickle.dumps(c)), copy.copy(c), copy.deepcopy(c)):

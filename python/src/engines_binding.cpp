@@ -14,6 +14,7 @@
 #include "stride/compare/report.hpp"
 #include "stride/compare/run.hpp"
 #include "stride/compare/suite.hpp"
+#include "stride/io/mpc_run.hpp"
 #include "stride/io/output_dir.hpp"
 #include "stride/io/solve_run.hpp"
 #include "stride/mpc/controller.hpp"
@@ -118,6 +119,30 @@ py::list compare(const std::string& suite_file, bool text, std::optional<std::st
   return list;
 }
 
+/// stride mpc's experiment (the offline plan, the closed loop on the plant, the open-loop
+/// baselines), its files written into `out` as `stride mpc --out` writes them; summary.json's
+/// text, and whether a stop ended it before its files were written.
+py::tuple mpc_run(const Config& c, const std::string& out, bool pictures) {
+  std::atomic<bool> stop{false};
+  std::string summary;
+  auto signalled = run_interruptibly(
+      [&] {
+        config::check_mpc(c.rc);  // the section's defaults against the problem
+        io::OutputDir::check(out);
+        const io::MpcRun run = io::run_mpc_experiment(c.rc, {&stop, {}});
+        if (run.plan.status == backends::SolveStatus::kInvalidOption) {
+          throw problem::ConfigError("solver", run.plan.message, "options the backend takes");
+        }
+        if (stop) return;
+        io::OutputDir dir(out);
+        summary = io::write_mpc_run(dir.root(), run, pictures).summary.dump();
+        dir.commit();
+      },
+      stop);
+  if (signalled) throw std::move(*signalled);
+  return py::make_tuple(summary, summary.empty());
+}
+
 /// A controller for a robot's loop (mpc/controller.hpp), its solver owned beside it.
 struct Controller {
   Config config;
@@ -168,6 +193,8 @@ void bind_engines(py::module_& m) {
         py::arg("sets") = std::vector<std::string>{}, py::arg("repeat") = 1);
   m.def("_compare", &compare, py::arg("suite"), py::arg("text"), py::arg("out") = py::none(),
         py::arg("sets") = std::vector<std::string>{});
+
+  m.def("_mpc_run", &mpc_run, py::arg("config"), py::arg("out"), py::arg("pictures") = true);
 
   py::class_<Controller>(m, "Controller", R"doc(
 MPC of a configuration's task (its problem and mpc section), for a loop of your own: prepare()

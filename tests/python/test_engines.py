@@ -81,3 +81,22 @@ def test_the_controller_refuses_a_bad_mpc_section_naming_the_key():
         stride.mpc.Controller(stride.Config({"problem": {"N": 40, "T": 1.0},
                                              "mpc": {"control_period": 2.0}}))
     assert e.value.key.startswith("mpc.")
+
+
+def test_the_mpc_experiment_runs_from_python(tmp_path):
+    config = stride.Config({
+        "problem": {"N": 100, "T": 1.0, "distance": 0.5},
+        "mpc": {"control_period": 0.05, "horizon": 0.5, "intervals": 10,
+                "max_iterations": 20, "delay": "none", "max_step_seconds": 10}})
+    out = tmp_path / "mpc"
+    result = stride.mpc.run(config, out=out, pictures=False)
+    loop = result["summary"]["closed_loop"]
+    assert loop["ran"] and loop["plant_ok"]
+    assert loop["time_reached"] == pytest.approx(1.0)
+    assert (out / "summary.json").is_file()
+    t = result["closed_loop"]["t"]
+    assert t[0] == 0 and t[-1] == pytest.approx(1.0)
+    assert len(result["steps"]["t"]) == result["summary"]["steps"]["count"]
+    scratch = stride.mpc.run(config)  # no out: nothing left behind
+    assert scratch["out"] is None
+    assert scratch["summary"]["closed_loop"]["final_error"] == loop["final_error"]

@@ -106,13 +106,16 @@ struct Progress {
   std::atomic<bool> stop{false};
   std::optional<py::error_already_set> error;
 
-  void operator()(const backends::IterationInfo& info) {
+  /// `entrant`: a race's entrant (its index), or -1.
+  void operator()(const backends::IterationInfo& info, int entrant = -1) {
     if (callback.is_none()) return;
     py::gil_scoped_acquire gil;
     if (error) return;
     try {
       {
-        const py::object answer = callback(iteration_dict(info));
+        py::dict d = iteration_dict(info);
+        if (entrant >= 0) d["entrant"] = entrant;
+        const py::object answer = callback(d);
         if (!answer.is_none() && !answer.cast<bool>()) stop = true;  // False: stop here
       }
     } catch (py::error_already_set& e) {
@@ -184,8 +187,14 @@ py::dict solve(const Config& c, std::optional<py::dict> warm, std::optional<std:
         } else {
           std::optional<strategies::StartPoint> start = job->warm;
           if (from) start = strategies::StartPoint{problem::Layout(from->config), from->result.x};
+          strategies::StrategyCallbacks callbacks;
+          // A race's entrants report through its own callbacks, from their threads.
+          callbacks.race.on_iteration = [&progress](std::size_t entrant,
+                                                    const backends::IterationInfo& i) {
+            progress(i, static_cast<int>(entrant));
+          };
           run = strategies::run_strategy(
-              config::strategy_request(rc, so, start ? &*start : nullptr, &recordings));
+              config::strategy_request(rc, so, start ? &*start : nullptr, &recordings), callbacks);
         }
         if (out && !io::refused(run)) {
           io::OutputDir dir(job->out);

@@ -57,8 +57,9 @@ def solve(config, strategy=None, backend=None, warm_start=None, out=None, callba
     out         a directory to write the run's files into, as `stride solve --out` does
                 (None: nothing is written)
     callback    called after every iteration with a dict (iteration, objective,
-                primal_infeasibility, dual_infeasibility, mu, ...); returning False stops the
-                solve there (status "interrupted")
+                primal_infeasibility, dual_infeasibility, mu, ...; under race also
+                `entrant`, 0 or 1, from its two threads); returning False stops the solve
+                there (status "interrupted")
     pictures    with out: draw trajectory.png and frames.png
 
     A solver's failure is a Result (its status says which); a bad configuration raises

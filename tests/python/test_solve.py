@@ -161,3 +161,10 @@ def test_results_pickle_with_their_arrays(solved):
     assert again.config == solved.config
     warm = stride.solve(again.config, warm_start=again)
     assert warm.iterations < solved.iterations / 5
+
+
+def test_a_races_entrants_report_to_the_callback():
+    seen = set()
+    r = stride.solve(small_prr(20), strategy="race", callback=lambda i: seen.add(i["entrant"]))
+    assert r.converged
+    assert seen == {0, 1}

@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -122,7 +123,8 @@ py::list compare(const std::string& suite_file, bool text, std::optional<std::st
 /// stride mpc's experiment (the offline plan, the closed loop on the plant, the open-loop
 /// baselines), its files written into `out` as `stride mpc --out` writes them; summary.json's
 /// text, and whether a stop ended it before its files were written.
-py::tuple mpc_run(const Config& c, const std::string& out, bool pictures) {
+py::tuple mpc_run(const Config& given, const std::string& out, bool pictures) {
+  const Config c = given;  // read without the GIL below, while Python may change `given`
   std::atomic<bool> stop{false};
   std::string summary;
   auto signalled = run_interruptibly(
@@ -143,11 +145,25 @@ py::tuple mpc_run(const Config& c, const std::string& out, bool pictures) {
   return py::make_tuple(summary, summary.empty());
 }
 
+/// Runs `work` with the GIL released and `m` held, taken in that order, so that no thread waits
+/// for the lock while it holds the GIL (the holder would then wait for the GIL to return).
+template <class Work>
+auto unlocked(std::mutex& m, Work&& work) {
+  py::gil_scoped_release nogil;
+  const std::lock_guard<std::mutex> hold(m);
+  return work();
+}
+
+constexpr const char* kUnprepared =
+    "the controller is not prepared: call prepare() first (a plan that did not converge leaves "
+    "it unprepared)";
+
 /// A controller for a robot's loop (mpc/controller.hpp), its solver owned beside it.
 struct Controller {
   Config config;
   std::unique_ptr<backends::Solver> solver;
   std::unique_ptr<mpc::Controller> controller;
+  std::mutex lock;  // one call at a time: a step runs without the GIL
 };
 
 std::unique_ptr<Controller> make_controller(const Config& c) {
@@ -184,6 +200,7 @@ py::tuple command_tuple(const mpc::Command& c) { return py::make_tuple(array(c.u
 struct Plant {
   std::unique_ptr<mpc::Plant> plant;
   mpc::PlantState state;
+  std::mutex lock;  // one call at a time: advance runs without the GIL
 };
 
 }  // namespace
@@ -199,16 +216,14 @@ void bind_engines(py::module_& m) {
   py::class_<Controller>(m, "Controller", R"doc(
 MPC of a configuration's task (its problem and mpc section), for a loop of your own: prepare()
 solves the offline plan and records every horizon; then, at each measurement, step(t, q, qd)
-re-plans and command(t[, q, qd]) says what to apply (its feedback included, given the state).)doc")
+re-plans and command(t[, q, qd]) says what to apply (its feedback included, given the state).
+One call at a time per controller (a lock inside); two controllers run in parallel.)doc")
       .def(py::init(&make_controller), py::arg("config"))
       .def(
           "prepare",
           [](Controller& k) {
-            backends::SolveResult plan;
-            {
-              py::gil_scoped_release nogil;
-              plan = k.controller->prepare();
-            }
+            const backends::SolveResult plan =
+                unlocked(k.lock, [&] { return k.controller->prepare(); });
             py::dict d;
             d["status"] = std::string(backends::status_name(plan.status));
             d["converged"] = plan.converged();
@@ -216,23 +231,28 @@ re-plans and command(t[, q, qd]) says what to apply (its feedback included, give
             d["objective"] = plan.objective;
             return d;
           },
-          "Solves the offline plan (the reference) and records every horizon's grid.")
-      .def_property_readonly("prepared",
-                             [](const Controller& k) { return k.controller->prepared(); })
-      .def("replans_at", [](const Controller& k, double t) { return k.controller->replans_at(t); })
+          "Solves the offline plan (the reference) and records every horizon's grid; a plan "
+          "that did not converge leaves the controller unprepared.")
+      .def_property_readonly(
+          "prepared",
+          [](Controller& k) { return unlocked(k.lock, [&] { return k.controller->prepared(); }); })
+      .def("replans_at",
+           [](Controller& k, double t) {
+             return unlocked(k.lock, [&] { return k.controller->replans_at(t); });
+           })
       .def(
           "step",
           [](Controller& k, double t, const Array& q, const Array& qd) {
-            if (!k.controller->prepared()) throw py::value_error("step: prepare() first");
-            const std::size_t n = k.controller->task().model.dof();
+            const std::size_t n = k.config.rc.problem.model.dof();
             const auto qs = checked(q, n, "q");
             const auto qds = checked(qd, n, "qd");
-            mpc::StepLog log;
-            {
-              py::gil_scoped_release nogil;
-              log = k.controller->step(t, qs, qds);
-            }
-            return step_dict(log);
+            std::optional<mpc::StepLog> log =
+                unlocked(k.lock, [&]() -> std::optional<mpc::StepLog> {
+                  if (!k.controller->prepared()) return std::nullopt;
+                  return k.controller->step(t, qs, qds);
+                });
+            if (!log) throw py::value_error(kUnprepared);
+            return step_dict(*log);
           },
           py::arg("t"), py::arg("q"), py::arg("qd"),
           "Re-plans from the state measured at t; the new plan takes over at the log's "
@@ -240,14 +260,22 @@ re-plans and command(t[, q, qd]) says what to apply (its feedback included, give
       .def(
           "command",
           [](Controller& k, double t, std::optional<Array> q, std::optional<Array> qd) {
-            if (!k.controller->prepared()) throw py::value_error("command: prepare() first");
             if (q.has_value() != qd.has_value()) {
               throw py::value_error("command: q and qd together, or neither");
             }
-            if (!q) return command_tuple(k.controller->command(t));
-            const std::size_t n = k.controller->task().model.dof();
-            return command_tuple(
-                k.controller->command(t, checked(*q, n, "q"), checked(*qd, n, "qd")));
+            const std::size_t n = k.config.rc.problem.model.dof();
+            std::span<const double> qs, qds;
+            if (q) {
+              qs = checked(*q, n, "q");
+              qds = checked(*qd, n, "qd");
+            }
+            const std::optional<mpc::Command> c =
+                unlocked(k.lock, [&]() -> std::optional<mpc::Command> {
+                  if (!k.controller->prepared()) return std::nullopt;
+                  return q ? k.controller->command(t, qs, qds) : k.controller->command(t);
+                });
+            if (!c) throw py::value_error(kUnprepared);
+            return command_tuple(*c);
           },
           py::arg("t"), py::arg("q") = py::none(), py::arg("qd") = py::none(),
           "(u, until): the control to hold until `until` (with q and qd: the feedback around "
@@ -255,39 +283,46 @@ re-plans and command(t[, q, qd]) says what to apply (its feedback included, give
 
   py::class_<Plant>(m, "Plant", R"doc(
 The simulated robot stride mpc drives: the configuration's model with the mpc section's
-mismatch (mpc.plant.*), integrated by the implicit midpoint rule at mpc.plant.step.)doc")
+mismatch (mpc.plant.*), integrated by the implicit midpoint rule at mpc.plant.step. One call at
+a time per plant (a lock inside).)doc")
       .def(py::init([](const Config& c) {
+             const config::RunConfig rc = c.rc;
              auto p = std::make_unique<Plant>();
-             p->plant = std::make_unique<mpc::Plant>(
-                 mpc::plant_config(c.rc.problem, c.rc.mpc.mismatch), c.rc.mpc.plant_step);
-             p->state = p->plant->at_rest(c.rc.problem.q_initial);
+             p->plant = std::make_unique<mpc::Plant>(mpc::plant_config(rc.problem, rc.mpc.mismatch),
+                                                     rc.mpc.plant_step);
+             p->state = p->plant->at_rest(rc.problem.q_initial);
              return p;
            }),
            py::arg("config"), "At rest at the problem's q_initial.")
-      .def_property_readonly("q", [](const Plant& p) { return array(p.state.q); })
-      .def_property_readonly("qd", [](const Plant& p) { return array(p.state.qd); })
-      .def_property_readonly("forces", [](const Plant& p) { return array(p.state.forces); })
+      .def_property_readonly(
+          "q", [](Plant& p) { return array(unlocked(p.lock, [&] { return p.state.q; })); })
+      .def_property_readonly(
+          "qd", [](Plant& p) { return array(unlocked(p.lock, [&] { return p.state.qd; })); })
+      .def_property_readonly(
+          "forces",
+          [](Plant& p) { return array(unlocked(p.lock, [&] { return p.state.forces; })); })
       .def(
           "reset",
           [](Plant& p, const Array& q) {
-            p.state = p.plant->at_rest(checked(q, p.plant->config().model.dof(), "q"));
+            const auto qs = checked(q, p.plant->config().model.dof(), "q");
+            unlocked(p.lock, [&] {
+              p.state = p.plant->at_rest(qs);
+              return 0;
+            });
           },
           py::arg("q"), "At rest at q.")
       .def(
           "advance",
           [](Plant& p, const Array& u, double duration) {
             const auto us = checked(u, p.plant->config().model.num_actuated(), "u");
-            mpc::AdvanceReport r;
-            {
-              py::gil_scoped_release nogil;
-              r = p.plant->advance(p.state, us, duration);
-            }
+            const mpc::AdvanceReport r =
+                unlocked(p.lock, [&] { return p.plant->advance(p.state, us, duration); });
             if (!r.ok) throw std::runtime_error("stride.mpc.Plant: " + r.failure);
             return r.steps;
           },
           py::arg("u"), py::arg("duration"),
           "Integrates `duration` seconds with the controls held; raises RuntimeError where the "
-          "integration failed (the state left at its last good step).");
+          "integration failed (the state left at its last good step). Ctrl-C waits for it.");
 }
 
 }  // namespace stride::python

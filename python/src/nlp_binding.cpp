@@ -7,8 +7,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <memory>
 #include <mutex>
+#include <sstream>
 
 #include "bindings.hpp"
 #include "stride/problem/collocation_nlp.hpp"
@@ -62,11 +64,31 @@ std::span<const double> checked(const Array& a, std::size_t n, const char* what)
   return {a.data(), n};
 }
 
+[[noreturn]] void raise_evaluation_error(const std::string& message) {
+  const py::object cls = py::module_::import("stride._errors").attr("EvaluationError");
+  PyErr_SetObject(cls.ptr(), py::str(message).ptr());
+  throw py::error_already_set();
+}
+
+/// A point with a NaN or Inf is named by its first such variable: whatever the evaluation would
+/// say after it is only where the NaN reached first.
+std::span<const double> finite_point(const Nlp& n, const Array& x) {
+  const auto xs = checked(x, n.nlp->num_variables(), "x");
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    if (!std::isfinite(xs[i])) {
+      std::ostringstream os;
+      os << "x[" << i << "] = " << xs[i] << " (" << n.nlp->variable_name(i) << "): not finite";
+      raise_evaluation_error(os.str());
+    }
+  }
+  return xs;
+}
+
 void raise_if_failed(const Nlp& n, const problem::EvalStatus& s, const char* what) {
   if (s.ok) return;
-  const py::object cls = py::module_::import("stride._errors").attr("EvaluationError");
-  PyErr_SetObject(cls.ptr(), py::str(std::string(what) + ": " + n.nlp->describe(s)).ptr());
-  throw py::error_already_set();
+  // A derivative's status says which tape (its context); a value's, which row (describe).
+  raise_evaluation_error(std::string(what) + ": " +
+                         (s.context.empty() ? n.nlp->describe(s) : s.context));
 }
 
 /// Runs one evaluation without the GIL, this Nlp's lock held, and raises where it failed.
@@ -92,7 +114,7 @@ std::unique_ptr<Nlp> make(const Config& c) {
   n->config = c;
   {
     py::gil_scoped_release nogil;  // recording and colouring: seconds for a big model
-    n->nlp = std::make_unique<problem::CollocationNlp>(c.rc.problem);
+    n->nlp = std::make_unique<problem::CollocationNlp>(n->config.rc.problem);
   }
   std::tie(n->jac_rows, n->jac_cols) = triplets(n->nlp->jacobian_pattern());
   std::tie(n->hess_rows, n->hess_cols) = triplets(n->nlp->hessian_pattern());
@@ -150,7 +172,7 @@ variable or constraint.)doc")
       .def(
           "objective",
           [](Nlp& n, const Array& x) {
-            const auto xs = checked(x, n.nlp->num_variables(), "x");
+            const auto xs = finite_point(n, x);
             double f = 0;
             evaluate(n, "objective", [&] { return n.nlp->objective(xs, f); });
             return f;
@@ -159,7 +181,7 @@ variable or constraint.)doc")
       .def(
           "gradient",
           [](Nlp& n, const Array& x) {
-            const auto xs = checked(x, n.nlp->num_variables(), "x");
+            const auto xs = finite_point(n, x);
             auto [out, o] = output(n.nlp->num_variables());
             evaluate(n, "gradient", [&, o = o] { return n.nlp->gradient(xs, o); });
             return out;
@@ -168,7 +190,7 @@ variable or constraint.)doc")
       .def(
           "constraints",
           [](Nlp& n, const Array& x) {
-            const auto xs = checked(x, n.nlp->num_variables(), "x");
+            const auto xs = finite_point(n, x);
             auto [out, o] = output(n.nlp->num_constraints());
             evaluate(n, "constraints", [&, o = o] { return n.nlp->constraints(xs, o); });
             return out;
@@ -177,7 +199,7 @@ variable or constraint.)doc")
       .def(
           "jacobian_values",
           [](Nlp& n, const Array& x) {
-            const auto xs = checked(x, n.nlp->num_variables(), "x");
+            const auto xs = finite_point(n, x);
             const std::size_t nnz = n.nlp->jacobian_pattern().nnz();
             auto [out, o] = output(nnz);
             evaluate(n, "jacobian", [&, o = o] { return n.nlp->jacobian(xs, o); });
@@ -187,7 +209,7 @@ variable or constraint.)doc")
       .def(
           "hessian_values",
           [](Nlp& n, const Array& x, double sigma, const Array& lam) {
-            const auto xs = checked(x, n.nlp->num_variables(), "x");
+            const auto xs = finite_point(n, x);
             const auto ls = checked(lam, n.nlp->num_constraints(), "lam");
             const std::size_t nnz = n.nlp->hessian_pattern().nnz();
             auto [out, o] = output(nnz);

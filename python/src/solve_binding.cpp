@@ -71,6 +71,7 @@ StageResult warm_stage(const py::dict& warm) {
     }
   };
   fits(r.x, layout.num_variables(), "x");
+  fits(r.lambda, layout.num_constraints(), "lambda");
   if (r.x.empty()) throw py::value_error("warm_start: a result without a point (x)");
   fits(r.z_lower, layout.num_variables(), "z_lower");
   fits(r.z_upper, layout.num_variables(), "z_upper");
@@ -112,14 +113,18 @@ struct Progress {
     py::gil_scoped_acquire gil;
     if (error) return;
     try {
-      {
-        py::dict d = iteration_dict(info);
-        if (entrant >= 0) d["entrant"] = entrant;
-        const py::object answer = callback(d);
-        if (!answer.is_none() && !answer.cast<bool>()) stop = true;  // False: stop here
-      }
+      py::dict d = iteration_dict(info);
+      if (entrant >= 0) d["entrant"] = entrant;
+      const py::object answer = callback(d);
+      // Only False stops: None (no return) and anything else go on.
+      if (answer.is(py::bool_(false))) stop = true;
     } catch (py::error_already_set& e) {
       error = std::move(e);
+      stop = true;
+    } catch (const std::exception& e) {
+      // Nothing may reach the solver from here: it would stop one backend and not another.
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+      error.emplace();
       stop = true;
     }
   }
@@ -158,8 +163,9 @@ py::dict stage_dict(const StageResult& st, problem::RecordingPool& recordings,
   return d;
 }
 
-py::dict solve(const Config& c, std::optional<py::dict> warm, std::optional<std::string> out,
+py::dict solve(const Config& given, std::optional<py::dict> warm, std::optional<std::string> out,
                bool pictures, py::object callback) {
+  const Config c = given;  // read without the GIL below, while Python may change `given`
   std::optional<StageResult> from;
   if (warm) from = warm_stage(*warm);
 

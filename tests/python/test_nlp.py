@@ -2,6 +2,7 @@
 finite differences at random points (fixed seeds), the patterns included."""
 
 import pickle
+import re
 
 import numpy as np
 import pytest
@@ -112,9 +113,12 @@ def test_a_point_of_the_wrong_size_is_refused_naming_the_sizes(nlp):
 
 def test_a_nan_is_an_evaluation_error_naming_where(nlp):
     x = np.array(nlp.x0)
-    x[0] = np.nan
-    with pytest.raises(stride.EvaluationError, match="constraints: .*"):
-        nlp.constraints(x)
+    x[4] = np.nan
+    for evaluate in (nlp.objective, nlp.gradient, nlp.constraints, nlp.jacobian_values,
+                     lambda z: nlp.hessian_values(z, 1.0, np.zeros(nlp.m))):
+        with pytest.raises(stride.EvaluationError, match=r"x\[4\] = nan \(%s\)"
+                           % re.escape(nlp.variable_name(4))):
+            evaluate(x)
 
 
 def test_an_nlp_pickles_as_its_configuration(nlp):

@@ -69,3 +69,24 @@ def test_configs_and_results_go_to_worker_processes():
         results = pool.map(stride.solve, configs)
     for c, r in zip(configs, results):
         assert r.config == c and r.converged
+
+
+def test_a_plant_is_used_by_one_thread_at_a_time():
+    config = small_prr(20)
+    plant = stride.mpc.Plant(config)
+    q0 = plant.q
+    errors = []
+
+    def advance():
+        try:
+            for _ in range(20):
+                plant.advance([5.0, -5.0], 0.05)
+        except Exception as e:  # a failed integration is a result here, not the point
+            errors.append(e)
+
+    t = threading.Thread(target=advance)
+    t.start()
+    for _ in range(200):
+        plant.reset(q0)
+        assert plant.q.shape == (3,)
+    t.join()

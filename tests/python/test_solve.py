@@ -168,3 +168,16 @@ def test_a_races_entrants_report_to_the_callback():
     r = stride.solve(small_prr(20), strategy="race", callback=lambda i: seen.add(i["entrant"]))
     assert r.converged
     assert seen == {0, 1}
+
+
+def test_a_callback_stops_only_by_returning_false():
+    calls = []
+    r = stride.solve(small_prr(20), callback=lambda i: calls.append(i) or "")  # "" is not False
+    assert r.converged and len(calls) > r.iterations  # (restoration iterations call it too)
+
+
+def test_a_warm_start_of_the_wrong_size_is_refused_naming_it(solved):
+    with pytest.raises(ValueError, match="lambda holds 3 values"):
+        stride.solve(solved.config, warm_start={"x": solved.x, "lambda": np.zeros(3)})
+    with pytest.raises(ValueError, match="x holds"):
+        stride.solve(solved.config, warm_start=np.zeros(5))

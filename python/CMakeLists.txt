@@ -1,7 +1,8 @@
 # `import stride`: the toolkit from Python, built with pybind11 and numpy (Debian's packages).
 # The package is assembled in <build>/python/stride (its Python files copied, the compiled
 # _core beside them), so PYTHONPATH=<build>/python imports it from the build tree; `cmake
-# --install` puts it where Debian's Python finds it (STRIDE_PYTHON_INSTALL_DIR).
+# --install` puts it where Debian's Python finds it (STRIDE_PYTHON_INSTALL_DIR: lib/python3.X/
+# dist-packages under the prefix, not CMAKE_INSTALL_LIBDIR, which is lib/<triplet> for /usr).
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   # Debian's interpreter, whose numpy and scipy are Debian's packages, rather than whichever
   # python3 comes first on PATH (a pyenv's has neither).
@@ -35,7 +36,7 @@ foreach(f ${STRIDE_PYTHON_FILES})
 endforeach()
 
 set(STRIDE_PYTHON_INSTALL_DIR
-    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE PATH "Where cmake --install puts the stride package (relative: under the prefix)")
 install(TARGETS stride_python LIBRARY DESTINATION ${STRIDE_PYTHON_INSTALL_DIR}/stride)
 foreach(f ${STRIDE_PYTHON_FILES})

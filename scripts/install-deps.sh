@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libtinyxml2-dev  # tinyxml2: MJCF models
   python3 python3-matplotlib  # the pictures of `stride solve`
-  pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest  # import stride (python/)
+  pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest python3-joblib  # import stride
   libopenblas0-serial  # BLAS for MUMPS: serial (deterministic), faster than the ATLAS Ceres pulls in
   libadolc-dev libboost-system-dev  # ADOL-C: the AD competitor in bench/ (its .pc needs boost)
   clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for the fuzzers (fuzz/)

@@ -90,3 +90,14 @@ def test_a_plant_is_used_by_one_thread_at_a_time():
         plant.reset(q0)
         assert plant.q.shape == (3,)
     t.join()
+
+
+def test_joblib_runs_solves_in_worker_processes_and_in_threads():
+    import joblib
+    configs = [instance(k) for k in (1, 2, 3)]
+    serial = [stride.solve(c) for c in configs]
+    for backend in ("loky", "threading"):
+        results = joblib.Parallel(n_jobs=2, backend=backend)(
+            joblib.delayed(stride.solve)(c) for c in configs)
+        for a, b in zip(serial, results):
+            assert (a.status, a.iterations, a.objective) == (b.status, b.iterations, b.objective)

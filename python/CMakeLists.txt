@@ -15,6 +15,7 @@ find_package(yaml-cpp REQUIRED CONFIG)
 find_package(nlohmann_json 3.2 REQUIRED CONFIG)
 
 pybind11_add_module(stride_python MODULE
+  src/arrays.cpp
   src/config_binding.cpp
   src/engines_binding.cpp
   src/interruptible.cpp

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "interruptible.hpp"
 #include "stride/compare/report.hpp"
@@ -29,20 +30,10 @@ namespace stride::python {
 
 namespace {
 
-using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-py::array_t<double> array(std::span<const double> v) {
-  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
+py::array_t<double> array(std::span<const double> v) { return to_array(v); }
 
 std::span<const double> checked(const Array& a, std::size_t n, const char* what) {
-  if (a.ndim() != 1 || static_cast<std::size_t>(a.size()) != n) {
-    throw py::value_error(std::string(what) + ": " + std::to_string(a.size()) +
-                          " values; the model has " + std::to_string(n));
-  }
-  return {a.data(), n};
+  return python::checked(a, n, what, "the model");
 }
 
 /// The study's cells as JSON rows; the report, with the solves' directories, in `out`.

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "stride/problem/collocation_nlp.hpp"
 
@@ -21,8 +22,6 @@ namespace stride::python {
 
 namespace {
 
-using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
 struct Nlp {
   Config config;
   std::unique_ptr<problem::CollocationNlp> nlp;
@@ -30,12 +29,7 @@ struct Nlp {
   py::array_t<std::int64_t> jac_rows, jac_cols, hess_rows, hess_cols;
 };
 
-py::array_t<double> copy(std::span<const double> v) {
-  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  a.attr("setflags")(py::arg("write") = false);  // a view of the problem, not to be changed
-  return a;
-}
+py::array_t<double> copy(std::span<const double> v) { return read_only(to_array(v)); }
 
 /// The pattern's entries as (rows, cols) arrays, in the order of the values.
 std::pair<py::array_t<std::int64_t>, py::array_t<std::int64_t>> triplets(
@@ -56,12 +50,7 @@ std::pair<py::array_t<std::int64_t>, py::array_t<std::int64_t>> triplets(
 }
 
 std::span<const double> checked(const Array& a, std::size_t n, const char* what) {
-  if (a.ndim() != 1 || static_cast<std::size_t>(a.size()) != n) {
-    throw py::value_error(std::string(what) + ": " + std::to_string(a.size()) + " values (shape " +
-                          std::string(py::str(py::tuple(a.attr("shape")))) + "); this NLP has " +
-                          std::to_string(n));
-  }
-  return {a.data(), n};
+  return python::checked(a, n, what, "this NLP");
 }
 
 [[noreturn]] void raise_evaluation_error(const std::string& message) {

@@ -12,6 +12,7 @@
 #include <optional>
 #include <thread>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "interruptible.hpp"
 #include "stride/io/output_dir.hpp"
@@ -29,11 +30,7 @@ namespace {
 
 using strategies::StageResult;
 
-py::array_t<double> array(const std::vector<double>& v) {
-  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
+py::array_t<double> array(const std::vector<double>& v) { return to_array(v); }
 
 std::vector<double> values(const py::dict& d, const char* name) {
   if (!d.contains(name) || d[name].is_none()) return {};
